@@ -1,0 +1,42 @@
+set(TANDEM_PATH_DEFINITIONS
+    TANDEM_VERSION="${PROJECT_VERSION}"
+    TANDEM_CASCADES_DIR="${PROJECT_SOURCE_DIR}/cascades"
+    TANDEM_STOCK_CASCADES_DIR="/usr/share/opencv4/haarcascades"
+    TANDEM_DEFAULT_IMAGE="/usr/share/doc/opencv-doc/examples/data/messi5.jpg"
+)
+
+# The GUI's window classes, in a library so that the GUI tests drive the very same code.
+add_library(tandem_gui STATIC
+    gui/mainwindow.cpp
+    gui/mainwindow.h
+)
+target_include_directories(tandem_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
+target_link_libraries(tandem_gui PUBLIC tandem_widgets tandem_resources)
+set_target_properties(tandem_gui PROPERTIES AUTOMOC ON)
+
+qt_add_executable(tandem gui/main.cpp)
+target_compile_definitions(tandem PRIVATE ${TANDEM_PATH_DEFINITIONS})
+target_link_libraries(tandem PRIVATE tandem_gui)
+set_target_properties(tandem PROPERTIES WIN32_EXECUTABLE ON MACOSX_BUNDLE ON)
+
+qt_add_translations(tandem
+    TS_FILES
+        ${PROJECT_SOURCE_DIR}/translations/tandem_hr.ts
+        ${PROJECT_SOURCE_DIR}/translations/tandem_fr.ts
+    SOURCES
+        gui/main.cpp
+        gui/mainwindow.cpp
+        gui/mainwindow.h
+        ${PROJECT_SOURCE_DIR}/widgets/detectionview.cpp
+    LUPDATE_OPTIONS -no-obsolete -locations none
+)
+
+add_executable(tandem-cli
+    cli/cliutil.cpp
+    cli/cliutil.h
+    cli/detectcommand.cpp
+    cli/detectcommand.h
+    cli/main.cpp
+)
+target_compile_definitions(tandem-cli PRIVATE ${TANDEM_PATH_DEFINITIONS})
+target_link_libraries(tandem-cli PRIVATE tandem_core)

@@ -1,0 +1,105 @@
+#include "cliutil.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include <QRegularExpression>
+
+namespace tandem::cli {
+
+QTextStream& out()
+{
+    static QTextStream stream(stdout);
+    return stream;
+}
+
+QTextStream& err()
+{
+    static QTextStream stream(stderr);
+    return stream;
+}
+
+void OptionReader::fail(const QString& name, const QString& value, const QString& why)
+{
+    if (m_error.isEmpty()) {
+        m_error = QStringLiteral("--%1: '%2' %3").arg(name, value, why);
+    }
+}
+
+cv::Size OptionReader::size(const QString& name, cv::Size fallback)
+{
+    if (!m_parser.isSet(name)) {
+        return fallback;
+    }
+    const QString value = m_parser.value(name);
+    static const QRegularExpression form(QStringLiteral("^\\s*(\\d+)\\s*[xX]\\s*(\\d+)\\s*$"));
+    const auto match = form.match(value);
+    if (!match.hasMatch()) {
+        fail(name, value, QStringLiteral("is not of the form WxH (e.g. 50x22)"));
+        return fallback;
+    }
+    bool okW = false;
+    bool okH = false;
+    const int w = match.captured(1).toInt(&okW);
+    const int h = match.captured(2).toInt(&okH);
+    if (!okW || !okH || w < 1 || h < 1 || w > 100000 || h > 100000) {
+        fail(name, value, QStringLiteral("must have a width and height from 1 to 100000"));
+        return fallback;
+    }
+    return {w, h};
+}
+
+double OptionReader::number(const QString& name, double fallback, double min, double max)
+{
+    if (!m_parser.isSet(name)) {
+        return fallback;
+    }
+    const QString value = m_parser.value(name);
+    bool ok = false;
+    const double v = value.trimmed().toDouble(&ok);
+    if (!ok || !std::isfinite(v)) {
+        fail(name, value, QStringLiteral("is not a number"));
+        return fallback;
+    }
+    if (v < min || v > max) {
+        fail(name, value, QStringLiteral("is out of range [%1, %2]").arg(min).arg(max));
+        return fallback;
+    }
+    return v;
+}
+
+int OptionReader::integer(const QString& name, int fallback, int min, int max)
+{
+    if (!m_parser.isSet(name)) {
+        return fallback;
+    }
+    const QString value = m_parser.value(name);
+    bool ok = false;
+    const int v = value.trimmed().toInt(&ok);
+    if (!ok) {
+        fail(name, value, QStringLiteral("is not a whole number"));
+        return fallback;
+    }
+    if (v < min || v > max) {
+        fail(name, value, QStringLiteral("is out of range [%1, %2]").arg(min).arg(max));
+        return fallback;
+    }
+    return v;
+}
+
+QString OptionReader::choice(
+    const QString& name, const QString& fallback, const QStringList& choices)
+{
+    if (!m_parser.isSet(name)) {
+        return fallback;
+    }
+    const QString value = m_parser.value(name);
+    if (!choices.contains(value)) {
+        fail(name, value,
+            QStringLiteral("is not one of: %1").arg(choices.join(QStringLiteral(", "))));
+        return fallback;
+    }
+    return value;
+}
+
+} // namespace tandem::cli

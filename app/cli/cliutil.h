@@ -1,0 +1,56 @@
+#pragma once
+
+#include <optional>
+
+#include <opencv2/core/types.hpp>
+
+#include <QCommandLineParser>
+#include <QString>
+#include <QTextStream>
+
+namespace tandem::cli {
+
+/** Exit codes shared by every subcommand. */
+enum ExitCode
+{
+    ExitOk = 0,
+    ExitFailure = 1, ///< the work failed: unreadable input, lost link...
+    ExitUsage = 2    ///< the command line is wrong
+};
+
+QTextStream& out();
+QTextStream& err();
+
+/**
+ * @brief Reads option values and remembers the first malformed one.
+ *
+ * Every reader names the option and the value it refused, e.g.
+ * `--min-size: '20' is not of the form WxH (e.g. 50x22)`.
+ */
+class OptionReader
+{
+public:
+    explicit OptionReader(const QCommandLineParser& parser)
+        : m_parser(parser)
+    { }
+
+    /** @brief A size `WxH` with W, H >= 1; @p fallback when the option is absent. */
+    cv::Size size(const QString& name, cv::Size fallback = {});
+    /** @brief A number in [min, max]. */
+    double number(const QString& name, double fallback, double min, double max);
+    /** @brief A whole number in [min, max]. */
+    int integer(const QString& name, int fallback, int min, int max);
+    /** @brief One of @p choices. */
+    QString choice(const QString& name, const QString& fallback, const QStringList& choices);
+
+    bool ok() const { return m_error.isEmpty(); }
+    const QString& error() const { return m_error; }
+
+private:
+    void fail(const QString& name, const QString& value, const QString& why);
+
+    const QCommandLineParser& m_parser;
+    QString m_error;
+};
+
+} // namespace tandem::cli

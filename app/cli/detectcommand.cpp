@@ -1,0 +1,188 @@
+#include "detectcommand.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include <QCommandLineParser>
+#include <QJsonDocument>
+
+#include "cliutil.h"
+#include "detection/cascadebank.h"
+#include "detection/detectionformat.h"
+#include "detection/detector.h"
+#include "video/framesource.h"
+
+namespace tandem::cli {
+
+namespace {
+
+const char* const usage
+    = "Usage: tandem-cli detect [--cascade FILE]... [--cascades-dir DIR] [--scale-factor F]\n"
+      "                         [--min-size WxH] [--max-size WxH] [--min-neighbours N]\n"
+      "                         [--min-percentage P] [--no-tracking] [--max-frames N]\n"
+      "                         [--format csv|json] [--stats] INPUT\n";
+
+double percentile(std::vector<double> values, double p)
+{
+    if (values.empty()) {
+        return 0.0;
+    }
+    std::sort(values.begin(), values.end());
+    // Nearest rank: the smallest value with at least p % of the values at or below it.
+    const auto rank = size_t(std::ceil(p / 100.0 * double(values.size())));
+    return values[std::clamp<size_t>(rank, 1, values.size()) - 1];
+}
+
+} // namespace
+
+int runDetect(const QStringList& arguments)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Runs every cascade on each frame of INPUT (an image, a folder of images sorted by name, "
+        "a video file or a stream URL) and prints, per frame and cascade, the raw hits, the "
+        "neighbour count and the representative window."));
+    parser.addOptions({
+        {QStringLiteral("cascade"), QStringLiteral("Cascade XML file (repeatable)."),
+            QStringLiteral("FILE")},
+        {QStringLiteral("cascades-dir"), QStringLiteral("Load every *.xml of DIR."),
+            QStringLiteral("DIR")},
+        {QStringLiteral("scale-factor"),
+            QStringLiteral("Window growth per scale step (default 1/0.95 = 1.0526)."),
+            QStringLiteral("F")},
+        {QStringLiteral("min-size"), QStringLiteral("Smallest window (default: the cascade's)."),
+            QStringLiteral("WxH")},
+        {QStringLiteral("max-size"), QStringLiteral("Largest window (default: the frame)."),
+            QStringLiteral("WxH")},
+        {QStringLiteral("min-neighbours"),
+            QStringLiteral("A cascade detects when its neighbours exceed N (default 3)."),
+            QStringLiteral("N")},
+        {QStringLiteral("min-percentage"),
+            QStringLiteral("Share in % of the last 10 frames the selected cascade must exceed "
+                           "(default 50)."),
+            QStringLiteral("P")},
+        {QStringLiteral("no-tracking"), QStringLiteral("Full search in every frame.")},
+        {QStringLiteral("equalize"), QStringLiteral("Equalise the grey frame's histogram.")},
+        {QStringLiteral("max-frames"), QStringLiteral("Stop after N frames."), QStringLiteral("N")},
+        {QStringLiteral("format"),
+            QStringLiteral("csv (default) or json (one object per frame "
+                           "per line)."),
+            QStringLiteral("csv|json")},
+        {QStringLiteral("stats"),
+            QStringLiteral("Print 'frames=N detect_ms_mean=X detect_ms_p95=Y' on stderr.")},
+        {QStringLiteral("help"), QStringLiteral("Show this help.")},
+    });
+    parser.addPositionalArgument(QStringLiteral("INPUT"),
+        QStringLiteral("Image, folder of images, video file or stream URL."));
+
+    if (!parser.parse(arguments)) {
+        err() << "tandem-cli detect: " << parser.errorText() << "\n" << usage;
+        return ExitUsage;
+    }
+    if (parser.isSet(QStringLiteral("help"))) {
+        out() << usage << "\n" << parser.helpText().section(QLatin1Char('\n'), 2);
+        return ExitOk;
+    }
+    const QStringList positional = parser.positionalArguments().mid(1);
+    if (positional.size() != 1) {
+        err() << "tandem-cli detect: "
+              << (positional.isEmpty() ? QStringLiteral("INPUT is missing")
+                                       : QStringLiteral("one INPUT expected, got %1: %2")
+                                             .arg(positional.size())
+                                             .arg(positional.join(QLatin1Char(' '))))
+              << "\n"
+              << usage;
+        return ExitUsage;
+    }
+
+    OptionReader read(parser);
+    SearchOptions search;
+    search.scaleFactor
+        = read.number(QStringLiteral("scale-factor"), search.scaleFactor, 1.0001, 10.0);
+    search.minSize = read.size(QStringLiteral("min-size"));
+    search.maxSize = read.size(QStringLiteral("max-size"));
+    search.tracking = !parser.isSet(QStringLiteral("no-tracking"));
+    search.equalizeHistogram = parser.isSet(QStringLiteral("equalize"));
+    DecisionOptions decision;
+    decision.minNeighbours
+        = read.integer(QStringLiteral("min-neighbours"), decision.minNeighbours, 0, 100000);
+    decision.minPercentage
+        = read.number(QStringLiteral("min-percentage"), decision.minPercentage, 0.0, 100.0);
+    const int maxFrames = read.integer(QStringLiteral("max-frames"), -1, 1, 1 << 30);
+    const QString format = read.choice(QStringLiteral("format"), QStringLiteral("csv"),
+        {QStringLiteral("csv"), QStringLiteral("json")});
+    if (!read.ok()) {
+        err() << "tandem-cli detect: " << read.error() << "\n";
+        return ExitUsage;
+    }
+    if (search.maxSize.area() > 0 && search.minSize.area() > 0
+        && (search.maxSize.width < search.minSize.width
+            || search.maxSize.height < search.minSize.height)) {
+        err() << "tandem-cli detect: --max-size must not be smaller than --min-size\n";
+        return ExitUsage;
+    }
+
+    const QStringList cascadeFiles = parser.values(QStringLiteral("cascade"));
+    const QString cascadesDir = parser.value(QStringLiteral("cascades-dir"));
+    if (cascadeFiles.isEmpty() && cascadesDir.isEmpty()) {
+        err() << "tandem-cli detect: no cascade given; use --cascade FILE or --cascades-dir DIR\n";
+        return ExitUsage;
+    }
+    CascadeBank bank;
+    if (!cascadesDir.isEmpty()) {
+        bank.loadDirectory(cascadesDir);
+    }
+    bank.load(cascadeFiles);
+    if (!bank.errors().empty()) {
+        err() << "tandem-cli detect: " << bank.errorString() << "\n";
+        return ExitFailure;
+    }
+
+    QString error;
+    const auto source = openFrameSource(positional.first(), &error);
+    if (!source) {
+        err() << "tandem-cli detect: " << error << "\n";
+        return ExitFailure;
+    }
+
+    const QStringList names = bank.names();
+    Detector detector(std::move(bank), search, decision);
+    if (format == QLatin1String("csv")) {
+        out() << detectionCsvHeader() << "\n";
+    }
+    std::vector<double> times;
+    Frame frame;
+    while ((maxFrames < 0 || int(times.size()) < maxFrames) && source->read(frame)) {
+        const FrameDetection result = detector.detect(frame.image);
+        times.push_back(result.detectMs);
+        if (format == QLatin1String("csv")) {
+            for (const QString& row : detectionCsvRows(frame.index, frame.name, result, names)) {
+                out() << row << "\n";
+            }
+        } else {
+            out() << QJsonDocument(detectionToJson(frame.index, frame.name, result, names))
+                         .toJson(QJsonDocument::Compact)
+                  << "\n";
+        }
+        out().flush();
+    }
+    const bool failed = !source->errorString().isEmpty();
+    if (failed) {
+        err() << "tandem-cli detect: " << source->errorString() << "\n";
+    }
+    if (parser.isSet(QStringLiteral("stats"))) {
+        const double mean = times.empty()
+            ? 0.0
+            : std::accumulate(times.begin(), times.end(), 0.0) / double(times.size());
+        err() << QStringLiteral("frames=%1 detect_ms_mean=%2 detect_ms_p95=%3")
+                     .arg(times.size())
+                     .arg(mean, 0, 'f', 3)
+                     .arg(percentile(times, 95.0), 0, 'f', 3)
+              << "\n";
+    }
+    err().flush();
+    return failed ? ExitFailure : ExitOk;
+}
+
+} // namespace tandem::cli

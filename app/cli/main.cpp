@@ -1,0 +1,44 @@
+// tandem-cli: Tandem's command-line tool. One subcommand per job; see `tandem-cli --help`.
+#include <opencv2/core/utils/logger.hpp>
+
+#include <QCoreApplication>
+
+#include "cliutil.h"
+#include "detectcommand.h"
+
+namespace {
+
+const char* const overview = "Usage: tandem-cli COMMAND [OPTIONS]\n"
+                             "\n"
+                             "Commands:\n"
+                             "  detect   run cascades over an image, folder, video or stream\n"
+                             "\n"
+                             "'tandem-cli COMMAND --help' describes a command.\n";
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("tandem-cli"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(TANDEM_VERSION));
+    // Tandem reports every failure itself, naming the file; OpenCV's own warnings only repeat it.
+    cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+
+    const QStringList args = QCoreApplication::arguments();
+    using namespace tandem::cli;
+    if (args.size() < 2 || args[1] == QLatin1String("--help") || args[1] == QLatin1String("help")) {
+        (args.size() < 2 ? err() : out()) << overview;
+        return args.size() < 2 ? ExitUsage : ExitOk;
+    }
+    if (args[1] == QLatin1String("--version")) {
+        out() << "tandem-cli " << TANDEM_VERSION << "\n";
+        return ExitOk;
+    }
+    const QString command = args[1];
+    if (command == QLatin1String("detect")) {
+        return runDetect(args);
+    }
+    err() << "tandem-cli: unknown command '" << command << "'\n\n" << overview;
+    return ExitUsage;
+}

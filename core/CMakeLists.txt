@@ -1,0 +1,35 @@
+# tandem_core: the whole robotics core. Qt Core/Network, OpenCV and Eigen only: never Widgets or
+# Charts (the link line below is what enforces it).
+add_library(tandem_core STATIC
+    detection/cascadebank.cpp
+    detection/cascadebank.h
+    detection/decision.cpp
+    detection/decision.h
+    detection/detectionformat.cpp
+    detection/detectionformat.h
+    detection/detectionresult.h
+    detection/detector.cpp
+    detection/detector.h
+    detection/neighbours.cpp
+    detection/neighbours.h
+    detection/searchoptions.h
+    detection/viewclass.cpp
+    detection/viewclass.h
+    video/framesource.cpp
+    video/framesource.h
+    video/imagefoldersource.cpp
+    video/imagefoldersource.h
+    video/videocapturesource.cpp
+    video/videocapturesource.h
+)
+target_include_directories(tandem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tandem_core
+    PUBLIC
+        tandem_options
+        Qt6::Core
+        Qt6::Network
+        ${OpenCV_LIBS}
+        Eigen3::Eigen
+)
+target_include_directories(tandem_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+set_target_properties(tandem_core PROPERTIES AUTOMOC ON)

@@ -1,0 +1,84 @@
+#pragma once
+
+#include <deque>
+#include <optional>
+#include <vector>
+
+#include <opencv2/core/types.hpp>
+
+#include "detection/searchoptions.h"
+#include "detection/viewclass.h"
+
+namespace tandem {
+
+/**
+ * @brief A frame's decision: which cascade, whether it is a hit, where and which view.
+ */
+struct Decision
+{
+    /** Cascade with the most neighbours, -1 when no cascade has any. */
+    int selected = -1;
+    /** Selected cascade's neighbours > min_neighbours and its share of recent frames is enough. */
+    bool hit = false;
+    /** The selected cascade's share (0-100 %) of the recent frames, this one included. */
+    double sharePercent = 0.0;
+    /** Representative window of the selected cascade, when hit. */
+    std::optional<cv::Rect> location;
+    /** Angle-of-view class from the best oriented cascade, when hit. */
+    ViewClass viewClass = ViewClass::Unknown;
+    /** The oriented cascade that gave the class, -1 when none did. */
+    int classCascade = -1;
+};
+
+/**
+ * @brief One cascade's contribution to a decision.
+ */
+struct CascadeVote
+{
+    int neighbours = 0;
+    std::optional<cv::Rect> representative;
+    CascadeRole role = CascadeRole::Other;
+};
+
+/**
+ * @brief The paper's decision rule with its ten-frame history (paper §3.3).
+ *
+ * In each frame the cascade with the most neighbours is *selected* (ties to the first in bank
+ * order). It is a *candidate* when its neighbours exceed `minNeighbours`. The history holds the
+ * candidate of each of the last `historyLength` frames, this one included; the candidate is a
+ * hit when the share of those frames in which it was the candidate exceeds `minPercentage`.
+ * Until the history is full the share is taken over the frames seen so far, so a single still
+ * image decides on its own.
+ *
+ * The location is the selected cascade's representative; the class comes from the oriented
+ * cascade (Front_Back, Side, FB_Extreme, Side_Extreme) with the most neighbours above
+ * `minNeighbours`, as the paper reads its Fig. 15a.
+ */
+class DecisionMaker
+{
+public:
+    explicit DecisionMaker(DecisionOptions options = {});
+
+    void setOptions(const DecisionOptions& options);
+    const DecisionOptions& options() const { return m_options; }
+
+    /** @brief Decides this frame and records it in the history. */
+    Decision decide(const std::vector<CascadeVote>& votes);
+
+    /** @brief Decides this frame against the current history without recording it. */
+    Decision evaluate(const std::vector<CascadeVote>& votes) const;
+
+    /** @brief Forgets the history (a new sequence starts). */
+    void reset();
+
+    /** @brief The recorded candidates, oldest first (-1: no candidate in that frame). */
+    const std::deque<int>& history() const { return m_history; }
+
+private:
+    Decision evaluateWith(const std::vector<CascadeVote>& votes, int* candidate) const;
+
+    DecisionOptions m_options;
+    std::deque<int> m_history;
+};
+
+} // namespace tandem

@@ -1,0 +1,53 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include <opencv2/core/types.hpp>
+
+#include "detection/decision.h"
+
+namespace tandem {
+
+/** @brief Whether a frame was searched whole or only around the last hit. */
+enum class SearchMode
+{
+    Full,
+    Tracking
+};
+
+/** @brief `full` or `tracking`. */
+const char* searchModeName(SearchMode mode);
+
+/**
+ * @brief One cascade's output in one frame.
+ */
+struct CascadeDetection
+{
+    /** Every raw hit (`minNeighbors = 0`), in frame pixels, sorted by (y, x, width, height). */
+    std::vector<cv::Rect> rawHits;
+    /** Size of the largest cluster of raw hits. */
+    int neighbours = 0;
+    /** Mean window of that cluster. */
+    std::optional<cv::Rect> representative;
+};
+
+/**
+ * @brief Everything the detection core knows of one frame.
+ */
+struct FrameDetection
+{
+    /** One entry per cascade, in bank order. */
+    std::vector<CascadeDetection> cascades;
+    Decision decision;
+    SearchMode mode = SearchMode::Full;
+    /** The part of the frame searched (the whole frame in full search). */
+    cv::Rect searchRegion;
+    /** Window sizes searched; 0x0 means the cascade's own limits. */
+    cv::Size minSize;
+    cv::Size maxSize;
+    /** Wall time of the detection itself (all cascades, grouping, decision), in ms. */
+    double detectMs = 0.0;
+};
+
+} // namespace tandem

@@ -1,0 +1,192 @@
+#include "detection/detector.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <future>
+#include <tuple>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/objdetect.hpp>
+
+#include "detection/neighbours.h"
+
+namespace tandem {
+
+const char* searchModeName(SearchMode mode)
+{
+    return mode == SearchMode::Tracking ? "tracking" : "full";
+}
+
+namespace {
+
+bool rectLess(const cv::Rect& a, const cv::Rect& b)
+{
+    return std::tie(a.y, a.x, a.width, a.height) < std::tie(b.y, b.x, b.width, b.height);
+}
+
+cv::Mat toGrey(const cv::Mat& frame, bool equalize)
+{
+    cv::Mat grey;
+    if (frame.channels() == 3) {
+        cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
+    } else if (frame.channels() == 4) {
+        cv::cvtColor(frame, grey, cv::COLOR_BGRA2GRAY);
+    } else {
+        grey = frame;
+    }
+    if (grey.depth() != CV_8U) {
+        grey.convertTo(grey, CV_8U);
+    }
+    if (equalize) {
+        cv::Mat eq;
+        cv::equalizeHist(grey, eq);
+        grey = eq;
+    }
+    return grey;
+}
+
+} // namespace
+
+Detector::Detector(CascadeBank bank, SearchOptions search, DecisionOptions decision)
+    : m_bank(std::move(bank))
+    , m_search(search)
+    , m_decider(decision)
+{ }
+
+std::vector<CascadeDetection> Detector::runCascades(
+    const cv::Mat& grey, const cv::Rect& region, cv::Size minSize, cv::Size maxSize)
+{
+    const cv::Rect roi = region & cv::Rect(0, 0, grey.cols, grey.rows);
+    std::vector<CascadeDetection> out(size_t(m_bank.size()));
+    if (roi.empty()) {
+        return out;
+    }
+    const cv::Mat view = grey(roi);
+    auto runOne = [&](int i) {
+        CascadeDetection& result = out[size_t(i)];
+        m_bank.classifier(i).detectMultiScale(
+            view, result.rawHits, m_search.scaleFactor, 0, 0, minSize, maxSize);
+        for (cv::Rect& r : result.rawHits) {
+            r.x += roi.x;
+            r.y += roi.y;
+        }
+        // OpenCV collects hits from parallel strips; sort them so every run reads the same.
+        std::sort(result.rawHits.begin(), result.rawHits.end(), rectLess);
+        const NeighbourGroup group = groupNeighbours(result.rawHits, m_search.groupEps);
+        result.neighbours = group.neighbours;
+        result.representative = group.representative;
+    };
+
+    if (m_search.concurrent && m_bank.size() > 1) {
+        std::vector<std::future<void>> pending;
+        pending.reserve(size_t(m_bank.size() - 1));
+        for (int i = 1; i < m_bank.size(); ++i) {
+            pending.push_back(std::async(std::launch::async, runOne, i));
+        }
+        runOne(0);
+        for (auto& f : pending) {
+            f.get();
+        }
+    } else {
+        for (int i = 0; i < m_bank.size(); ++i) {
+            runOne(i);
+        }
+    }
+    return out;
+}
+
+FrameDetection Detector::detect(const cv::Mat& frame)
+{
+    const auto start = std::chrono::steady_clock::now();
+    FrameDetection result;
+    const cv::Mat grey = toGrey(frame, m_search.equalizeHistogram);
+    const cv::Rect whole(0, 0, grey.cols, grey.rows);
+
+    result.mode = m_search.tracking ? m_mode : SearchMode::Full;
+    if (result.mode == SearchMode::Tracking) {
+        const double tol = m_search.trackingSizeTolerance;
+        const cv::Size last = m_lastLocation.size();
+        result.minSize = cv::Size(
+            int(std::floor(last.width * (1.0 - tol))), int(std::floor(last.height * (1.0 - tol))));
+        result.maxSize = cv::Size(
+            int(std::ceil(last.width * (1.0 + tol))), int(std::ceil(last.height * (1.0 + tol))));
+        // Grow the region by the margin, and at least enough to hold the largest window.
+        const int mx = std::max(int(std::ceil(m_search.trackingMargin * last.width)),
+            (result.maxSize.width - last.width + 1) / 2 + 1);
+        const int my = std::max(int(std::ceil(m_search.trackingMargin * last.height)),
+            (result.maxSize.height - last.height + 1) / 2 + 1);
+        result.searchRegion = cv::Rect(m_lastLocation.x - mx, m_lastLocation.y - my,
+                                  last.width + 2 * mx, last.height + 2 * my)
+            & whole;
+    } else {
+        result.minSize = m_search.minSize;
+        result.maxSize = m_search.maxSize;
+        result.searchRegion = whole;
+    }
+
+    result.cascades = runCascades(grey, result.searchRegion, result.minSize, result.maxSize);
+    result.decision = m_decider.decide(votesOf(result.cascades));
+    updateTracking(result.decision, grey.size());
+    result.detectMs
+        = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count();
+    return result;
+}
+
+Decision Detector::redecide(const FrameDetection& frame) const
+{
+    return m_decider.evaluate(votesOf(frame.cascades));
+}
+
+std::vector<CascadeVote> Detector::votesOf(const std::vector<CascadeDetection>& cascades) const
+{
+    std::vector<CascadeVote> votes;
+    votes.reserve(cascades.size());
+    for (size_t i = 0; i < cascades.size(); ++i) {
+        votes.push_back(
+            {cascades[i].neighbours, cascades[i].representative, m_bank.info(int(i)).role});
+    }
+    return votes;
+}
+
+void Detector::updateTracking(const Decision& decision, const cv::Size& frameSize)
+{
+    if (!m_search.tracking) {
+        m_mode = SearchMode::Full;
+        return;
+    }
+    if (decision.hit && decision.location) {
+        m_lastLocation = *decision.location & cv::Rect(0, 0, frameSize.width, frameSize.height);
+        m_framesWithoutHit = 0;
+        m_mode = m_lastLocation.empty() ? SearchMode::Full : SearchMode::Tracking;
+        return;
+    }
+    if (m_mode == SearchMode::Tracking && ++m_framesWithoutHit >= m_search.framesToReacquire) {
+        m_mode = SearchMode::Full;
+        m_framesWithoutHit = 0;
+    }
+}
+
+void Detector::reset()
+{
+    m_decider.reset();
+    m_mode = SearchMode::Full;
+    m_framesWithoutHit = 0;
+    m_lastLocation = {};
+}
+
+void Detector::setSearchOptions(const SearchOptions& options)
+{
+    m_search = options;
+    if (!m_search.tracking) {
+        m_mode = SearchMode::Full;
+    }
+}
+
+void Detector::setDecisionOptions(const DecisionOptions& options)
+{
+    m_decider.setOptions(options);
+}
+
+} // namespace tandem

@@ -1,0 +1,69 @@
+#pragma once
+
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "detection/cascadebank.h"
+#include "detection/decision.h"
+#include "detection/detectionresult.h"
+#include "detection/searchoptions.h"
+
+namespace tandem {
+
+/**
+ * @brief Runs a cascade bank on a sequence of frames: full search to acquire, then tracking.
+ *
+ * Each frame: BGR to grey (histogram equalisation optional), every cascade's
+ * `detectMultiScale` with `minNeighbors = 0` over the search region, neighbour grouping,
+ * the decision. After a hit the next frames search only window sizes within
+ * ±`trackingSizeTolerance` of the decided location and only a region around it; after
+ * `framesToReacquire` frames without a hit the full search resumes (paper §3.3).
+ *
+ * The cascades of a frame run concurrently; their raw hits are sorted, so the result is the same
+ * as running them one by one. detect() is not re-entrant: one thread at a time.
+ */
+class Detector
+{
+public:
+    Detector(CascadeBank bank, SearchOptions search = {}, DecisionOptions decision = {});
+
+    /** @brief Detects in the next frame of the sequence (8-bit BGR or grey). */
+    FrameDetection detect(const cv::Mat& frame);
+
+    /**
+     * @brief Runs the cascades on one region with one size range, no tracking, no decision.
+     * @param grey 8-bit single-channel frame
+     * @param region part of @p grey to search (clipped to it)
+     */
+    std::vector<CascadeDetection> runCascades(
+        const cv::Mat& grey, const cv::Rect& region, cv::Size minSize, cv::Size maxSize);
+
+    /** @brief Recomputes the decision of a frame from its cascades' output, not recorded. */
+    Decision redecide(const FrameDetection& frame) const;
+
+    /** @brief Back to full search with an empty history. */
+    void reset();
+
+    void setSearchOptions(const SearchOptions& options);
+    void setDecisionOptions(const DecisionOptions& options);
+    const SearchOptions& searchOptions() const { return m_search; }
+    const DecisionOptions& decisionOptions() const { return m_decider.options(); }
+
+    const CascadeBank& bank() const { return m_bank; }
+    SearchMode mode() const { return m_mode; }
+
+private:
+    std::vector<CascadeVote> votesOf(const std::vector<CascadeDetection>& cascades) const;
+    void updateTracking(const Decision& decision, const cv::Size& frameSize);
+
+    CascadeBank m_bank;
+    SearchOptions m_search;
+    DecisionMaker m_decider;
+
+    SearchMode m_mode = SearchMode::Full;
+    cv::Rect m_lastLocation;
+    int m_framesWithoutHit = 0;
+};
+
+} // namespace tandem

@@ -1,0 +1,49 @@
+#pragma once
+
+#include <opencv2/core/types.hpp>
+
+namespace tandem {
+
+/**
+ * @brief How the cascades search a frame (paper §3.3). Every default is the paper's or OpenCV's.
+ */
+struct SearchOptions
+{
+    /** Window growth per scale step; the paper shrinks by 0.95, i.e. grows by 1/0.95. */
+    double scaleFactor = 1.0 / 0.95;
+    /** Smallest window searched; 0x0 means the cascade's training window. */
+    cv::Size minSize{};
+    /** Largest window searched; 0x0 means as large as the frame allows. */
+    cv::Size maxSize{};
+    /** Equalise the grey frame's histogram before detection (off in the paper). */
+    bool equalizeHistogram = false;
+    /** Relative tolerance of the neighbour rule (`cv::groupRectangles`' eps). */
+    double groupEps = 0.2;
+
+    /** After a hit, search only around it (tracking mode); false: full search every frame. */
+    bool tracking = true;
+    /** Tracking searches window sizes within this fraction of the last representative. */
+    double trackingSizeTolerance = 0.2;
+    /** Tracking region: the last representative grown on each side by this many of its sizes. */
+    double trackingMargin = 0.5;
+    /** Frames without a hit after which tracking gives up and full search resumes. */
+    int framesToReacquire = 5;
+
+    /** Run the cascades of a frame concurrently (results are identical either way). */
+    bool concurrent = true;
+};
+
+/**
+ * @brief When a frame's selected cascade counts as a hit (paper §3.3).
+ */
+struct DecisionOptions
+{
+    /** A cascade detects when its neighbour count is strictly greater than this. */
+    int minNeighbours = 3;
+    /** Percentage (0-100) of the recent frames in which the cascade must have been selected. */
+    double minPercentage = 50.0;
+    /** How many recent frames the percentage looks at (the paper: ten). */
+    int historyLength = 10;
+};
+
+} // namespace tandem

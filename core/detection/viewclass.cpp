@@ -1,0 +1,69 @@
+#include "detection/viewclass.h"
+
+#include <array>
+#include <utility>
+
+namespace tandem {
+
+CascadeRole cascadeRoleFromName(const QString& baseName)
+{
+    QString name = baseName.toLower();
+    name.replace(QLatin1Char('-'), QLatin1Char('_'));
+    // Longest suffixes first: "side_extreme" must not be read as "side".
+    static const std::array<std::pair<const char*, CascadeRole>, 5> suffixes{{
+        {"fb_extreme", CascadeRole::FrontBackExtreme},
+        {"side_extreme", CascadeRole::SideExtreme},
+        {"front_back", CascadeRole::FrontBack},
+        {"side", CascadeRole::Side},
+        {"all", CascadeRole::All},
+    }};
+    for (const auto& [suffix, role] : suffixes) {
+        const QString s = QLatin1String(suffix);
+        if (name == s || name.endsWith(QLatin1Char('_') + s)) {
+            return role;
+        }
+    }
+    return CascadeRole::Other;
+}
+
+bool isOriented(CascadeRole role)
+{
+    return viewClassOf(role) != ViewClass::Unknown;
+}
+
+ViewClass viewClassOf(CascadeRole role)
+{
+    switch (role) {
+    case CascadeRole::FrontBack:
+        return ViewClass::FrontBack;
+    case CascadeRole::Side:
+        return ViewClass::Side;
+    case CascadeRole::FrontBackExtreme:
+        return ViewClass::FrontBackExtreme;
+    case CascadeRole::SideExtreme:
+        return ViewClass::SideExtreme;
+    case CascadeRole::All:
+    case CascadeRole::Other:
+        break;
+    }
+    return ViewClass::Unknown;
+}
+
+QString viewClassName(ViewClass viewClass)
+{
+    switch (viewClass) {
+    case ViewClass::FrontBack:
+        return QStringLiteral("front_back");
+    case ViewClass::Side:
+        return QStringLiteral("side");
+    case ViewClass::FrontBackExtreme:
+        return QStringLiteral("fb_extreme");
+    case ViewClass::SideExtreme:
+        return QStringLiteral("side_extreme");
+    case ViewClass::Unknown:
+        break;
+    }
+    return QStringLiteral("unknown");
+}
+
+} // namespace tandem

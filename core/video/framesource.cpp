@@ -1,0 +1,58 @@
+#include "video/framesource.h"
+
+#include <QFileInfo>
+#include <QUrl>
+
+#include "video/imagefoldersource.h"
+#include "video/videocapturesource.h"
+
+namespace tandem {
+
+QStringList imageFileSuffixes()
+{
+    return {QStringLiteral("png"), QStringLiteral("jpg"), QStringLiteral("jpeg"),
+        QStringLiteral("bmp"), QStringLiteral("tif"), QStringLiteral("tiff"), QStringLiteral("pgm"),
+        QStringLiteral("ppm"), QStringLiteral("pnm"), QStringLiteral("webp")};
+}
+
+std::unique_ptr<FrameSource> openFrameSource(const QString& input, QString* error)
+{
+    if (input.contains(QLatin1String("://"))) {
+        const QUrl url(input);
+        if (!url.isValid() || url.host().isEmpty()) {
+            *error = QStringLiteral("stream URL '%1': not a valid URL").arg(input);
+            return nullptr;
+        }
+        auto source = std::make_unique<VideoCaptureSource>(input);
+        if (!source->isOpen()) {
+            *error = source->errorString();
+            return nullptr;
+        }
+        return source;
+    }
+
+    const QFileInfo file(input);
+    if (!file.exists()) {
+        *error = QStringLiteral("input '%1': no such file or folder").arg(input);
+        return nullptr;
+    }
+    if (!file.isReadable()) {
+        *error = QStringLiteral("input '%1': not readable (permissions)").arg(input);
+        return nullptr;
+    }
+    if (file.isDir()) {
+        auto source = ImageFolderSource::fromDirectory(input, error);
+        return source;
+    }
+    if (imageFileSuffixes().contains(file.suffix().toLower())) {
+        return std::make_unique<ImageFolderSource>(QStringList{input}, input);
+    }
+    auto source = std::make_unique<VideoCaptureSource>(input);
+    if (!source->isOpen()) {
+        *error = source->errorString();
+        return nullptr;
+    }
+    return source;
+}
+
+} // namespace tandem

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <opencv2/videoio.hpp>
+
+#include "video/framesource.h"
+
+namespace tandem {
+
+/**
+ * @brief A video file or a stream URL read through OpenCV's `VideoCapture` (FFmpeg backend).
+ */
+class VideoCaptureSource final : public FrameSource
+{
+public:
+    /**
+     * @param input file path or URL
+     * @param timeoutMs how long opening and each read may block on a stream
+     */
+    explicit VideoCaptureSource(const QString& input, int timeoutMs = 5000);
+
+    /** @brief True when the file or stream opened; errorString() says why not. */
+    bool isOpen() const { return m_capture.isOpened(); }
+
+    bool read(Frame& frame) override;
+    QString errorString() const override { return m_error; }
+    QString description() const override { return m_input; }
+
+private:
+    QString m_input;
+    cv::VideoCapture m_capture;
+    QString m_error;
+    int m_next = 0;
+    bool m_isStream = false;
+};
+
+} // namespace tandem

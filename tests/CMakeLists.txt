@@ -1,0 +1,43 @@
+# One QtTest executable per file, registered with CTest and labelled core, gui, cli, sim or slow.
+set(TANDEM_TEST_DEFINITIONS
+    TANDEM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    TANDEM_OPENCV_DATA_DIR="/usr/share/doc/opencv-doc/examples/data"
+    TANDEM_STOCK_CASCADES_DIR="/usr/share/opencv4/haarcascades"
+    TANDEM_STOCK_LBP_DIR="/usr/share/opencv4/lbpcascades"
+    TANDEM_CASCADES_DIR="${PROJECT_SOURCE_DIR}/cascades"
+)
+
+add_library(tandem_testsupport STATIC support/testsupport.cpp support/testsupport.h)
+target_include_directories(tandem_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(tandem_testsupport PUBLIC ${TANDEM_TEST_DEFINITIONS})
+target_link_libraries(tandem_testsupport PUBLIC tandem_core Qt6::Test)
+
+# tandem_add_test(<name> SOURCES <files> LABELS <labels> [LIBRARIES <libs>] [ENVIRONMENT <vars>])
+function(tandem_add_test name)
+    cmake_parse_arguments(T "" "" "SOURCES;LABELS;LIBRARIES;ENVIRONMENT" ${ARGN})
+    add_executable(${name} ${T_SOURCES})
+    target_link_libraries(${name} PRIVATE tandem_testsupport ${T_LIBRARIES})
+    set_target_properties(${name} PROPERTIES AUTOMOC ON)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "${T_ENVIRONMENT}")
+endfunction()
+
+tandem_add_test(test_viewclass SOURCES core/testviewclass.cpp LABELS core)
+tandem_add_test(test_neighbours SOURCES core/testneighbours.cpp LABELS core)
+tandem_add_test(test_decision SOURCES core/testdecision.cpp LABELS core)
+tandem_add_test(test_cascadebank SOURCES core/testcascadebank.cpp LABELS core)
+tandem_add_test(test_detector SOURCES core/testdetector.cpp LABELS core)
+tandem_add_test(test_tracking SOURCES core/testtracking.cpp LABELS core)
+tandem_add_test(test_framesource SOURCES core/testframesource.cpp LABELS core)
+
+tandem_add_test(test_cli_detect SOURCES cli/testclidetect.cpp LABELS cli)
+target_compile_definitions(test_cli_detect PRIVATE TANDEM_CLI="$<TARGET_FILE:tandem-cli>")
+add_dependencies(test_cli_detect tandem-cli)
+
+tandem_add_test(test_mainwindow SOURCES gui/testmainwindow.cpp LABELS gui
+    LIBRARIES tandem_gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+tandem_add_test(test_gui_launch SOURCES gui/testguilaunch.cpp LABELS gui LIBRARIES Qt6::Gui)
+target_compile_definitions(test_gui_launch PRIVATE TANDEM_GUI="$<TARGET_FILE:tandem>")
+add_dependencies(test_gui_launch tandem)
+
+add_subdirectory(bench)

@@ -1,0 +1,8 @@
+# Benchmarks (Google Benchmark): built with the project, run by hand (see README), never by CTest.
+if(NOT benchmark_FOUND)
+    message(STATUS "Google Benchmark not found: benchmarks are not built")
+    return()
+endif()
+
+add_executable(bench_detection benchdetection.cpp)
+target_link_libraries(bench_detection PRIVATE tandem_testsupport benchmark::benchmark)

@@ -1,0 +1,144 @@
+// Five cascades on a 640x480 frame, in one run: the naive baseline (five full detectMultiScale
+// calls in turn), Tandem's full search and Tandem's tracking. Prints the ratios at the end.
+//
+// The five cascades are the shipped cascades/wifi_*.xml when they are there, on a frame with the
+// leader; until then five stock OpenCV cascades on a frame with a face.
+#include <map>
+
+#include <benchmark/benchmark.h>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/objdetect.hpp>
+
+#include <QDir>
+
+#include "detection/detector.h"
+#include "testsupport.h"
+
+using namespace tandem;
+
+namespace {
+
+QStringList cascadeFiles()
+{
+    QStringList files;
+    const QDir shipped(QStringLiteral(TANDEM_CASCADES_DIR));
+    for (const char* n : {"wifi_all.xml", "wifi_front_back.xml", "wifi_side.xml",
+             "wifi_fb_extreme.xml", "wifi_side_extreme.xml"}) {
+        if (shipped.exists(QString::fromLatin1(n))) {
+            files << shipped.filePath(QString::fromLatin1(n));
+        }
+    }
+    if (files.size() == 5) {
+        return files;
+    }
+    files.clear();
+    for (const char* n : {"haarcascade_frontalface_default.xml", "haarcascade_frontalface_alt2.xml",
+             "haarcascade_profileface.xml", "haarcascade_eye.xml", "haarcascade_fullbody.xml"}) {
+        files << test::stockCascade(QString::fromLatin1(n));
+    }
+    return files;
+}
+
+/** A 640x480 frame: the first vtest.avi frame with messi5.jpg's face region pasted in. */
+const cv::Mat& benchFrame()
+{
+    static const cv::Mat frame = [] {
+        cv::Mat background = test::readFrames(QStringLiteral("vtest.avi"), 1).front();
+        cv::resize(background, background, cv::Size(640, 480));
+        const cv::Mat messi = test::readImage(QStringLiteral("messi5.jpg"));
+        messi(cv::Rect(150, 0, 300, 240)).copyTo(background(cv::Rect(200, 150, 300, 240)));
+        return background;
+    }();
+    return frame;
+}
+
+CascadeBank loadBank()
+{
+    CascadeBank bank;
+    bank.load(cascadeFiles());
+    return bank;
+}
+
+void naive(benchmark::State& state)
+{
+    std::vector<cv::CascadeClassifier> cascades;
+    for (const QString& f : cascadeFiles()) {
+        cascades.emplace_back(f.toStdString());
+    }
+    const cv::Mat& frame = benchFrame();
+    for (auto _ : state) {
+        cv::Mat grey;
+        cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
+        size_t hits = 0;
+        for (auto& c : cascades) {
+            std::vector<cv::Rect> raw;
+            c.detectMultiScale(grey, raw, 1.0 / 0.95, 0);
+            hits += raw.size();
+        }
+        benchmark::DoNotOptimize(hits);
+    }
+}
+
+void tandemFullSearch(benchmark::State& state)
+{
+    SearchOptions search;
+    search.tracking = false;
+    Detector detector(loadBank(), search);
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(detector.detect(benchFrame()));
+    }
+}
+
+void tandemTracking(benchmark::State& state)
+{
+    Detector detector(loadBank());
+    detector.detect(benchFrame()); // acquire
+    if (detector.mode() != SearchMode::Tracking) {
+        state.SkipWithError("the bench frame gave no hit to track");
+        return;
+    }
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(detector.detect(benchFrame()));
+    }
+    state.counters["tracking"] = detector.mode() == SearchMode::Tracking ? 1 : 0;
+}
+
+BENCHMARK(naive)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(tandemFullSearch)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(tandemTracking)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+class RatioReporter : public benchmark::ConsoleReporter
+{
+public:
+    void ReportRuns(const std::vector<Run>& runs) override
+    {
+        ConsoleReporter::ReportRuns(runs);
+        for (const Run& r : runs) {
+            if (!r.error_occurred) {
+                msPerFrame[r.run_name.function_name] = r.GetAdjustedRealTime();
+            }
+        }
+    }
+    std::map<std::string, double> msPerFrame;
+};
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    benchmark::Initialize(&argc, argv);
+    std::printf("cascades: %s\n", qPrintable(cascadeFiles().join(QStringLiteral(", "))));
+    RatioReporter reporter;
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+    const auto& t = reporter.msPerFrame;
+    if (t.count("naive") && t.count("tandemFullSearch")) {
+        std::printf(
+            "full_search/naive = %.3f (target <= 0.6)\n", t.at("tandemFullSearch") / t.at("naive"));
+    }
+    if (t.count("naive") && t.count("tandemTracking")) {
+        std::printf(
+            "naive/tracking = %.1fx (target >= 50x)\n", t.at("naive") / t.at("tandemTracking"));
+    }
+    benchmark::Shutdown();
+    return 0;
+}

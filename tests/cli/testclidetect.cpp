@@ -1,0 +1,213 @@
+#include <opencv2/imgproc.hpp>
+#include <opencv2/objdetect.hpp>
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "testsupport.h"
+
+using namespace tandem;
+
+namespace {
+
+struct Run
+{
+    int exitCode = -1;
+    QProcess::ExitStatus status = QProcess::CrashExit;
+    QString out;
+    QString err;
+};
+
+Run cli(const QStringList& args, int timeoutMs = 120000)
+{
+    QProcess p;
+    p.start(QStringLiteral(TANDEM_CLI), args);
+    Run r;
+    if (!p.waitForFinished(timeoutMs)) {
+        p.kill();
+        p.waitForFinished();
+        return r;
+    }
+    r.exitCode = p.exitCode();
+    r.status = p.exitStatus();
+    r.out = QString::fromUtf8(p.readAllStandardOutput());
+    r.err = QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+
+QString cascade(const char* name)
+{
+    return test::stockCascade(QString::fromLatin1(name));
+}
+
+const QString kHeader = QStringLiteral("frame,cascade,raw_hits,neighbours,x,y,width,height");
+
+} // namespace
+
+class TestCliDetect : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void csvOnAnImage()
+    {
+        const Run r = cli({QStringLiteral("detect"), QStringLiteral("--cascade"),
+            cascade("haarcascade_frontalface_alt2.xml"), QStringLiteral("--cascade"),
+            cascade("haarcascade_eye.xml"), QStringLiteral("--scale-factor"), QStringLiteral("1.1"),
+            test::opencvData(QStringLiteral("messi5.jpg"))});
+        QCOMPARE(r.status, QProcess::NormalExit);
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QStringList lines = r.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+        QCOMPARE(lines.size(), 3);
+        QVERIFY(lines[0].startsWith(kHeader));
+        const QStringList face = lines[1].split(QLatin1Char(','));
+        QCOMPARE(face[0], QStringLiteral("0"));
+        QCOMPARE(face[1], QStringLiteral("haarcascade_frontalface_alt2"));
+        QVERIFY(face[3].toInt() > 3);
+        const cv::Rect rep(face[4].toInt(), face[5].toInt(), face[6].toInt(), face[7].toInt());
+        // messi5.jpg has two faces (detectMultiScale(1.1, 3) finds both): the representative
+        // is one of them.
+        const bool onAFace = (rep & cv::Rect(247, 66, 75, 75)).area() > 0.6 * 75 * 75
+            || (rep & cv::Rect(226, 93, 39, 39)).area() > 0.6 * 39 * 39;
+        QVERIFY2(onAFace, qPrintable(lines[1]));
+        QCOMPARE(lines[2].split(QLatin1Char(','))[1], QStringLiteral("haarcascade_eye"));
+    }
+
+    void emptyRepresentativeWhenNoHit()
+    {
+        const Run r = cli({QStringLiteral("detect"), QStringLiteral("--cascade"),
+            cascade("haarcascade_frontalface_alt2.xml"), QStringLiteral("--scale-factor"),
+            QStringLiteral("1.2"), test::opencvData(QStringLiteral("gradient.png"))});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QStringList lines = r.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+        QCOMPARE(lines.size(), 2);
+        QVERIFY2(lines[1].startsWith(QStringLiteral("0,haarcascade_frontalface_alt2,0,0,,,,,")),
+            qPrintable(lines[1]));
+    }
+
+    void folderIsReadSortedWithStats()
+    {
+        QTemporaryDir dir;
+        QFile::copy(
+            test::opencvData(QStringLiteral("messi5.jpg")), dir.filePath(QStringLiteral("2.jpg")));
+        QFile::copy(
+            test::opencvData(QStringLiteral("box.png")), dir.filePath(QStringLiteral("1.png")));
+        const Run r = cli({QStringLiteral("detect"), QStringLiteral("--cascade"),
+            cascade("haarcascade_frontalface_alt2.xml"), QStringLiteral("--scale-factor"),
+            QStringLiteral("1.2"), QStringLiteral("--stats"), dir.path()});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QStringList lines = r.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+        QCOMPARE(lines.size(), 3);
+        QVERIFY(lines[1].endsWith(QStringLiteral(",1.png")));
+        QVERIFY(lines[2].endsWith(QStringLiteral(",2.jpg")));
+        const QString last = r.err.trimmed().section(QLatin1Char('\n'), -1);
+        static const QRegularExpression stats(
+            QStringLiteral("^frames=2 detect_ms_mean=[0-9.]+ detect_ms_p95=[0-9.]+$"));
+        QVERIFY2(stats.match(last).hasMatch(), qPrintable(last));
+    }
+
+    void noTrackingRawHitsEqualDetectMultiScale()
+    {
+        const int frames = 2;
+        const Run r = cli({QStringLiteral("detect"), QStringLiteral("--cascade"),
+            cascade("haarcascade_fullbody.xml"), QStringLiteral("--no-tracking"),
+            QStringLiteral("--max-frames"), QString::number(frames), QStringLiteral("--format"),
+            QStringLiteral("json"), test::opencvData(QStringLiteral("vtest.avi"))});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QStringList lines = r.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+        QCOMPARE(lines.size(), frames);
+
+        const auto video = test::readFrames(QStringLiteral("vtest.avi"), frames);
+        cv::CascadeClassifier direct(cascade("haarcascade_fullbody.xml").toStdString());
+        for (int f = 0; f < frames; ++f) {
+            const QJsonObject obj = QJsonDocument::fromJson(lines[f].toUtf8()).object();
+            QCOMPARE(obj[QStringLiteral("frame")].toInt(), f);
+            QCOMPARE(obj[QStringLiteral("search")][QStringLiteral("mode")].toString(),
+                QStringLiteral("full"));
+            const QJsonArray raw
+                = obj[QStringLiteral("cascades")][0][QStringLiteral("raw_hits")].toArray();
+            std::vector<cv::Rect> got;
+            for (const QJsonValue& v : raw) {
+                const QJsonArray a = v.toArray();
+                got.emplace_back(a[0].toInt(), a[1].toInt(), a[2].toInt(), a[3].toInt());
+            }
+            cv::Mat grey;
+            cv::cvtColor(video[size_t(f)], grey, cv::COLOR_BGR2GRAY);
+            std::vector<cv::Rect> expected;
+            direct.detectMultiScale(grey, expected, 1.0 / 0.95, 0);
+            QVERIFY(expected.size() > 10);
+            QCOMPARE(got, test::sorted(expected));
+        }
+    }
+
+    void badInputs_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("mention");
+        const QString eye = cascade("haarcascade_eye.xml");
+        const QString image = test::opencvData(QStringLiteral("messi5.jpg"));
+        const QString d = QStringLiteral("detect");
+        const QString c = QStringLiteral("--cascade");
+        QTest::newRow("missing image")
+            << QStringList{d, c, eye, QStringLiteral("/nonexistent/x.png")}
+            << QStringLiteral("/nonexistent/x.png");
+        QTest::newRow("undecodable image")
+            << QStringList{d, c, eye, test::testData(QStringLiteral("not_an_image.png"))}
+            << QStringLiteral("not a decodable image");
+        QTest::newRow("bad video")
+            << QStringList{d, c, eye, test::testData(QStringLiteral("not_a_video.avi"))}
+            << QStringLiteral("not_a_video.avi");
+        QTest::newRow("closed stream")
+            << QStringList{d, c, eye, QStringLiteral("http://127.0.0.1:9/?action=stream")}
+            << QStringLiteral("http://127.0.0.1:9/?action=stream");
+        QTemporaryDir empty;
+        empty.setAutoRemove(false);
+        QTest::newRow("empty folder")
+            << QStringList{d, c, eye, empty.path()} << QStringLiteral("holds no image");
+        QTest::newRow("missing cascade")
+            << QStringList{d, c, QStringLiteral("/nonexistent/wifi_all.xml"), image}
+            << QStringLiteral("/nonexistent/wifi_all.xml");
+        QTest::newRow("malformed cascade") << QStringList{d, c, eye, c,
+            test::testData(QStringLiteral("malformed_cascade.xml")), image}
+                                           << QStringLiteral("malformed_cascade.xml");
+        QTest::newRow("no cascade") << QStringList{d, image} << QStringLiteral("no cascade");
+        QTest::newRow("bad scale factor") << QStringList{d, c, eye,
+            QStringLiteral("--scale-factor"), QStringLiteral("0.95"), image}
+                                          << QStringLiteral("--scale-factor");
+        QTest::newRow("bad min size")
+            << QStringList{d, c, eye, QStringLiteral("--min-size"), QStringLiteral("50"), image}
+            << QStringLiteral("WxH");
+        QTest::newRow("bad percentage") << QStringList{d, c, eye,
+            QStringLiteral("--min-percentage"), QStringLiteral("150"), image}
+                                        << QStringLiteral("--min-percentage");
+        QTest::newRow("bad neighbours") << QStringList{d, c, eye,
+            QStringLiteral("--min-neighbours"), QStringLiteral("x"), image}
+                                        << QStringLiteral("--min-neighbours");
+        QTest::newRow("bad format")
+            << QStringList{d, c, eye, QStringLiteral("--format"), QStringLiteral("xml"), image}
+            << QStringLiteral("--format");
+        QTest::newRow("no input") << QStringList{d, c, eye} << QStringLiteral("INPUT");
+        QTest::newRow("unknown option") << QStringList{d, c, eye, QStringLiteral("--frobnicate"),
+            image} << QStringLiteral("frobnicate");
+    }
+    void badInputs()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(QString, mention);
+        const Run r = cli(args, 30000);
+        QCOMPARE(r.status, QProcess::NormalExit);
+        QVERIFY2(r.exitCode != 0, qPrintable(r.out));
+        QVERIFY2(r.err.contains(mention), qPrintable(r.err));
+        // One clear message: a short error, not a dump.
+        QVERIFY2(r.err.count(QLatin1Char('\n')) <= 6, qPrintable(r.err));
+    }
+};
+
+QTEST_APPLESS_MAIN(TestCliDetect)
+#include "testclidetect.moc"

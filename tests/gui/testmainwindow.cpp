@@ -1,0 +1,125 @@
+#include <QAction>
+#include <QMenuBar>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTimer>
+#include <QApplication>
+#include <QTest>
+
+#include "detectionview.h"
+#include "mainwindow.h"
+#include "testsupport.h"
+
+using namespace tandem;
+
+namespace {
+
+/** Pixels that are clearly the overlay's red (raw hits). */
+int redPixels(const QImage& image)
+{
+    int count = 0;
+    for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+            const QColor c = image.pixelColor(x, y);
+            count += (c.red() > 180 && c.green() < 90 && c.blue() < 90) ? 1 : 0;
+        }
+    }
+    return count;
+}
+
+int bluePixels(const QImage& image)
+{
+    int count = 0;
+    for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+            const QColor c = image.pixelColor(x, y);
+            count += (c.blue() > 200 && c.red() < 90 && c.green() < 130) ? 1 : 0;
+        }
+    }
+    return count;
+}
+
+} // namespace
+
+class TestMainWindow : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void opensAnImageAndDrawsTheWindows()
+    {
+        MainWindow window;
+        window.resize(1000, 600);
+        window.show();
+        QSignalSpy shown(&window, &MainWindow::detectionShown);
+        window.setCascades({test::stockCascade(QStringLiteral("haarcascade_frontalface_alt2.xml")),
+            test::stockCascade(QStringLiteral("haarcascade_eye.xml"))});
+        QVERIFY(window.openImage(test::opencvData(QStringLiteral("messi5.jpg"))));
+        QVERIFY(shown.wait(60000));
+        QVERIFY(window.lastDetection());
+        const FrameDetection& d = *window.lastDetection();
+        QCOMPARE(int(d.cascades.size()), 2);
+        QVERIFY(d.decision.hit);
+        QCOMPARE(d.decision.selected, 0);
+
+        auto* table = window.findChild<QTableWidget*>();
+        QVERIFY(table);
+        QCOMPARE(table->rowCount(), 2);
+        QCOMPARE(table->item(0, 0)->text(), QStringLiteral("haarcascade_frontalface_alt2"));
+        QCOMPARE(table->item(0, 2)->text(), QString::number(d.cascades[0].neighbours));
+
+        // Raw hits are red, representatives blue; the View menu toggles each. The photo has
+        // red and blue of its own: count what the overlays add to the bare image.
+        DetectionView* view = window.view();
+        const QImage both = view->grab().toImage();
+        QAction* raw = nullptr;
+        QAction* reps = nullptr;
+        for (QAction* a : window.findChildren<QAction*>()) {
+            if (a->shortcut() == QKeySequence(Qt::Key_R)) {
+                raw = a;
+            }
+            if (a->shortcut() == QKeySequence(Qt::Key_B)) {
+                reps = a;
+            }
+        }
+        QVERIFY(raw && reps);
+        raw->trigger();
+        QVERIFY(!view->showRawHits());
+        const QImage repsOnly = view->grab().toImage();
+        reps->trigger();
+        QVERIFY(!view->showRepresentatives());
+        const QImage bare = view->grab().toImage();
+        raw->trigger();
+        const QImage rawOnly = view->grab().toImage();
+
+        QVERIFY(redPixels(both) - redPixels(bare) > 200);
+        QVERIFY(bluePixels(both) - bluePixels(bare) > 100);
+        QVERIFY(redPixels(repsOnly) <= redPixels(bare));
+        QVERIFY(bluePixels(repsOnly) - bluePixels(bare) > 100);
+        QVERIFY(redPixels(rawOnly) - redPixels(bare) > 200);
+        QVERIFY(bluePixels(rawOnly) <= bluePixels(bare));
+    }
+
+    void badImageKeepsTheOldOne()
+    {
+        MainWindow window;
+        QSignalSpy shown(&window, &MainWindow::detectionShown);
+        window.setCascades({test::stockCascade(QStringLiteral("haarcascade_eye.xml"))});
+        QVERIFY(window.openImage(test::opencvData(QStringLiteral("messi5.jpg"))));
+        QVERIFY(shown.wait(60000));
+        const QImage before = window.view()->image();
+        // The warning box is modal; close it as soon as it appears.
+        QTimer::singleShot(0, [] {
+            for (QWidget* w : QApplication::topLevelWidgets()) {
+                if (w->inherits("QMessageBox")) {
+                    w->close();
+                }
+            }
+        });
+        QVERIFY(!window.openImage(test::testData(QStringLiteral("not_an_image.png"))));
+        QCOMPARE(window.view()->image(), before);
+    }
+};
+
+QTEST_MAIN(TestMainWindow)
+#include "testmainwindow.moc"

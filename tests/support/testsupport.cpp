@@ -1,0 +1,60 @@
+#include "testsupport.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <tuple>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <QDir>
+#include <QFile>
+
+namespace tandem::test {
+
+QString opencvData(const QString& name)
+{
+    return QDir(QStringLiteral(TANDEM_OPENCV_DATA_DIR)).filePath(name);
+}
+
+QString stockCascade(const QString& name)
+{
+    return QDir(QStringLiteral(TANDEM_STOCK_CASCADES_DIR)).filePath(name);
+}
+
+QString testData(const QString& name)
+{
+    return QDir(QStringLiteral(TANDEM_TEST_DATA_DIR)).filePath(name);
+}
+
+cv::Mat readImage(const QString& name)
+{
+    return cv::imread(QFile::encodeName(opencvData(name)).toStdString(), cv::IMREAD_COLOR);
+}
+
+std::vector<cv::Mat> readFrames(const QString& name, int count)
+{
+    cv::VideoCapture capture(QFile::encodeName(opencvData(name)).toStdString());
+    std::vector<cv::Mat> frames;
+    cv::Mat frame;
+    while (int(frames.size()) < count && capture.read(frame)) {
+        frames.push_back(frame.clone());
+    }
+    return frames;
+}
+
+std::vector<cv::Rect> sorted(std::vector<cv::Rect> rects)
+{
+    std::sort(rects.begin(), rects.end(), [](const cv::Rect& a, const cv::Rect& b) {
+        return std::tie(a.y, a.x, a.width, a.height) < std::tie(b.y, b.x, b.width, b.height);
+    });
+    return rects;
+}
+
+int maxCornerDistance(const cv::Rect& a, const cv::Rect& b)
+{
+    return std::max({std::abs(a.x - b.x), std::abs(a.y - b.y),
+        std::abs(a.x + a.width - b.x - b.width), std::abs(a.y + a.height - b.y - b.height)});
+}
+
+} // namespace tandem::test

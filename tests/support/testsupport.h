@@ -1,0 +1,31 @@
+#pragma once
+
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
+
+#include <QString>
+#include <QStringList>
+
+namespace tandem::test {
+
+/** @brief A file of the opencv-doc examples (messi5.jpg, vtest.avi...). */
+QString opencvData(const QString& name);
+/** @brief A stock OpenCV Haar cascade (haarcascade_*.xml). */
+QString stockCascade(const QString& name);
+/** @brief A file of tests/data. */
+QString testData(const QString& name);
+
+/** @brief An image of the opencv-doc examples, as OpenCV reads it (BGR). */
+cv::Mat readImage(const QString& name);
+/** @brief The first @p count frames of an opencv-doc video. */
+std::vector<cv::Mat> readFrames(const QString& name, int count);
+
+/** @brief Rectangles sorted by (y, x, width, height), for comparing hit lists. */
+std::vector<cv::Rect> sorted(std::vector<cv::Rect> rects);
+
+/** @brief Largest absolute coordinate difference between two rectangles. */
+int maxCornerDistance(const cv::Rect& a, const cv::Rect& b);
+
+} // namespace tandem::test

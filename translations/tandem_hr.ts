@@ -1,0 +1,164 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="hr_HR">
+<context>
+    <name>tandem::DetectionView</name>
+    <message>
+        <source>Open an image to run the cascades on it.</source>
+        <translation>Otvorite sliku da biste na njoj pokrenuli kaskade.</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::MainWindow</name>
+    <message>
+        <source>Tandem</source>
+        <translation>Tandem</translation>
+    </message>
+    <message>
+        <source>Draw the windows of one cascade or of all</source>
+        <translation>Crtaj prozore jedne kaskade ili svih</translation>
+    </message>
+    <message>
+        <source>Cascade</source>
+        <translation>Kaskada</translation>
+    </message>
+    <message>
+        <source>Raw hits</source>
+        <translation>Sirovi pogoci</translation>
+    </message>
+    <message>
+        <source>Neighbours</source>
+        <translation>Susjedi</translation>
+    </message>
+    <message>
+        <source>Representative</source>
+        <translation>Predstavnik</translation>
+    </message>
+    <message>
+        <source>Show:</source>
+        <translation>Prikaži:</translation>
+    </message>
+    <message>
+        <source>Cascades</source>
+        <translation>Kaskade</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Datoteka</translation>
+    </message>
+    <message>
+        <source>&amp;Open Image...</source>
+        <translation>&amp;Otvori sliku...</translation>
+    </message>
+    <message>
+        <source>Open Cascade &amp;Folder...</source>
+        <translation>Otvori &amp;mapu kaskada...</translation>
+    </message>
+    <message>
+        <source>Open Cascade &amp;Files...</source>
+        <translation>Otvori &amp;datoteke kaskada...</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Izlaz</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Prikaz</translation>
+    </message>
+    <message>
+        <source>&amp;Raw Hits</source>
+        <translation>&amp;Sirovi pogoci</translation>
+    </message>
+    <message>
+        <source>Re&amp;presentative Windows</source>
+        <translation>&amp;Predstavnički prozori</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>P&amp;omoć</translation>
+    </message>
+    <message>
+        <source>&amp;About Tandem</source>
+        <translation>&amp;O Tandemu</translation>
+    </message>
+    <message>
+        <source>Main</source>
+        <translation>Glavna</translation>
+    </message>
+    <message>
+        <source>Ready</source>
+        <translation>Spremno</translation>
+    </message>
+    <message>
+        <source>Some cascades could not be loaded:
+%1</source>
+        <translation>Neke kaskade nije bilo moguće učitati:
+%1</translation>
+    </message>
+    <message>
+        <source>All cascades</source>
+        <translation>Sve kaskade</translation>
+    </message>
+    <message>
+        <source>Open Image</source>
+        <translation>Otvori sliku</translation>
+    </message>
+    <message>
+        <source>'%1' is not an image Tandem can read.</source>
+        <translation>'%1' nije slika koju Tandem može pročitati.</translation>
+    </message>
+    <message>
+        <source>%1 - Tandem</source>
+        <translation>%1 - Tandem</translation>
+    </message>
+    <message>
+        <source>Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.pgm *.ppm *.webp)</source>
+        <translation>Slike (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.pgm *.ppm *.webp)</translation>
+    </message>
+    <message>
+        <source>Open Cascade Folder</source>
+        <translation>Otvori mapu kaskada</translation>
+    </message>
+    <message>
+        <source>Open Cascade Files</source>
+        <translation>Otvori datoteke kaskada</translation>
+    </message>
+    <message>
+        <source>OpenCV cascades (*.xml)</source>
+        <translation>OpenCV kaskade (*.xml)</translation>
+    </message>
+    <message>
+        <source>Detecting...</source>
+        <translation>Detekcija...</translation>
+    </message>
+    <message>
+        <source>%1x%2 at (%3, %4)</source>
+        <translation>%1x%2 na (%3, %4)</translation>
+    </message>
+    <message>
+        <source>Hit: %1 with %2 neighbours (class: %3)</source>
+        <translation>Pogodak: %1 s %2 susjeda (klasa: %3)</translation>
+    </message>
+    <message>
+        <source>No hit: best is %1 with %2 neighbours, not more than %3</source>
+        <translation>Nema pogotka: najbolja je %1 s %2 susjeda, ne više od %3</translation>
+    </message>
+    <message>
+        <source>No cascade found anything.</source>
+        <translation>Nijedna kaskada nije ništa pronašla.</translation>
+    </message>
+    <message>
+        <source>%1 cascades, detection %2 ms</source>
+        <translation>Kaskada: %1, detekcija %2 ms</translation>
+    </message>
+    <message>
+        <source>About Tandem</source>
+        <translation>O Tandemu</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Tandem %1&lt;/h3&gt;&lt;p&gt;A workbench for visual leader-follower tracking of mobile robots: five Haar cascades, distance and offset, extended Kalman filters and following.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Tandem %1&lt;/h3&gt;&lt;p&gt;Radno okruženje za vizualno praćenje vođe i sljedbenika među mobilnim robotima: pet Haarovih kaskada, udaljenost i pomak, prošireni Kalmanovi filtri i slijeđenje.&lt;/p&gt;</translation>
+    </message>
+</context>
+</TS>

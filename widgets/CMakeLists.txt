@@ -1,0 +1,15 @@
+# tandem_widgets: reusable Qt widgets over the core's plain results.
+add_library(tandem_widgets STATIC
+    detectionview.cpp
+    detectionview.h
+    imageconvert.cpp
+    imageconvert.h
+)
+target_include_directories(tandem_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tandem_widgets
+    PUBLIC
+        tandem_core
+        Qt6::Widgets
+        Qt6::Charts
+)
+set_target_properties(tandem_widgets PROPERTIES AUTOMOC ON)
