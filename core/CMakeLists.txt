@@ -10,6 +10,8 @@ add_library(tandem_core STATIC
     detection/detectionresult.h
     detection/detector.cpp
     detection/detector.h
+    detection/haarstumpcascade.cpp
+    detection/haarstumpcascade.h
     detection/neighbours.cpp
     detection/neighbours.h
     detection/searchoptions.h
@@ -33,3 +35,8 @@ target_link_libraries(tandem_core
 )
 target_include_directories(tandem_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 set_target_properties(tandem_core PROPERTIES AUTOMOC ON)
+
+# The Haar evaluator must round exactly as OpenCV does: no fused multiply-add, ever (its AVX2
+# path is chosen at run time, per function, so the file itself stays baseline x86-64).
+set_source_files_properties(detection/haarstumpcascade.cpp
+    PROPERTIES COMPILE_OPTIONS "-O3;-ffp-contract=off")

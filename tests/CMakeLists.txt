@@ -27,6 +27,7 @@ tandem_add_test(test_neighbours SOURCES core/testneighbours.cpp LABELS core)
 tandem_add_test(test_decision SOURCES core/testdecision.cpp LABELS core)
 tandem_add_test(test_cascadebank SOURCES core/testcascadebank.cpp LABELS core)
 tandem_add_test(test_detector SOURCES core/testdetector.cpp LABELS core)
+tandem_add_test(test_haarstumpcascade SOURCES core/testhaarstumpcascade.cpp LABELS core)
 tandem_add_test(test_tracking SOURCES core/testtracking.cpp LABELS core)
 tandem_add_test(test_framesource SOURCES core/testframesource.cpp LABELS core)
 

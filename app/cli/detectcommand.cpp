@@ -21,7 +21,8 @@ const char* const usage
     = "Usage: tandem-cli detect [--cascade FILE]... [--cascades-dir DIR] [--scale-factor F]\n"
       "                         [--min-size WxH] [--max-size WxH] [--min-neighbours N]\n"
       "                         [--min-percentage P] [--no-tracking] [--max-frames N]\n"
-      "                         [--format csv|json] [--stats] INPUT\n";
+      "                         [--format csv|json] [--stats] [--evaluator tandem|opencv]\n"
+      "                         [--equalize] INPUT\n";
 
 double percentile(std::vector<double> values, double p)
 {
@@ -64,6 +65,10 @@ int runDetect(const QStringList& arguments)
             QStringLiteral("P")},
         {QStringLiteral("no-tracking"), QStringLiteral("Full search in every frame.")},
         {QStringLiteral("equalize"), QStringLiteral("Equalise the grey frame's histogram.")},
+        {QStringLiteral("evaluator"),
+            QStringLiteral("tandem (default: Tandem's vectorised evaluator for stump-based Haar "
+                           "cascades, same raw hits) or opencv (cv::CascadeClassifier for all)."),
+            QStringLiteral("tandem|opencv")},
         {QStringLiteral("max-frames"), QStringLiteral("Stop after N frames."), QStringLiteral("N")},
         {QStringLiteral("format"),
             QStringLiteral("csv (default) or json (one object per frame "
@@ -112,6 +117,9 @@ int runDetect(const QStringList& arguments)
     const int maxFrames = read.integer(QStringLiteral("max-frames"), -1, 1, 1 << 30);
     const QString format = read.choice(QStringLiteral("format"), QStringLiteral("csv"),
         {QStringLiteral("csv"), QStringLiteral("json")});
+    search.ownEvaluator = read.choice(QStringLiteral("evaluator"), QStringLiteral("tandem"),
+                              {QStringLiteral("tandem"), QStringLiteral("opencv")})
+        == QLatin1String("tandem");
     if (!read.ok()) {
         err() << "tandem-cli detect: " << read.error() << "\n";
         return ExitUsage;

@@ -1,5 +1,7 @@
 #include "detection/cascadebank.h"
 
+#include "detection/haarstumpcascade.h"
+
 #include <opencv2/objdetect.hpp>
 
 #include <QDir>
@@ -12,6 +14,7 @@ struct CascadeBank::Entry
 {
     CascadeInfo info;
     cv::CascadeClassifier classifier;
+    HaarStumpCascade own;
 };
 
 CascadeBank::CascadeBank() = default;
@@ -99,6 +102,8 @@ bool CascadeBank::load(const QString& path)
     entry->info.windowSize = entry->classifier.getOriginalWindowSize();
     entry->info.featureType = featureTypeName(entry->classifier.getFeatureType());
     entry->info.role = cascadeRoleFromName(entry->info.name);
+    entry->info.ownEvaluator
+        = entry->own.load(entry->info.path) && entry->own.windowSize() == entry->info.windowSize;
     m_cascades.push_back(std::move(entry));
     return true;
 }
@@ -148,6 +153,12 @@ const CascadeInfo& CascadeBank::info(int index) const
 cv::CascadeClassifier& CascadeBank::classifier(int index)
 {
     return m_cascades.at(size_t(index))->classifier;
+}
+
+const HaarStumpCascade* CascadeBank::ownEvaluator(int index) const
+{
+    const Entry& e = *m_cascades.at(size_t(index));
+    return e.info.ownEvaluator ? &e.own : nullptr;
 }
 
 int CascadeBank::indexOf(const QString& name) const

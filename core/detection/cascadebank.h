@@ -16,6 +16,8 @@ class CascadeClassifier;
 
 namespace tandem {
 
+class HaarStumpCascade;
+
 /**
  * @brief What the bank knows of one loaded cascade.
  */
@@ -26,6 +28,8 @@ struct CascadeInfo
     cv::Size windowSize; ///< training window, e.g. 50x22
     QString featureType; ///< `HAAR`, `LBP` or `HOG`
     CascadeRole role = CascadeRole::Other;
+    /** Tandem's own evaluator covers it (stump-based HAAR, traincascade format). */
+    bool ownEvaluator = false;
 };
 
 /**
@@ -77,6 +81,8 @@ public:
     bool isEmpty() const { return m_cascades.empty(); }
     const CascadeInfo& info(int index) const;
     cv::CascadeClassifier& classifier(int index);
+    /** @brief Tandem's evaluator of the cascade, or null when it does not cover it. */
+    const HaarStumpCascade* ownEvaluator(int index) const;
     /** @brief Index of the cascade named @p name, or -1. */
     int indexOf(const QString& name) const;
     QStringList names() const;

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 
+#include "detection/haarstumpcascade.h"
 #include "detection/neighbours.h"
 
 namespace tandem {
@@ -65,8 +66,13 @@ std::vector<CascadeDetection> Detector::runCascades(
     const cv::Mat view = grey(roi);
     auto runOne = [&](int i) {
         CascadeDetection& result = out[size_t(i)];
-        m_bank.classifier(i).detectMultiScale(
-            view, result.rawHits, m_search.scaleFactor, 0, 0, minSize, maxSize);
+        const HaarStumpCascade* own = m_search.ownEvaluator ? m_bank.ownEvaluator(i) : nullptr;
+        if (own) {
+            result.rawHits = own->detectRaw(view, m_search.scaleFactor, minSize, maxSize);
+        } else {
+            m_bank.classifier(i).detectMultiScale(
+                view, result.rawHits, m_search.scaleFactor, 0, 0, minSize, maxSize);
+        }
         for (cv::Rect& r : result.rawHits) {
             r.x += roi.x;
             r.y += roi.y;

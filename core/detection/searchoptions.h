@@ -31,6 +31,11 @@ struct SearchOptions
 
     /** Run the cascades of a frame concurrently (results are identical either way). */
     bool concurrent = true;
+    /**
+     * Evaluate stump-based Haar cascades with Tandem's row-vectorised evaluator instead of
+     * `cv::CascadeClassifier` (same raw hits, faster); other cascades always use OpenCV.
+     */
+    bool ownEvaluator = true;
 };
 
 /**

@@ -32,7 +32,8 @@ QStringList cascadeFiles()
         return files;
     }
     files.clear();
-    for (const char* n : {"haarcascade_frontalface_default.xml", "haarcascade_frontalface_alt2.xml",
+    // Stump-based like the cascades Tandem trains (alt2 is tree-based and runs in OpenCV).
+    for (const char* n : {"haarcascade_frontalface_default.xml", "haarcascade_frontalface_alt.xml",
              "haarcascade_profileface.xml", "haarcascade_eye.xml", "haarcascade_fullbody.xml"}) {
         files << test::stockCascade(QString::fromLatin1(n));
     }

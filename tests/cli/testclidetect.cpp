@@ -146,6 +146,20 @@ private Q_SLOTS:
         }
     }
 
+    void bothEvaluatorsPrintTheSameRows()
+    {
+        QStringList args{QStringLiteral("detect"), QStringLiteral("--cascade"),
+            cascade("haarcascade_frontalface_default.xml"), QStringLiteral("--cascade"),
+            cascade("haarcascade_eye.xml"), QStringLiteral("--no-tracking"),
+            test::opencvData(QStringLiteral("messi5.jpg"))};
+        const Run own = cli(args);
+        args << QStringLiteral("--evaluator") << QStringLiteral("opencv");
+        const Run opencv = cli(args);
+        QVERIFY2(own.exitCode == 0 && opencv.exitCode == 0, qPrintable(own.err + opencv.err));
+        QCOMPARE(own.out.count(QLatin1Char('\n')), 3);
+        QCOMPARE(own.out, opencv.out);
+    }
+
     void badInputs_data()
     {
         QTest::addColumn<QStringList>("args");
@@ -193,6 +207,9 @@ private Q_SLOTS:
             << QStringList{d, c, eye, QStringLiteral("--format"), QStringLiteral("xml"), image}
             << QStringLiteral("--format");
         QTest::newRow("no input") << QStringList{d, c, eye} << QStringLiteral("INPUT");
+        QTest::newRow("bad evaluator")
+            << QStringList{d, c, eye, QStringLiteral("--evaluator"), QStringLiteral("gpu"), image}
+            << QStringLiteral("--evaluator");
         QTest::newRow("unknown option") << QStringList{d, c, eye, QStringLiteral("--frobnicate"),
             image} << QStringLiteral("frobnicate");
     }

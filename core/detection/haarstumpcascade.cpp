@@ -1,0 +1,680 @@
+#include "detection/haarstumpcascade.h"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <mutex>
+
+#include <immintrin.h>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <QFile>
+
+namespace tandem {
+
+namespace {
+
+/** The stage threshold OpenCV subtracts on load, so that a sum equal to it passes. */
+constexpr float kThresholdEps = 1e-5f;
+
+struct Feature
+{
+    bool tilted = false;
+    int rectCount = 0;
+    cv::Rect rect[3];
+    float weight[3] = {0.f, 0.f, 0.f};
+};
+
+struct Stump
+{
+    int feature = 0;
+    float threshold = 0.f;
+    float left = 0.f;
+    float right = 0.f;
+};
+
+struct Stage
+{
+    int first = 0;
+    int count = 0;
+    float threshold = 0.f;
+};
+
+/** A feature's corner offsets in an integral image of row step `step`. */
+struct OffsetFeature
+{
+    int ofs[3][4] = {};
+    float weight[3] = {0.f, 0.f, 0.f};
+    bool tilted = false;
+    bool third = false;
+};
+
+/** One scale of the pyramid: integral images of the resized frame. */
+struct Layer
+{
+    float scale = 1.f;
+    int ystep = 2;
+    cv::Size integralSize; // resized image + 1
+    cv::Mat sum;           // CV_32S, a view into a padded buffer (see kPad)
+    cv::Mat sqsum;         // CV_32S, wraps as OpenCV's does
+    cv::Mat tilted;        // CV_32S, only for cascades with tilted features
+    cv::Mat resized;
+    cv::Mat sumBuf, sqsumBuf, tiltedBuf;
+};
+
+/** Spare columns and a spare row after every integral image: eight lanes of windows read up to
+ *  sixteen values past the last window of a row. */
+constexpr int kPad = 32;
+
+/** An integral plane of @p size written by cv::integral into a padded buffer it keeps. */
+cv::Mat paddedPlane(cv::Mat& buffer, cv::Size size)
+{
+    const cv::Size full(size.width + kPad, size.height + 1);
+    if (buffer.size() != full) {
+        buffer.create(full, CV_32S);
+        buffer.setTo(0);
+    }
+    return buffer(cv::Rect(0, 0, size.width, size.height));
+}
+
+inline int rectSum(const int* p, const int* o)
+{
+    return p[o[0]] - p[o[1]] - p[o[2]] + p[o[3]];
+}
+
+} // namespace
+
+struct HaarStumpCascade::Model
+{
+    cv::Size window;
+    std::vector<Feature> features;
+    std::vector<Stump> stumps;
+    std::vector<Stage> stages;
+    bool hasTilted = false;
+    cv::Rect normRect;
+
+    /** Buffers kept from one call to the next (a cascade runs on one thread at a time). */
+    mutable std::vector<Layer> layers;
+
+    std::vector<OffsetFeature> offsetsFor(int step) const;
+    void scanRowAvx2(const Layer& layer, const std::vector<OffsetFeature>& feats, const int* nofs,
+        int y, std::vector<cv::Rect>& hits) const;
+    void scanRow(const Layer& layer, const std::vector<OffsetFeature>& feats, const int* nofs,
+        int y, std::vector<cv::Rect>& hits, std::vector<float>& vnf, std::vector<uint8_t>& flat,
+        std::vector<double>& stage0) const;
+};
+
+HaarStumpCascade::HaarStumpCascade() = default;
+HaarStumpCascade::~HaarStumpCascade() = default;
+HaarStumpCascade::HaarStumpCascade(HaarStumpCascade&&) noexcept = default;
+HaarStumpCascade& HaarStumpCascade::operator=(HaarStumpCascade&&) noexcept = default;
+
+bool HaarStumpCascade::isLoaded() const
+{
+    return m_model != nullptr;
+}
+
+cv::Size HaarStumpCascade::windowSize() const
+{
+    return m_model ? m_model->window : cv::Size();
+}
+
+bool HaarStumpCascade::load(const QString& path, QString* why)
+{
+    m_model.reset();
+    auto refuse = [why](const char* reason) {
+        if (why) {
+            *why = QString::fromLatin1(reason);
+        }
+        return false;
+    };
+    auto model = std::make_unique<Model>();
+    try {
+        cv::FileStorage fs(QFile::encodeName(path).toStdString(), cv::FileStorage::READ);
+        if (!fs.isOpened()) {
+            return refuse("cannot be opened");
+        }
+        const cv::FileNode root = fs.getFirstTopLevelNode();
+        if (root.empty() || !root.isMap() || (std::string)root["stageType"] != "BOOST") {
+            return refuse("not a traincascade BOOST cascade");
+        }
+        if ((std::string)root["featureType"] != "HAAR") {
+            return refuse("not a HAAR cascade");
+        }
+        model->window = cv::Size((int)root["width"], (int)root["height"]);
+        if (model->window.width <= 2 || model->window.height <= 2) {
+            return refuse("no window size");
+        }
+        const cv::FileNode stages = root["stages"];
+        if (stages.empty() || !stages.isSeq()) {
+            return refuse("no stages");
+        }
+        for (const cv::FileNode& s : stages) {
+            Stage stage;
+            stage.first = int(model->stumps.size());
+            stage.threshold = (float)s["stageThreshold"] - kThresholdEps;
+            const cv::FileNode weaks = s["weakClassifiers"];
+            for (const cv::FileNode& w : weaks) {
+                std::vector<float> nodes;
+                std::vector<float> leaves;
+                w["internalNodes"] >> nodes;
+                w["leafValues"] >> leaves;
+                if (nodes.size() != 4 || leaves.size() != 2 || nodes[0] != 0.f
+                    || nodes[1] != -1.f) {
+                    return refuse("not stump-based");
+                }
+                // Read the threshold as OpenCV does: straight from the node, as float.
+                cv::FileNodeIterator it = w["internalNodes"].begin();
+                ++it;
+                ++it;
+                Stump stump;
+                stump.feature = (int)*it;
+                ++it;
+                stump.threshold = (float)*it;
+                stump.left = leaves[0];
+                stump.right = leaves[1];
+                model->stumps.push_back(stump);
+            }
+            stage.count = int(model->stumps.size()) - stage.first;
+            if (stage.count == 0) {
+                return refuse("a stage without weak classifiers");
+            }
+            model->stages.push_back(stage);
+        }
+        const cv::FileNode features = root["features"];
+        for (const cv::FileNode& f : features) {
+            Feature feature;
+            const cv::FileNode rects = f["rects"];
+            for (const cv::FileNode& r : rects) {
+                if (feature.rectCount == 3) {
+                    return refuse("a feature with more than three rectangles");
+                }
+                std::vector<float> v;
+                r >> v;
+                if (v.size() != 5) {
+                    return refuse("a malformed feature rectangle");
+                }
+                feature.rect[feature.rectCount]
+                    = cv::Rect(int(v[0]), int(v[1]), int(v[2]), int(v[3]));
+                // The weight as OpenCV reads it: the fifth number straight to float.
+                cv::FileNodeIterator it = r.begin();
+                for (int k = 0; k < 4; ++k) {
+                    ++it;
+                }
+                feature.weight[feature.rectCount] = (float)*it;
+                ++feature.rectCount;
+            }
+            feature.tilted = (int)f["tilted"] != 0;
+            model->hasTilted = model->hasTilted || feature.tilted;
+            model->features.push_back(feature);
+        }
+    } catch (const cv::Exception&) {
+        return refuse("cannot be parsed");
+    }
+    for (const Stump& s : model->stumps) {
+        if (s.feature < 0 || s.feature >= int(model->features.size())) {
+            return refuse("a weak classifier names a missing feature");
+        }
+    }
+    model->normRect = cv::Rect(1, 1, model->window.width - 2, model->window.height - 2);
+    m_model = std::move(model);
+    return true;
+}
+
+std::vector<OffsetFeature> HaarStumpCascade::Model::offsetsFor(int step) const
+{
+    std::vector<OffsetFeature> out(features.size());
+    for (size_t i = 0; i < features.size(); ++i) {
+        const Feature& f = features[i];
+        OffsetFeature& o = out[i];
+        o.tilted = f.tilted;
+        for (int k = 0; k < 3; ++k) {
+            o.weight[k] = f.weight[k];
+            const cv::Rect& r = f.rect[k];
+            if (f.tilted) {
+                o.ofs[k][0] = r.x + step * r.y;
+                o.ofs[k][1] = r.x - r.height + step * (r.y + r.height);
+                o.ofs[k][2] = r.x + r.width + step * (r.y + r.width);
+                o.ofs[k][3] = r.x + r.width - r.height + step * (r.y + r.width + r.height);
+            } else {
+                o.ofs[k][0] = r.x + step * r.y;
+                o.ofs[k][1] = r.x + r.width + step * r.y;
+                o.ofs[k][2] = r.x + step * (r.y + r.height);
+                o.ofs[k][3] = r.x + r.width + step * (r.y + r.height);
+            }
+        }
+        o.third = o.weight[2] != 0.0f;
+    }
+    return out;
+}
+
+void HaarStumpCascade::Model::scanRow(const Layer& layer, const std::vector<OffsetFeature>& feats,
+    const int* nofs, int y, std::vector<cv::Rect>& hits, std::vector<float>& vnf,
+    std::vector<uint8_t>& flat, std::vector<double>& stage0) const
+{
+    const int step = int(layer.sum.step1());
+    const int ystep = layer.ystep;
+    const int workW = std::max(layer.integralSize.width - window.width, 0);
+    const int n = (workW + ystep - 1) / ystep; // windows in this row
+    const int* sumRow = layer.sum.ptr<int>() + y * step;
+    const int* sqRow = layer.sqsum.ptr<int>() + y * step;
+    const int* tiltRow = hasTilted ? layer.tilted.ptr<int>() + y * step : nullptr;
+    const double area = normRect.area();
+
+    vnf.resize(size_t(n));
+    flat.resize(size_t(n));
+    stage0.assign(size_t(n), 0.0);
+
+    // Variance normalisation of every window of the row (HaarEvaluator::setWindow).
+    for (int i = 0; i < n; ++i) {
+        const int x = i * ystep;
+        const int valsum = rectSum(sumRow + x, nofs);
+        const auto valsqsum = uint32_t(rectSum(sqRow + x, nofs));
+        double nf = area * double(valsqsum) - double(valsum) * double(valsum);
+        if (nf > 0.) {
+            nf = std::sqrt(nf);
+            const float v = float(1. / nf);
+            vnf[size_t(i)] = v;
+            flat[size_t(i)] = (area * double(v) < 1e-1) ? 0 : 1;
+        } else {
+            vnf[size_t(i)] = 1.f;
+            flat[size_t(i)] = 1;
+        }
+    }
+
+    // The first stage for the whole row, one weak classifier at a time.
+    const Stage& first = stages[0];
+    for (int w = first.first; w < first.first + first.count; ++w) {
+        const Stump& s = stumps[size_t(w)];
+        const OffsetFeature& f = feats[size_t(s.feature)];
+        const int* base = f.tilted ? tiltRow : sumRow;
+        for (int i = 0; i < n; ++i) {
+            const int* p = base + i * ystep;
+            float value = f.weight[0] * float(rectSum(p, f.ofs[0]))
+                + f.weight[1] * float(rectSum(p, f.ofs[1]));
+            if (f.third) {
+                value += f.weight[2] * float(rectSum(p, f.ofs[2]));
+            }
+            value *= vnf[size_t(i)];
+            stage0[size_t(i)] += double(value < s.threshold ? s.left : s.right);
+        }
+    }
+
+    // Walk the row as OpenCV does: a window rejected by the first stage skips the next one.
+    const auto nstages = int(stages.size());
+    const cv::Size winSize(
+        cvRound(float(window.width) * layer.scale), cvRound(float(window.height) * layer.scale));
+    for (int i = 0; i < n; ++i) {
+        if (flat[size_t(i)]) {
+            continue; // setWindow refused: result -1, no skip
+        }
+        if (stage0[size_t(i)] < double(first.threshold)) {
+            ++i; // result 0: OpenCV skips the next window
+            continue;
+        }
+        const int x = i * ystep;
+        const float v = vnf[size_t(i)];
+        bool passed = true;
+        for (int si = 1; si < nstages && passed; ++si) {
+            const Stage& stage = stages[size_t(si)];
+            double tmp = 0;
+            for (int w = stage.first; w < stage.first + stage.count; ++w) {
+                const Stump& s = stumps[size_t(w)];
+                const OffsetFeature& f = feats[size_t(s.feature)];
+                const int* p = (f.tilted ? tiltRow : sumRow) + x;
+                float value = f.weight[0] * float(rectSum(p, f.ofs[0]))
+                    + f.weight[1] * float(rectSum(p, f.ofs[1]));
+                if (f.third) {
+                    value += f.weight[2] * float(rectSum(p, f.ofs[2]));
+                }
+                value *= v;
+                tmp += double(value < s.threshold ? s.left : s.right);
+            }
+            passed = tmp >= double(stage.threshold);
+        }
+        if (passed) {
+            hits.emplace_back(cvRound(float(x) * layer.scale), cvRound(float(y) * layer.scale),
+                winSize.width, winSize.height);
+        }
+    }
+}
+
+namespace {
+
+std::atomic<bool> g_vectorised{true};
+
+bool useAvx2()
+{
+    static const bool available = __builtin_cpu_supports("avx2");
+    return available && g_vectorised.load(std::memory_order_relaxed);
+}
+
+/** Corner values of eight windows `ystep` apart, starting at @p p. */
+__attribute__((target("avx2"))) inline __m256i load8(const int* p, int ystep)
+{
+    const __m256i a = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
+    if (ystep == 1) {
+        return a;
+    }
+    // Every second value of p[0..15]: [a0 a2 b0 b2 | a4 a6 b4 b6], then the 64-bit pairs in order.
+    const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + 8));
+    const __m256 even = _mm256_shuffle_ps(
+        _mm256_castsi256_ps(a), _mm256_castsi256_ps(b), _MM_SHUFFLE(2, 0, 2, 0));
+    return _mm256_permute4x64_epi64(_mm256_castps_si256(even), _MM_SHUFFLE(3, 1, 2, 0));
+}
+
+__attribute__((target("avx2"))) inline __m256i rectSum8(const int* p, const int* o, int ystep)
+{
+    // (p0 - p1 - p2 + p3) in wrapping 32-bit arithmetic, as the scalar code.
+    const __m256i v = _mm256_sub_epi32(load8(p + o[0], ystep), load8(p + o[1], ystep));
+    return _mm256_add_epi32(_mm256_sub_epi32(v, load8(p + o[2], ystep)), load8(p + o[3], ystep));
+}
+
+/** Eight windows' value of one weak classifier's feature, times their variance factor. */
+__attribute__((target("avx2"))) inline __m256 featureValue8(
+    const OffsetFeature& f, const int* p, int ystep, __m256 vnf)
+{
+    __m256 value = _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(f.weight[0]),
+                                     _mm256_cvtepi32_ps(rectSum8(p, f.ofs[0], ystep))),
+        _mm256_mul_ps(
+            _mm256_set1_ps(f.weight[1]), _mm256_cvtepi32_ps(rectSum8(p, f.ofs[1], ystep))));
+    if (f.third) {
+        value = _mm256_add_ps(value,
+            _mm256_mul_ps(
+                _mm256_set1_ps(f.weight[2]), _mm256_cvtepi32_ps(rectSum8(p, f.ofs[2], ystep))));
+    }
+    return _mm256_mul_ps(value, vnf);
+}
+
+/** One stage's sums for eight windows, as two halves of four doubles. */
+__attribute__((target("avx2"))) inline void stageSums8(const Stage& stage,
+    const std::vector<Stump>& stumps, const std::vector<OffsetFeature>& feats, const int* sums,
+    const int* tilts, int ystep, __m256 vnf, __m256d& lo, __m256d& hi)
+{
+    lo = _mm256_setzero_pd();
+    hi = _mm256_setzero_pd();
+    for (int w = stage.first; w < stage.first + stage.count; ++w) {
+        const Stump& st = stumps[size_t(w)];
+        const OffsetFeature& f = feats[size_t(st.feature)];
+        const __m256 value = featureValue8(f, f.tilted ? tilts : sums, ystep, vnf);
+        const __m256 less = _mm256_cmp_ps(value, _mm256_set1_ps(st.threshold), _CMP_LT_OQ);
+        const __m256 leaf
+            = _mm256_blendv_ps(_mm256_set1_ps(st.right), _mm256_set1_ps(st.left), less);
+        lo = _mm256_add_pd(lo, _mm256_cvtps_pd(_mm256_castps256_ps128(leaf)));
+        hi = _mm256_add_pd(hi, _mm256_cvtps_pd(_mm256_extractf128_ps(leaf, 1)));
+    }
+}
+
+/** Lanes whose stage sum passes: OpenCV rejects when sum < threshold, all else passes. */
+__attribute__((target("avx2"))) inline int passMask8(__m256d lo, __m256d hi, float threshold)
+{
+    const __m256d t = _mm256_set1_pd(double(threshold));
+    return _mm256_movemask_pd(_mm256_cmp_pd(lo, t, _CMP_NLT_UQ))
+        | (_mm256_movemask_pd(_mm256_cmp_pd(hi, t, _CMP_NLT_UQ)) << 4);
+}
+
+} // namespace
+
+void HaarStumpCascade::setVectorised(bool enabled)
+{
+    g_vectorised.store(enabled, std::memory_order_relaxed);
+}
+
+bool HaarStumpCascade::isVectorised()
+{
+    return useAvx2();
+}
+
+__attribute__((target("avx2"))) void HaarStumpCascade::Model::scanRowAvx2(const Layer& layer,
+    const std::vector<OffsetFeature>& feats, const int* nofs, int y,
+    std::vector<cv::Rect>& hits) const
+{
+    const int step = int(layer.sum.step1());
+    const int ystep = layer.ystep;
+    const int workW = std::max(layer.integralSize.width - window.width, 0);
+    const int n = (workW + ystep - 1) / ystep;
+    const int* sumRow = layer.sum.ptr<int>() + y * step;
+    const int* sqRow = layer.sqsum.ptr<int>() + y * step;
+    const int* tiltRow = hasTilted ? layer.tilted.ptr<int>() + y * step : nullptr;
+    const double areaScalar = normRect.area();
+    const __m256d area = _mm256_set1_pd(areaScalar);
+    const __m256i signBit = _mm256_set1_epi32(int(0x80000000u));
+    const __m256d two31 = _mm256_set1_pd(2147483648.0);
+    const auto nstages = int(stages.size());
+    const cv::Size winSize(
+        cvRound(float(window.width) * layer.scale), cvRound(float(window.height) * layer.scale));
+
+    bool skipNext = false;
+    for (int i0 = 0; i0 < n; i0 += 8) {
+        const int x0 = i0 * ystep;
+        const int lanes = std::min(8, n - i0);
+        const int* sums = sumRow + x0;
+        const int* tilts = tiltRow ? tiltRow + x0 : nullptr;
+
+        // Variance normalisation (HaarEvaluator::setWindow) for eight windows.
+        const __m256i valsum = rectSum8(sums, nofs, ystep);
+        const __m256i valsq = rectSum8(sqRow + x0, nofs, ystep);
+        const __m256d sumLo = _mm256_cvtepi32_pd(_mm256_castsi256_si128(valsum));
+        const __m256d sumHi = _mm256_cvtepi32_pd(_mm256_extracti128_si256(valsum, 1));
+        // Unsigned 32-bit to double: flip the sign bit, convert, add 2^31 back (exact).
+        const __m256i flipped = _mm256_xor_si256(valsq, signBit);
+        const __m256d sqLo
+            = _mm256_add_pd(_mm256_cvtepi32_pd(_mm256_castsi256_si128(flipped)), two31);
+        const __m256d sqHi
+            = _mm256_add_pd(_mm256_cvtepi32_pd(_mm256_extracti128_si256(flipped, 1)), two31);
+        const __m256d nfLo = _mm256_sub_pd(_mm256_mul_pd(area, sqLo), _mm256_mul_pd(sumLo, sumLo));
+        const __m256d nfHi = _mm256_sub_pd(_mm256_mul_pd(area, sqHi), _mm256_mul_pd(sumHi, sumHi));
+        const __m256d zero = _mm256_setzero_pd();
+        const __m256d one = _mm256_set1_pd(1.0);
+        const __m256d positiveLo = _mm256_cmp_pd(nfLo, zero, _CMP_GT_OQ);
+        const __m256d positiveHi = _mm256_cmp_pd(nfHi, zero, _CMP_GT_OQ);
+        const __m256d invLo
+            = _mm256_div_pd(one, _mm256_sqrt_pd(_mm256_blendv_pd(one, nfLo, positiveLo)));
+        const __m256d invHi
+            = _mm256_div_pd(one, _mm256_sqrt_pd(_mm256_blendv_pd(one, nfHi, positiveHi)));
+        const __m128 vLo = _mm256_cvtpd_ps(invLo);
+        const __m128 vHi = _mm256_cvtpd_ps(invHi);
+        const __m256d tenth = _mm256_set1_pd(1e-1);
+        const int notFlat
+            = (_mm256_movemask_pd(_mm256_and_pd(positiveLo,
+                  _mm256_cmp_pd(_mm256_mul_pd(area, _mm256_cvtps_pd(vLo)), tenth, _CMP_LT_OQ))))
+            | (_mm256_movemask_pd(_mm256_and_pd(positiveHi,
+                   _mm256_cmp_pd(_mm256_mul_pd(area, _mm256_cvtps_pd(vHi)), tenth, _CMP_LT_OQ)))
+                << 4);
+        const __m256 vnf = _mm256_set_m128(vHi, vLo);
+
+        // First stage for all eight, then OpenCV's walk: a first-stage rejection skips the next
+        // window, which then is not evaluated at all.
+        __m256d lo;
+        __m256d hi;
+        stageSums8(stages[0], stumps, feats, sums, tilts, ystep, vnf, lo, hi);
+        const int pass0 = passMask8(lo, hi, stages[0].threshold);
+        int alive = 0;
+        for (int k = 0; k < lanes; ++k) {
+            if (skipNext) {
+                skipNext = false;
+                continue;
+            }
+            if (!(notFlat >> k & 1)) {
+                continue; // result -1
+            }
+            if (!(pass0 >> k & 1)) {
+                skipNext = true; // result 0
+                continue;
+            }
+            alive |= 1 << k;
+        }
+
+        // Further stages eight at a time while enough lanes live, then one by one.
+        int si = 1;
+        for (; si < nstages && alive != 0 && __builtin_popcount(unsigned(alive)) > 2; ++si) {
+            stageSums8(stages[size_t(si)], stumps, feats, sums, tilts, ystep, vnf, lo, hi);
+            alive &= passMask8(lo, hi, stages[size_t(si)].threshold);
+        }
+        alignas(32) float vnfLanes[8];
+        _mm256_store_ps(vnfLanes, vnf);
+        for (int k = 0; k < lanes; ++k) {
+            if (!(alive >> k & 1)) {
+                continue;
+            }
+            const int x = x0 + k * ystep;
+            const float v = vnfLanes[k];
+            bool passed = true;
+            for (int sj = si; sj < nstages && passed; ++sj) {
+                const Stage& stage = stages[size_t(sj)];
+                double tmp = 0;
+                for (int w = stage.first; w < stage.first + stage.count; ++w) {
+                    const Stump& st = stumps[size_t(w)];
+                    const OffsetFeature& f = feats[size_t(st.feature)];
+                    const int* p = (f.tilted ? tiltRow : sumRow) + x;
+                    float value = f.weight[0] * float(rectSum(p, f.ofs[0]))
+                        + f.weight[1] * float(rectSum(p, f.ofs[1]));
+                    if (f.third) {
+                        value += f.weight[2] * float(rectSum(p, f.ofs[2]));
+                    }
+                    value *= v;
+                    tmp += double(value < st.threshold ? st.left : st.right);
+                }
+                passed = !(tmp < double(stage.threshold));
+            }
+            if (passed) {
+                hits.emplace_back(cvRound(float(x) * layer.scale), cvRound(float(y) * layer.scale),
+                    winSize.width, winSize.height);
+            }
+        }
+    }
+}
+
+std::vector<cv::Rect> HaarStumpCascade::detectRaw(
+    const cv::Mat& grey, double scaleFactor, cv::Size minSize, cv::Size maxSize) const
+{
+    std::vector<cv::Rect> hits;
+    if (!m_model || grey.empty() || grey.type() != CV_8UC1 || scaleFactor <= 1.0) {
+        return hits;
+    }
+    const Model& m = *m_model;
+    const cv::Size imgsz = grey.size();
+    if (maxSize.width == 0 || maxSize.height == 0) {
+        maxSize = imgsz;
+    }
+
+    // The scales of detectMultiScaleNoGrouping.
+    std::vector<float> scales;
+    for (double factor = 1;; factor *= scaleFactor) {
+        const cv::Size w(cvRound(m.window.width * factor), cvRound(m.window.height * factor));
+        if (w.width > maxSize.width || w.height > maxSize.height || w.width > imgsz.width
+            || w.height > imgsz.height) {
+            break;
+        }
+        if (w.width < minSize.width || w.height < minSize.height) {
+            continue;
+        }
+        scales.push_back(float(factor));
+    }
+
+    // The pyramid of FeatureEvaluator::setImage: resize, then sum, squared sum (32-bit) and
+    // tilted integrals.
+    std::vector<Layer>& layers = m.layers;
+    layers.resize(scales.size());
+    for (size_t i = 0; i < scales.size(); ++i) {
+        Layer& layer = layers[i];
+        layer.scale = scales[i];
+        layer.ystep = scales[i] >= 2 ? 1 : 2;
+        const cv::Size sz(
+            cvRound(float(imgsz.width) / scales[i]), cvRound(float(imgsz.height) / scales[i]));
+        layer.integralSize = cv::Size(sz.width + 1, sz.height + 1);
+        cv::resize(grey, layer.resized, sz, 1. / scales[i], 1. / scales[i], cv::INTER_LINEAR_EXACT);
+        // All planes of a layer share one row step: the feature offsets are computed with it.
+        layer.sum = paddedPlane(layer.sumBuf, layer.integralSize);
+        layer.sqsum = paddedPlane(layer.sqsumBuf, layer.integralSize);
+        const uchar* const sumData = layer.sum.data;
+        if (m.hasTilted) {
+            layer.tilted = paddedPlane(layer.tiltedBuf, layer.integralSize);
+            cv::integral(layer.resized, layer.sum, layer.sqsum, layer.tilted, CV_32S, CV_32S);
+        } else {
+            cv::integral(layer.resized, layer.sum, layer.sqsum, CV_32S, CV_32S);
+        }
+        CV_Assert(layer.sum.data == sumData); // written in place, padding kept
+    }
+
+    // Rows of every scale, in stripes over both cores.
+    struct Row
+    {
+        int layer;
+        int y;
+    };
+    // OpenCV cuts each scale's rows into as many stripes as the first scale has 32-pixel
+    // columns, each stripe a whole number of steps long; rows past the last stripe are never
+    // searched. Search exactly the rows it does.
+    std::vector<Row> rows;
+    if (!layers.empty()) {
+        const int stripesOpenCv
+            = cvCeil(std::max(layers[0].integralSize.width - m.window.width, 0) / 32.);
+        for (int li = 0; li < int(layers.size()); ++li) {
+            const Layer& layer = layers[size_t(li)];
+            const int workH = std::max(layer.integralSize.height - m.window.height, 0);
+            const int stripe
+                = std::max((workH / layer.ystep + stripesOpenCv - 1) / stripesOpenCv, 1)
+                * layer.ystep;
+            const int lastRow = std::min(stripesOpenCv * stripe, workH);
+            for (int y = 0; y < lastRow; y += layer.ystep) {
+                rows.push_back({li, y});
+            }
+        }
+    }
+    std::vector<std::vector<OffsetFeature>> feats(layers.size());
+    std::vector<std::array<int, 4>> nofs(layers.size());
+    for (size_t li = 0; li < layers.size(); ++li) {
+        const int step = int(layers[li].sum.step1());
+        feats[li] = m.offsetsFor(step);
+        const cv::Rect& r = m.normRect;
+        nofs[li] = {r.x + step * r.y, r.x + r.width + step * r.y, r.x + step * (r.y + r.height),
+            r.x + r.width + step * (r.y + r.height)};
+    }
+
+    const bool vectorised = useAvx2();
+    std::mutex mutex;
+    const int stripes = std::max(1, std::min(int(rows.size()), 64));
+    cv::parallel_for_(cv::Range(0, stripes), [&](const cv::Range& range) {
+        std::vector<cv::Rect> local;
+        std::vector<float> vnf;
+        std::vector<uint8_t> flat;
+        std::vector<double> stage0;
+        // Contiguous runs of rows: a window reads the integral rows below its own, which the
+        // previous rows of the run have just brought into the cache.
+        const size_t per = (rows.size() + size_t(stripes) - 1) / size_t(stripes);
+        for (int s = range.start; s < range.end; ++s) {
+            const size_t end = std::min(rows.size(), (size_t(s) + 1) * per);
+            for (size_t r = size_t(s) * per; r < end; ++r) {
+                const Row& row = rows[r];
+                if (vectorised) {
+                    m.scanRowAvx2(layers[size_t(row.layer)], feats[size_t(row.layer)],
+                        nofs[size_t(row.layer)].data(), row.y, local);
+                } else {
+                    m.scanRow(layers[size_t(row.layer)], feats[size_t(row.layer)],
+                        nofs[size_t(row.layer)].data(), row.y, local, vnf, flat, stage0);
+                }
+            }
+        }
+        const std::lock_guard lock(mutex);
+        hits.insert(hits.end(), local.begin(), local.end());
+    });
+
+    // detectMultiScale clips its hits to the image and drops those left empty.
+    const cv::Rect whole(0, 0, imgsz.width, imgsz.height);
+    std::vector<cv::Rect> clipped;
+    clipped.reserve(hits.size());
+    for (const cv::Rect& r : hits) {
+        const cv::Rect c = r & whole;
+        if (c.area() > 0) {
+            clipped.push_back(c);
+        }
+    }
+    return clipped;
+}
+
+} // namespace tandem

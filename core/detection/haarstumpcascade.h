@@ -1,0 +1,68 @@
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include <QString>
+
+namespace tandem {
+
+/**
+ * @brief A stump-based Haar cascade evaluated by Tandem itself, with the raw hits of OpenCV's.
+ *
+ * `cv::CascadeClassifier::detectMultiScale(minNeighbors = 0)` evaluates every window on its
+ * own. This evaluator builds the same image pyramid and integral images, then computes the
+ * window variance and the first stage for a whole row of windows at once, in loops the compiler
+ * vectorises; only the windows that pass the first stage go on, one by one, through the rest.
+ * The arithmetic is OpenCV's step for step (float features, double stage sums, its stage
+ * threshold epsilon, the skip of the next window after a first-stage rejection), so the raw hits
+ * are the same rectangles. The tests compare them on real images.
+ *
+ * Covers the traincascade XML format with HAAR features (tilted included) and stumps (trees of
+ * depth one): the format Tandem's trainer writes and most of OpenCV's stock cascades. Anything
+ * else (LBP, deeper trees, the old haartraining format) is refused by load(); the caller then
+ * uses OpenCV.
+ */
+class HaarStumpCascade
+{
+public:
+    HaarStumpCascade();
+    ~HaarStumpCascade();
+    HaarStumpCascade(HaarStumpCascade&&) noexcept;
+    HaarStumpCascade& operator=(HaarStumpCascade&&) noexcept;
+
+    /**
+     * @brief Reads a cascade file.
+     * @param why set to the reason when the file is not a stump-based HAAR cascade
+     */
+    bool load(const QString& path, QString* why = nullptr);
+
+    bool isLoaded() const;
+    cv::Size windowSize() const;
+
+    /**
+     * @brief All raw hits (no grouping) over @p grey, as detectMultiScale would return them.
+     * @param grey 8-bit single-channel image
+     * @param scaleFactor window growth per scale step (> 1)
+     * @param minSize smallest window, 0x0 for none
+     * @param maxSize largest window, 0x0 for the image size
+     */
+    std::vector<cv::Rect> detectRaw(
+        const cv::Mat& grey, double scaleFactor, cv::Size minSize, cv::Size maxSize) const;
+
+    /**
+     * @brief Turns the AVX2 path off (or back on) for every cascade, e.g. to test the portable
+     *        one; the AVX2 path is used only where the CPU has it.
+     */
+    static void setVectorised(bool enabled);
+    /** @brief True when detectRaw() takes the AVX2 path. */
+    static bool isVectorised();
+
+private:
+    struct Model;
+    std::unique_ptr<Model> m_model;
+};
+
+} // namespace tandem

@@ -1,0 +1,138 @@
+#include <opencv2/imgproc.hpp>
+#include <opencv2/objdetect.hpp>
+
+#include <QDir>
+#include <QScopeGuard>
+#include <QTest>
+
+#include "detection/haarstumpcascade.h"
+#include "testsupport.h"
+
+using namespace tandem;
+
+namespace {
+
+cv::Mat grey(const cv::Mat& bgr)
+{
+    cv::Mat g;
+    cv::cvtColor(bgr, g, cv::COLOR_BGR2GRAY);
+    return g;
+}
+
+} // namespace
+
+class TestHaarStumpCascade : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void rawHitsEqualOpenCv_data()
+    {
+        QTest::addColumn<QString>("cascade");
+        QTest::addColumn<QString>("image");
+        QTest::addColumn<double>("scaleFactor");
+        QTest::addColumn<bool>("vectorised");
+        // Upright and tilted features, square and oblong windows, 2- and 3-rectangle features.
+        const char* cascades[] = {"haarcascade_frontalface_default.xml",
+            "haarcascade_frontalface_alt.xml", "haarcascade_eye.xml", "haarcascade_fullbody.xml",
+            "haarcascade_upperbody.xml", "haarcascade_frontalcatface_extended.xml",
+            "haarcascade_smile.xml", "haarcascade_russian_plate_number.xml"};
+        const char* images[] = {"messi5.jpg", "left02.jpg", "basketball1.png", "vtest.avi"};
+        for (const char* c : cascades) {
+            for (const char* i : images) {
+                QTest::addRow("%s %s 1.1", c, i)
+                    << QString::fromLatin1(c) << QString::fromLatin1(i) << 1.1 << true;
+            }
+        }
+        QTest::addRow("fullbody vtest 1/0.95") << QStringLiteral("haarcascade_fullbody.xml")
+                                               << QStringLiteral("vtest.avi") << 1.0 / 0.95 << true;
+        QTest::addRow("default messi5 1/0.95")
+            << QStringLiteral("haarcascade_frontalface_default.xml") << QStringLiteral("messi5.jpg")
+            << 1.0 / 0.95 << true;
+        // The portable path, for CPUs without AVX2.
+        QTest::addRow("portable fullbody vtest") << QStringLiteral("haarcascade_fullbody.xml")
+                                                 << QStringLiteral("vtest.avi") << 1.1 << false;
+        QTest::addRow("portable smile left02") << QStringLiteral("haarcascade_smile.xml")
+                                               << QStringLiteral("left02.jpg") << 1.1 << false;
+        QTest::addRow("portable default messi5")
+            << QStringLiteral("haarcascade_frontalface_default.xml") << QStringLiteral("messi5.jpg")
+            << 1.0 / 0.95 << false;
+    }
+    void rawHitsEqualOpenCv()
+    {
+        QFETCH(QString, cascade);
+        QFETCH(QString, image);
+        QFETCH(double, scaleFactor);
+        QFETCH(bool, vectorised);
+        HaarStumpCascade::setVectorised(vectorised);
+        const auto restore = qScopeGuard([] { HaarStumpCascade::setVectorised(true); });
+        if (vectorised && !HaarStumpCascade::isVectorised()) {
+            QSKIP("this CPU has no AVX2");
+        }
+        QCOMPARE(HaarStumpCascade::isVectorised(), vectorised);
+        const cv::Mat frame = image.endsWith(QLatin1String(".avi"))
+            ? test::readFrames(image, 1).front()
+            : test::readImage(image);
+        const cv::Mat g = grey(frame);
+        HaarStumpCascade mine;
+        QString why;
+        QVERIFY2(mine.load(test::stockCascade(cascade), &why), qPrintable(why));
+        cv::CascadeClassifier theirs(test::stockCascade(cascade).toStdString());
+        std::vector<cv::Rect> expected;
+        theirs.detectMultiScale(g, expected, scaleFactor, 0);
+        const std::vector<cv::Rect> got = mine.detectRaw(g, scaleFactor, {}, {});
+        QCOMPARE(got.size(), expected.size());
+        QCOMPARE(test::sorted(got), test::sorted(expected));
+    }
+
+    void repeatedCallsAndNewSizesReuseNothingStale()
+    {
+        // Buffers are kept between calls; a smaller, then a larger frame must not see old data.
+        HaarStumpCascade mine;
+        QVERIFY(mine.load(test::stockCascade(QStringLiteral("haarcascade_eye.xml"))));
+        cv::CascadeClassifier theirs(
+            test::stockCascade(QStringLiteral("haarcascade_eye.xml")).toStdString());
+        const cv::Mat big = grey(test::readImage(QStringLiteral("messi5.jpg")));
+        for (const cv::Mat& g : {big, cv::Mat(big(cv::Rect(100, 0, 300, 200))), big}) {
+            std::vector<cv::Rect> expected;
+            theirs.detectMultiScale(g, expected, 1.1, 0);
+            QCOMPARE(test::sorted(mine.detectRaw(g, 1.1, {}, {})), test::sorted(expected));
+        }
+    }
+
+    void sizeLimitsEqualOpenCv()
+    {
+        const cv::Mat g = grey(test::readImage(QStringLiteral("messi5.jpg")));
+        HaarStumpCascade mine;
+        QVERIFY(mine.load(test::stockCascade(QStringLiteral("haarcascade_frontalface_alt.xml"))));
+        cv::CascadeClassifier theirs(
+            test::stockCascade(QStringLiteral("haarcascade_frontalface_alt.xml")).toStdString());
+        std::vector<cv::Rect> expected;
+        theirs.detectMultiScale(g(cv::Rect(150, 20, 200, 170)), expected, 1.0 / 0.95, 0, 0,
+            cv::Size(30, 30), cv::Size(50, 50));
+        QVERIFY(!expected.empty());
+        QCOMPARE(test::sorted(mine.detectRaw(g(cv::Rect(150, 20, 200, 170)), 1.0 / 0.95,
+                     cv::Size(30, 30), cv::Size(50, 50))),
+            test::sorted(expected));
+    }
+
+    void refusesWhatItDoesNotCover()
+    {
+        HaarStumpCascade c;
+        QString why;
+        QVERIFY(!c.load(QDir(QStringLiteral(TANDEM_STOCK_LBP_DIR))
+                            .filePath(QStringLiteral("lbpcascade_frontalface.xml")),
+            &why));
+        QVERIFY(why.contains(QStringLiteral("HAAR")));
+        QVERIFY(!c.load(
+            test::stockCascade(QStringLiteral("haarcascade_licence_plate_rus_16stages.xml")),
+            &why));
+        QVERIFY(
+            !c.load(test::stockCascade(QStringLiteral("haarcascade_frontalface_alt2.xml")), &why));
+        QVERIFY2(why.contains(QStringLiteral("stump")), qPrintable(why));
+        QVERIFY(!c.isLoaded());
+    }
+};
+
+QTEST_APPLESS_MAIN(TestHaarStumpCascade)
+#include "testhaarstumpcascade.moc"
