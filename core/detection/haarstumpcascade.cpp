@@ -86,6 +86,17 @@ inline int rectSum(const int* p, const int* o)
     return p[o[0]] - p[o[1]] - p[o[2]] + p[o[3]];
 }
 
+/** A feature's value at one window (HaarEvaluator::OptFeature::calc), before normalisation. */
+inline float featureValue(const OffsetFeature& f, const int* p)
+{
+    float value
+        = f.weight[0] * float(rectSum(p, f.ofs[0])) + f.weight[1] * float(rectSum(p, f.ofs[1]));
+    if (f.third) {
+        value += f.weight[2] * float(rectSum(p, f.ofs[2]));
+    }
+    return value;
+}
+
 } // namespace
 
 struct HaarStumpCascade::Model
@@ -101,6 +112,9 @@ struct HaarStumpCascade::Model
     mutable std::vector<Layer> layers;
 
     std::vector<OffsetFeature> offsetsFor(int step) const;
+    /** Whether the window at @p x passes stages @p from to the last (predictOrderedStump). */
+    bool passesFrom(int from, const std::vector<OffsetFeature>& feats, const int* sumRow,
+        const int* tiltRow, int x, float vnf) const;
     void scanRowAvx2(const Layer& layer, const std::vector<OffsetFeature>& feats, const int* nofs,
         int y, std::vector<cv::Rect>& hits) const;
     void scanRow(const Layer& layer, const std::vector<OffsetFeature>& feats, const int* nofs,
@@ -252,6 +266,25 @@ std::vector<OffsetFeature> HaarStumpCascade::Model::offsetsFor(int step) const
     return out;
 }
 
+bool HaarStumpCascade::Model::passesFrom(int from, const std::vector<OffsetFeature>& feats,
+    const int* sumRow, const int* tiltRow, int x, float vnf) const
+{
+    for (int si = from; si < int(stages.size()); ++si) {
+        const Stage& stage = stages[size_t(si)];
+        double tmp = 0;
+        for (int w = stage.first; w < stage.first + stage.count; ++w) {
+            const Stump& s = stumps[size_t(w)];
+            const OffsetFeature& f = feats[size_t(s.feature)];
+            const float value = featureValue(f, (f.tilted ? tiltRow : sumRow) + x) * vnf;
+            tmp += double(value < s.threshold ? s.left : s.right);
+        }
+        if (tmp < double(stage.threshold)) {
+            return false;
+        }
+    }
+    return true;
+}
+
 void HaarStumpCascade::Model::scanRow(const Layer& layer, const std::vector<OffsetFeature>& feats,
     const int* nofs, int y, std::vector<cv::Rect>& hits, std::vector<float>& vnf,
     std::vector<uint8_t>& flat, std::vector<double>& stage0) const
@@ -293,19 +326,12 @@ void HaarStumpCascade::Model::scanRow(const Layer& layer, const std::vector<Offs
         const OffsetFeature& f = feats[size_t(s.feature)];
         const int* base = f.tilted ? tiltRow : sumRow;
         for (int i = 0; i < n; ++i) {
-            const int* p = base + i * ystep;
-            float value = f.weight[0] * float(rectSum(p, f.ofs[0]))
-                + f.weight[1] * float(rectSum(p, f.ofs[1]));
-            if (f.third) {
-                value += f.weight[2] * float(rectSum(p, f.ofs[2]));
-            }
-            value *= vnf[size_t(i)];
+            const float value = featureValue(f, base + i * ystep) * vnf[size_t(i)];
             stage0[size_t(i)] += double(value < s.threshold ? s.left : s.right);
         }
     }
 
     // Walk the row as OpenCV does: a window rejected by the first stage skips the next one.
-    const auto nstages = int(stages.size());
     const cv::Size winSize(
         cvRound(float(window.width) * layer.scale), cvRound(float(window.height) * layer.scale));
     for (int i = 0; i < n; ++i) {
@@ -317,25 +343,7 @@ void HaarStumpCascade::Model::scanRow(const Layer& layer, const std::vector<Offs
             continue;
         }
         const int x = i * ystep;
-        const float v = vnf[size_t(i)];
-        bool passed = true;
-        for (int si = 1; si < nstages && passed; ++si) {
-            const Stage& stage = stages[size_t(si)];
-            double tmp = 0;
-            for (int w = stage.first; w < stage.first + stage.count; ++w) {
-                const Stump& s = stumps[size_t(w)];
-                const OffsetFeature& f = feats[size_t(s.feature)];
-                const int* p = (f.tilted ? tiltRow : sumRow) + x;
-                float value = f.weight[0] * float(rectSum(p, f.ofs[0]))
-                    + f.weight[1] * float(rectSum(p, f.ofs[1]));
-                if (f.third) {
-                    value += f.weight[2] * float(rectSum(p, f.ofs[2]));
-                }
-                value *= v;
-                tmp += double(value < s.threshold ? s.left : s.right);
-            }
-            passed = tmp >= double(stage.threshold);
-        }
+        const bool passed = passesFrom(1, feats, sumRow, tiltRow, x, vnf[size_t(i)]);
         if (passed) {
             hits.emplace_back(cvRound(float(x) * layer.scale), cvRound(float(y) * layer.scale),
                 winSize.width, winSize.height);
@@ -522,25 +530,7 @@ __attribute__((target("avx2"))) void HaarStumpCascade::Model::scanRowAvx2(const 
                 continue;
             }
             const int x = x0 + k * ystep;
-            const float v = vnfLanes[k];
-            bool passed = true;
-            for (int sj = si; sj < nstages && passed; ++sj) {
-                const Stage& stage = stages[size_t(sj)];
-                double tmp = 0;
-                for (int w = stage.first; w < stage.first + stage.count; ++w) {
-                    const Stump& st = stumps[size_t(w)];
-                    const OffsetFeature& f = feats[size_t(st.feature)];
-                    const int* p = (f.tilted ? tiltRow : sumRow) + x;
-                    float value = f.weight[0] * float(rectSum(p, f.ofs[0]))
-                        + f.weight[1] * float(rectSum(p, f.ofs[1]));
-                    if (f.third) {
-                        value += f.weight[2] * float(rectSum(p, f.ofs[2]));
-                    }
-                    value *= v;
-                    tmp += double(value < st.threshold ? st.left : st.right);
-                }
-                passed = !(tmp < double(stage.threshold));
-            }
+            const bool passed = passesFrom(si, feats, sumRow, tiltRow, x, vnfLanes[k]);
             if (passed) {
                 hits.emplace_back(cvRound(float(x) * layer.scale), cvRound(float(y) * layer.scale),
                     winSize.width, winSize.height);

@@ -14,29 +14,30 @@ using namespace tandem;
 
 namespace {
 
-/** Pixels that are clearly the overlay's red (raw hits). */
-int redPixels(const QImage& image)
+/** Pixels of @p image for which @p match holds. */
+template <typename Match> int countPixels(const QImage& image, Match match)
 {
     int count = 0;
     for (int y = 0; y < image.height(); ++y) {
         for (int x = 0; x < image.width(); ++x) {
-            const QColor c = image.pixelColor(x, y);
-            count += (c.red() > 180 && c.green() < 90 && c.blue() < 90) ? 1 : 0;
+            count += match(image.pixelColor(x, y)) ? 1 : 0;
         }
     }
     return count;
 }
 
+/** Pixels that are clearly the overlay's red (raw hits). */
+int redPixels(const QImage& image)
+{
+    return countPixels(
+        image, [](const QColor& c) { return c.red() > 180 && c.green() < 90 && c.blue() < 90; });
+}
+
+/** Pixels that are clearly the overlay's blue (representative windows). */
 int bluePixels(const QImage& image)
 {
-    int count = 0;
-    for (int y = 0; y < image.height(); ++y) {
-        for (int x = 0; x < image.width(); ++x) {
-            const QColor c = image.pixelColor(x, y);
-            count += (c.blue() > 200 && c.red() < 90 && c.green() < 130) ? 1 : 0;
-        }
-    }
-    return count;
+    return countPixels(
+        image, [](const QColor& c) { return c.blue() > 200 && c.red() < 90 && c.green() < 130; });
 }
 
 } // namespace
