@@ -117,6 +117,13 @@ FrameDetection Detector::detect(const cv::Mat& frame)
             int(std::floor(last.width * (1.0 - tol))), int(std::floor(last.height * (1.0 - tol))));
         result.maxSize = cv::Size(
             int(std::ceil(last.width * (1.0 + tol))), int(std::ceil(last.height * (1.0 + tol))));
+        // The user's own limits still hold while tracking.
+        result.minSize.width = std::max(result.minSize.width, m_search.minSize.width);
+        result.minSize.height = std::max(result.minSize.height, m_search.minSize.height);
+        if (m_search.maxSize.area() > 0) {
+            result.maxSize.width = std::min(result.maxSize.width, m_search.maxSize.width);
+            result.maxSize.height = std::min(result.maxSize.height, m_search.maxSize.height);
+        }
         // Grow the region by the margin, and at least enough to hold the largest window.
         const int mx = std::max(int(std::ceil(m_search.trackingMargin * last.width)),
             (result.maxSize.width - last.width + 1) / 2 + 1);

@@ -126,6 +126,23 @@ private Q_SLOTS:
         QVERIFY(inside(*next.decision.location, cv::Rect(b, kFaceCrop.size())));
     }
 
+    void userSizeLimitsHoldWhileTracking()
+    {
+        SearchOptions search;
+        search.maxSize = cv::Size(42, 42);
+        Detector tracker = faceDetector(search);
+        const cv::Mat still = test::readImage(QStringLiteral("messi5.jpg"));
+        const FrameDetection first = tracker.detect(still);
+        QVERIFY(first.decision.hit);
+        QVERIFY(first.decision.location->width <= 42);
+        const FrameDetection next = tracker.detect(still);
+        QCOMPARE(next.mode, SearchMode::Tracking);
+        QVERIFY(next.maxSize.width <= 42);
+        for (const cv::Rect& hit : next.cascades[0].rawHits) {
+            QVERIFY(hit.width <= 42);
+        }
+    }
+
     void noTrackingStaysInFullSearch()
     {
         SearchOptions search;
