@@ -37,6 +37,8 @@ add_executable(tandem-cli
     cli/detectcommand.cpp
     cli/detectcommand.h
     cli/main.cpp
+    cli/rendercommand.cpp
+    cli/rendercommand.h
 )
 target_compile_definitions(tandem-cli PRIVATE ${TANDEM_PATH_DEFINITIONS})
 target_link_libraries(tandem-cli PRIVATE tandem_core)

@@ -1,6 +1,8 @@
 # tandem_core: the whole robotics core. Qt Core/Network, OpenCV and Eigen only: never Widgets or
 # Charts (the link line below is what enforces it).
 add_library(tandem_core STATIC
+    annotation/imglabdataset.cpp
+    annotation/imglabdataset.h
     detection/cascadebank.cpp
     detection/cascadebank.h
     detection/decision.cpp
@@ -17,6 +19,17 @@ add_library(tandem_core STATIC
     detection/searchoptions.h
     detection/viewclass.cpp
     detection/viewclass.h
+    sim/datasetrenderer.cpp
+    sim/datasetrenderer.h
+    sim/kinematics.cpp
+    sim/kinematics.h
+    sim/renderer.cpp
+    sim/renderer.h
+    sim/scene.cpp
+    sim/scene.h
+    sim/simworld.cpp
+    sim/simworld.h
+    sim/wifibotmodel.h
     video/framesource.cpp
     video/framesource.h
     video/imagefoldersource.cpp

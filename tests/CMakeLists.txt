@@ -31,6 +31,12 @@ tandem_add_test(test_haarstumpcascade SOURCES core/testhaarstumpcascade.cpp LABE
 tandem_add_test(test_tracking SOURCES core/testtracking.cpp LABELS core)
 tandem_add_test(test_framesource SOURCES core/testframesource.cpp LABELS core)
 
+tandem_add_test(test_kinematics SOURCES sim/testkinematics.cpp LABELS sim)
+tandem_add_test(test_renderer SOURCES sim/testrenderer.cpp LABELS sim)
+tandem_add_test(test_render_cli SOURCES sim/testrendercli.cpp LABELS sim)
+target_compile_definitions(test_render_cli PRIVATE TANDEM_CLI="$<TARGET_FILE:tandem-cli>")
+add_dependencies(test_render_cli tandem-cli)
+
 tandem_add_test(test_cli_detect SOURCES cli/testclidetect.cpp LABELS cli)
 target_compile_definitions(test_cli_detect PRIVATE TANDEM_CLI="$<TARGET_FILE:tandem-cli>")
 add_dependencies(test_cli_detect tandem-cli)

@@ -5,6 +5,7 @@
 
 #include "cliutil.h"
 #include "detectcommand.h"
+#include "rendercommand.h"
 
 namespace {
 
@@ -12,6 +13,7 @@ const char* const overview = "Usage: tandem-cli COMMAND [OPTIONS]\n"
                              "\n"
                              "Commands:\n"
                              "  detect   run cascades over an image, folder, video or stream\n"
+                             "  render   write a data set of simulated Wifibot renders\n"
                              "\n"
                              "'tandem-cli COMMAND --help' describes a command.\n";
 
@@ -38,6 +40,9 @@ int main(int argc, char* argv[])
     const QString command = args[1];
     if (command == QLatin1String("detect")) {
         return runDetect(args);
+    }
+    if (command == QLatin1String("render")) {
+        return runRender(args);
     }
     err() << "tandem-cli: unknown command '" << command << "'\n\n" << overview;
     return ExitUsage;

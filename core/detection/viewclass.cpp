@@ -1,6 +1,7 @@
 #include "detection/viewclass.h"
 
 #include <array>
+#include <cmath>
 #include <utility>
 
 namespace tandem {
@@ -64,6 +65,54 @@ QString viewClassName(ViewClass viewClass)
         break;
     }
     return QStringLiteral("unknown");
+}
+
+ViewClass viewClassForYaw(double yawDeg)
+{
+    const double a = std::min(std::fabs(yawDeg), 180.0 - std::fabs(yawDeg));
+    if (a <= 10.0) {
+        return ViewClass::FrontBackExtreme;
+    }
+    if (a < 40.0) {
+        return ViewClass::FrontBack;
+    }
+    if (a >= 80.0) {
+        return ViewClass::SideExtreme;
+    }
+    if (a > 50.0) {
+        return ViewClass::Side;
+    }
+    return ViewClass::Unknown;
+}
+
+bool roleCovers(CascadeRole role, ViewClass sample)
+{
+    switch (role) {
+    case CascadeRole::All:
+        return true;
+    case CascadeRole::FrontBack:
+        return sample == ViewClass::FrontBack || sample == ViewClass::FrontBackExtreme;
+    case CascadeRole::Side:
+        return sample == ViewClass::Side || sample == ViewClass::SideExtreme;
+    case CascadeRole::FrontBackExtreme:
+        return sample == ViewClass::FrontBackExtreme;
+    case CascadeRole::SideExtreme:
+        return sample == ViewClass::SideExtreme;
+    case CascadeRole::Other:
+        break;
+    }
+    return false;
+}
+
+ViewClass viewClassFromName(const QString& name)
+{
+    for (ViewClass c : {ViewClass::FrontBack, ViewClass::Side, ViewClass::FrontBackExtreme,
+             ViewClass::SideExtreme}) {
+        if (viewClassName(c) == name) {
+            return c;
+        }
+    }
+    return ViewClass::Unknown;
 }
 
 } // namespace tandem

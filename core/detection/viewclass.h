@@ -35,6 +35,32 @@ enum class ViewClass
     SideExtreme
 };
 
+/**
+ * @brief The view class of a leader seen at relative yaw @p yawDeg: the one place where the
+ *        angle ranges of the five cascades are defined.
+ *
+ * Yaw is the leader's heading relative to the camera's line of sight, in (-180, 180]: 0 = its
+ * back is seen, +-180 = its front, +-90 = a side. Folded to the angle from the nearest
+ * front/back axis, \f$a = \min(|\psi|, 180 - |\psi|) \in [0, 90]\f$:
+ * - `FrontBackExtreme`: a <= 10 (strictly front or back, Wifi_FB_Extreme)
+ * - `FrontBack`: 10 < a < 40 (Wifi_Front_Back also covers the extreme range)
+ * - `Side`: 50 < a < 80 (Wifi_Side also covers the extreme range)
+ * - `SideExtreme`: a >= 80 (strictly a side, Wifi_Side_Extreme)
+ * - `Unknown`: 40 <= a <= 50, the diagonal no oriented cascade is trained on (Wifi_All is
+ *   trained on every angle).
+ */
+ViewClass viewClassForYaw(double yawDeg);
+
+/**
+ * @brief Whether a sample of class @p sample belongs to the training set of a cascade of
+ *        @p role: FrontBack takes FrontBack and FrontBackExtreme, Side takes Side and
+ *        SideExtreme, the extremes only themselves, All takes every sample.
+ */
+bool roleCovers(CascadeRole role, ViewClass sample);
+
+/** @brief The class named by viewClassName(), or `Unknown`. */
+ViewClass viewClassFromName(const QString& name);
+
 /** @brief The role of a cascade named @p baseName (case-insensitive, '-' read as '_'). */
 CascadeRole cascadeRoleFromName(const QString& baseName);
 

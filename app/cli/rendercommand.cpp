@@ -1,0 +1,105 @@
+#include "rendercommand.h"
+
+#include <chrono>
+
+#include <QCommandLineParser>
+
+#include "cliutil.h"
+#include "sim/datasetrenderer.h"
+
+namespace tandem::cli {
+
+namespace {
+
+const char* const usage
+    = "Usage: tandem-cli render --out DIR --count N --seed S [--leader-free FRACTION]\n"
+      "                         [--sequence --trajectory T] [--backgrounds DIR] [--fps F]\n";
+
+} // namespace
+
+int runRender(const QStringList& arguments)
+{
+    QCommandLineParser parser;
+    parser.addOptions({
+        {QStringLiteral("out"), QStringLiteral("Folder to write images/, dataset.xml, truth.csv."),
+            QStringLiteral("DIR")},
+        {QStringLiteral("count"), QStringLiteral("Number of frames."), QStringLiteral("N")},
+        {QStringLiteral("seed"), QStringLiteral("Seed: the same seed renders the same frames."),
+            QStringLiteral("S")},
+        {QStringLiteral("leader-free"),
+            QStringLiteral("Share (0-1) of random frames without a leader (default 0)."),
+            QStringLiteral("FRACTION")},
+        {QStringLiteral("sequence"),
+            QStringLiteral("Consecutive frames of a drive: follower still, leader on --trajectory.")},
+        {QStringLiteral("trajectory"),
+            QStringLiteral("circle (default), line, figure8, stopgo or random."),
+            QStringLiteral("T")},
+        {QStringLiteral("fps"), QStringLiteral("Frame rate of a sequence (default 15)."),
+            QStringLiteral("F")},
+        {QStringLiteral("backgrounds"),
+            QStringLiteral("Folder of photographs to paint on the walls."), QStringLiteral("DIR")},
+        {QStringLiteral("help"), QStringLiteral("Show this help.")},
+    });
+    if (!parser.parse(arguments)) {
+        err() << "tandem-cli render: " << parser.errorText() << "\n" << usage;
+        return ExitUsage;
+    }
+    if (parser.isSet(QStringLiteral("help"))) {
+        out() << usage << "\n" << parser.helpText().section(QLatin1Char('\n'), 2);
+        return ExitOk;
+    }
+    for (const char* required : {"out", "count", "seed"}) {
+        if (!parser.isSet(QString::fromLatin1(required))) {
+            err() << "tandem-cli render: --" << required << " is required\n" << usage;
+            return ExitUsage;
+        }
+    }
+    if (parser.positionalArguments().size() > 1) {
+        err() << "tandem-cli render: unexpected argument '" << parser.positionalArguments().at(1)
+              << "'\n";
+        return ExitUsage;
+    }
+    OptionReader read(parser);
+    RenderDatasetOptions o;
+    o.outDir = parser.value(QStringLiteral("out"));
+    o.count = read.integer(QStringLiteral("count"), o.count, 1, 10000000);
+    o.seed = std::uint32_t(read.number(QStringLiteral("seed"), 1, 0, 4294967295.0));
+    o.leaderFree = read.number(QStringLiteral("leader-free"), 0.0, 0.0, 1.0);
+    o.fps = read.number(QStringLiteral("fps"), 15.0, 1.0, 120.0);
+    o.sequence = parser.isSet(QStringLiteral("sequence"));
+    const QString trajectory = read.choice(QStringLiteral("trajectory"),
+        QStringLiteral("circle"), trajectoryNames());
+    o.backgroundsDir = parser.value(QStringLiteral("backgrounds"));
+    if (!read.ok()) {
+        err() << "tandem-cli render: " << read.error() << "\n";
+        return ExitUsage;
+    }
+    trajectoryFromName(trajectory, &o.trajectory);
+    if (parser.isSet(QStringLiteral("trajectory")) && !o.sequence) {
+        err() << "tandem-cli render: --trajectory goes with --sequence\n";
+        return ExitUsage;
+    }
+
+    const auto start = std::chrono::steady_clock::now();
+    QString error;
+    const bool ok = renderDataset(o, &error, [](int done, int total) {
+        if (done % 100 == 0 || done == total) {
+            err() << "rendered " << done << "/" << total << "\n";
+            err().flush();
+        }
+    });
+    if (!ok) {
+        err() << "tandem-cli render: " << error << "\n";
+        return ExitFailure;
+    }
+    const double seconds
+        = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    err() << QStringLiteral("frames=%1 seconds=%2 fps=%3")
+                 .arg(o.count)
+                 .arg(seconds, 0, 'f', 2)
+                 .arg(o.count / seconds, 0, 'f', 1)
+          << "\n";
+    return ExitOk;
+}
+
+} // namespace tandem::cli

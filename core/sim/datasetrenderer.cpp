@@ -1,0 +1,171 @@
+#include "sim/datasetrenderer.h"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <QDir>
+#include <QFile>
+#include <QSaveFile>
+#include <QTextStream>
+
+#include "annotation/imglabdataset.h"
+#include "detection/viewclass.h"
+#include "sim/simworld.h"
+#include "video/framesource.h"
+
+namespace tandem {
+
+QString truthCsvHeader()
+{
+    return QStringLiteral("file,leader_visible,distance_cm,offset_cm,yaw_deg,view_class,left,top,"
+                          "width,height,visible_pixels,red_visible,green_visible,leader_in_scene");
+}
+
+QString datasetLabel(int viewClass)
+{
+    const auto c = ViewClass(viewClass);
+    return c == ViewClass::Unknown ? QStringLiteral("diagonal") : viewClassName(c);
+}
+
+namespace {
+
+bool loadBackdrops(const QString& dir, std::vector<cv::Mat>* out, QString* error)
+{
+    QString why;
+    auto source = openFrameSource(dir, &why);
+    if (!source) {
+        *error = QStringLiteral("--backgrounds: %1").arg(why);
+        return false;
+    }
+    Frame frame;
+    while (source->read(frame)) {
+        out->push_back(frame.image);
+    }
+    if (!source->errorString().isEmpty()) {
+        *error = QStringLiteral("--backgrounds: %1").arg(source->errorString());
+        return false;
+    }
+    return true;
+}
+
+/** PNG through a temporary name, renamed into place. */
+bool writeImage(const QString& path, const cv::Mat& image, QString* error)
+{
+    const QString temporary = path + QStringLiteral(".part.png");
+    if (!cv::imwrite(QFile::encodeName(temporary).toStdString(), image)) {
+        *error = QStringLiteral("%1: cannot be written").arg(temporary);
+        return false;
+    }
+    QFile::remove(path);
+    if (!QFile::rename(temporary, path)) {
+        *error = QStringLiteral("%1: cannot be renamed to %2").arg(temporary, path);
+        return false;
+    }
+    return true;
+}
+
+QString number(double v)
+{
+    return QString::number(v, 'f', 2);
+}
+
+} // namespace
+
+bool renderDataset(const RenderDatasetOptions& o, QString* error,
+    const std::function<void(int, int)>& progress)
+{
+    const QDir out(o.outDir);
+    if (!out.mkpath(QStringLiteral("images"))) {
+        *error = QStringLiteral("%1: cannot create the folder").arg(out.filePath(QStringLiteral("images")));
+        return false;
+    }
+    SimWorld world(o.seed);
+    if (!o.backgroundsDir.isEmpty()) {
+        std::vector<cv::Mat> backdrops;
+        if (!loadBackdrops(o.backgroundsDir, &backdrops, error)) {
+            return false;
+        }
+        world.setBackdrops(std::move(backdrops));
+    }
+
+    QSaveFile truthFile(out.filePath(QStringLiteral("truth.csv")));
+    if (!truthFile.open(QIODevice::WriteOnly | QIODevice::Text)) {
+        *error = QStringLiteral("%1: cannot be written: %2")
+                     .arg(truthFile.fileName(), truthFile.errorString());
+        return false;
+    }
+    QTextStream truth(&truthFile);
+    truth << truthCsvHeader() << "\n";
+
+    ImglabDataset dataset;
+    dataset.name = QStringLiteral("Tandem simulated Wifibot renders");
+    dataset.comment = QStringLiteral("seed %1, %2 frames, %3")
+                          .arg(o.seed)
+                          .arg(o.count)
+                          .arg(o.sequence ? QStringLiteral("sequence, trajectory ")
+                                      + trajectoryName(o.trajectory)
+                                          : QStringLiteral("random poses"));
+
+    // A sequence: the follower stands still, the leader starts 1.6 m ahead, back to the camera.
+    const PinholeCamera& camera = world.camera();
+    const Pose2D follower{0, 0, 0};
+    const cv::Vec3d eye = camera.centre(follower);
+    DiffDrive leader(WifibotModel{}, Pose2D{eye[0] + 1.6, eye[1], 0.0});
+    const LeaderTrajectory trajectory(o.trajectory, o.seed);
+    const double dt = 1.0 / o.fps;
+
+    for (int i = 0; i < o.count; ++i) {
+        SimFrame frame;
+        if (o.sequence) {
+            const Pose2D pose = leader.pose();
+            frame = world.renderPoses(follower, &pose, i);
+            const auto [l, r] = LeaderTrajectory::wheelSpeeds(trajectory.at(i * dt),
+                leader.model().trackM);
+            leader.step(l, r, dt);
+        } else {
+            frame = world.renderRandom(o.leaderFree);
+        }
+        const QString file = QStringLiteral("images/%1.png").arg(i, 6, 10, QLatin1Char('0'));
+        if (!writeImage(out.filePath(file), frame.image, error)) {
+            return false;
+        }
+        const bool visible = frame.leaderInScene && frame.truth.visible;
+        const cv::Rect& b = frame.truth.box;
+        truth << file << ',' << (visible ? 1 : 0) << ',';
+        if (frame.leaderInScene) {
+            const LeaderGeometry& g = frame.geometry;
+            truth << number(g.distanceCm) << ',' << number(g.offsetCm) << ',' << number(g.yawDeg)
+                  << ',' << datasetLabel(int(g.viewClass)) << ',';
+        } else {
+            truth << ",,,,";
+        }
+        if (visible) {
+            truth << b.x << ',' << b.y << ',' << b.width << ',' << b.height << ',';
+        } else {
+            truth << ",,,,";
+        }
+        truth << frame.truth.visiblePixels << ',' << (frame.truth.redVisible ? 1 : 0) << ','
+              << (frame.truth.greenVisible ? 1 : 0) << ',' << (frame.leaderInScene ? 1 : 0)
+              << "\n";
+
+        ImglabImage image{file, {}};
+        if (visible) {
+            ImglabBox box;
+            box.rect = b;
+            box.label = datasetLabel(int(frame.geometry.viewClass));
+            image.boxes.push_back(box);
+        }
+        dataset.images.push_back(image);
+        if (progress) {
+            progress(i + 1, o.count);
+        }
+    }
+    truth.flush();
+    if (truthFile.error() != QFileDevice::NoError || !truthFile.commit()) {
+        *error = QStringLiteral("%1: write failed: %2")
+                     .arg(truthFile.fileName(), truthFile.errorString());
+        return false;
+    }
+    return dataset.save(out.filePath(QStringLiteral("dataset.xml")), error);
+}
+
+} // namespace tandem

@@ -1,0 +1,45 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+
+#include <QString>
+
+#include "sim/kinematics.h"
+
+namespace tandem {
+
+/**
+ * @brief What `tandem-cli render` writes: random poses, or a sequence of a drive.
+ */
+struct RenderDatasetOptions
+{
+    QString outDir;
+    int count = 100;
+    std::uint32_t seed = 1;
+    double leaderFree = 0.0;        ///< share of random frames without a leader
+    bool sequence = false;          ///< consecutive frames of a drive instead of random poses
+    TrajectoryKind trajectory = TrajectoryKind::Circle;
+    double fps = 15.0;              ///< frame rate of a sequence
+    QString backgroundsDir;         ///< photographs for the walls; empty: none
+};
+
+/** @brief The header of truth.csv; its first ten columns are a stable interface. */
+QString truthCsvHeader();
+
+/** @brief The label a dataset box carries for a view class (`diagonal` for 40-50 degrees). */
+QString datasetLabel(int viewClass);
+
+/**
+ * @brief Renders a data set: PNG frames in `images/`, `dataset.xml` (imglab, one box per visible
+ *        leader labelled with its view class) and `truth.csv`.
+ *
+ * Every file is written to a temporary name first and renamed into place.
+ *
+ * @param progress called after each frame with (done, total); may be empty
+ * @param error set to a message naming the file or folder on failure
+ */
+bool renderDataset(const RenderDatasetOptions& options, QString* error,
+    const std::function<void(int, int)>& progress = {});
+
+} // namespace tandem

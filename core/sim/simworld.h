@@ -1,0 +1,87 @@
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "detection/viewclass.h"
+#include "sim/kinematics.h"
+#include "sim/renderer.h"
+#include "sim/scene.h"
+
+namespace tandem {
+
+/**
+ * @brief Where the leader is relative to the follower's camera.
+ */
+struct LeaderGeometry
+{
+    double distanceCm = 0;  ///< depth of the leader's centre along the camera axis
+    double offsetCm = 0;    ///< sideways, positive to the image's right
+    double yawDeg = 0;      ///< (-180, 180]: 0 its back, +-180 its front, +90 its left side
+    ViewClass viewClass = ViewClass::Unknown;
+};
+
+/** @brief The leader's geometry seen by @p camera on a follower at @p follower. */
+LeaderGeometry leaderGeometry(const PinholeCamera& camera, const Pose2D& follower,
+    const Pose2D& leader);
+
+/**
+ * @brief One rendered camera frame with everything known about it.
+ */
+struct SimFrame
+{
+    cv::Mat image;              ///< 8-bit BGR, sensor effects applied
+    bool leaderInScene = false; ///< false for leader-free frames
+    LeaderTruth truth;          ///< what of the leader is visible (box, batteries)
+    LeaderGeometry geometry;    ///< valid when leaderInScene
+};
+
+/**
+ * @brief The simulated world's camera: renders the leader among clutter in a room, with a
+ *        light, a sensor and optional photographs on the walls, all drawn from one seed.
+ */
+class SimWorld
+{
+public:
+    explicit SimWorld(std::uint32_t seed = 1, PinholeCamera camera = {});
+
+    /** @brief Photographs (8-bit BGR) to paint on the walls of some renders. */
+    void setBackdrops(std::vector<cv::Mat> backdrops);
+
+    /**
+     * @brief A random pose: distance 60-450 cm, any yaw, offsets across the field of view
+     *        (partly outside it at the edges), random room, light, clutter and sensor effects.
+     * @param leaderFree probability that the frame has no leader
+     */
+    SimFrame renderRandom(double leaderFree = 0.0);
+
+    /**
+     * @brief The given poses with the world's fixed room and clutter (for sequences).
+     * @param leader null for no leader
+     * @param frameIndex varies the sensor noise from frame to frame
+     */
+    SimFrame renderPoses(const Pose2D& follower, const Pose2D* leader, int frameIndex);
+
+    const PinholeCamera& camera() const { return m_renderer.camera(); }
+
+private:
+    SceneStyle randomStyle();
+    SensorEffects randomEffects(int frameIndex);
+    Mesh randomClutter(const Pose2D& follower, const Pose2D* leader, int count);
+    SimFrame finish(const cv::Mat& image, const Pose2D& follower, const Pose2D* leader,
+        const SensorEffects& effects);
+
+    std::uint32_t m_seed;
+    std::mt19937 m_rng;
+    SoftwareRenderer m_renderer;
+    std::vector<cv::Mat> m_backdrops;
+    // The fixed world of renderPoses().
+    SceneStyle m_style;
+    Mesh m_clutter;
+    bool m_fixedReady = false;
+};
+
+} // namespace tandem

@@ -1,0 +1,224 @@
+#include <QDir>
+#include <QFile>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "annotation/imglabdataset.h"
+#include "sim/datasetrenderer.h"
+
+using namespace tandem;
+
+namespace {
+
+struct Run
+{
+    int exitCode = -1;
+    QProcess::ExitStatus status = QProcess::CrashExit;
+    QString err;
+};
+
+Run cli(const QStringList& args)
+{
+    QProcess p;
+    p.start(QStringLiteral(TANDEM_CLI), args);
+    Run r;
+    if (p.waitForFinished(300000)) {
+        r.exitCode = p.exitCode();
+        r.status = p.exitStatus();
+    }
+    r.err = QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+
+QStringList lines(const QString& path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly | QIODevice::Text)) {
+        return {};
+    }
+    return QString::fromUtf8(f.readAll()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+}
+
+QByteArray bytes(const QString& path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+} // namespace
+
+class TestRenderCli : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void randomPoses()
+    {
+        QTemporaryDir dir;
+        const QString out = dir.filePath(QStringLiteral("set"));
+        const Run r = cli({QStringLiteral("render"), QStringLiteral("--out"), out,
+            QStringLiteral("--count"), QStringLiteral("24"), QStringLiteral("--seed"),
+            QStringLiteral("5"), QStringLiteral("--leader-free"), QStringLiteral("0.3")});
+        QCOMPARE(r.status, QProcess::NormalExit);
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY(r.err.contains(QStringLiteral("frames=24")));
+
+        const QStringList truth = lines(QDir(out).filePath(QStringLiteral("truth.csv")));
+        QCOMPARE(truth.size(), 25);
+        QVERIFY(truth[0].startsWith(QStringLiteral(
+            "file,leader_visible,distance_cm,offset_cm,yaw_deg,view_class,left,top,width,height")));
+        QString error;
+        const auto dataset
+            = ImglabDataset::load(QDir(out).filePath(QStringLiteral("dataset.xml")), &error);
+        QVERIFY2(dataset, qPrintable(error));
+        QCOMPARE(int(dataset->images.size()), 24);
+        int boxes = 0;
+        for (int i = 0; i < 24; ++i) {
+            const QStringList cols = truth[i + 1].split(QLatin1Char(','));
+            const ImglabImage& image = dataset->images[size_t(i)];
+            QCOMPARE(image.file, cols[0]);
+            QVERIFY(QFile::exists(QDir(out).filePath(cols[0])));
+            if (cols[1] == QLatin1String("1")) {
+                QCOMPARE(int(image.boxes.size()), 1);
+                const cv::Rect b = image.boxes[0].rect;
+                QCOMPARE(b, cv::Rect(cols[6].toInt(), cols[7].toInt(), cols[8].toInt(),
+                                cols[9].toInt()));
+                QCOMPARE(image.boxes[0].label, cols[5]);
+                ++boxes;
+            } else {
+                QVERIFY(image.boxes.empty());
+            }
+        }
+        QVERIFY(boxes >= 6);
+        // Nothing half-written is left behind.
+        QVERIFY(QDir(QDir(out).filePath(QStringLiteral("images")))
+                    .entryList({QStringLiteral("*.part*")}, QDir::Files)
+                    .isEmpty());
+    }
+
+    void sameSeedSameFiles()
+    {
+        QTemporaryDir dir;
+        for (const char* name : {"a", "b"}) {
+            QVERIFY(cli({QStringLiteral("render"), QStringLiteral("--out"),
+                        dir.filePath(QString::fromLatin1(name)), QStringLiteral("--count"),
+                        QStringLiteral("3"), QStringLiteral("--seed"), QStringLiteral("9")})
+                        .exitCode
+                == 0);
+        }
+        for (const char* f : {"truth.csv", "dataset.xml", "images/000002.png"}) {
+            const QString file = QString::fromLatin1(f);
+            QCOMPARE(bytes(dir.filePath(QStringLiteral("a/") + file)),
+                bytes(dir.filePath(QStringLiteral("b/") + file)));
+        }
+    }
+
+    void sequenceOfADrive()
+    {
+        QTemporaryDir dir;
+        const Run r = cli({QStringLiteral("render"), QStringLiteral("--out"), dir.path(),
+            QStringLiteral("--count"), QStringLiteral("30"), QStringLiteral("--seed"),
+            QStringLiteral("2"), QStringLiteral("--sequence"), QStringLiteral("--trajectory"),
+            QStringLiteral("line")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QStringList truth = lines(dir.filePath(QStringLiteral("truth.csv")));
+        QCOMPARE(truth.size(), 31);
+        // Driving straight away from a still follower at 0.2 m/s and 15 fps: the distance
+        // grows by 1.33 cm a frame and the leader stays visible, back to the camera.
+        const double d0 = truth[1].split(QLatin1Char(','))[2].toDouble();
+        const double d29 = truth[30].split(QLatin1Char(','))[2].toDouble();
+        QVERIFY(std::fabs(d0 - 160.0) < 0.01);
+        QVERIFY(std::fabs(d29 - (160.0 + 29 * 20.0 / 15.0)) < 0.5);
+        for (int i = 1; i <= 30; ++i) {
+            const QStringList cols = truth[i].split(QLatin1Char(','));
+            QCOMPARE(cols[1], QStringLiteral("1"));
+            QCOMPARE(cols[5], QStringLiteral("fb_extreme"));
+        }
+    }
+
+    void badOptions_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("mention");
+        const QString r = QStringLiteral("render");
+        const QString o = QStringLiteral("--out");
+        const QString c = QStringLiteral("--count");
+        const QString s = QStringLiteral("--seed");
+        const QString dir = QDir::tempPath() + QStringLiteral("/tandem-render-bad");
+        QTest::newRow("no out") << QStringList{r, c, QStringLiteral("3"), s, QStringLiteral("1")}
+                                << QStringLiteral("--out");
+        QTest::newRow("zero count")
+            << QStringList{r, o, dir, c, QStringLiteral("0"), s, QStringLiteral("1")}
+            << QStringLiteral("--count");
+        QTest::newRow("bad fraction")
+            << QStringList{r, o, dir, c, QStringLiteral("2"), s, QStringLiteral("1"),
+                   QStringLiteral("--leader-free"), QStringLiteral("1.5")}
+            << QStringLiteral("--leader-free");
+        QTest::newRow("bad trajectory")
+            << QStringList{r, o, dir, c, QStringLiteral("2"), s, QStringLiteral("1"),
+                   QStringLiteral("--sequence"), QStringLiteral("--trajectory"),
+                   QStringLiteral("spiral")}
+            << QStringLiteral("spiral");
+        QTest::newRow("trajectory without sequence")
+            << QStringList{r, o, dir, c, QStringLiteral("2"), s, QStringLiteral("1"),
+                   QStringLiteral("--trajectory"), QStringLiteral("line")}
+            << QStringLiteral("--sequence");
+        QTest::newRow("missing backgrounds")
+            << QStringList{r, o, dir, c, QStringLiteral("2"), s, QStringLiteral("1"),
+                   QStringLiteral("--backgrounds"), QStringLiteral("/nonexistent/photos")}
+            << QStringLiteral("/nonexistent/photos");
+        QTest::newRow("unwritable out")
+            << QStringList{r, o, QStringLiteral("/proc/tandem"), c, QStringLiteral("2"), s,
+                   QStringLiteral("1")}
+            << QStringLiteral("/proc/tandem");
+    }
+    void badOptions()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(QString, mention);
+        const Run r = cli(args);
+        QCOMPARE(r.status, QProcess::NormalExit);
+        QVERIFY(r.exitCode != 0);
+        QVERIFY2(r.err.contains(mention), qPrintable(r.err));
+    }
+
+    void imglabRoundTripAndErrors()
+    {
+        QTemporaryDir dir;
+        ImglabDataset d;
+        d.name = QStringLiteral("n & <m>");
+        ImglabBox box;
+        box.rect = cv::Rect(3, 4, 50, 22);
+        box.label = QStringLiteral("side");
+        box.ignore = true;
+        box.parts.push_back({QStringLiteral("hub"), {10, 12}});
+        d.images.push_back({QStringLiteral("images/a b.png"), {box}});
+        d.images.push_back({QStringLiteral("images/empty.png"), {}});
+        QString error;
+        const QString path = dir.filePath(QStringLiteral("d.xml"));
+        QVERIFY2(d.save(path, &error), qPrintable(error));
+        const auto back = ImglabDataset::load(path, &error);
+        QVERIFY2(back, qPrintable(error));
+        QCOMPARE(back->name, d.name);
+        QCOMPARE(int(back->images.size()), 2);
+        QCOMPARE(back->images[0].file, QStringLiteral("images/a b.png"));
+        QCOMPARE(back->images[0].boxes[0].rect, box.rect);
+        QCOMPARE(back->images[0].boxes[0].label, QStringLiteral("side"));
+        QVERIFY(back->images[0].boxes[0].ignore);
+        QCOMPARE(back->images[0].boxes[0].parts[0].position, cv::Point(10, 12));
+        QCOMPARE(ImglabDataset::resolve(path, QStringLiteral("images/x.png")),
+            dir.filePath(QStringLiteral("images/x.png")));
+
+        QFile bad(dir.filePath(QStringLiteral("bad.xml")));
+        QVERIFY(bad.open(QIODevice::WriteOnly));
+        bad.write("<dataset>\n<images>\n<image file='a.png'>\n<box top='x' left='1' width='2' "
+                  "height='3'/>\n</image></images></dataset>\n");
+        bad.close();
+        QVERIFY(!ImglabDataset::load(bad.fileName(), &error));
+        QVERIFY2(error.contains(bad.fileName() + QStringLiteral(":4:")), qPrintable(error));
+    }
+};
+
+QTEST_APPLESS_MAIN(TestRenderCli)
+#include "testrendercli.moc"
