@@ -19,6 +19,8 @@ add_library(tandem_core STATIC
     detection/searchoptions.h
     detection/viewclass.cpp
     detection/viewclass.h
+    robot/wifibotprotocol.cpp
+    robot/wifibotprotocol.h
     sim/datasetrenderer.cpp
     sim/datasetrenderer.h
     sim/kinematics.cpp
