@@ -39,6 +39,8 @@ add_executable(tandem-cli
     cli/main.cpp
     cli/rendercommand.cpp
     cli/rendercommand.h
+    cli/simservecommand.cpp
+    cli/simservecommand.h
 )
 target_compile_definitions(tandem-cli PRIVATE ${TANDEM_PATH_DEFINITIONS})
 target_link_libraries(tandem-cli PRIVATE tandem_core)

@@ -25,13 +25,21 @@ add_library(tandem_core STATIC
     sim/datasetrenderer.h
     sim/kinematics.cpp
     sim/kinematics.h
+    sim/mjpegserver.cpp
+    sim/mjpegserver.h
     sim/renderer.cpp
     sim/renderer.h
     sim/scene.cpp
     sim/scene.h
+    sim/simcamerastreamer.cpp
+    sim/simcamerastreamer.h
+    sim/simrobots.cpp
+    sim/simrobots.h
     sim/simworld.cpp
     sim/simworld.h
     sim/wifibotmodel.h
+    sim/wifibotsimserver.cpp
+    sim/wifibotsimserver.h
     video/framesource.cpp
     video/framesource.h
     video/imagefoldersource.cpp

@@ -6,16 +6,19 @@
 #include "cliutil.h"
 #include "detectcommand.h"
 #include "rendercommand.h"
+#include "simservecommand.h"
 
 namespace {
 
-const char* const overview = "Usage: tandem-cli COMMAND [OPTIONS]\n"
-                             "\n"
-                             "Commands:\n"
-                             "  detect   run cascades over an image, folder, video or stream\n"
-                             "  render   write a data set of simulated Wifibot renders\n"
-                             "\n"
-                             "'tandem-cli COMMAND --help' describes a command.\n";
+const char* const overview
+    = "Usage: tandem-cli COMMAND [OPTIONS]\n"
+      "\n"
+      "Commands:\n"
+      "  detect   run cascades over an image, folder, video or stream\n"
+      "  render   write a data set of simulated Wifibot renders\n"
+      "  sim-serve  the simulated follower: Wifibot TCP protocol and MJPEG camera\n"
+      "\n"
+      "'tandem-cli COMMAND --help' describes a command.\n";
 
 } // namespace
 
@@ -43,6 +46,9 @@ int main(int argc, char* argv[])
     }
     if (command == QLatin1String("render")) {
         return runRender(args);
+    }
+    if (command == QLatin1String("sim-serve")) {
+        return runSimServe(args);
     }
     err() << "tandem-cli: unknown command '" << command << "'\n\n" << overview;
     return ExitUsage;

@@ -2,7 +2,10 @@
 
 #include <chrono>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include <QCommandLineParser>
+#include <QFile>
 
 #include "cliutil.h"
 #include "sim/datasetrenderer.h"
@@ -13,7 +16,8 @@ namespace {
 
 const char* const usage
     = "Usage: tandem-cli render --out DIR --count N --seed S [--leader-free FRACTION]\n"
-      "                         [--sequence --trajectory T] [--backgrounds DIR] [--fps F]\n";
+      "                         [--sequence --trajectory T] [--backgrounds DIR] [--fps F]\n"
+      "       tandem-cli render --contact-sheet FILE [--seed S]\n";
 
 } // namespace
 
@@ -30,7 +34,8 @@ int runRender(const QStringList& arguments)
             QStringLiteral("Share (0-1) of random frames without a leader (default 0)."),
             QStringLiteral("FRACTION")},
         {QStringLiteral("sequence"),
-            QStringLiteral("Consecutive frames of a drive: follower still, leader on --trajectory.")},
+            QStringLiteral(
+                "Consecutive frames of a drive: follower still, leader on --trajectory.")},
         {QStringLiteral("trajectory"),
             QStringLiteral("circle (default), line, figure8, stopgo or random."),
             QStringLiteral("T")},
@@ -38,6 +43,9 @@ int runRender(const QStringList& arguments)
             QStringLiteral("F")},
         {QStringLiteral("backgrounds"),
             QStringLiteral("Folder of photographs to paint on the walls."), QStringLiteral("DIR")},
+        {QStringLiteral("contact-sheet"),
+            QStringLiteral("Only write a grid of renders (yaws x distances) to FILE (PNG)."),
+            QStringLiteral("FILE")},
         {QStringLiteral("help"), QStringLiteral("Show this help.")},
     });
     if (!parser.parse(arguments)) {
@@ -46,6 +54,20 @@ int runRender(const QStringList& arguments)
     }
     if (parser.isSet(QStringLiteral("help"))) {
         out() << usage << "\n" << parser.helpText().section(QLatin1Char('\n'), 2);
+        return ExitOk;
+    }
+    if (parser.isSet(QStringLiteral("contact-sheet"))) {
+        const QString file = parser.value(QStringLiteral("contact-sheet"));
+        OptionReader read(parser);
+        const auto seed = std::uint32_t(read.number(QStringLiteral("seed"), 1, 0, 4294967295.0));
+        if (!read.ok()) {
+            err() << "tandem-cli render: " << read.error() << "\n";
+            return ExitUsage;
+        }
+        if (!cv::imwrite(QFile::encodeName(file).toStdString(), renderContactSheet(seed))) {
+            err() << "tandem-cli render: " << file << ": cannot be written\n";
+            return ExitFailure;
+        }
         return ExitOk;
     }
     for (const char* required : {"out", "count", "seed"}) {
@@ -67,8 +89,8 @@ int runRender(const QStringList& arguments)
     o.leaderFree = read.number(QStringLiteral("leader-free"), 0.0, 0.0, 1.0);
     o.fps = read.number(QStringLiteral("fps"), 15.0, 1.0, 120.0);
     o.sequence = parser.isSet(QStringLiteral("sequence"));
-    const QString trajectory = read.choice(QStringLiteral("trajectory"),
-        QStringLiteral("circle"), trajectoryNames());
+    const QString trajectory
+        = read.choice(QStringLiteral("trajectory"), QStringLiteral("circle"), trajectoryNames());
     o.backgroundsDir = parser.value(QStringLiteral("backgrounds"));
     if (!read.ok()) {
         err() << "tandem-cli render: " << read.error() << "\n";

@@ -83,7 +83,7 @@ private:
  */
 struct Reply
 {
-    std::int16_t leftSpeed = 0;  ///< ticks per 50 ms, signed
+    std::int16_t leftSpeed = 0; ///< ticks per 50 ms, signed
     std::int16_t rightSpeed = 0;
     std::uint8_t batteryDeciVolts = 0;
     std::uint8_t irFrontLeft = 0;

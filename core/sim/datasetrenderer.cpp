@@ -1,6 +1,10 @@
 #include "sim/datasetrenderer.h"
 
+#include <cmath>
+#include <numbers>
+
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <QDir>
 #include <QFile>
@@ -70,12 +74,50 @@ QString number(double v)
 
 } // namespace
 
-bool renderDataset(const RenderDatasetOptions& o, QString* error,
-    const std::function<void(int, int)>& progress)
+cv::Mat renderContactSheet(std::uint32_t seed)
+{
+    SoftwareRenderer renderer;
+    SceneStyle style;
+    style.textureSeed = seed;
+    style.roomHalfSizeM = 6.0;
+    style.lightAzimuth = 2.3;
+    style.lightElevation = 0.8;
+    const Pose2D follower{0, 0, 0};
+    const cv::Vec3d eye = renderer.camera().centre(follower);
+    std::vector<cv::Mat> rows;
+    for (double distance : {1.0, 1.6, 3.0}) {
+        std::vector<cv::Mat> tiles;
+        for (double yaw : {0.0, 45.0, 90.0, 135.0, 180.0}) {
+            const Pose2D leader{eye[0] + distance, eye[1], yaw * std::numbers::pi / 180.0};
+            cv::Mat image = renderer.render(follower, wifibotMesh(leader).triangles(), style);
+            const LeaderTruth truth = renderer.leaderTruth();
+            const LeaderGeometry g = leaderGeometry(renderer.camera(), follower, leader);
+            cv::rectangle(image, truth.box, cv::Scalar(0, 230, 255), 1);
+            const std::string label = cv::format("%.0f cm, yaw %.0f, %s, w %d px", g.distanceCm,
+                g.yawDeg, datasetLabel(int(g.viewClass)).toStdString().c_str(), truth.box.width);
+            cv::rectangle(
+                image, cv::Rect(0, 0, image.cols, 34), cv::Scalar(30, 30, 30), cv::FILLED);
+            cv::putText(image, label, cv::Point(10, 24), cv::FONT_HERSHEY_SIMPLEX, 0.7,
+                cv::Scalar(255, 255, 255), 2, cv::LINE_AA);
+            cv::resize(image, image, cv::Size(320, 240), 0, 0, cv::INTER_AREA);
+            tiles.push_back(image);
+        }
+        cv::Mat row;
+        cv::hconcat(tiles, row);
+        rows.push_back(row);
+    }
+    cv::Mat sheet;
+    cv::vconcat(rows, sheet);
+    return sheet;
+}
+
+bool renderDataset(
+    const RenderDatasetOptions& o, QString* error, const std::function<void(int, int)>& progress)
 {
     const QDir out(o.outDir);
     if (!out.mkpath(QStringLiteral("images"))) {
-        *error = QStringLiteral("%1: cannot create the folder").arg(out.filePath(QStringLiteral("images")));
+        *error = QStringLiteral("%1: cannot create the folder")
+                     .arg(out.filePath(QStringLiteral("images")));
         return false;
     }
     SimWorld world(o.seed);
@@ -118,8 +160,8 @@ bool renderDataset(const RenderDatasetOptions& o, QString* error,
         if (o.sequence) {
             const Pose2D pose = leader.pose();
             frame = world.renderPoses(follower, &pose, i);
-            const auto [l, r] = LeaderTrajectory::wheelSpeeds(trajectory.at(i * dt),
-                leader.model().trackM);
+            const auto [l, r]
+                = LeaderTrajectory::wheelSpeeds(trajectory.at(i * dt), leader.model().trackM);
             leader.step(l, r, dt);
         } else {
             frame = world.renderRandom(o.leaderFree);
@@ -144,8 +186,7 @@ bool renderDataset(const RenderDatasetOptions& o, QString* error,
             truth << ",,,,";
         }
         truth << frame.truth.visiblePixels << ',' << (frame.truth.redVisible ? 1 : 0) << ','
-              << (frame.truth.greenVisible ? 1 : 0) << ',' << (frame.leaderInScene ? 1 : 0)
-              << "\n";
+              << (frame.truth.greenVisible ? 1 : 0) << ',' << (frame.leaderInScene ? 1 : 0) << "\n";
 
         ImglabImage image{file, {}};
         if (visible) {

@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <functional>
 
+#include <opencv2/core/mat.hpp>
+
 #include <QString>
 
 #include "sim/kinematics.h"
@@ -17,12 +19,18 @@ struct RenderDatasetOptions
     QString outDir;
     int count = 100;
     std::uint32_t seed = 1;
-    double leaderFree = 0.0;        ///< share of random frames without a leader
-    bool sequence = false;          ///< consecutive frames of a drive instead of random poses
+    double leaderFree = 0.0; ///< share of random frames without a leader
+    bool sequence = false;   ///< consecutive frames of a drive instead of random poses
     TrajectoryKind trajectory = TrajectoryKind::Circle;
-    double fps = 15.0;              ///< frame rate of a sequence
-    QString backgroundsDir;         ///< photographs for the walls; empty: none
+    double fps = 15.0;      ///< frame rate of a sequence
+    QString backgroundsDir; ///< photographs for the walls; empty: none
 };
+
+/**
+ * @brief A labelled grid of renders: the leader at yaws 0, 45, 90, 135, 180 degrees (columns)
+ *        and 100, 160, 300 cm (rows), in one room with light and shadows, each tile 320x240.
+ */
+cv::Mat renderContactSheet(std::uint32_t seed);
 
 /** @brief The header of truth.csv; its first ten columns are a stable interface. */
 QString truthCsvHeader();

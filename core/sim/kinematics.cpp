@@ -9,8 +9,7 @@ namespace tandem {
 DiffDrive::DiffDrive(WifibotModel model, Pose2D start)
     : m_model(model)
     , m_pose(start)
-{
-}
+{ }
 
 void DiffDrive::setEncoderNoise(double ticksPerStep, std::uint32_t seed)
 {
@@ -82,8 +81,7 @@ bool trajectoryFromName(const QString& name, TrajectoryKind* kind)
 LeaderTrajectory::LeaderTrajectory(TrajectoryKind kind, std::uint32_t seed)
     : m_kind(kind)
     , m_seed(seed)
-{
-}
+{ }
 
 LeaderTrajectory::Command LeaderTrajectory::at(double tS) const
 {

@@ -64,11 +64,11 @@ private:
 /** @brief The leader's programmed drives. */
 enum class TrajectoryKind
 {
-    Circle,   ///< a small circle (the paper's experiment): 0.5 m radius at 0.2 m/s
-    Line,     ///< straight ahead at 0.2 m/s
-    Figure8,  ///< two 0.6 m circles, one each way, at 0.2 m/s
-    StopGo,   ///< 4 s at 0.25 m/s, 2 s standing, again and again
-    Random    ///< speed and turn rate drawn anew every 1-3 s (seeded)
+    Circle,  ///< a small circle (the paper's experiment): 0.5 m radius at 0.2 m/s
+    Line,    ///< straight ahead at 0.2 m/s
+    Figure8, ///< two 0.6 m circles, one each way, at 0.2 m/s
+    StopGo,  ///< 4 s at 0.25 m/s, 2 s standing, again and again
+    Random   ///< speed and turn rate drawn anew every 1-3 s (seeded)
 };
 
 /** @brief `circle`, `line`, `figure8`, `stopgo`, `random`. */

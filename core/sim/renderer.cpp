@@ -16,8 +16,8 @@ constexpr double kNearM = 0.05;
 /** A hash of integer coordinates to [0, 1): the texture's randomness, the same on every run. */
 double hash01(std::int64_t x, std::int64_t y, std::uint32_t seed)
 {
-    std::uint64_t h = std::uint64_t(x) * 0x9E3779B97F4A7C15ull ^ std::uint64_t(y) * 0xC2B2AE3D27D4EB4Full
-        ^ (std::uint64_t(seed) << 32 | seed);
+    std::uint64_t h = std::uint64_t(x) * 0x9E3779B97F4A7C15ull
+        ^ std::uint64_t(y) * 0xC2B2AE3D27D4EB4Full ^ (std::uint64_t(seed) << 32 | seed);
     h ^= h >> 31;
     h *= 0xBF58476D1CE4E5B9ull;
     h ^= h >> 29;
@@ -93,8 +93,7 @@ cv::Vec3d PinholeCamera::toCamera(const Pose2D& f, const cv::Vec3d& world) const
 
 SoftwareRenderer::SoftwareRenderer(PinholeCamera camera)
     : m_camera(camera)
-{
-}
+{ }
 
 void SoftwareRenderer::renderRoom(const Pose2D& follower, const SceneStyle& style)
 {
@@ -149,10 +148,12 @@ void SoftwareRenderer::renderRoom(const Pose2D& follower, const SceneStyle& styl
                 const double tv = p[1] / style.floorTileM;
                 const double fu = tu - std::floor(tu);
                 const double fv = tv - std::floor(tv);
-                const double tint
-                    = 0.85 + 0.3 * hash01(std::int64_t(std::floor(tu)), std::int64_t(std::floor(tv)),
-                                      style.textureSeed);
-                const double grain = 0.9 + 0.2 * valueNoise(p[0] * 12, p[1] * 12, style.textureSeed + 7);
+                const double tint = 0.85
+                    + 0.3
+                        * hash01(std::int64_t(std::floor(tu)), std::int64_t(std::floor(tv)),
+                            style.textureSeed);
+                const double grain
+                    = 0.9 + 0.2 * valueNoise(p[0] * 12, p[1] * 12, style.textureSeed + 7);
                 const bool grout = fu < 0.025 || fv < 0.025;
                 base = style.floorBgr * float(tint * grain * (grout ? 0.55 : 1.0));
                 lit = floorLight;
@@ -168,18 +169,21 @@ void SoftwareRenderer::renderRoom(const Pose2D& follower, const SceneStyle& styl
                 if (!style.backdrops.empty()) {
                     // 4 m wide panels, each a photograph picked by its position.
                     const double panel = std::floor(along / 4.0);
-                    const size_t which = size_t(hash01(std::int64_t(panel), surface, style.textureSeed)
-                                             * double(style.backdrops.size()))
+                    const size_t which
+                        = size_t(hash01(std::int64_t(panel), surface, style.textureSeed)
+                              * double(style.backdrops.size()))
                         % style.backdrops.size();
                     const cv::Mat& photo = style.backdrops[which];
                     const double s = (along / 4.0 - panel);
                     const int px = std::clamp(int(s * photo.cols), 0, photo.cols - 1);
-                    const int py = std::clamp(int((1.0 - p[2] / H) * photo.rows), 0, photo.rows - 1);
+                    const int py
+                        = std::clamp(int((1.0 - p[2] / H) * photo.rows), 0, photo.rows - 1);
                     const cv::Vec3b pix = photo.at<cv::Vec3b>(py, px);
                     base = cv::Vec3f(pix[0], pix[1], pix[2]);
                     lit = 0.6 + 0.4 * lit;
                 } else {
-                    const double plaster = 0.85 + 0.2 * valueNoise(along * 3, p[2] * 3, style.textureSeed + 3);
+                    const double plaster
+                        = 0.85 + 0.2 * valueNoise(along * 3, p[2] * 3, style.textureSeed + 3);
                     const bool skirting = p[2] < 0.1;
                     base = (skirting ? cv::Vec3f(60, 60, 70) : style.wallBgr) * float(plaster);
                 }
@@ -192,8 +196,8 @@ void SoftwareRenderer::renderRoom(const Pose2D& follower, const SceneStyle& styl
     }
 }
 
-void SoftwareRenderer::renderShadows(const Pose2D& follower, const std::vector<Triangle>& objects,
-    const SceneStyle& style)
+void SoftwareRenderer::renderShadows(
+    const Pose2D& follower, const std::vector<Triangle>& objects, const SceneStyle& style)
 {
     const cv::Vec3d light = lightDirection(style);
     if (light[2] < 0.05 || style.shadowStrength <= 0) {
@@ -251,7 +255,8 @@ void SoftwareRenderer::rasterise(const Pose2D& follower, const Triangle& t, cons
     const double cy = m_camera.size.height / 2.0;
     std::vector<ScreenVertex> s;
     for (const cv::Vec3d& q : poly) {
-        s.push_back({m_camera.focalPx * q[0] / q[2] + cx, m_camera.focalPx * q[1] / q[2] + cy, q[2]});
+        s.push_back(
+            {m_camera.focalPx * q[0] / q[2] + cx, m_camera.focalPx * q[1] / q[2] + cy, q[2]});
     }
     const auto id = uchar(t.id);
     for (size_t k = 1; k + 1 < s.size(); ++k) {
@@ -265,7 +270,8 @@ void SoftwareRenderer::rasterise(const Pose2D& follower, const Triangle& t, cons
         const int u0 = std::max(0, int(std::floor(std::min({a.u, b.u, c.u}))));
         const int u1 = std::min(m_camera.size.width - 1, int(std::ceil(std::max({a.u, b.u, c.u}))));
         const int v0 = std::max(0, int(std::floor(std::min({a.v, b.v, c.v}))));
-        const int v1 = std::min(m_camera.size.height - 1, int(std::ceil(std::max({a.v, b.v, c.v}))));
+        const int v1
+            = std::min(m_camera.size.height - 1, int(std::ceil(std::max({a.v, b.v, c.v}))));
         const double inv = 1.0 / area;
         for (int v = v0; v <= v1; ++v) {
             auto* colour = m_colour.ptr<cv::Vec3f>(v);
@@ -292,8 +298,8 @@ void SoftwareRenderer::rasterise(const Pose2D& follower, const Triangle& t, cons
     }
 }
 
-cv::Mat SoftwareRenderer::render(const Pose2D& follower, const std::vector<Triangle>& objects,
-    const SceneStyle& style)
+cv::Mat SoftwareRenderer::render(
+    const Pose2D& follower, const std::vector<Triangle>& objects, const SceneStyle& style)
 {
     m_colour.create(m_camera.size, CV_32FC3);
     m_depth.create(m_camera.size, CV_32F);
@@ -368,7 +374,8 @@ LeaderTruth SoftwareRenderer::leaderTruth(int minPixels, int minBatteryPixels) c
 void SoftwareRenderer::applyEffects(cv::Mat& image, const SensorEffects& e)
 {
     if (e.exposure != 1.0 || e.contrast != 1.0) {
-        image.convertTo(image, -1, e.exposure * e.contrast, e.exposure * 128.0 * (1.0 - e.contrast));
+        image.convertTo(
+            image, -1, e.exposure * e.contrast, e.exposure * 128.0 * (1.0 - e.contrast));
     }
     if (e.defocusSigma > 0.05) {
         cv::GaussianBlur(image, image, cv::Size(0, 0), e.defocusSigma);
@@ -389,7 +396,8 @@ void SoftwareRenderer::applyEffects(cv::Mat& image, const SensorEffects& e)
     }
     if (e.jpegQuality > 0) {
         std::vector<uchar> bytes;
-        cv::imencode(".jpg", image, bytes, {cv::IMWRITE_JPEG_QUALITY, std::clamp(e.jpegQuality, 1, 100)});
+        cv::imencode(
+            ".jpg", image, bytes, {cv::IMWRITE_JPEG_QUALITY, std::clamp(e.jpegQuality, 1, 100)});
         image = cv::imdecode(bytes, cv::IMREAD_COLOR);
     }
 }

@@ -34,7 +34,7 @@ struct PinholeCamera
  */
 struct SceneStyle
 {
-    double roomHalfSizeM = 20.0;  ///< the hall: walls at +-this in x and y
+    double roomHalfSizeM = 20.0; ///< the hall: walls at +-this in x and y
     double wallHeightM = 3.0;
     std::uint32_t textureSeed = 1;
     cv::Vec3f floorBgr{120, 135, 150};
@@ -53,11 +53,11 @@ struct SceneStyle
 /** @brief Sensor effects applied after rendering; all zero is a clean image. */
 struct SensorEffects
 {
-    double noiseSigma = 0.0;      ///< Gaussian pixel noise, grey levels
-    double motionBlurPx = 0.0;    ///< length of a horizontal blur, pixels
-    double defocusSigma = 0.0;    ///< Gaussian blur
-    int jpegQuality = 0;          ///< 1-100: re-encode as JPEG at that quality; 0: no
-    double exposure = 1.0;        ///< brightness gain
+    double noiseSigma = 0.0;   ///< Gaussian pixel noise, grey levels
+    double motionBlurPx = 0.0; ///< length of a horizontal blur, pixels
+    double defocusSigma = 0.0; ///< Gaussian blur
+    int jpegQuality = 0;       ///< 1-100: re-encode as JPEG at that quality; 0: no
+    double exposure = 1.0;     ///< brightness gain
     double contrast = 1.0;
     std::uint32_t seed = 1;
 };
@@ -68,13 +68,13 @@ struct SensorEffects
 struct LeaderTruth
 {
     bool visible = false;
-    cv::Rect box;              ///< tight around the leader's visible pixels
+    cv::Rect box; ///< tight around the leader's visible pixels
     int visiblePixels = 0;
-    bool redVisible = false;   ///< enough red-battery pixels seen
+    bool redVisible = false; ///< enough red-battery pixels seen
     bool greenVisible = false;
     int redPixels = 0;
     int greenPixels = 0;
-    int redCentroidX = -1;     ///< image column of the red battery's pixels, -1 when unseen
+    int redCentroidX = -1; ///< image column of the red battery's pixels, -1 when unseen
     int greenCentroidX = -1;
 };
 
@@ -93,8 +93,8 @@ public:
      * @brief Renders @p objects seen from a follower at @p follower.
      * @return 8-bit BGR image of the camera's size
      */
-    cv::Mat render(const Pose2D& follower, const std::vector<Triangle>& objects,
-        const SceneStyle& style);
+    cv::Mat render(
+        const Pose2D& follower, const std::vector<Triangle>& objects, const SceneStyle& style);
 
     /** @brief The surface id of every pixel of the last render (CV_8U, SurfaceId values). */
     const cv::Mat& idBuffer() const { return m_ids; }
@@ -108,8 +108,8 @@ public:
 
 private:
     void renderRoom(const Pose2D& follower, const SceneStyle& style);
-    void renderShadows(const Pose2D& follower, const std::vector<Triangle>& objects,
-        const SceneStyle& style);
+    void renderShadows(
+        const Pose2D& follower, const std::vector<Triangle>& objects, const SceneStyle& style);
     void rasterise(const Pose2D& follower, const Triangle& t, const cv::Vec3f& shaded);
 
     PinholeCamera m_camera;

@@ -17,8 +17,8 @@ cv::Vec3d toWorld(const Pose2D& pose, const cv::Vec3d& p)
 
 } // namespace
 
-void Mesh::addQuad(const cv::Vec3d& a, const cv::Vec3d& b, const cv::Vec3d& c,
-    const cv::Vec3d& d, const cv::Vec3f& colour, SurfaceId id)
+void Mesh::addQuad(const cv::Vec3d& a, const cv::Vec3d& b, const cv::Vec3d& c, const cv::Vec3d& d,
+    const cv::Vec3f& colour, SurfaceId id)
 {
     m_triangles.push_back({{a, b, c}, colour, id});
     m_triangles.push_back({{a, c, d}, colour, id});
@@ -55,8 +55,9 @@ void Mesh::addWheel(const Pose2D& pose, const cv::Vec3d& centre, double radius, 
         const double a0 = 2.0 * std::numbers::pi * i / segments;
         const double a1 = 2.0 * std::numbers::pi * (i + 1) / segments;
         auto at = [&](double a, double dy) {
-            return toWorld(pose, {centre[0] + radius * std::cos(a), centre[1] + dy,
-                                     centre[2] + radius * std::sin(a)});
+            return toWorld(pose,
+                {centre[0] + radius * std::cos(a), centre[1] + dy,
+                    centre[2] + radius * std::sin(a)});
         };
         addQuad(at(a0, -half), at(a1, -half), at(a1, half), at(a0, half), colour, id);
         const cv::Vec3d c0 = toWorld(pose, {centre[0], centre[1] - half, centre[2]});
@@ -101,8 +102,8 @@ Mesh wifibotMesh(const Pose2D& pose, const WifibotModel& m, const WifibotColours
 {
     Mesh mesh;
     const double bodyZ = m.chassisBottomM + 0.5 * m.chassisHeightM;
-    mesh.addBox(pose, {0, 0, bodyZ}, {m.chassisLengthM, m.chassisWidthM, m.chassisHeightM},
-        c.body, SurfaceId::LeaderBody);
+    mesh.addBox(pose, {0, 0, bodyZ}, {m.chassisLengthM, m.chassisWidthM, m.chassisHeightM}, c.body,
+        SurfaceId::LeaderBody);
     // A darker bumper plate front and back, so that the two ends are not plain walls.
     for (int end : {-1, 1}) {
         mesh.addBox(pose, {end * (0.5 * m.chassisLengthM + 0.006), 0, bodyZ - 0.02},
@@ -110,8 +111,8 @@ Mesh wifibotMesh(const Pose2D& pose, const WifibotModel& m, const WifibotColours
     }
     const double top = m.chassisBottomM + m.chassisHeightM;
     // Batteries: red on the right (-y), green on the left (+y).
-    mesh.addBox(pose, {0.01, -0.055, top + 0.02}, {0.16, 0.075, 0.04}, c.red,
-        SurfaceId::LeaderRedBattery);
+    mesh.addBox(
+        pose, {0.01, -0.055, top + 0.02}, {0.16, 0.075, 0.04}, c.red, SurfaceId::LeaderRedBattery);
     mesh.addBox(pose, {0.01, 0.055, top + 0.02}, {0.16, 0.075, 0.04}, c.green,
         SurfaceId::LeaderGreenBattery);
     // Camera mast at the front, a small camera head on it.
@@ -121,10 +122,10 @@ Mesh wifibotMesh(const Pose2D& pose, const WifibotModel& m, const WifibotColours
     for (int sx : {-1, 1}) {
         for (int sy : {-1, 1}) {
             const cv::Vec3d centre(sx * m.halfWheelBaseM, sy * 0.5 * m.trackM, m.wheelRadiusM);
-            mesh.addWheel(pose, centre, m.wheelRadiusM, m.wheelWidthM, c.tyre,
-                SurfaceId::LeaderTyre);
-            const cv::Vec3d face(centre[0], centre[1] + sy * (0.5 * m.wheelWidthM + 0.002),
-                centre[2]);
+            mesh.addWheel(
+                pose, centre, m.wheelRadiusM, m.wheelWidthM, c.tyre, SurfaceId::LeaderTyre);
+            const cv::Vec3d face(
+                centre[0], centre[1] + sy * (0.5 * m.wheelWidthM + 0.002), centre[2]);
             mesh.addDiscY(pose, face, 0.5 * m.wheelRadiusM, sy, c.hub, SurfaceId::LeaderHub);
         }
     }

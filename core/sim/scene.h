@@ -92,7 +92,7 @@ struct WifibotColours
  * front is seen: red-green from the image's left is a front view, green-red a back view, as the
  * paper paints them.
  */
-Mesh wifibotMesh(const Pose2D& pose, const WifibotModel& model = {},
-    const WifibotColours& colours = {});
+Mesh wifibotMesh(
+    const Pose2D& pose, const WifibotModel& model = {}, const WifibotColours& colours = {});
 
 } // namespace tandem

@@ -20,8 +20,8 @@ double wrapDeg(double deg)
 
 } // namespace
 
-LeaderGeometry leaderGeometry(const PinholeCamera& camera, const Pose2D& follower,
-    const Pose2D& leader)
+LeaderGeometry leaderGeometry(
+    const PinholeCamera& camera, const Pose2D& follower, const Pose2D& leader)
 {
     LeaderGeometry g;
     const cv::Vec3d c = camera.toCamera(follower, {leader.x, leader.y, camera.heightM});
@@ -38,8 +38,7 @@ SimWorld::SimWorld(std::uint32_t seed, PinholeCamera camera)
     : m_seed(seed)
     , m_rng(seed)
     , m_renderer(camera)
-{
-}
+{ }
 
 void SimWorld::setBackdrops(std::vector<cv::Mat> backdrops)
 {
@@ -85,23 +84,27 @@ SensorEffects SimWorld::randomEffects(int frameIndex)
     return e;
 }
 
-Mesh SimWorld::randomClutter(const Pose2D& follower, const Pose2D* leader, int count)
+Mesh SimWorld::randomClutter(const Pose2D& follower, const Pose2D* leader, int count,
+    double minRangeM, double maxRangeM, double halfSpreadRad, bool keepCorridor)
 {
     std::uniform_real_distribution<double> u(0.0, 1.0);
     Mesh mesh;
     const WifibotColours wifi;
     for (int i = 0; i < count; ++i) {
-        // Somewhere ahead of the camera, 0.8-8 m away, within +-60 degrees.
-        const double range = 0.8 + 7.2 * u(m_rng);
-        const double bearing = follower.theta + (u(m_rng) - 0.5) * 2.1;
-        const Pose2D at{follower.x + range * std::cos(bearing), follower.y + range * std::sin(bearing),
-            2.0 * kPi * u(m_rng)};
+        const double range = minRangeM + (maxRangeM - minRangeM) * u(m_rng);
+        const double relative = (2.0 * u(m_rng) - 1.0) * halfSpreadRad;
+        const double bearing = follower.theta + relative;
+        const Pose2D at{follower.x + range * std::cos(bearing),
+            follower.y + range * std::sin(bearing), 2.0 * kPi * u(m_rng)};
         if (leader && std::hypot(at.x - leader->x, at.y - leader->y) < 0.6) {
             continue; // not on top of the leader
         }
+        if (keepCorridor && std::cos(relative) > 0 && std::fabs(range * std::sin(relative)) < 1.5) {
+            continue; // the lane a leader driving straight away takes
+        }
         // Some clutter wears the batteries' colours, so that colour alone finds no robot.
-        cv::Vec3f colour(float(40 + 200 * u(m_rng)), float(40 + 200 * u(m_rng)),
-            float(40 + 200 * u(m_rng)));
+        cv::Vec3f colour(
+            float(40 + 200 * u(m_rng)), float(40 + 200 * u(m_rng)), float(40 + 200 * u(m_rng)));
         const double pick = u(m_rng);
         if (pick < 0.1) {
             colour = wifi.red;
@@ -110,7 +113,8 @@ Mesh SimWorld::randomClutter(const Pose2D& follower, const Pose2D* leader, int c
         }
         const double kind = u(m_rng);
         if (kind < 0.4) {
-            const cv::Vec3d size(0.15 + 0.6 * u(m_rng), 0.15 + 0.6 * u(m_rng), 0.1 + 0.7 * u(m_rng));
+            const cv::Vec3d size(
+                0.15 + 0.6 * u(m_rng), 0.15 + 0.6 * u(m_rng), 0.1 + 0.7 * u(m_rng));
             mesh.addBox(at, {0, 0, size[2] / 2}, size, colour, SurfaceId::Clutter);
         } else if (kind < 0.65) {
             mesh.addColumn(at, {0, 0, 0}, 0.05 + 0.25 * u(m_rng), 0.2 + 1.0 * u(m_rng), colour,
@@ -176,7 +180,9 @@ SimFrame SimWorld::renderRandom(double leaderFree)
         2.0 * kPi * u(m_rng)};
 
     const SceneStyle style = randomStyle();
-    Mesh scene = randomClutter(follower, withLeader ? &leader : nullptr, int(4 + 10 * u(m_rng)));
+    // Somewhere ahead of the camera, 0.8-8 m away, within +-60 degrees.
+    Mesh scene = randomClutter(
+        follower, withLeader ? &leader : nullptr, int(4 + 10 * u(m_rng)), 0.8, 8.0, 1.05, false);
     if (withLeader) {
         scene.append(wifibotMesh(leader));
     }
@@ -189,7 +195,8 @@ SimFrame SimWorld::renderPoses(const Pose2D& follower, const Pose2D* leader, int
     if (!m_fixedReady) {
         m_style = randomStyle();
         m_style.roomHalfSizeM = 20.0;
-        m_clutter = randomClutter(follower, nullptr, 12);
+        // A ring around the start, clear of where the leaders drive.
+        m_clutter = randomClutter(follower, nullptr, 16, 3.5, 9.0, kPi, true);
         m_fixedReady = true;
     }
     Mesh scene = m_clutter;

@@ -18,15 +18,15 @@ namespace tandem {
  */
 struct LeaderGeometry
 {
-    double distanceCm = 0;  ///< depth of the leader's centre along the camera axis
-    double offsetCm = 0;    ///< sideways, positive to the image's right
-    double yawDeg = 0;      ///< (-180, 180]: 0 its back, +-180 its front, +90 its left side
+    double distanceCm = 0; ///< depth of the leader's centre along the camera axis
+    double offsetCm = 0;   ///< sideways, positive to the image's right
+    double yawDeg = 0;     ///< (-180, 180]: 0 its back, +-180 its front, +90 its left side
     ViewClass viewClass = ViewClass::Unknown;
 };
 
 /** @brief The leader's geometry seen by @p camera on a follower at @p follower. */
-LeaderGeometry leaderGeometry(const PinholeCamera& camera, const Pose2D& follower,
-    const Pose2D& leader);
+LeaderGeometry leaderGeometry(
+    const PinholeCamera& camera, const Pose2D& follower, const Pose2D& leader);
 
 /**
  * @brief One rendered camera frame with everything known about it.
@@ -70,7 +70,11 @@ public:
 private:
     SceneStyle randomStyle();
     SensorEffects randomEffects(int frameIndex);
-    Mesh randomClutter(const Pose2D& follower, const Pose2D* leader, int count);
+    /** Clutter between @p minRangeM and @p maxRangeM from the follower, within
+     *  +-@p halfSpreadRad of its heading, never within 0.6 m of @p leader nor, when
+     *  @p keepCorridor, in the 3 m wide lane straight ahead of the follower. */
+    Mesh randomClutter(const Pose2D& follower, const Pose2D* leader, int count, double minRangeM,
+        double maxRangeM, double halfSpreadRad, bool keepCorridor);
     SimFrame finish(const cv::Mat& image, const Pose2D& follower, const Pose2D* leader,
         const SensorEffects& effects);
 

@@ -9,16 +9,16 @@ namespace tandem {
  */
 struct WifibotModel
 {
-    double trackM = 0.30;          ///< d: distance between the left and right wheel centres
-    double halfWheelBaseM = 0.08;  ///< a = b: front/rear axle distance from the centre
+    double trackM = 0.30;         ///< d: distance between the left and right wheel centres
+    double halfWheelBaseM = 0.08; ///< a = b: front/rear axle distance from the centre
     double wheelRadiusM = 0.07;
     double wheelWidthM = 0.055;
     double chassisLengthM = 0.24;
     double chassisWidthM = 0.22;
     double chassisHeightM = 0.12;
-    double chassisBottomM = 0.04;  ///< ground clearance of the chassis box
+    double chassisBottomM = 0.04; ///< ground clearance of the chassis box
     double ticksPerMetre = 5312.0;
-    int maxSpeedTicks = 360;       ///< command speed limit, ticks per 50 ms
+    int maxSpeedTicks = 360; ///< command speed limit, ticks per 50 ms
     double controlPeriodS = 0.05;
 
     /** @brief Overall width seen from behind: track plus one wheel width (about 0.355 m). */

@@ -82,8 +82,8 @@ private Q_SLOTS:
             if (cols[1] == QLatin1String("1")) {
                 QCOMPARE(int(image.boxes.size()), 1);
                 const cv::Rect b = image.boxes[0].rect;
-                QCOMPARE(b, cv::Rect(cols[6].toInt(), cols[7].toInt(), cols[8].toInt(),
-                                cols[9].toInt()));
+                QCOMPARE(b,
+                    cv::Rect(cols[6].toInt(), cols[7].toInt(), cols[8].toInt(), cols[9].toInt()));
                 QCOMPARE(image.boxes[0].label, cols[5]);
                 ++boxes;
             } else {
@@ -102,8 +102,8 @@ private Q_SLOTS:
         QTemporaryDir dir;
         for (const char* name : {"a", "b"}) {
             QVERIFY(cli({QStringLiteral("render"), QStringLiteral("--out"),
-                        dir.filePath(QString::fromLatin1(name)), QStringLiteral("--count"),
-                        QStringLiteral("3"), QStringLiteral("--seed"), QStringLiteral("9")})
+                            dir.filePath(QString::fromLatin1(name)), QStringLiteral("--count"),
+                            QStringLiteral("3"), QStringLiteral("--seed"), QStringLiteral("9")})
                         .exitCode
                 == 0);
         }
@@ -148,30 +148,24 @@ private Q_SLOTS:
         const QString dir = QDir::tempPath() + QStringLiteral("/tandem-render-bad");
         QTest::newRow("no out") << QStringList{r, c, QStringLiteral("3"), s, QStringLiteral("1")}
                                 << QStringLiteral("--out");
-        QTest::newRow("zero count")
-            << QStringList{r, o, dir, c, QStringLiteral("0"), s, QStringLiteral("1")}
-            << QStringLiteral("--count");
-        QTest::newRow("bad fraction")
-            << QStringList{r, o, dir, c, QStringLiteral("2"), s, QStringLiteral("1"),
-                   QStringLiteral("--leader-free"), QStringLiteral("1.5")}
-            << QStringLiteral("--leader-free");
-        QTest::newRow("bad trajectory")
-            << QStringList{r, o, dir, c, QStringLiteral("2"), s, QStringLiteral("1"),
-                   QStringLiteral("--sequence"), QStringLiteral("--trajectory"),
-                   QStringLiteral("spiral")}
-            << QStringLiteral("spiral");
-        QTest::newRow("trajectory without sequence")
-            << QStringList{r, o, dir, c, QStringLiteral("2"), s, QStringLiteral("1"),
-                   QStringLiteral("--trajectory"), QStringLiteral("line")}
-            << QStringLiteral("--sequence");
+        QTest::newRow("zero count") << QStringList{r, o, dir, c, QStringLiteral("0"), s,
+            QStringLiteral("1")} << QStringLiteral("--count");
+        QTest::newRow("bad fraction") << QStringList{r, o, dir, c, QStringLiteral("2"), s,
+            QStringLiteral("1"), QStringLiteral("--leader-free"), QStringLiteral("1.5")}
+                                      << QStringLiteral("--leader-free");
+        QTest::newRow("bad trajectory") << QStringList{r, o, dir, c, QStringLiteral("2"), s,
+            QStringLiteral("1"), QStringLiteral("--sequence"), QStringLiteral("--trajectory"),
+            QStringLiteral("spiral")} << QStringLiteral("spiral");
+        QTest::newRow("trajectory without sequence") << QStringList{r, o, dir, c,
+            QStringLiteral("2"), s, QStringLiteral("1"), QStringLiteral("--trajectory"),
+            QStringLiteral("line")} << QStringLiteral("--sequence");
         QTest::newRow("missing backgrounds")
             << QStringList{r, o, dir, c, QStringLiteral("2"), s, QStringLiteral("1"),
                    QStringLiteral("--backgrounds"), QStringLiteral("/nonexistent/photos")}
             << QStringLiteral("/nonexistent/photos");
-        QTest::newRow("unwritable out")
-            << QStringList{r, o, QStringLiteral("/proc/tandem"), c, QStringLiteral("2"), s,
-                   QStringLiteral("1")}
-            << QStringLiteral("/proc/tandem");
+        QTest::newRow("unwritable out") << QStringList{r, o, QStringLiteral("/proc/tandem"), c,
+            QStringLiteral("2"), s, QStringLiteral("1")}
+                                        << QStringLiteral("/proc/tandem");
     }
     void badOptions()
     {

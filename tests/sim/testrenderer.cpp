@@ -83,8 +83,8 @@ private Q_SLOTS:
         QVERIFY2(truth.box.width >= 125 && truth.box.width <= 146,
             qPrintable(QString::number(truth.box.width)));
         // Twice as far: about half as wide.
-        renderer.render({0, 0, 0},
-            wifibotMesh(leaderAhead(renderer.camera(), 3.2, 0)).triangles(), plainStyle());
+        renderer.render({0, 0, 0}, wifibotMesh(leaderAhead(renderer.camera(), 3.2, 0)).triangles(),
+            plainStyle());
         const int far = renderer.leaderTruth().box.width;
         QVERIFY(std::abs(2 * far - truth.box.width) <= 0.12 * truth.box.width);
     }
@@ -170,8 +170,8 @@ private Q_SLOTS:
             farthest = std::max(farthest, f.geometry.distanceCm);
             if (f.truth.visible) {
                 ++visible;
-                partlyOutside = partlyOutside || f.truth.box.x == 0
-                    || f.truth.box.br().x == f.image.cols;
+                partlyOutside
+                    = partlyOutside || f.truth.box.x == 0 || f.truth.box.br().x == f.image.cols;
             }
         }
         QVERIFY(free >= 5 && free <= 30);

@@ -1,0 +1,134 @@
+#include "simservecommand.h"
+
+#include <atomic>
+#include <csignal>
+
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QHostAddress>
+#include <QTimer>
+
+#include "cliutil.h"
+#include "sim/mjpegserver.h"
+#include "sim/simcamerastreamer.h"
+#include "sim/simrobots.h"
+#include "sim/wifibotsimserver.h"
+
+namespace tandem::cli {
+
+namespace {
+
+const char* const usage
+    = "Usage: tandem-cli sim-serve [--port 15020] [--camera-port 8080] [--bind 127.0.0.1]\n"
+      "                            [--trajectory circle|line|figure8|stopgo|random] [--seed S]\n"
+      "                            [--fps F] [--delay-ms MS] [--quit-after SECONDS]\n";
+
+std::atomic<bool> g_stop{false};
+
+void onSignal(int)
+{
+    g_stop = true;
+}
+
+} // namespace
+
+int runSimServe(const QStringList& arguments)
+{
+    QCommandLineParser parser;
+    parser.addOptions({
+        {QStringLiteral("port"), QStringLiteral("Wifibot protocol port (default 15020)."),
+            QStringLiteral("PORT")},
+        {QStringLiteral("camera-port"), QStringLiteral("MJPEG camera port (default 8080)."),
+            QStringLiteral("PORT")},
+        {QStringLiteral("bind"), QStringLiteral("Address to listen on (default 127.0.0.1)."),
+            QStringLiteral("ADDRESS")},
+        {QStringLiteral("trajectory"), QStringLiteral("The leader's drive (default circle)."),
+            QStringLiteral("T")},
+        {QStringLiteral("seed"), QStringLiteral("Seed of the world (default 1)."),
+            QStringLiteral("S")},
+        {QStringLiteral("fps"), QStringLiteral("Camera frame rate (default 15)."),
+            QStringLiteral("F")},
+        {QStringLiteral("delay-ms"), QStringLiteral("Camera pipeline delay (default 250)."),
+            QStringLiteral("MS")},
+        {QStringLiteral("quit-after"), QStringLiteral("Stop after SECONDS (default: never)."),
+            QStringLiteral("SECONDS")},
+        {QStringLiteral("help"), QStringLiteral("Show this help.")},
+    });
+    if (!parser.parse(arguments)) {
+        err() << "tandem-cli sim-serve: " << parser.errorText() << "\n" << usage;
+        return ExitUsage;
+    }
+    if (parser.isSet(QStringLiteral("help"))) {
+        out() << usage << "\n" << parser.helpText().section(QLatin1Char('\n'), 2);
+        return ExitOk;
+    }
+    OptionReader read(parser);
+    const int port = read.integer(QStringLiteral("port"), 15020, 0, 65535);
+    const int cameraPort = read.integer(QStringLiteral("camera-port"), 8080, 0, 65535);
+    const QString trajectory = read.choice(QStringLiteral("trajectory"),
+        QStringLiteral("circle"), trajectoryNames());
+    const auto seed = std::uint32_t(read.number(QStringLiteral("seed"), 1, 0, 4294967295.0));
+    const double fps = read.number(QStringLiteral("fps"), 15.0, 1.0, 60.0);
+    const int delayMs = read.integer(QStringLiteral("delay-ms"), 250, 0, 10000);
+    const double quitAfter = read.number(QStringLiteral("quit-after"), 0.0, 0.0, 1e9);
+    if (!read.ok()) {
+        err() << "tandem-cli sim-serve: " << read.error() << "\n";
+        return ExitUsage;
+    }
+    const QString bindText = parser.isSet(QStringLiteral("bind"))
+        ? parser.value(QStringLiteral("bind"))
+        : QStringLiteral("127.0.0.1");
+    QHostAddress bind;
+    if (!bind.setAddress(bindText)) {
+        err() << "tandem-cli sim-serve: --bind: '" << bindText << "' is not an IP address\n";
+        return ExitUsage;
+    }
+
+    SimRobots::Options options;
+    trajectoryFromName(trajectory, &options.trajectory);
+    options.seed = seed;
+    SimRobots robots(options);
+    WifibotSimServer protocol(robots);
+    if (!protocol.listen(bind, quint16(port))) {
+        err() << "tandem-cli sim-serve: cannot listen on " << bindText << ":" << port << ": "
+              << protocol.errorString() << "\n";
+        return ExitFailure;
+    }
+    MjpegServer camera;
+    if (!camera.listen(bind, quint16(cameraPort))) {
+        err() << "tandem-cli sim-serve: cannot listen on " << bindText << ":" << cameraPort
+              << ": " << camera.errorString() << "\n";
+        return ExitFailure;
+    }
+    SimCameraStreamer streamer(robots, seed);
+    streamer.setFrameRate(fps);
+    streamer.setDelayMs(delayMs);
+    QObject::connect(&streamer, &SimCameraStreamer::frameReady, &camera,
+        [&camera](const QByteArray& jpeg, qint64) { camera.publish(jpeg); });
+    streamer.start();
+
+    out() << "Wifibot protocol on " << bindText << ":" << protocol.port() << "\n"
+          << "camera on http://" << bindText << ":" << camera.port() << "/?action=stream\n"
+          << "leader: " << trajectory << ", seed " << seed << "; Ctrl+C stops\n";
+    out().flush();
+
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    QTimer poll;
+    QObject::connect(&poll, &QTimer::timeout, qApp, [] {
+        if (g_stop) {
+            QCoreApplication::quit();
+        }
+    });
+    poll.start(50);
+    if (quitAfter > 0) {
+        QTimer::singleShot(int(quitAfter * 1000), qApp, &QCoreApplication::quit);
+    }
+    QCoreApplication::exec();
+    streamer.stop();
+    out() << "served " << protocol.validFrames() << " commands (" << protocol.crcErrors()
+          << " CRC errors), " << streamer.framesRendered() << " camera frames\n";
+    return ExitOk;
+}
+
+} // namespace tandem::cli
