@@ -19,6 +19,7 @@ add_library(tandem_core STATIC
     detection/searchoptions.h
     detection/viewclass.cpp
     detection/viewclass.h
+    robot/robotlink.h
     robot/wifibotprotocol.cpp
     robot/wifibotprotocol.h
     sim/datasetrenderer.cpp
@@ -33,8 +34,14 @@ add_library(tandem_core STATIC
     sim/scene.h
     sim/simcamerastreamer.cpp
     sim/simcamerastreamer.h
+    sim/simrobotlink.cpp
+    sim/simrobotlink.h
     sim/simrobots.cpp
     sim/simrobots.h
+    sim/simsession.cpp
+    sim/simsession.h
+    sim/simulatedsource.cpp
+    sim/simulatedsource.h
     sim/simworld.cpp
     sim/simworld.h
     sim/wifibotmodel.h

@@ -34,6 +34,7 @@ tandem_add_test(test_framesource SOURCES core/testframesource.cpp LABELS core)
 
 tandem_add_test(test_kinematics SOURCES sim/testkinematics.cpp LABELS sim)
 tandem_add_test(test_renderer SOURCES sim/testrenderer.cpp LABELS sim)
+tandem_add_test(test_inprocess SOURCES sim/testinprocess.cpp LABELS sim)
 tandem_add_test(test_simserver SOURCES sim/testsimserver.cpp LABELS sim)
 tandem_add_test(test_simserve_cli SOURCES sim/testsimservecli.cpp LABELS sim)
 target_compile_definitions(test_simserve_cli PRIVATE TANDEM_CLI="$<TARGET_FILE:tandem-cli>")

@@ -65,8 +65,8 @@ int runSimServe(const QStringList& arguments)
     OptionReader read(parser);
     const int port = read.integer(QStringLiteral("port"), 15020, 0, 65535);
     const int cameraPort = read.integer(QStringLiteral("camera-port"), 8080, 0, 65535);
-    const QString trajectory = read.choice(QStringLiteral("trajectory"),
-        QStringLiteral("circle"), trajectoryNames());
+    const QString trajectory
+        = read.choice(QStringLiteral("trajectory"), QStringLiteral("circle"), trajectoryNames());
     const auto seed = std::uint32_t(read.number(QStringLiteral("seed"), 1, 0, 4294967295.0));
     const double fps = read.number(QStringLiteral("fps"), 15.0, 1.0, 60.0);
     const int delayMs = read.integer(QStringLiteral("delay-ms"), 250, 0, 10000);
@@ -96,8 +96,8 @@ int runSimServe(const QStringList& arguments)
     }
     MjpegServer camera;
     if (!camera.listen(bind, quint16(cameraPort))) {
-        err() << "tandem-cli sim-serve: cannot listen on " << bindText << ":" << cameraPort
-              << ": " << camera.errorString() << "\n";
+        err() << "tandem-cli sim-serve: cannot listen on " << bindText << ":" << cameraPort << ": "
+              << camera.errorString() << "\n";
         return ExitFailure;
     }
     SimCameraStreamer streamer(robots, seed);

@@ -77,7 +77,8 @@ void SimCameraStreamer::capture()
                 if (!self) {
                     return;
                 }
-                const qint64 wait = std::max<qint64>(0, captureMs + self->m_delayMs - self->m_robots.nowMs());
+                const qint64 wait
+                    = std::max<qint64>(0, captureMs + self->m_delayMs - self->m_robots.nowMs());
                 QTimer::singleShot(int(wait), self, [self, jpeg, captureMs] {
                     if (self) {
                         ++self->m_rendered;

@@ -7,8 +7,7 @@ namespace tandem {
 
 SimRobots::SimRobots()
     : SimRobots(Options{})
-{
-}
+{ }
 
 SimRobots::SimRobots(Options options)
     : m_options(options)
@@ -62,7 +61,8 @@ wifibot::Reply SimRobots::reply() const
     r.rightOdometry = m_follower.rightTicks();
     // 12.1 V when started, a tenth of a volt less every ten minutes, down to 10.5 V.
     const double minutes = m_startMs < 0 ? 0.0 : double(m_nowMs - m_startMs) / 60000.0;
-    r.batteryDeciVolts = std::uint8_t(std::lround(std::clamp(121.0 - minutes / 10.0, 105.0, 121.0)));
+    r.batteryDeciVolts
+        = std::uint8_t(std::lround(std::clamp(121.0 - minutes / 10.0, 105.0, 121.0)));
     // The front IR sensors see the leader when it is close ahead.
     const Pose2D& f = m_follower.pose();
     const Pose2D& l = m_leader.pose();
@@ -71,7 +71,8 @@ wifibot::Reply SimRobots::reply() const
     const double ahead = dx * std::cos(f.theta) + dy * std::sin(f.theta);
     const double side = -dx * std::sin(f.theta) + dy * std::cos(f.theta);
     if (ahead > 0 && ahead < 1.5 && std::fabs(side) < 0.4) {
-        const auto ir = std::uint8_t(std::clamp(255.0 * 0.2 / std::max(0.2, ahead - 0.25), 0.0, 255.0));
+        const auto ir
+            = std::uint8_t(std::clamp(255.0 * 0.2 / std::max(0.2, ahead - 0.25), 0.0, 255.0));
         (side > 0 ? r.irFrontLeft : r.irFrontRight) = ir;
     }
     r.current = std::uint8_t(m_watchdogTripped ? 2 : 8);

@@ -22,8 +22,8 @@ public:
     {
         TrajectoryKind trajectory = TrajectoryKind::Circle;
         std::uint32_t seed = 1;
-        double startDistanceM = 1.6;  ///< leader ahead of the follower at the start
-        int watchdogMs = 100;         ///< motors stop this long after the last valid command
+        double startDistanceM = 1.6; ///< leader ahead of the follower at the start
+        int watchdogMs = 100;        ///< motors stop this long after the last valid command
         double encoderNoiseTicks = 0.5;
         bool leaderMoves = true;
     };

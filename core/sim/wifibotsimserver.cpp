@@ -8,8 +8,8 @@
 
 namespace tandem {
 
-WifibotSimServer::WifibotSimServer(SimRobots& robots, std::function<std::int64_t()> clock,
-    QObject* parent)
+WifibotSimServer::WifibotSimServer(
+    SimRobots& robots, std::function<std::int64_t()> clock, QObject* parent)
     : QObject(parent)
     , m_robots(robots)
     , m_clock(std::move(clock))
@@ -81,8 +81,8 @@ void WifibotSimServer::onReadyRead(QTcpSocket* socket)
         return;
     }
     const QByteArray data = socket->readAll();
-    const auto commands
-        = it->second.feed(reinterpret_cast<const std::uint8_t*>(data.constData()), size_t(data.size()));
+    const auto commands = it->second.feed(
+        reinterpret_cast<const std::uint8_t*>(data.constData()), size_t(data.size()));
     for (const wifibot::Command& c : commands) {
         m_robots.command(c, m_clock());
         ++m_validFrames;

@@ -30,8 +30,8 @@ class WifibotSimServer : public QObject
 
 public:
     /** @param clock milliseconds, monotonic; default: the process's steady clock */
-    explicit WifibotSimServer(SimRobots& robots, std::function<std::int64_t()> clock = {},
-        QObject* parent = nullptr);
+    explicit WifibotSimServer(
+        SimRobots& robots, std::function<std::int64_t()> clock = {}, QObject* parent = nullptr);
     ~WifibotSimServer() override;
 
     /** @brief Listens on @p address:@p port (0: any free port); false with errorString(). */

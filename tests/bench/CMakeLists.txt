@@ -6,3 +6,6 @@ endif()
 
 add_executable(bench_detection benchdetection.cpp)
 target_link_libraries(bench_detection PRIVATE tandem_testsupport benchmark::benchmark)
+
+add_executable(bench_render benchrender.cpp)
+target_link_libraries(bench_render PRIVATE tandem_core benchmark::benchmark)

@@ -18,8 +18,9 @@ private Q_SLOTS:
         QProcess p;
         p.start(QStringLiteral(TANDEM_CLI),
             {QStringLiteral("sim-serve"), QStringLiteral("--port"), QStringLiteral("0"),
-                QStringLiteral("--camera-port"), QStringLiteral("0"), QStringLiteral("--quit-after"),
-                QStringLiteral("4"), QStringLiteral("--trajectory"), QStringLiteral("figure8")});
+                QStringLiteral("--camera-port"), QStringLiteral("0"),
+                QStringLiteral("--quit-after"), QStringLiteral("4"), QStringLiteral("--trajectory"),
+                QStringLiteral("figure8")});
         QVERIFY(p.waitForStarted());
         QByteArray out;
         static const QRegularExpression protocolLine(
@@ -65,8 +66,8 @@ private Q_SLOTS:
         QTest::newRow("trajectory")
             << QStringList{QStringLiteral("--trajectory"), QStringLiteral("zigzag")} << 2
             << QStringLiteral("zigzag");
-        QTest::newRow("port") << QStringList{QStringLiteral("--port"), QStringLiteral("70000")}
-                              << 2 << QStringLiteral("--port");
+        QTest::newRow("port") << QStringList{QStringLiteral("--port"), QStringLiteral("70000")} << 2
+                              << QStringLiteral("--port");
     }
     void refusesBadSettings()
     {

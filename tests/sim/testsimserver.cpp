@@ -24,8 +24,8 @@ QByteArray frameOf(const Command& c)
 }
 
 /** Reads replies from @p socket until @p count arrived or @p timeoutMs passed. */
-std::vector<Reply> readReplies(QTcpSocket& socket, ReplyParser& parser, size_t count,
-    int timeoutMs = 3000)
+std::vector<Reply> readReplies(
+    QTcpSocket& socket, ReplyParser& parser, size_t count, int timeoutMs = 3000)
 {
     std::vector<Reply> replies;
     QElapsedTimer timer;
@@ -35,8 +35,8 @@ std::vector<Reply> readReplies(QTcpSocket& socket, ReplyParser& parser, size_t c
             socket.waitForReadyRead(50);
         }
         const QByteArray data = socket.readAll();
-        const auto got = parser.feed(reinterpret_cast<const std::uint8_t*>(data.constData()),
-            size_t(data.size()));
+        const auto got = parser.feed(
+            reinterpret_cast<const std::uint8_t*>(data.constData()), size_t(data.size()));
         replies.insert(replies.end(), got.begin(), got.end());
         QCoreApplication::processEvents();
     }
