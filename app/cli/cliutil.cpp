@@ -19,6 +19,20 @@ QTextStream& err()
     return stream;
 }
 
+std::optional<int> parseCommandLine(QCommandLineParser& parser, const QStringList& arguments,
+    const char* command, const char* usage)
+{
+    if (!parser.parse(arguments)) {
+        err() << "tandem-cli " << command << ": " << parser.errorText() << "\n" << usage;
+        return ExitUsage;
+    }
+    if (parser.isSet(QStringLiteral("help"))) {
+        out() << usage << "\n" << parser.helpText().section(QLatin1Char('\n'), 2);
+        return ExitOk;
+    }
+    return std::nullopt;
+}
+
 void OptionReader::fail(const QString& name, const QString& value, const QString& why)
 {
     if (m_error.isEmpty()) {

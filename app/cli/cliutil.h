@@ -22,6 +22,15 @@ QTextStream& out();
 QTextStream& err();
 
 /**
+ * @brief Parses a subcommand's @p arguments; handles `--help` and parse errors.
+ * @param command the subcommand's name, for messages (`detect`)
+ * @param usage its usage lines
+ * @return an exit code when the command is done (help shown, or an error reported), else empty
+ */
+std::optional<int> parseCommandLine(QCommandLineParser& parser, const QStringList& arguments,
+    const char* command, const char* usage);
+
+/**
  * @brief Reads option values and remembers the first malformed one.
  *
  * Every reader names the option and the value it refused, e.g.

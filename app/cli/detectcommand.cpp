@@ -81,13 +81,8 @@ int runDetect(const QStringList& arguments)
     parser.addPositionalArgument(QStringLiteral("INPUT"),
         QStringLiteral("Image, folder of images, video file or stream URL."));
 
-    if (!parser.parse(arguments)) {
-        err() << "tandem-cli detect: " << parser.errorText() << "\n" << usage;
-        return ExitUsage;
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        out() << usage << "\n" << parser.helpText().section(QLatin1Char('\n'), 2);
-        return ExitOk;
+    if (const auto done = parseCommandLine(parser, arguments, "detect", usage)) {
+        return *done;
     }
     const QStringList positional = parser.positionalArguments().mid(1);
     if (positional.size() != 1) {

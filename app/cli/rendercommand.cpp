@@ -48,13 +48,8 @@ int runRender(const QStringList& arguments)
             QStringLiteral("FILE")},
         {QStringLiteral("help"), QStringLiteral("Show this help.")},
     });
-    if (!parser.parse(arguments)) {
-        err() << "tandem-cli render: " << parser.errorText() << "\n" << usage;
-        return ExitUsage;
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        out() << usage << "\n" << parser.helpText().section(QLatin1Char('\n'), 2);
-        return ExitOk;
+    if (const auto done = parseCommandLine(parser, arguments, "render", usage)) {
+        return *done;
     }
     if (parser.isSet(QStringLiteral("contact-sheet"))) {
         const QString file = parser.value(QStringLiteral("contact-sheet"));

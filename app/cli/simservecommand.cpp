@@ -54,13 +54,8 @@ int runSimServe(const QStringList& arguments)
             QStringLiteral("SECONDS")},
         {QStringLiteral("help"), QStringLiteral("Show this help.")},
     });
-    if (!parser.parse(arguments)) {
-        err() << "tandem-cli sim-serve: " << parser.errorText() << "\n" << usage;
-        return ExitUsage;
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        out() << usage << "\n" << parser.helpText().section(QLatin1Char('\n'), 2);
-        return ExitOk;
+    if (const auto done = parseCommandLine(parser, arguments, "sim-serve", usage)) {
+        return *done;
     }
     OptionReader read(parser);
     const int port = read.integer(QStringLiteral("port"), 15020, 0, 65535);

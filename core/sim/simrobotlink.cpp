@@ -7,8 +7,7 @@ namespace tandem {
 SimRobotLink::SimRobotLink(SimSession& session, QObject* parent)
     : RobotLink(parent)
     , m_session(session)
-{
-}
+{ }
 
 QString SimRobotLink::description() const
 {

@@ -7,8 +7,7 @@ namespace tandem {
 SimulatedSource::SimulatedSource(SimSession& session, bool advancesClock)
     : m_session(session)
     , m_advancesClock(advancesClock)
-{
-}
+{ }
 
 QString SimulatedSource::description() const
 {

@@ -14,7 +14,8 @@ void randomPose(benchmark::State& state)
     for (auto _ : state) {
         benchmark::DoNotOptimize(world.renderRandom(0.1));
     }
-    state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+    state.counters["fps"]
+        = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void sequenceFrame(benchmark::State& state)
@@ -27,7 +28,8 @@ void sequenceFrame(benchmark::State& state)
         leader.theta += 0.05;
         benchmark::DoNotOptimize(world.renderPoses(follower, &leader, i++));
     }
-    state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+    state.counters["fps"]
+        = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void leaderOnly(benchmark::State& state)
@@ -38,7 +40,8 @@ void leaderOnly(benchmark::State& state)
     for (auto _ : state) {
         benchmark::DoNotOptimize(renderer.render({0, 0, 0}, mesh.triangles(), style));
     }
-    state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+    state.counters["fps"]
+        = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 } // namespace

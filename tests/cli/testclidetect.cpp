@@ -16,29 +16,9 @@ using namespace tandem;
 
 namespace {
 
-struct Run
+test::ProcessRun cli(const QStringList& args, int timeoutMs = 120000)
 {
-    int exitCode = -1;
-    QProcess::ExitStatus status = QProcess::CrashExit;
-    QString out;
-    QString err;
-};
-
-Run cli(const QStringList& args, int timeoutMs = 120000)
-{
-    QProcess p;
-    p.start(QStringLiteral(TANDEM_CLI), args);
-    Run r;
-    if (!p.waitForFinished(timeoutMs)) {
-        p.kill();
-        p.waitForFinished();
-        return r;
-    }
-    r.exitCode = p.exitCode();
-    r.status = p.exitStatus();
-    r.out = QString::fromUtf8(p.readAllStandardOutput());
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
+    return test::runProcess(QStringLiteral(TANDEM_CLI), args, timeoutMs);
 }
 
 QString cascade(const char* name)
@@ -57,11 +37,11 @@ class TestCliDetect : public QObject
 private Q_SLOTS:
     void csvOnAnImage()
     {
-        const Run r = cli({QStringLiteral("detect"), QStringLiteral("--cascade"),
+        const test::ProcessRun r = cli({QStringLiteral("detect"), QStringLiteral("--cascade"),
             cascade("haarcascade_frontalface_alt2.xml"), QStringLiteral("--cascade"),
             cascade("haarcascade_eye.xml"), QStringLiteral("--scale-factor"), QStringLiteral("1.1"),
             test::opencvData(QStringLiteral("messi5.jpg"))});
-        QCOMPARE(r.status, QProcess::NormalExit);
+        QVERIFY(!r.crashed);
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         const QStringList lines = r.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
         QCOMPARE(lines.size(), 3);
@@ -81,7 +61,7 @@ private Q_SLOTS:
 
     void emptyRepresentativeWhenNoHit()
     {
-        const Run r = cli({QStringLiteral("detect"), QStringLiteral("--cascade"),
+        const test::ProcessRun r = cli({QStringLiteral("detect"), QStringLiteral("--cascade"),
             cascade("haarcascade_frontalface_alt2.xml"), QStringLiteral("--scale-factor"),
             QStringLiteral("1.2"), test::opencvData(QStringLiteral("gradient.png"))});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
@@ -98,7 +78,7 @@ private Q_SLOTS:
             test::opencvData(QStringLiteral("messi5.jpg")), dir.filePath(QStringLiteral("2.jpg")));
         QFile::copy(
             test::opencvData(QStringLiteral("box.png")), dir.filePath(QStringLiteral("1.png")));
-        const Run r = cli({QStringLiteral("detect"), QStringLiteral("--cascade"),
+        const test::ProcessRun r = cli({QStringLiteral("detect"), QStringLiteral("--cascade"),
             cascade("haarcascade_frontalface_alt2.xml"), QStringLiteral("--scale-factor"),
             QStringLiteral("1.2"), QStringLiteral("--stats"), dir.path()});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
@@ -115,7 +95,7 @@ private Q_SLOTS:
     void noTrackingRawHitsEqualDetectMultiScale()
     {
         const int frames = 2;
-        const Run r = cli({QStringLiteral("detect"), QStringLiteral("--cascade"),
+        const test::ProcessRun r = cli({QStringLiteral("detect"), QStringLiteral("--cascade"),
             cascade("haarcascade_fullbody.xml"), QStringLiteral("--no-tracking"),
             QStringLiteral("--max-frames"), QString::number(frames), QStringLiteral("--format"),
             QStringLiteral("json"), test::opencvData(QStringLiteral("vtest.avi"))});
@@ -152,9 +132,9 @@ private Q_SLOTS:
             cascade("haarcascade_frontalface_default.xml"), QStringLiteral("--cascade"),
             cascade("haarcascade_eye.xml"), QStringLiteral("--no-tracking"),
             test::opencvData(QStringLiteral("messi5.jpg"))};
-        const Run own = cli(args);
+        const test::ProcessRun own = cli(args);
         args << QStringLiteral("--evaluator") << QStringLiteral("opencv");
-        const Run opencv = cli(args);
+        const test::ProcessRun opencv = cli(args);
         QVERIFY2(own.exitCode == 0 && opencv.exitCode == 0, qPrintable(own.err + opencv.err));
         QCOMPARE(own.out.count(QLatin1Char('\n')), 3);
         QCOMPARE(own.out, opencv.out);
@@ -217,8 +197,8 @@ private Q_SLOTS:
     {
         QFETCH(QStringList, args);
         QFETCH(QString, mention);
-        const Run r = cli(args, 30000);
-        QCOMPARE(r.status, QProcess::NormalExit);
+        const test::ProcessRun r = cli(args, 30000);
+        QVERIFY(!r.crashed);
         QVERIFY2(r.exitCode != 0, qPrintable(r.out));
         QVERIFY2(r.err.contains(mention), qPrintable(r.err));
         // One clear message: a short error, not a dump.

@@ -87,7 +87,8 @@ private Q_SLOTS:
             = leaderGeometry(cam, session.robots().followerPose(), session.robots().leaderPose());
         // The frame shows the leader 250 ms ago: 5 cm nearer than it is now.
         QVERIFY2(std::fabs((now.distanceCm - seen.geometry.distanceCm) - 5.0) < 0.3,
-            qPrintable(QStringLiteral("%1 vs %2").arg(now.distanceCm).arg(seen.geometry.distanceCm)));
+            qPrintable(
+                QStringLiteral("%1 vs %2").arg(now.distanceCm).arg(seen.geometry.distanceCm)));
         const auto [f, l] = session.posesAt(camera.lastCaptureMs());
         QCOMPARE(seen.geometry.distanceCm, leaderGeometry(cam, f, l).distanceCm);
     }

@@ -6,29 +6,15 @@
 
 #include "annotation/imglabdataset.h"
 #include "sim/datasetrenderer.h"
+#include "testsupport.h"
 
 using namespace tandem;
 
 namespace {
 
-struct Run
+test::ProcessRun cli(const QStringList& args)
 {
-    int exitCode = -1;
-    QProcess::ExitStatus status = QProcess::CrashExit;
-    QString err;
-};
-
-Run cli(const QStringList& args)
-{
-    QProcess p;
-    p.start(QStringLiteral(TANDEM_CLI), args);
-    Run r;
-    if (p.waitForFinished(300000)) {
-        r.exitCode = p.exitCode();
-        r.status = p.exitStatus();
-    }
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
+    return test::runProcess(QStringLiteral(TANDEM_CLI), args, 300000);
 }
 
 QStringList lines(const QString& path)
@@ -57,10 +43,10 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         const QString out = dir.filePath(QStringLiteral("set"));
-        const Run r = cli({QStringLiteral("render"), QStringLiteral("--out"), out,
+        const test::ProcessRun r = cli({QStringLiteral("render"), QStringLiteral("--out"), out,
             QStringLiteral("--count"), QStringLiteral("24"), QStringLiteral("--seed"),
             QStringLiteral("5"), QStringLiteral("--leader-free"), QStringLiteral("0.3")});
-        QCOMPARE(r.status, QProcess::NormalExit);
+        QVERIFY(!r.crashed);
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         QVERIFY(r.err.contains(QStringLiteral("frames=24")));
 
@@ -117,8 +103,8 @@ private Q_SLOTS:
     void sequenceOfADrive()
     {
         QTemporaryDir dir;
-        const Run r = cli({QStringLiteral("render"), QStringLiteral("--out"), dir.path(),
-            QStringLiteral("--count"), QStringLiteral("30"), QStringLiteral("--seed"),
+        const test::ProcessRun r = cli({QStringLiteral("render"), QStringLiteral("--out"),
+            dir.path(), QStringLiteral("--count"), QStringLiteral("30"), QStringLiteral("--seed"),
             QStringLiteral("2"), QStringLiteral("--sequence"), QStringLiteral("--trajectory"),
             QStringLiteral("line")});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
@@ -171,8 +157,8 @@ private Q_SLOTS:
     {
         QFETCH(QStringList, args);
         QFETCH(QString, mention);
-        const Run r = cli(args);
-        QCOMPARE(r.status, QProcess::NormalExit);
+        const test::ProcessRun r = cli(args);
+        QVERIFY(!r.crashed);
         QVERIFY(r.exitCode != 0);
         QVERIFY2(r.err.contains(mention), qPrintable(r.err));
     }

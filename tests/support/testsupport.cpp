@@ -9,6 +9,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QProcess>
 
 namespace tandem::test {
 
@@ -49,6 +50,23 @@ std::vector<cv::Rect> sorted(std::vector<cv::Rect> rects)
         return std::tie(a.y, a.x, a.width, a.height) < std::tie(b.y, b.x, b.width, b.height);
     });
     return rects;
+}
+
+ProcessRun runProcess(const QString& program, const QStringList& args, int timeoutMs)
+{
+    QProcess p;
+    p.start(program, args);
+    ProcessRun r;
+    if (!p.waitForFinished(timeoutMs)) {
+        p.kill();
+        p.waitForFinished();
+    } else {
+        r.exitCode = p.exitCode();
+        r.crashed = p.exitStatus() != QProcess::NormalExit;
+    }
+    r.out = QString::fromUtf8(p.readAllStandardOutput());
+    r.err = QString::fromUtf8(p.readAllStandardError());
+    return r;
 }
 
 int maxCornerDistance(const cv::Rect& a, const cv::Rect& b)

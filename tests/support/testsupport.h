@@ -25,6 +25,18 @@ std::vector<cv::Mat> readFrames(const QString& name, int count);
 /** @brief Rectangles sorted by (y, x, width, height), for comparing hit lists. */
 std::vector<cv::Rect> sorted(std::vector<cv::Rect> rects);
 
+/** @brief The outcome of running a program: exit, streams; exitCode -1 when it timed out. */
+struct ProcessRun
+{
+    int exitCode = -1;
+    bool crashed = true; ///< killed by a signal or timed out
+    QString out;
+    QString err;
+};
+
+/** @brief Runs @p program with @p args and waits for it at most @p timeoutMs. */
+ProcessRun runProcess(const QString& program, const QStringList& args, int timeoutMs = 120000);
+
 /** @brief Largest absolute coordinate difference between two rectangles. */
 int maxCornerDistance(const cv::Rect& a, const cv::Rect& b);
 
