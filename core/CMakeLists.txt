@@ -47,6 +47,12 @@ add_library(tandem_core STATIC
     sim/wifibotmodel.h
     sim/wifibotsimserver.cpp
     sim/wifibotsimserver.h
+    training/cascademodel.cpp
+    training/cascademodel.h
+    training/cascadetrainer.cpp
+    training/cascadetrainer.h
+    training/haarfeature.cpp
+    training/haarfeature.h
     video/framesource.cpp
     video/framesource.h
     video/imagefoldersource.cpp
@@ -68,5 +74,5 @@ set_target_properties(tandem_core PROPERTIES AUTOMOC ON)
 
 # The Haar evaluator must round exactly as OpenCV does: no fused multiply-add, ever (its AVX2
 # path is chosen at run time, per function, so the file itself stays baseline x86-64).
-set_source_files_properties(detection/haarstumpcascade.cpp
+set_source_files_properties(detection/haarstumpcascade.cpp training/haarfeature.cpp
     PROPERTIES COMPILE_OPTIONS "-O3;-ffp-contract=off")

@@ -115,11 +115,11 @@ struct HaarStumpCascade::Model
     /** Whether the window at @p x passes stages @p from to the last (predictOrderedStump). */
     bool passesFrom(int from, const std::vector<OffsetFeature>& feats, const int* sumRow,
         const int* tiltRow, int x, float vnf) const;
-    void scanRowAvx2(const Layer& layer, const std::vector<OffsetFeature>& feats, const int* nofs,
-        int y, std::vector<cv::Rect>& hits) const;
-    void scanRow(const Layer& layer, const std::vector<OffsetFeature>& feats, const int* nofs,
-        int y, std::vector<cv::Rect>& hits, std::vector<float>& vnf, std::vector<uint8_t>& flat,
-        std::vector<double>& stage0) const;
+    void scanRowAvx2(const Layer& layer, int layerIndex, const std::vector<OffsetFeature>& feats,
+        const int* nofs, int y, std::vector<HaarStumpCascade::RawWindow>& hits) const;
+    void scanRow(const Layer& layer, int layerIndex, const std::vector<OffsetFeature>& feats,
+        const int* nofs, int y, std::vector<HaarStumpCascade::RawWindow>& hits,
+        std::vector<float>& vnf, std::vector<uint8_t>& flat, std::vector<double>& stage0) const;
 };
 
 HaarStumpCascade::HaarStumpCascade() = default;
@@ -285,8 +285,9 @@ bool HaarStumpCascade::Model::passesFrom(int from, const std::vector<OffsetFeatu
     return true;
 }
 
-void HaarStumpCascade::Model::scanRow(const Layer& layer, const std::vector<OffsetFeature>& feats,
-    const int* nofs, int y, std::vector<cv::Rect>& hits, std::vector<float>& vnf,
+void HaarStumpCascade::Model::scanRow(const Layer& layer, int layerIndex,
+    const std::vector<OffsetFeature>& feats, const int* nofs, int y,
+    std::vector<HaarStumpCascade::RawWindow>& hits, std::vector<float>& vnf,
     std::vector<uint8_t>& flat, std::vector<double>& stage0) const
 {
     const int step = int(layer.sum.step1());
@@ -345,8 +346,9 @@ void HaarStumpCascade::Model::scanRow(const Layer& layer, const std::vector<Offs
         const int x = i * ystep;
         const bool passed = passesFrom(1, feats, sumRow, tiltRow, x, vnf[size_t(i)]);
         if (passed) {
-            hits.emplace_back(cvRound(float(x) * layer.scale), cvRound(float(y) * layer.scale),
-                winSize.width, winSize.height);
+            hits.push_back({cv::Rect(cvRound(float(x) * layer.scale),
+                                cvRound(float(y) * layer.scale), winSize.width, winSize.height),
+                layerIndex, cv::Point(x, y)});
         }
     }
 }
@@ -438,8 +440,8 @@ bool HaarStumpCascade::isVectorised()
 }
 
 __attribute__((target("avx2"))) void HaarStumpCascade::Model::scanRowAvx2(const Layer& layer,
-    const std::vector<OffsetFeature>& feats, const int* nofs, int y,
-    std::vector<cv::Rect>& hits) const
+    int layerIndex, const std::vector<OffsetFeature>& feats, const int* nofs, int y,
+    std::vector<HaarStumpCascade::RawWindow>& hits) const
 {
     const int step = int(layer.sum.step1());
     const int ystep = layer.ystep;
@@ -532,8 +534,9 @@ __attribute__((target("avx2"))) void HaarStumpCascade::Model::scanRowAvx2(const 
             const int x = x0 + k * ystep;
             const bool passed = passesFrom(si, feats, sumRow, tiltRow, x, vnfLanes[k]);
             if (passed) {
-                hits.emplace_back(cvRound(float(x) * layer.scale), cvRound(float(y) * layer.scale),
-                    winSize.width, winSize.height);
+                hits.push_back({cv::Rect(cvRound(float(x) * layer.scale),
+                                    cvRound(float(y) * layer.scale), winSize.width, winSize.height),
+                    layerIndex, cv::Point(x, y)});
             }
         }
     }
@@ -542,7 +545,25 @@ __attribute__((target("avx2"))) void HaarStumpCascade::Model::scanRowAvx2(const 
 std::vector<cv::Rect> HaarStumpCascade::detectRaw(
     const cv::Mat& grey, double scaleFactor, cv::Size minSize, cv::Size maxSize) const
 {
-    std::vector<cv::Rect> hits;
+    std::vector<cv::Rect> rects;
+    for (const RawWindow& w : detectRawWindows(grey, scaleFactor, minSize, maxSize)) {
+        rects.push_back(w.rect);
+    }
+    return rects;
+}
+
+cv::Mat HaarStumpCascade::layerImage(int layer) const
+{
+    if (!m_model || layer < 0 || layer >= int(m_model->layers.size())) {
+        return {};
+    }
+    return m_model->layers[size_t(layer)].resized;
+}
+
+std::vector<HaarStumpCascade::RawWindow> HaarStumpCascade::detectRawWindows(
+    const cv::Mat& grey, double scaleFactor, cv::Size minSize, cv::Size maxSize) const
+{
+    std::vector<RawWindow> hits;
     if (!m_model || grey.empty() || grey.type() != CV_8UC1 || scaleFactor <= 1.0) {
         return hits;
     }
@@ -630,7 +651,7 @@ std::vector<cv::Rect> HaarStumpCascade::detectRaw(
     std::mutex mutex;
     const int stripes = std::max(1, std::min(int(rows.size()), 64));
     cv::parallel_for_(cv::Range(0, stripes), [&](const cv::Range& range) {
-        std::vector<cv::Rect> local;
+        std::vector<RawWindow> local;
         std::vector<float> vnf;
         std::vector<uint8_t> flat;
         std::vector<double> stage0;
@@ -642,10 +663,10 @@ std::vector<cv::Rect> HaarStumpCascade::detectRaw(
             for (size_t r = size_t(s) * per; r < end; ++r) {
                 const Row& row = rows[r];
                 if (vectorised) {
-                    m.scanRowAvx2(layers[size_t(row.layer)], feats[size_t(row.layer)],
+                    m.scanRowAvx2(layers[size_t(row.layer)], row.layer, feats[size_t(row.layer)],
                         nofs[size_t(row.layer)].data(), row.y, local);
                 } else {
-                    m.scanRow(layers[size_t(row.layer)], feats[size_t(row.layer)],
+                    m.scanRow(layers[size_t(row.layer)], row.layer, feats[size_t(row.layer)],
                         nofs[size_t(row.layer)].data(), row.y, local, vnf, flat, stage0);
                 }
             }
@@ -656,12 +677,12 @@ std::vector<cv::Rect> HaarStumpCascade::detectRaw(
 
     // detectMultiScale clips its hits to the image and drops those left empty.
     const cv::Rect whole(0, 0, imgsz.width, imgsz.height);
-    std::vector<cv::Rect> clipped;
+    std::vector<RawWindow> clipped;
     clipped.reserve(hits.size());
-    for (const cv::Rect& r : hits) {
-        const cv::Rect c = r & whole;
-        if (c.area() > 0) {
-            clipped.push_back(c);
+    for (RawWindow w : hits) {
+        w.rect &= whole;
+        if (w.rect.area() > 0) {
+            clipped.push_back(w);
         }
     }
     return clipped;

@@ -52,6 +52,21 @@ public:
     std::vector<cv::Rect> detectRaw(
         const cv::Mat& grey, double scaleFactor, cv::Size minSize, cv::Size maxSize) const;
 
+    /** @brief A raw hit with the pyramid layer and the position in it where it was found. */
+    struct RawWindow
+    {
+        cv::Rect rect;     ///< in the image, as detectRaw() returns it
+        int layer = 0;     ///< index of the pyramid layer
+        cv::Point inLayer; ///< top-left corner of the window in that layer
+    };
+
+    /** @brief detectRaw() with the layer of every hit, for cutting out the exact window. */
+    std::vector<RawWindow> detectRawWindows(
+        const cv::Mat& grey, double scaleFactor, cv::Size minSize, cv::Size maxSize) const;
+
+    /** @brief The resized image of pyramid layer @p layer of the last detection. */
+    cv::Mat layerImage(int layer) const;
+
     /**
      * @brief Turns the AVX2 path off (or back on) for every cascade, e.g. to test the portable
      *        one; the AVX2 path is used only where the CPU has it.

@@ -1,0 +1,441 @@
+#include "training/cascadetrainer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <numeric>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <QFile>
+#include <QFileInfo>
+#include <QTemporaryDir>
+
+#include "detection/haarstumpcascade.h"
+
+namespace tandem {
+
+namespace {
+
+/** splitmix64: a small, fast, seedable generator whose stream is the same on every platform. */
+std::uint64_t nextRandom(std::uint64_t& state)
+{
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+}
+
+double uniform(std::uint64_t& state)
+{
+    return double(nextRandom(state) >> 11) * (1.0 / 9007199254740992.0);
+}
+
+bool sameParameters(const TrainedCascade& c, const TrainerOptions& o)
+{
+    return c.window == o.window && c.mode == o.mode && c.minHitRate == o.minHitRate
+        && c.maxFalseAlarm == o.maxFalseAlarmRate && c.maxWeakCount == o.maxWeakCount;
+}
+
+/** Windows detectRaw scans in an image of @p size at scale factor @p factor. */
+double windowsScanned(cv::Size size, cv::Size window, double factor)
+{
+    double n = 0;
+    for (double s = 1;; s *= factor) {
+        const int w = cvRound(size.width / s);
+        const int h = cvRound(size.height / s);
+        if (cvRound(window.width * s) > size.width || cvRound(window.height * s) > size.height) {
+            break;
+        }
+        const int step = s >= 2 ? 1 : 2;
+        n += double(std::max(0, w + 1 - window.width) / step)
+            * double(std::max(0, h + 1 - window.height) / step);
+    }
+    return n;
+}
+
+struct Split
+{
+    double score = -1.0;
+    int feature = -1;
+    float threshold = 0.f;
+    float left = 0.f;
+    float right = 0.f;
+};
+
+} // namespace
+
+CascadeTrainer::CascadeTrainer(TrainerOptions options)
+    : m_options(options)
+    , m_rngState(options.seed * 0x2545F4914F6CDD1Dull + 1)
+{
+    m_pool = generateHaarFeatures(m_options.window, m_options.mode);
+}
+
+void CascadeTrainer::setPositives(std::vector<cv::Mat> windows)
+{
+    m_positives = std::move(windows);
+}
+
+void CascadeTrainer::setBackgrounds(std::vector<cv::Mat> images)
+{
+    m_backgrounds = std::move(images);
+}
+
+QString CascadeTrainer::check() const
+{
+    const cv::Size w = m_options.window;
+    if (w.width < 4 || w.height < 4) {
+        return QStringLiteral("the window %1x%2 is too small (at least 4x4)").arg(w.width).arg(w.height);
+    }
+    if (m_positives.empty()) {
+        return QStringLiteral("no positive samples");
+    }
+    for (size_t i = 0; i < m_positives.size(); ++i) {
+        const cv::Mat& p = m_positives[i];
+        if (p.type() != CV_8UC1 || p.size() != w) {
+            return QStringLiteral("positive sample %1 is %2x%3, not the %4x%5 window")
+                .arg(i)
+                .arg(p.cols)
+                .arg(p.rows)
+                .arg(w.width)
+                .arg(w.height);
+        }
+    }
+    if (m_backgrounds.empty()) {
+        return QStringLiteral("no background images to take negatives from");
+    }
+    double windows = 0;
+    for (const cv::Mat& b : m_backgrounds) {
+        if (b.type() != CV_8UC1) {
+            return QStringLiteral("background images must be 8-bit grey");
+        }
+        windows += windowsScanned(b.size(), w, 1.1);
+    }
+    if (windows < m_options.numNeg) {
+        return QStringLiteral("the backgrounds hold only %1 windows of %2x%3, fewer than the %4 "
+                              "negatives a stage needs (--num-neg)")
+            .arg(windows)
+            .arg(w.width)
+            .arg(w.height)
+            .arg(m_options.numNeg);
+    }
+    if (m_pool.empty()) {
+        return QStringLiteral("no Haar feature fits the window");
+    }
+    return {};
+}
+
+bool CascadeTrainer::mineNegatives(const TrainedCascade& cascade, SampleSet& out,
+    double* acceptance, QString* error)
+{
+    const cv::Size win = m_options.window;
+    const int want = m_options.numNeg;
+    if (cascade.stages.empty()) {
+        // Stage 0: random windows at random scales, skipping those OpenCV would call flat.
+        int tries = 0;
+        while (out.size() < want && tries++ < 100 * want) {
+            const cv::Mat& bg = m_backgrounds[size_t(nextRandom(m_rngState) % m_backgrounds.size())];
+            const double maxScale = std::min(double(bg.cols) / win.width, double(bg.rows) / win.height);
+            if (maxScale < 1.0) {
+                continue;
+            }
+            const double scale = std::exp(uniform(m_rngState) * std::log(maxScale));
+            cv::Mat layer;
+            const cv::Size size(std::max(win.width, cvRound(bg.cols / scale)),
+                std::max(win.height, cvRound(bg.rows / scale)));
+            cv::resize(bg, layer, size, 0, 0, cv::INTER_LINEAR_EXACT);
+            const int x = int(nextRandom(m_rngState) % unsigned(layer.cols - win.width + 1));
+            const int y = int(nextRandom(m_rngState) % unsigned(layer.rows - win.height + 1));
+            SampleSet one(win);
+            one.add(layer(cv::Rect(x, y, win.width, win.height)).clone());
+            if (!one.isFlat(0)) {
+                out.add(layer(cv::Rect(x, y, win.width, win.height)).clone());
+            }
+        }
+        *acceptance = 1.0;
+        if (out.size() < want) {
+            *error = QStringLiteral("the backgrounds gave only %1 usable negatives of %2 (too "
+                                    "flat or too small)")
+                         .arg(out.size())
+                         .arg(want);
+            return false;
+        }
+        return true;
+    }
+
+    // Later stages: run the cascade so far over the backgrounds; what it accepts is a hard
+    // negative. The same windows are cut from the same pyramid layer the detector builds.
+    QTemporaryDir dir;
+    const QString xml = dir.filePath(QStringLiteral("partial.xml"));
+    if (!dir.isValid() || !cascade.save(xml, error)) {
+        return false;
+    }
+    HaarStumpCascade detector;
+    QString why;
+    if (!detector.load(xml, &why)) {
+        *error = QStringLiteral("the cascade so far cannot be read back: %1").arg(why);
+        return false;
+    }
+    std::vector<size_t> order(m_backgrounds.size());
+    std::iota(order.begin(), order.end(), 0);
+    double scanned = 0;
+    int accepted = 0;
+    for (int pass = 0; pass < 12 && out.size() < want; ++pass) {
+        for (size_t i = order.size(); i > 1; --i) {
+            std::swap(order[i - 1], order[size_t(nextRandom(m_rngState) % i)]);
+        }
+        for (size_t k = 0; k < order.size() && out.size() < want; ++k) {
+            const cv::Mat& bg = m_backgrounds[order[k]];
+            // Each pass sees the image at a slightly different scale: other windows.
+            const double pre = pass == 0 ? 1.0 : 1.0 + 0.1 * uniform(m_rngState);
+            cv::Mat image = bg;
+            if (pre != 1.0) {
+                cv::resize(bg, image, cv::Size(cvRound(bg.cols / pre), cvRound(bg.rows / pre)), 0,
+                    0, cv::INTER_LINEAR_EXACT);
+            }
+            if (image.cols < win.width || image.rows < win.height) {
+                continue;
+            }
+            scanned += windowsScanned(image.size(), win, 1.1);
+            std::vector<HaarStumpCascade::RawWindow> hits
+                = detector.detectRawWindows(image, 1.1, {}, {});
+            for (size_t i = hits.size(); i > 1; --i) {
+                std::swap(hits[i - 1], hits[size_t(nextRandom(m_rngState) % i)]);
+            }
+            for (const HaarStumpCascade::RawWindow& hit : hits) {
+                if (out.size() >= want) {
+                    break;
+                }
+                ++accepted;
+                // The very window the detector judged, cut from its pyramid layer.
+                const cv::Mat layer = detector.layerImage(hit.layer);
+                const cv::Rect at(hit.inLayer, win);
+                if ((at & cv::Rect(0, 0, layer.cols, layer.rows)) != at) {
+                    continue;
+                }
+                SampleSet one(win);
+                one.add(layer(at).clone());
+                if (cascade.accepts(one, 0)) {
+                    out.add(layer(at).clone());
+                }
+            }
+        }
+    }
+    *acceptance = scanned > 0 ? double(accepted) / scanned : 0.0;
+    if (out.size() < want) {
+        *error = QStringLiteral("the backgrounds ran out of windows the cascade accepts (%1 of "
+                                "%2 negatives after %3 windows): its false-alarm rate is below "
+                                "what they can show; add backgrounds to train further")
+                     .arg(out.size())
+                     .arg(want)
+                     .arg(scanned, 0, 'g', 3);
+        return false;
+    }
+    return true;
+}
+
+TrainedStage CascadeTrainer::trainStage(TrainedCascade& cascade, const SampleSet& pos,
+    const SampleSet& neg)
+{
+    const int P = pos.size();
+    const int N = neg.size();
+    const int M = P + N;
+    auto valueOf = [&](const HaarFeature& f, int i) {
+        return i < P ? pos.value(f, i) : neg.value(f, i - P);
+    };
+    std::vector<double> y(static_cast<size_t>(M));
+    std::vector<double> w(static_cast<size_t>(M));
+    for (int i = 0; i < M; ++i) {
+        y[size_t(i)] = i < P ? 1.0 : -1.0;
+        w[size_t(i)] = i < P ? 0.5 / P : 0.5 / N;
+    }
+    std::vector<double> sums(static_cast<size_t>(M), 0.0);
+    TrainedStage stage;
+    const int perRound = std::min<int>(m_options.featuresPerRound, int(m_pool.size()));
+
+    for (int round = 0; round < m_options.maxWeakCount; ++round) {
+        std::vector<int> candidates(static_cast<size_t>(perRound));
+        for (int& c : candidates) {
+            c = int(nextRandom(m_rngState) % m_pool.size());
+        }
+        // Gentle AdaBoost: the stump minimising the weighted squared error, i.e. maximising
+        // S_L^2 / W_L + S_R^2 / W_R over thresholds between sorted values.
+        Split best;
+        std::mutex mutex;
+        cv::parallel_for_(cv::Range(0, perRound), [&](const cv::Range& range) {
+            Split local;
+            std::vector<std::pair<float, int>> v(static_cast<size_t>(M));
+            for (int c = range.start; c < range.end; ++c) {
+                const HaarFeature& f = m_pool[size_t(candidates[size_t(c)])];
+                for (int i = 0; i < M; ++i) {
+                    v[size_t(i)] = {valueOf(f, i), i};
+                }
+                std::sort(v.begin(), v.end());
+                double totalW = 0;
+                double totalS = 0;
+                for (const auto& [value, i] : v) {
+                    totalW += w[size_t(i)];
+                    totalS += w[size_t(i)] * y[size_t(i)];
+                }
+                double wl = 0;
+                double sl = 0;
+                for (int k = 0; k + 1 < M; ++k) {
+                    const int i = v[size_t(k)].second;
+                    wl += w[size_t(i)];
+                    sl += w[size_t(i)] * y[size_t(i)];
+                    if (!(v[size_t(k)].first < v[size_t(k + 1)].first)) {
+                        continue;
+                    }
+                    const double wr = totalW - wl;
+                    const double sr = totalS - sl;
+                    if (wl <= 0 || wr <= 0) {
+                        continue;
+                    }
+                    const double score = sl * sl / wl + sr * sr / wr;
+                    if (score > local.score) {
+                        float t = 0.5f * (v[size_t(k)].first + v[size_t(k + 1)].first);
+                        if (!(v[size_t(k)].first < t)) {
+                            t = v[size_t(k + 1)].first;
+                        }
+                        local = {score, candidates[size_t(c)], t, float(sl / wl), float(sr / wr)};
+                    }
+                }
+            }
+            const std::lock_guard lock(mutex);
+            // Ties to the lower feature index, so that the result does not depend on threads.
+            if (local.score > best.score
+                || (local.score == best.score && local.feature < best.feature)) {
+                best = local;
+            }
+        });
+        if (best.feature < 0) {
+            break; // every candidate was constant over the samples
+        }
+        WeakStump stump;
+        stump.feature = cascade.addFeature(m_pool[size_t(best.feature)]);
+        stump.threshold = best.threshold;
+        stump.left = best.left;
+        stump.right = best.right;
+        stage.weaks.push_back(stump);
+
+        const HaarFeature& f = cascade.features[size_t(stump.feature)];
+        double total = 0;
+        for (int i = 0; i < M; ++i) {
+            const float out = valueOf(f, i) < stump.threshold ? stump.left : stump.right;
+            sums[size_t(i)] += double(out);
+            w[size_t(i)] *= std::exp(-y[size_t(i)] * double(out));
+            total += w[size_t(i)];
+        }
+        for (double& wi : w) {
+            wi /= total;
+        }
+
+        // The stage threshold keeps minHitRate of the positives; how many negatives pass?
+        std::vector<double> posSums(sums.begin(), sums.begin() + P);
+        std::sort(posSums.begin(), posSums.end());
+        const auto drop = size_t(std::floor((1.0 - m_options.minHitRate) * P));
+        stage.threshold = float(posSums[std::min(drop, posSums.size() - 1)]);
+        const double pass = double(stage.threshold - 1e-5f);
+        int hits = 0;
+        for (int i = 0; i < P; ++i) {
+            hits += sums[size_t(i)] >= pass ? 1 : 0;
+        }
+        int falseAlarms = 0;
+        for (int i = P; i < M; ++i) {
+            falseAlarms += sums[size_t(i)] >= pass ? 1 : 0;
+        }
+        stage.hitRate = double(hits) / P;
+        stage.falseAlarm = double(falseAlarms) / N;
+        if (stage.falseAlarm <= m_options.maxFalseAlarmRate) {
+            break;
+        }
+    }
+    return stage;
+}
+
+std::optional<TrainedCascade> CascadeTrainer::train(
+    const std::function<void(const StageReport&)>& progress, QString* error)
+{
+    m_stopReason.clear();
+    if (const QString problem = check(); !problem.isEmpty()) {
+        *error = problem;
+        return std::nullopt;
+    }
+    TrainedCascade cascade;
+    cascade.window = m_options.window;
+    cascade.mode = m_options.mode;
+    cascade.minHitRate = m_options.minHitRate;
+    cascade.maxFalseAlarm = m_options.maxFalseAlarmRate;
+    cascade.maxWeakCount = m_options.maxWeakCount;
+
+    const QString& checkpoint = m_options.checkpointPath;
+    if (!checkpoint.isEmpty() && QFileInfo::exists(checkpoint)) {
+        QString why;
+        auto saved = TrainedCascade::load(checkpoint, &why);
+        if (saved && sameParameters(*saved, m_options)
+            && int(saved->stages.size()) <= m_options.numStages) {
+            cascade = *saved;
+            for (int s = 0; s < int(cascade.stages.size()); ++s) {
+                const TrainedStage& st = cascade.stages[size_t(s)];
+                if (progress) {
+                    progress({s, int(st.weaks.size()), st.hitRate, st.falseAlarm, 1.0, 0.0, true});
+                }
+            }
+            // Skip as much randomness as the stages before used, roughly, so that a resumed
+            // run does not retrain the same negatives.
+            m_rngState += std::uint64_t(cascade.stages.size()) * 0x9E3779B97F4A7C15ull;
+        }
+    }
+
+    std::vector<SampleSet> allPositives;
+    const auto start = std::chrono::steady_clock::now();
+    for (int s = int(cascade.stages.size()); s < m_options.numStages; ++s) {
+        // Positives the cascade so far still accepts, up to numPos.
+        SampleSet pos(m_options.window);
+        for (const cv::Mat& p : m_positives) {
+            if (pos.size() >= m_options.numPos) {
+                break;
+            }
+            SampleSet one(m_options.window);
+            one.add(p);
+            if (cascade.stages.empty() ? !one.isFlat(0) : cascade.accepts(one, 0)) {
+                pos.add(p);
+            }
+        }
+        if (pos.size() < 10) {
+            *error = QStringLiteral("stage %1: only %2 positives are left that the cascade "
+                                    "accepts")
+                         .arg(s)
+                         .arg(pos.size());
+            return cascade.stages.empty() ? std::nullopt : std::optional(cascade);
+        }
+        SampleSet neg(m_options.window);
+        double acceptance = 1.0;
+        QString why;
+        if (!mineNegatives(cascade, neg, &acceptance, &why)) {
+            if (cascade.stages.empty()) {
+                *error = why;
+                return std::nullopt;
+            }
+            m_stopReason = QStringLiteral("stopped before stage %1: %2").arg(s).arg(why);
+            break;
+        }
+        TrainedStage stage = trainStage(cascade, pos, neg);
+        cascade.stages.push_back(stage);
+        if (!checkpoint.isEmpty() && !cascade.save(checkpoint, error)) {
+            return std::nullopt;
+        }
+        if (progress) {
+            const double elapsed
+                = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            progress({s, int(stage.weaks.size()), stage.hitRate, stage.falseAlarm, acceptance,
+                elapsed, false});
+        }
+    }
+    return cascade;
+}
+
+} // namespace tandem

@@ -1,0 +1,265 @@
+#include <opencv2/imgproc.hpp>
+#include <opencv2/objdetect.hpp>
+
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "detection/haarstumpcascade.h"
+#include "testsupport.h"
+#include "training/cascadetrainer.h"
+
+using namespace tandem;
+
+namespace {
+
+const cv::Size kWindow(24, 12);
+
+/** The object: a dark plate with a bright bar and two bright dots, at @p size, with the
+ *  variation real samples have (contrast, a pixel of shift, blur, noise). */
+cv::Mat pattern(cv::Size size, cv::RNG& rng)
+{
+    cv::Mat p(kWindow.height * 8, kWindow.width * 8, CV_8U);
+    const int dark = rng.uniform(20, 90);
+    const int bright = rng.uniform(std::min(250, dark + 90), 255);
+    p.setTo(dark);
+    const cv::Point shift(rng.uniform(-6, 7), rng.uniform(-6, 7));
+    cv::rectangle(p, cv::Rect(cv::Point(24, 36) + shift, cv::Size(144, 20)), cv::Scalar(bright),
+        cv::FILLED);
+    cv::circle(p, cv::Point(40, 76) + shift, 10, cv::Scalar(bright), cv::FILLED);
+    cv::circle(p, cv::Point(152, 76) + shift, 10, cv::Scalar(bright), cv::FILLED);
+    cv::GaussianBlur(p, p, cv::Size(0, 0), 0.5 + rng.uniform(0.0, 6.0));
+    cv::Mat out;
+    cv::resize(p, out, size, 0, 0, cv::INTER_AREA);
+    cv::Mat noisy;
+    out.convertTo(noisy, CV_16S);
+    cv::Mat noise(out.size(), CV_16S);
+    rng.fill(noise, cv::RNG::NORMAL, 0, rng.uniform(2.0, 10.0));
+    noisy += noise;
+    noisy.convertTo(out, CV_8U);
+    return out;
+}
+
+std::vector<cv::Mat> positives(int count)
+{
+    cv::RNG rng(11);
+    std::vector<cv::Mat> out;
+    for (int i = 0; i < count; ++i) {
+        out.push_back(pattern(kWindow, rng));
+    }
+    return out;
+}
+
+std::vector<cv::Mat> backgrounds()
+{
+    std::vector<cv::Mat> out;
+    for (const char* name : {"baboon.jpg", "building.jpg", "fruits.jpg", "home.jpg", "board.jpg",
+             "pic1.png", "pic3.png", "pic5.png", "leuvenA.jpg", "stuff.jpg"}) {
+        cv::Mat g;
+        cv::cvtColor(test::readImage(QString::fromLatin1(name)), g, cv::COLOR_BGR2GRAY);
+        out.push_back(g);
+    }
+    return out;
+}
+
+TrainerOptions smallRun(int stages)
+{
+    TrainerOptions o;
+    o.window = kWindow;
+    o.mode = HaarMode::All;
+    o.numPos = 300;
+    o.numNeg = 600;
+    o.numStages = stages;
+    o.maxWeakCount = 20;
+    o.featuresPerRound = 400;
+    o.seed = 3;
+    return o;
+}
+
+} // namespace
+
+class TestTraining : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void featurePools()
+    {
+        const auto basic = generateHaarFeatures({24, 24}, HaarMode::Basic);
+        const auto core = generateHaarFeatures({24, 24}, HaarMode::Core);
+        const auto all = generateHaarFeatures({24, 24}, HaarMode::All);
+        QVERIFY(basic.size() > 50000);
+        QVERIFY(core.size() > basic.size());
+        QVERIFY(all.size() > core.size());
+        int tilted = 0;
+        for (const HaarFeature& f : all) {
+            tilted += f.tilted ? 1 : 0;
+            // Every tilted rectangle's four corners lie in the 25x25 integral image.
+            if (f.tilted) {
+                for (int k = 0; k < f.count; ++k) {
+                    const cv::Rect& r = f.rect[k];
+                    QVERIFY(r.x - r.height >= 0 && r.x + r.width <= 24
+                        && r.y + r.width + r.height <= 24);
+                }
+            }
+        }
+        QVERIFY(tilted > 0);
+        for (const HaarFeature& f : basic) {
+            QVERIFY(!f.tilted);
+        }
+    }
+
+    void trainsACascadeOpenCvRuns()
+    {
+        QTemporaryDir dir;
+        const QString checkpoint = dir.filePath(QStringLiteral("partial.xml"));
+        // A first run of two stages, as if it had been interrupted there...
+        TrainerOptions first = smallRun(2);
+        first.checkpointPath = checkpoint;
+        CascadeTrainer interrupted(first);
+        interrupted.setPositives(positives(400));
+        interrupted.setBackgrounds(backgrounds());
+        QString error;
+        const auto twoStages = interrupted.train({}, &error);
+        QVERIFY2(twoStages && twoStages->stages.size() == 2, qPrintable(error));
+
+        // ...resumed for up to six: the two come from the checkpoint, the rest are trained.
+        TrainerOptions options = smallRun(6);
+        options.checkpointPath = checkpoint;
+        CascadeTrainer trainer(options);
+        trainer.setPositives(positives(400));
+        trainer.setBackgrounds(backgrounds());
+        QCOMPARE(trainer.check(), QString());
+        std::vector<StageReport> reports;
+        const auto cascade
+            = trainer.train([&](const StageReport& r) { reports.push_back(r); }, &error);
+        QVERIFY2(cascade, qPrintable(error));
+        QVERIFY(reports[0].resumed && reports[1].resumed && !reports[2].resumed);
+        QCOMPARE(cascade->stages[1].threshold, twoStages->stages[1].threshold);
+        // With ten backgrounds the cascade soon rejects every window they hold: training stops
+        // early and says why.
+        if (cascade->stages.size() < 6) {
+            QVERIFY(trainer.stopReason().contains(QStringLiteral("ran out of windows")));
+        }
+        QVERIFY(cascade->stages.size() >= 3);
+        QCOMPARE(reports.size(), cascade->stages.size());
+        for (const StageReport& r : reports) {
+            if (r.resumed) {
+                continue;
+            }
+            QVERIFY(r.hitRate >= 0.995);
+            QVERIFY(r.falseAlarm <= 0.5 || r.weakCount == 20);
+        }
+        QVERIFY(reports.back().negativeAcceptance < 0.05);
+
+        const QString xml = dir.filePath(QStringLiteral("pattern.xml"));
+        QVERIFY2(cascade->save(xml, &error), qPrintable(error));
+        QVERIFY(!QFile::exists(xml + QStringLiteral(".part.xml")));
+        cv::CascadeClassifier opencv;
+        QVERIFY(opencv.load(xml.toStdString()));
+        QCOMPARE(opencv.getOriginalWindowSize(), kWindow);
+        QCOMPARE(opencv.getFeatureType(), 0); // HAAR
+
+        // The trainer and OpenCV agree on every window: the exact same arithmetic.
+        cv::RNG rng(99);
+        const std::vector<cv::Mat> scenes = backgrounds();
+        int agreeing = 0;
+        int acceptedPos = 0;
+        for (int i = 0; i < 60; ++i) {
+            cv::Mat window = i % 2 ? pattern(kWindow, rng) : cv::Mat(kWindow, CV_8U);
+            if (i % 2 == 0) {
+                const cv::Mat& bg = scenes[size_t(i / 2) % scenes.size()];
+                bg(cv::Rect((37 * i) % (bg.cols - kWindow.width), (23 * i) % (bg.rows - kWindow.height),
+                       kWindow.width, kWindow.height))
+                    .copyTo(window);
+            }
+            SampleSet one(kWindow);
+            one.add(window);
+            std::vector<cv::Rect> hits;
+            opencv.detectMultiScale(window, hits, 1.1, 0);
+            const bool mine = cascade->accepts(one, 0);
+            agreeing += mine == !hits.empty() ? 1 : 0;
+            acceptedPos += (i % 2 && mine) ? 1 : 0;
+        }
+        QCOMPARE(agreeing, 60);
+        QVERIFY(acceptedPos >= 27);
+
+        // It finds the object in a scene it has never seen, at three sizes.
+        cv::Mat scene;
+        cv::cvtColor(test::readImage(QStringLiteral("messi5.jpg")), scene, cv::COLOR_BGR2GRAY);
+        const std::vector<cv::Rect> placed{{30, 40, 48, 24}, {200, 200, 72, 36}, {380, 60, 96, 48}};
+        for (const cv::Rect& r : placed) {
+            pattern(r.size(), rng).copyTo(scene(r));
+        }
+        std::vector<cv::Rect> found;
+        opencv.detectMultiScale(scene, found, 1.1, 3);
+        for (const cv::Rect& r : placed) {
+            double best = 0;
+            for (const cv::Rect& f : found) {
+                best = std::max(best, double((r & f).area()) / double((r | f).area()));
+            }
+            QVERIFY2(best >= 0.5,
+                qPrintable(QStringLiteral("IoU %1 for %2x%3 at %4,%5; %6 found, %7 stages")
+                               .arg(best)
+                               .arg(r.width)
+                               .arg(r.height)
+                               .arg(r.x)
+                               .arg(r.y)
+                               .arg(found.size())
+                               .arg(cascade->stages.size())));
+        }
+        QVERIFY2(found.size() <= placed.size() + 3, qPrintable(QString::number(found.size())));
+
+        // Tandem's own evaluator reads the trained cascade too, with OpenCV's raw hits.
+        HaarStumpCascade own;
+        QVERIFY(own.load(xml));
+        std::vector<cv::Rect> raw;
+        opencv.detectMultiScale(scene, raw, 1.1, 0);
+        QCOMPARE(test::sorted(own.detectRaw(scene, 1.1, {}, {})), test::sorted(raw));
+
+        // The file reads back as it was written.
+        const auto back = TrainedCascade::load(xml, &error);
+        QVERIFY2(back, qPrintable(error));
+        QCOMPARE(back->stages.size(), cascade->stages.size());
+        QCOMPARE(back->stages[1].threshold, cascade->stages[1].threshold);
+        QCOMPARE(back->stages[1].weaks[0].threshold, cascade->stages[1].weaks[0].threshold);
+
+    }
+
+    void refusesBadInputs()
+    {
+        TrainerOptions o = smallRun(2);
+        {
+            CascadeTrainer t(o);
+            t.setBackgrounds(backgrounds());
+            QVERIFY(t.check().contains(QStringLiteral("no positive")));
+        }
+        {
+            CascadeTrainer t(o);
+            std::vector<cv::Mat> pos = positives(5);
+            pos.push_back(cv::Mat(10, 10, CV_8U, cv::Scalar(0)));
+            t.setPositives(pos);
+            t.setBackgrounds(backgrounds());
+            QVERIFY2(t.check().contains(QStringLiteral("positive sample 5 is 10x10")),
+                qPrintable(t.check()));
+        }
+        {
+            CascadeTrainer t(o);
+            t.setPositives(positives(5));
+            QVERIFY(t.check().contains(QStringLiteral("no background")));
+        }
+        {
+            CascadeTrainer t(o);
+            t.setPositives(positives(5));
+            t.setBackgrounds({cv::Mat(20, 20, CV_8U, cv::Scalar(1))});
+            QVERIFY2(t.check().contains(QStringLiteral("fewer than the 600 negatives")),
+                qPrintable(t.check()));
+            QString error;
+            QVERIFY(!t.train({}, &error));
+            QVERIFY(error.contains(QStringLiteral("--num-neg")));
+        }
+    }
+};
+
+QTEST_APPLESS_MAIN(TestTraining)
+#include "testtraining.moc"
