@@ -41,6 +41,8 @@ add_executable(tandem-cli
     cli/rendercommand.h
     cli/simservecommand.cpp
     cli/simservecommand.h
+    cli/traincommand.cpp
+    cli/traincommand.h
 )
 target_compile_definitions(tandem-cli PRIVATE ${TANDEM_PATH_DEFINITIONS})
 target_link_libraries(tandem-cli PRIVATE tandem_core)

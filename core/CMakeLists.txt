@@ -51,6 +51,8 @@ add_library(tandem_core STATIC
     training/cascademodel.h
     training/cascadetrainer.cpp
     training/cascadetrainer.h
+    training/samplegenerator.cpp
+    training/samplegenerator.h
     training/haarfeature.cpp
     training/haarfeature.h
     video/framesource.cpp

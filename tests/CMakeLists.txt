@@ -48,6 +48,10 @@ tandem_add_test(test_cli_detect SOURCES cli/testclidetect.cpp LABELS cli)
 target_compile_definitions(test_cli_detect PRIVATE TANDEM_CLI="$<TARGET_FILE:tandem-cli>")
 add_dependencies(test_cli_detect tandem-cli)
 
+tandem_add_test(test_cli_train SOURCES cli/testclitrain.cpp LABELS cli)
+target_compile_definitions(test_cli_train PRIVATE TANDEM_CLI="$<TARGET_FILE:tandem-cli>")
+add_dependencies(test_cli_train tandem-cli)
+
 tandem_add_test(test_mainwindow SOURCES gui/testmainwindow.cpp LABELS gui
     LIBRARIES tandem_gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 tandem_add_test(test_gui_launch SOURCES gui/testguilaunch.cpp LABELS gui LIBRARIES Qt6::Gui)

@@ -7,6 +7,7 @@
 #include "detectcommand.h"
 #include "rendercommand.h"
 #include "simservecommand.h"
+#include "traincommand.h"
 
 namespace {
 
@@ -49,6 +50,9 @@ int main(int argc, char* argv[])
     }
     if (command == QLatin1String("sim-serve")) {
         return runSimServe(args);
+    }
+    if (command == QLatin1String("train")) {
+        return runTrain(args);
     }
     err() << "tandem-cli: unknown command '" << command << "'\n\n" << overview;
     return ExitUsage;

@@ -68,36 +68,56 @@ bool TrainedCascade::save(const QString& path, QString* error) const
             *error = QStringLiteral("%1: cannot be written").arg(temporary);
             return false;
         }
-        fs << "cascade" << "{";
-        fs << "stageType" << "BOOST";
-        fs << "featureType" << "HAAR";
+        fs << "cascade"
+           << "{";
+        fs << "stageType"
+           << "BOOST";
+        fs << "featureType"
+           << "HAAR";
         fs << "height" << window.height;
         fs << "width" << window.width;
-        fs << "stageParams" << "{" << "boostType" << "GAB" << "minHitRate" << minHitRate
-           << "maxFalseAlarm" << maxFalseAlarm << "weightTrimRate" << 0.95 << "maxDepth" << 1
-           << "maxWeakCount" << maxWeakCount << "}";
-        fs << "featureParams" << "{" << "maxCatCount" << 0 << "featSize" << 1 << "mode"
-           << haarModeName(mode).toStdString() << "}";
+        fs << "stageParams"
+           << "{"
+           << "boostType"
+           << "GAB"
+           << "minHitRate" << minHitRate << "maxFalseAlarm" << maxFalseAlarm << "weightTrimRate"
+           << 0.95 << "maxDepth" << 1 << "maxWeakCount" << maxWeakCount << "}";
+        fs << "featureParams"
+           << "{"
+           << "maxCatCount" << 0 << "featSize" << 1 << "mode" << haarModeName(mode).toStdString()
+           << "}";
         fs << "stageNum" << int(stages.size());
-        fs << "stages" << "[";
+        fs << "stages"
+           << "[";
         for (const TrainedStage& s : stages) {
-            fs << "{" << "maxWeakCount" << int(s.weaks.size()) << "stageThreshold" << s.threshold;
-            fs << "weakClassifiers" << "[";
+            fs << "{"
+               << "maxWeakCount" << int(s.weaks.size()) << "stageThreshold" << s.threshold;
+            fs << "weakClassifiers"
+               << "[";
             for (const WeakStump& w : s.weaks) {
-                fs << "{" << "internalNodes" << "[:" << 0 << -1 << w.feature << w.threshold << "]";
-                fs << "leafValues" << "[:" << w.left << w.right << "]" << "}";
+                fs << "{"
+                   << "internalNodes"
+                   << "[:" << 0 << -1 << w.feature << w.threshold << "]";
+                fs << "leafValues"
+                   << "[:" << w.left << w.right << "]"
+                   << "}";
             }
-            fs << "]" << "}";
+            fs << "]"
+               << "}";
         }
         fs << "]";
-        fs << "features" << "[";
+        fs << "features"
+           << "[";
         for (const HaarFeature& f : features) {
-            fs << "{" << "rects" << "[";
+            fs << "{"
+               << "rects"
+               << "[";
             for (int k = 0; k < f.count; ++k) {
                 const cv::Rect& r = f.rect[k];
                 fs << "[:" << r.x << r.y << r.width << r.height << f.weight[k] << "]";
             }
-            fs << "]" << "tilted" << (f.tilted ? 1 : 0) << "}";
+            fs << "]"
+               << "tilted" << (f.tilted ? 1 : 0) << "}";
         }
         fs << "]";
         fs << "}";
@@ -129,7 +149,8 @@ std::optional<TrainedCascade> TrainedCascade::load(const QString& path, QString*
             return std::nullopt;
         }
         c.window = cv::Size((int)root["width"], (int)root["height"]);
-        haarModeFromName(QString::fromStdString((std::string)root["featureParams"]["mode"]), &c.mode);
+        haarModeFromName(
+            QString::fromStdString((std::string)root["featureParams"]["mode"]), &c.mode);
         c.minHitRate = (double)root["stageParams"]["minHitRate"];
         c.maxFalseAlarm = (double)root["stageParams"]["maxFalseAlarm"];
         c.maxWeakCount = (int)root["stageParams"]["maxWeakCount"];

@@ -88,7 +88,9 @@ QString CascadeTrainer::check() const
 {
     const cv::Size w = m_options.window;
     if (w.width < 4 || w.height < 4) {
-        return QStringLiteral("the window %1x%2 is too small (at least 4x4)").arg(w.width).arg(w.height);
+        return QStringLiteral("the window %1x%2 is too small (at least 4x4)")
+            .arg(w.width)
+            .arg(w.height);
     }
     if (m_positives.empty()) {
         return QStringLiteral("no positive samples");
@@ -128,8 +130,8 @@ QString CascadeTrainer::check() const
     return {};
 }
 
-bool CascadeTrainer::mineNegatives(const TrainedCascade& cascade, SampleSet& out,
-    double* acceptance, QString* error)
+bool CascadeTrainer::mineNegatives(
+    const TrainedCascade& cascade, SampleSet& out, double* acceptance, QString* error)
 {
     const cv::Size win = m_options.window;
     const int want = m_options.numNeg;
@@ -137,8 +139,10 @@ bool CascadeTrainer::mineNegatives(const TrainedCascade& cascade, SampleSet& out
         // Stage 0: random windows at random scales, skipping those OpenCV would call flat.
         int tries = 0;
         while (out.size() < want && tries++ < 100 * want) {
-            const cv::Mat& bg = m_backgrounds[size_t(nextRandom(m_rngState) % m_backgrounds.size())];
-            const double maxScale = std::min(double(bg.cols) / win.width, double(bg.rows) / win.height);
+            const cv::Mat& bg
+                = m_backgrounds[size_t(nextRandom(m_rngState) % m_backgrounds.size())];
+            const double maxScale
+                = std::min(double(bg.cols) / win.width, double(bg.rows) / win.height);
             if (maxScale < 1.0) {
                 continue;
             }
@@ -182,12 +186,17 @@ bool CascadeTrainer::mineNegatives(const TrainedCascade& cascade, SampleSet& out
     std::vector<size_t> order(m_backgrounds.size());
     std::iota(order.begin(), order.end(), 0);
     double scanned = 0;
-    int accepted = 0;
-    for (int pass = 0; pass < 12 && out.size() < want; ++pass) {
+    double accepted = 0;
+    // Scan until the negatives are there, but at least a few images, for a steady rate.
+    const size_t minImages = std::min<size_t>(20, order.size());
+    size_t imagesScanned = 0;
+    for (int pass = 0; pass < 12 && (out.size() < want || imagesScanned < minImages); ++pass) {
         for (size_t i = order.size(); i > 1; --i) {
             std::swap(order[i - 1], order[size_t(nextRandom(m_rngState) % i)]);
         }
-        for (size_t k = 0; k < order.size() && out.size() < want; ++k) {
+        for (size_t k = 0; k < order.size() && (out.size() < want || imagesScanned < minImages);
+             ++k) {
+            ++imagesScanned;
             const cv::Mat& bg = m_backgrounds[order[k]];
             // Each pass sees the image at a slightly different scale: other windows.
             const double pre = pass == 0 ? 1.0 : 1.0 + 0.1 * uniform(m_rngState);
@@ -205,11 +214,13 @@ bool CascadeTrainer::mineNegatives(const TrainedCascade& cascade, SampleSet& out
             for (size_t i = hits.size(); i > 1; --i) {
                 std::swap(hits[i - 1], hits[size_t(nextRandom(m_rngState) % i)]);
             }
+            // Every window of this image the cascade accepts counts for the rate, also those
+            // not needed any more.
+            accepted += int(hits.size());
             for (const HaarStumpCascade::RawWindow& hit : hits) {
                 if (out.size() >= want) {
                     break;
                 }
-                ++accepted;
                 // The very window the detector judged, cut from its pyramid layer.
                 const cv::Mat layer = detector.layerImage(hit.layer);
                 const cv::Rect at(hit.inLayer, win);
@@ -224,7 +235,7 @@ bool CascadeTrainer::mineNegatives(const TrainedCascade& cascade, SampleSet& out
             }
         }
     }
-    *acceptance = scanned > 0 ? double(accepted) / scanned : 0.0;
+    *acceptance = scanned > 0 ? accepted / scanned : 0.0;
     if (out.size() < want) {
         *error = QStringLiteral("the backgrounds ran out of windows the cascade accepts (%1 of "
                                 "%2 negatives after %3 windows): its false-alarm rate is below "
@@ -237,8 +248,8 @@ bool CascadeTrainer::mineNegatives(const TrainedCascade& cascade, SampleSet& out
     return true;
 }
 
-TrainedStage CascadeTrainer::trainStage(TrainedCascade& cascade, const SampleSet& pos,
-    const SampleSet& neg)
+TrainedStage CascadeTrainer::trainStage(
+    TrainedCascade& cascade, const SampleSet& pos, const SampleSet& neg)
 {
     const int P = pos.size();
     const int N = neg.size();

@@ -18,14 +18,14 @@ namespace tandem {
  */
 struct TrainerOptions
 {
-    cv::Size window{50, 22};       ///< -w, -h
-    HaarMode mode = HaarMode::All; ///< --mode
-    int numPos = 2000;             ///< --num-pos: positives per stage
-    int numNeg = 4000;             ///< --num-neg: negatives per stage
-    int numStages = 20;            ///< --num-stages
-    double minHitRate = 0.995;     ///< --min-hit-rate, per stage
+    cv::Size window{50, 22};        ///< -w, -h
+    HaarMode mode = HaarMode::All;  ///< --mode
+    int numPos = 2000;              ///< --num-pos: positives per stage
+    int numNeg = 4000;              ///< --num-neg: negatives per stage
+    int numStages = 20;             ///< --num-stages
+    double minHitRate = 0.995;      ///< --min-hit-rate, per stage
     double maxFalseAlarmRate = 0.5; ///< --max-false-alarm-rate, per stage
-    int maxWeakCount = 100;        ///< --max-weak-count, per stage
+    int maxWeakCount = 100;         ///< --max-weak-count, per stage
     /**
      * Features tried per boosting round, drawn at random from the whole pool (a 50x22 ALL pool
      * holds about a million): each round looks at a fresh sample, so over a stage's rounds the
@@ -84,15 +84,15 @@ public:
      * @return the cascade, possibly with fewer stages than asked when the backgrounds ran out
      *         of windows the cascade accepts (its false-alarm rate is then below what they show)
      */
-    std::optional<TrainedCascade> train(const std::function<void(const StageReport&)>& progress,
-        QString* error);
+    std::optional<TrainedCascade> train(
+        const std::function<void(const StageReport&)>& progress, QString* error);
 
     /** @brief Why the last train() stopped before numStages, empty if it did not. */
     const QString& stopReason() const { return m_stopReason; }
 
 private:
-    bool mineNegatives(const TrainedCascade& cascade, SampleSet& out, double* acceptance,
-        QString* error);
+    bool mineNegatives(
+        const TrainedCascade& cascade, SampleSet& out, double* acceptance, QString* error);
     TrainedStage trainStage(TrainedCascade& cascade, const SampleSet& pos, const SampleSet& neg);
 
     TrainerOptions m_options;

@@ -32,8 +32,8 @@ bool haarModeFromName(const QString& name, HaarMode* mode)
 
 namespace {
 
-HaarFeature feature(bool tilted, cv::Rect r0, float w0, cv::Rect r1, float w1,
-    cv::Rect r2 = {}, float w2 = 0.f)
+HaarFeature feature(
+    bool tilted, cv::Rect r0, float w0, cv::Rect r1, float w1, cv::Rect r2 = {}, float w2 = 0.f)
 {
     HaarFeature f;
     f.tilted = tilted;
@@ -60,16 +60,20 @@ std::vector<HaarFeature> generateHaarFeatures(cv::Size window, HaarMode mode)
                 for (int dy = 1; dy <= H; ++dy) {
                     // Upright: edges, lines, CORE's wide lines, the diagonal, centre-surround.
                     if (x + 2 * dx <= W && y + dy <= H) {
-                        out.push_back(feature(false, {x, y, 2 * dx, dy}, -1, {x + dx, y, dx, dy}, 2));
+                        out.push_back(
+                            feature(false, {x, y, 2 * dx, dy}, -1, {x + dx, y, dx, dy}, 2));
                     }
                     if (x + dx <= W && y + 2 * dy <= H) {
-                        out.push_back(feature(false, {x, y, dx, 2 * dy}, -1, {x, y + dy, dx, dy}, 2));
+                        out.push_back(
+                            feature(false, {x, y, dx, 2 * dy}, -1, {x, y + dy, dx, dy}, 2));
                     }
                     if (x + 3 * dx <= W && y + dy <= H) {
-                        out.push_back(feature(false, {x, y, 3 * dx, dy}, -1, {x + dx, y, dx, dy}, 3));
+                        out.push_back(
+                            feature(false, {x, y, 3 * dx, dy}, -1, {x + dx, y, dx, dy}, 3));
                     }
                     if (x + dx <= W && y + 3 * dy <= H) {
-                        out.push_back(feature(false, {x, y, dx, 3 * dy}, -1, {x, y + dy, dx, dy}, 3));
+                        out.push_back(
+                            feature(false, {x, y, dx, 3 * dy}, -1, {x, y + dy, dx, dy}, 3));
                     }
                     if (mode != HaarMode::Basic) {
                         if (x + 4 * dx <= W && y + dy <= H) {
@@ -86,8 +90,8 @@ std::vector<HaarFeature> generateHaarFeatures(cv::Size window, HaarMode mode)
                             {x + dx, y + dy, dx, dy}, 2));
                     }
                     if (mode != HaarMode::Basic && x + 3 * dx <= W && y + 3 * dy <= H) {
-                        out.push_back(
-                            feature(false, {x, y, 3 * dx, 3 * dy}, -1, {x + dx, y + dy, dx, dy}, 9));
+                        out.push_back(feature(
+                            false, {x, y, 3 * dx, 3 * dy}, -1, {x + dx, y + dy, dx, dy}, 9));
                     }
                     if (mode != HaarMode::All) {
                         continue;
@@ -101,10 +105,12 @@ std::vector<HaarFeature> generateHaarFeatures(cv::Size window, HaarMode mode)
                         out.push_back(feature(true, {x, y, dx, 2 * dy}, -1, {x, y, dx, dy}, 2));
                     }
                     if (x + 3 * dx <= W && x - dy >= 0 && y + 3 * dx + dy <= H) {
-                        out.push_back(feature(true, {x, y, 3 * dx, dy}, -1, {x + dx, y + dx, dx, dy}, 3));
+                        out.push_back(
+                            feature(true, {x, y, 3 * dx, dy}, -1, {x + dx, y + dx, dx, dy}, 3));
                     }
                     if (x + dx <= W && x - 3 * dy >= 0 && y + dx + 3 * dy <= H) {
-                        out.push_back(feature(true, {x, y, dx, 3 * dy}, -1, {x - dy, y + dy, dx, dy}, 3));
+                        out.push_back(
+                            feature(true, {x, y, dx, 3 * dy}, -1, {x - dy, y + dy, dx, dy}, 3));
                     }
                     if (x + 4 * dx <= W && x - dy >= 0 && y + 4 * dx + dy <= H) {
                         out.push_back(
@@ -124,8 +130,7 @@ std::vector<HaarFeature> generateHaarFeatures(cv::Size window, HaarMode mode)
 SampleSet::SampleSet(cv::Size window)
     : m_window(window)
     , m_stride((window.width + 1) * (window.height + 1))
-{
-}
+{ }
 
 void SampleSet::clear()
 {
@@ -178,8 +183,8 @@ float SampleSet::value(const HaarFeature& f, int i) const
                 - p[r.x + r.width + step * (r.y + r.width)]
                 + p[r.x + r.width - r.height + step * (r.y + r.width + r.height)];
         }
-        return p[r.x + step * r.y] - p[r.x + r.width + step * r.y] - p[r.x + step * (r.y + r.height)]
-            + p[r.x + r.width + step * (r.y + r.height)];
+        return p[r.x + step * r.y] - p[r.x + r.width + step * r.y]
+            - p[r.x + step * (r.y + r.height)] + p[r.x + r.width + step * (r.y + r.height)];
     };
     float value = f.weight[0] * float(rectSum(f.rect[0])) + f.weight[1] * float(rectSum(f.rect[1]));
     if (f.weight[2] != 0.0f) {

@@ -24,8 +24,8 @@ cv::Mat pattern(cv::Size size, cv::RNG& rng)
     const int bright = rng.uniform(std::min(250, dark + 90), 255);
     p.setTo(dark);
     const cv::Point shift(rng.uniform(-6, 7), rng.uniform(-6, 7));
-    cv::rectangle(p, cv::Rect(cv::Point(24, 36) + shift, cv::Size(144, 20)), cv::Scalar(bright),
-        cv::FILLED);
+    cv::rectangle(
+        p, cv::Rect(cv::Point(24, 36) + shift, cv::Size(144, 20)), cv::Scalar(bright), cv::FILLED);
     cv::circle(p, cv::Point(40, 76) + shift, 10, cv::Scalar(bright), cv::FILLED);
     cv::circle(p, cv::Point(152, 76) + shift, 10, cv::Scalar(bright), cv::FILLED);
     cv::GaussianBlur(p, p, cv::Size(0, 0), 0.5 + rng.uniform(0.0, 6.0));
@@ -169,8 +169,8 @@ private Q_SLOTS:
             cv::Mat window = i % 2 ? pattern(kWindow, rng) : cv::Mat(kWindow, CV_8U);
             if (i % 2 == 0) {
                 const cv::Mat& bg = scenes[size_t(i / 2) % scenes.size()];
-                bg(cv::Rect((37 * i) % (bg.cols - kWindow.width), (23 * i) % (bg.rows - kWindow.height),
-                       kWindow.width, kWindow.height))
+                bg(cv::Rect((37 * i) % (bg.cols - kWindow.width),
+                       (23 * i) % (bg.rows - kWindow.height), kWindow.width, kWindow.height))
                     .copyTo(window);
             }
             SampleSet one(kWindow);
@@ -223,7 +223,6 @@ private Q_SLOTS:
         QCOMPARE(back->stages.size(), cascade->stages.size());
         QCOMPARE(back->stages[1].threshold, cascade->stages[1].threshold);
         QCOMPARE(back->stages[1].weaks[0].threshold, cascade->stages[1].weaks[0].threshold);
-
     }
 
     void refusesBadInputs()

@@ -1,0 +1,209 @@
+#include "traincommand.h"
+
+#include <chrono>
+
+#include <QCommandLineParser>
+#include <QFile>
+
+#include "cliutil.h"
+#include "detection/viewclass.h"
+#include "sim/datasetrenderer.h"
+#include "training/cascadetrainer.h"
+#include "training/samplegenerator.h"
+
+namespace tandem::cli {
+
+namespace {
+
+const char* const usage
+    = "Usage: tandem-cli train (--data DATASET.xml [--role ROLE | --labels L,...] | --crops DIR)\n"
+      "                        --bg DIR|DATASET.xml --out CASCADE.xml\n"
+      "                        [--num-pos N] [--num-neg N] [--num-stages N] [--min-hit-rate R]\n"
+      "                        [--max-false-alarm-rate R] [--mode BASIC|CORE|ALL] [-w W] [-h H]\n"
+      "                        [--feature-type HAAR] [--max-weak-count N]\n"
+      "                        [--features-per-round N] [--seed S] [--no-resume]\n";
+
+/** The dataset labels a cascade of @p role trains on. */
+QStringList labelsForRole(CascadeRole role)
+{
+    QStringList labels;
+    for (ViewClass c : {ViewClass::FrontBack, ViewClass::Side, ViewClass::FrontBackExtreme,
+             ViewClass::SideExtreme, ViewClass::Unknown}) {
+        if (roleCovers(role, c)) {
+            labels << datasetLabel(int(c));
+        }
+    }
+    return labels;
+}
+
+} // namespace
+
+int runTrain(const QStringList& arguments)
+{
+    QCommandLineParser parser;
+    parser.addOptions({
+        {QStringLiteral("data"), QStringLiteral("imglab dataset.xml whose boxes are the positives."),
+            QStringLiteral("DATASET")},
+        {QStringLiteral("role"),
+            QStringLiteral("Which boxes: all, front_back, side, fb_extreme, side_extreme (their "
+                           "view-class labels)."),
+            QStringLiteral("ROLE")},
+        {QStringLiteral("labels"), QStringLiteral("Which boxes: a comma-separated label list."),
+            QStringLiteral("L,...")},
+        {QStringLiteral("crops"), QStringLiteral("A folder of positive crops instead of --data."),
+            QStringLiteral("DIR")},
+        {QStringLiteral("bg"),
+            QStringLiteral("Backgrounds: a folder of images, or a dataset.xml (its images without "
+                           "boxes)."),
+            QStringLiteral("PATH")},
+        {QStringLiteral("out"), QStringLiteral("The cascade XML to write."), QStringLiteral("FILE")},
+        {QStringLiteral("num-pos"), QStringLiteral("Positives per stage (default 2000)."),
+            QStringLiteral("N")},
+        {QStringLiteral("num-neg"), QStringLiteral("Negatives per stage (default 4000)."),
+            QStringLiteral("N")},
+        {QStringLiteral("num-stages"), QStringLiteral("Stages (default 20)."), QStringLiteral("N")},
+        {QStringLiteral("min-hit-rate"), QStringLiteral("Per stage (default 0.995)."),
+            QStringLiteral("R")},
+        {QStringLiteral("max-false-alarm-rate"), QStringLiteral("Per stage (default 0.5)."),
+            QStringLiteral("R")},
+        {QStringLiteral("mode"), QStringLiteral("BASIC, CORE or ALL (default ALL: tilted too)."),
+            QStringLiteral("MODE")},
+        {QStringLiteral("w"), QStringLiteral("Window width (default 50)."), QStringLiteral("W")},
+        {QStringLiteral("h"), QStringLiteral("Window height (default 22)."), QStringLiteral("H")},
+        {QStringLiteral("feature-type"), QStringLiteral("HAAR (default)."), QStringLiteral("TYPE")},
+        {QStringLiteral("max-weak-count"), QStringLiteral("Weak classifiers per stage at most "
+                                                          "(default 100)."),
+            QStringLiteral("N")},
+        {QStringLiteral("features-per-round"),
+            QStringLiteral("Features drawn from the pool per boosting round (default 2000)."),
+            QStringLiteral("N")},
+        {QStringLiteral("seed"), QStringLiteral("Seed (default 1)."), QStringLiteral("S")},
+        {QStringLiteral("no-resume"),
+            QStringLiteral("Start afresh even when OUT.checkpoint.xml holds earlier stages.")},
+        {QStringLiteral("help"), QStringLiteral("Show this help.")},
+    });
+    if (const auto done = parseCommandLine(parser, arguments, "train", usage)) {
+        return *done;
+    }
+    OptionReader read(parser);
+    TrainerOptions o;
+    o.window.width = read.integer(QStringLiteral("w"), 50, 4, 400);
+    o.window.height = read.integer(QStringLiteral("h"), 22, 4, 400);
+    o.numPos = read.integer(QStringLiteral("num-pos"), o.numPos, 1, 1000000);
+    o.numNeg = read.integer(QStringLiteral("num-neg"), o.numNeg, 1, 1000000);
+    o.numStages = read.integer(QStringLiteral("num-stages"), o.numStages, 1, 100);
+    o.minHitRate = read.number(QStringLiteral("min-hit-rate"), o.minHitRate, 0.5, 1.0);
+    o.maxFalseAlarmRate
+        = read.number(QStringLiteral("max-false-alarm-rate"), o.maxFalseAlarmRate, 0.01, 0.99);
+    o.maxWeakCount = read.integer(QStringLiteral("max-weak-count"), o.maxWeakCount, 1, 10000);
+    o.featuresPerRound
+        = read.integer(QStringLiteral("features-per-round"), o.featuresPerRound, 1, 10000000);
+    o.seed = std::uint32_t(read.number(QStringLiteral("seed"), 1, 0, 4294967295.0));
+    const QString mode = read.choice(QStringLiteral("mode"), QStringLiteral("ALL"),
+        {QStringLiteral("BASIC"), QStringLiteral("CORE"), QStringLiteral("ALL")});
+    const QString featureType = read.choice(QStringLiteral("feature-type"), QStringLiteral("HAAR"),
+        {QStringLiteral("HAAR"), QStringLiteral("LBP")});
+    const QString role = read.choice(QStringLiteral("role"), QStringLiteral("all"),
+        {QStringLiteral("all"), QStringLiteral("front_back"), QStringLiteral("side"),
+            QStringLiteral("fb_extreme"), QStringLiteral("side_extreme")});
+    if (!read.ok()) {
+        err() << "tandem-cli train: " << read.error() << "\n";
+        return ExitUsage;
+    }
+    haarModeFromName(mode, &o.mode);
+    if (featureType == QLatin1String("LBP")) {
+        err() << "tandem-cli train: --feature-type LBP: Tandem trains HAAR cascades only so far\n";
+        return ExitUsage;
+    }
+    const QString outFile = parser.value(QStringLiteral("out"));
+    const QString bg = parser.value(QStringLiteral("bg"));
+    const QString data = parser.value(QStringLiteral("data"));
+    const QString crops = parser.value(QStringLiteral("crops"));
+    if (outFile.isEmpty() || bg.isEmpty() || (data.isEmpty() == crops.isEmpty())) {
+        err() << "tandem-cli train: --out, --bg and one of --data or --crops are required\n"
+              << usage;
+        return ExitUsage;
+    }
+
+    // Positives, augmented up to what the stages will need.
+    SampleGenerator samples(o.window, o.seed);
+    QString error;
+    int sources = 0;
+    if (!data.isEmpty()) {
+        QStringList labels = parser.isSet(QStringLiteral("labels"))
+            ? parser.value(QStringLiteral("labels")).split(QLatin1Char(','), Qt::SkipEmptyParts)
+            : labelsForRole(cascadeRoleFromName(QStringLiteral("wifi_") + role));
+        sources = samples.addDataset(data, labels, &error);
+    } else {
+        sources = samples.addCrops(crops, &error);
+    }
+    if (sources < 0) {
+        err() << "tandem-cli train: " << error << "\n";
+        return ExitFailure;
+    }
+    if (sources == 0) {
+        err() << "tandem-cli train: no positives: no box of "
+              << (data.isEmpty() ? crops : data) << " matches and is at least " << o.window.width
+              << "x" << o.window.height << "\n";
+        return ExitFailure;
+    }
+    // Stages drop up to 1 - minHitRate of the positives each; keep enough in reserve.
+    const int needed = int(o.numPos * (1.0 + (1.0 - o.minHitRate) * o.numStages) + 0.5) + 10;
+    std::vector<cv::Mat> backgrounds = loadBackgrounds(bg, &error);
+    if (backgrounds.empty()) {
+        err() << "tandem-cli train: " << error << "\n";
+        return ExitFailure;
+    }
+
+    o.checkpointPath = outFile + QStringLiteral(".checkpoint.xml");
+    if (parser.isSet(QStringLiteral("no-resume"))) {
+        QFile::remove(o.checkpointPath);
+    }
+    CascadeTrainer trainer(o);
+    trainer.setPositives(samples.generate(needed));
+    trainer.setBackgrounds(std::move(backgrounds));
+    if (const QString problem = trainer.check(); !problem.isEmpty()) {
+        err() << "tandem-cli train: " << problem << "\n";
+        return ExitFailure;
+    }
+    out() << "training " << outFile << ": " << sources << " positive boxes, " << needed
+          << " samples, window " << o.window.width << "x" << o.window.height << ", mode " << mode
+          << "\n";
+    out().flush();
+    const auto start = std::chrono::steady_clock::now();
+    const auto cascade = trainer.train(
+        [](const StageReport& r) {
+            out() << QStringLiteral("stage %1: %2 weak, hit rate %3, false alarm %4, "
+                                    "negatives accepted %5, %6 s%7")
+                         .arg(r.stage)
+                         .arg(r.weakCount)
+                         .arg(r.hitRate, 0, 'f', 4)
+                         .arg(r.falseAlarm, 0, 'f', 4)
+                         .arg(r.negativeAcceptance, 0, 'g', 3)
+                         .arg(r.elapsedS, 0, 'f', 1)
+                         .arg(r.resumed ? QStringLiteral(" (resumed)") : QString())
+                  << "\n";
+            out().flush();
+        },
+        &error);
+    if (!cascade) {
+        err() << "tandem-cli train: " << error << "\n";
+        return ExitFailure;
+    }
+    if (!trainer.stopReason().isEmpty()) {
+        out() << trainer.stopReason() << "\n";
+    }
+    if (!cascade->save(outFile, &error)) {
+        err() << "tandem-cli train: " << error << "\n";
+        return ExitFailure;
+    }
+    QFile::remove(o.checkpointPath);
+    const double seconds
+        = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out() << "wrote " << outFile << ": " << cascade->stages.size() << " stages, "
+          << cascade->features.size() << " features, " << QString::number(seconds, 'f', 1)
+          << " s\n";
+    return ExitOk;
+}
+
+} // namespace tandem::cli

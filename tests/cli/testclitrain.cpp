@@ -1,0 +1,111 @@
+#include <opencv2/objdetect.hpp>
+
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "testsupport.h"
+
+using namespace tandem;
+
+namespace {
+
+test::ProcessRun cli(const QStringList& args)
+{
+    return test::runProcess(QStringLiteral(TANDEM_CLI), args, 600000);
+}
+
+} // namespace
+
+class TestCliTrain : public QObject
+{
+    Q_OBJECT
+
+private:
+    QTemporaryDir m_dir;
+    QString m_data;
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        QVERIFY(m_dir.isValid());
+        const test::ProcessRun r = cli({QStringLiteral("render"), QStringLiteral("--out"),
+            m_dir.filePath(QStringLiteral("renders")), QStringLiteral("--count"),
+            QStringLiteral("160"), QStringLiteral("--seed"), QStringLiteral("41"),
+            QStringLiteral("--leader-free"), QStringLiteral("0.4")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        m_data = m_dir.filePath(QStringLiteral("renders/dataset.xml"));
+    }
+
+    void trainsOnRenders()
+    {
+        const QString out = m_dir.filePath(QStringLiteral("wifi_all.xml"));
+        const test::ProcessRun r = cli({QStringLiteral("train"), QStringLiteral("--data"), m_data,
+            QStringLiteral("--bg"), m_data, QStringLiteral("--out"), out,
+            QStringLiteral("--num-pos"), QStringLiteral("60"), QStringLiteral("--num-neg"),
+            QStringLiteral("120"), QStringLiteral("--num-stages"), QStringLiteral("3"),
+            QStringLiteral("--max-weak-count"), QStringLiteral("10"),
+            QStringLiteral("--features-per-round"), QStringLiteral("200"), QStringLiteral("--mode"),
+            QStringLiteral("ALL")});
+        QVERIFY(!r.crashed);
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err + r.out));
+        QVERIFY(r.out.contains(QStringLiteral("stage 0: ")));
+        QVERIFY(r.out.contains(QStringLiteral("hit rate")));
+        QVERIFY(r.out.contains(QStringLiteral("wrote ")));
+        QVERIFY(!QFile::exists(out + QStringLiteral(".checkpoint.xml")));
+        cv::CascadeClassifier opencv;
+        QVERIFY(opencv.load(out.toStdString()));
+        QCOMPARE(opencv.getOriginalWindowSize(), cv::Size(50, 22));
+    }
+
+    void refusals_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("mention");
+        const QString t = QStringLiteral("train");
+        const QString out = QDir::tempPath() + QStringLiteral("/tandem-train-refused.xml");
+        QTest::newRow("no positives")
+            << QStringList{t, QStringLiteral("--data"), m_data, QStringLiteral("--labels"),
+                   QStringLiteral("nothing"), QStringLiteral("--bg"), m_data,
+                   QStringLiteral("--out"), out}
+            << QStringLiteral("no positives");
+        QTest::newRow("unreadable backgrounds")
+            << QStringList{t, QStringLiteral("--data"), m_data, QStringLiteral("--bg"),
+                   QStringLiteral("/nonexistent/bg"), QStringLiteral("--out"), out}
+            << QStringLiteral("/nonexistent/bg");
+        QTest::newRow("crops smaller than the window")
+            << QStringList{t, QStringLiteral("--crops"), QStringLiteral(TANDEM_TEST_DATA_DIR "/small"),
+                   QStringLiteral("--bg"), m_data, QStringLiteral("--out"), out}
+            << QStringLiteral("smaller than the 50x22 window");
+        QTest::newRow("too few negatives")
+            << QStringList{t, QStringLiteral("--data"), m_data, QStringLiteral("--bg"),
+                   QStringLiteral(TANDEM_TEST_DATA_DIR "/small"), QStringLiteral("--out"), out}
+            << QStringLiteral("--num-neg");
+        QTest::newRow("lbp") << QStringList{t, QStringLiteral("--data"), m_data,
+            QStringLiteral("--bg"), m_data, QStringLiteral("--out"), out,
+            QStringLiteral("--feature-type"), QStringLiteral("LBP")}
+                             << QStringLiteral("LBP");
+        QTest::newRow("bad mode") << QStringList{t, QStringLiteral("--data"), m_data,
+            QStringLiteral("--bg"), m_data, QStringLiteral("--out"), out, QStringLiteral("--mode"),
+            QStringLiteral("TILTED")} << QStringLiteral("--mode");
+        QTest::newRow("missing dataset")
+            << QStringList{t, QStringLiteral("--data"), QStringLiteral("/nonexistent/d.xml"),
+                   QStringLiteral("--bg"), m_data, QStringLiteral("--out"), out}
+            << QStringLiteral("/nonexistent/d.xml");
+        QTest::newRow("no out") << QStringList{t, QStringLiteral("--data"), m_data,
+            QStringLiteral("--bg"), m_data} << QStringLiteral("--out");
+    }
+    void refusals()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(QString, mention);
+        const test::ProcessRun r = cli(args);
+        QVERIFY(!r.crashed);
+        QVERIFY(r.exitCode != 0);
+        QVERIFY2(r.err.contains(mention), qPrintable(r.err));
+    }
+};
+
+QTEST_APPLESS_MAIN(TestCliTrain)
+#include "testclitrain.moc"
