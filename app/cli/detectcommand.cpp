@@ -99,7 +99,7 @@ int runDetect(const QStringList& arguments)
     OptionReader read(parser);
     SearchOptions search;
     search.scaleFactor
-        = read.number(QStringLiteral("scale-factor"), search.scaleFactor, 1.0001, 10.0);
+        = read.number(QStringLiteral("scale-factor"), search.scaleFactor, 1.01, 10.0);
     search.minSize = read.size(QStringLiteral("min-size"));
     search.maxSize = read.size(QStringLiteral("max-size"));
     search.tracking = !parser.isSet(QStringLiteral("no-tracking"));

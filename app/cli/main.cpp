@@ -1,4 +1,7 @@
 // tandem-cli: Tandem's command-line tool. One subcommand per job; see `tandem-cli --help`.
+#include <new>
+
+#include <opencv2/core.hpp>
 #include <opencv2/core/utils/logger.hpp>
 
 #include <QCoreApplication>
@@ -42,17 +45,29 @@ int main(int argc, char* argv[])
         return ExitOk;
     }
     const QString command = args[1];
-    if (command == QLatin1String("detect")) {
-        return runDetect(args);
-    }
-    if (command == QLatin1String("render")) {
-        return runRender(args);
-    }
-    if (command == QLatin1String("sim-serve")) {
-        return runSimServe(args);
-    }
-    if (command == QLatin1String("train")) {
-        return runTrain(args);
+    // The commands report their own errors; what escapes them still ends as one clear line.
+    try {
+        if (command == QLatin1String("detect")) {
+            return runDetect(args);
+        }
+        if (command == QLatin1String("render")) {
+            return runRender(args);
+        }
+        if (command == QLatin1String("sim-serve")) {
+            return runSimServe(args);
+        }
+        if (command == QLatin1String("train")) {
+            return runTrain(args);
+        }
+    } catch (const std::bad_alloc&) {
+        err() << "tandem-cli " << command << ": out of memory\n";
+        return ExitFailure;
+    } catch (const cv::Exception& e) {
+        err() << "tandem-cli " << command << ": OpenCV: " << QString::fromStdString(e.err) << "\n";
+        return ExitFailure;
+    } catch (const std::exception& e) {
+        err() << "tandem-cli " << command << ": " << e.what() << "\n";
+        return ExitFailure;
     }
     err() << "tandem-cli: unknown command '" << command << "'\n\n" << overview;
     return ExitUsage;

@@ -65,7 +65,7 @@ int runSimServe(const QStringList& arguments)
     const auto seed = std::uint32_t(read.number(QStringLiteral("seed"), 1, 0, 4294967295.0));
     const double fps = read.number(QStringLiteral("fps"), 15.0, 1.0, 60.0);
     const int delayMs = read.integer(QStringLiteral("delay-ms"), 250, 0, 10000);
-    const double quitAfter = read.number(QStringLiteral("quit-after"), 0.0, 0.0, 1e9);
+    const double quitAfter = read.number(QStringLiteral("quit-after"), 0.0, 0.0, 1e6);
     if (!read.ok()) {
         err() << "tandem-cli sim-serve: " << read.error() << "\n";
         return ExitUsage;

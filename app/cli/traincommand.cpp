@@ -42,7 +42,8 @@ int runTrain(const QStringList& arguments)
 {
     QCommandLineParser parser;
     parser.addOptions({
-        {QStringLiteral("data"), QStringLiteral("imglab dataset.xml whose boxes are the positives."),
+        {QStringLiteral("data"),
+            QStringLiteral("imglab dataset.xml whose boxes are the positives."),
             QStringLiteral("DATASET")},
         {QStringLiteral("role"),
             QStringLiteral("Which boxes: all, front_back, side, fb_extreme, side_extreme (their "
@@ -56,7 +57,8 @@ int runTrain(const QStringList& arguments)
             QStringLiteral("Backgrounds: a folder of images, or a dataset.xml (its images without "
                            "boxes)."),
             QStringLiteral("PATH")},
-        {QStringLiteral("out"), QStringLiteral("The cascade XML to write."), QStringLiteral("FILE")},
+        {QStringLiteral("out"), QStringLiteral("The cascade XML to write."),
+            QStringLiteral("FILE")},
         {QStringLiteral("num-pos"), QStringLiteral("Positives per stage (default 2000)."),
             QStringLiteral("N")},
         {QStringLiteral("num-neg"), QStringLiteral("Negatives per stage (default 4000)."),
@@ -71,8 +73,9 @@ int runTrain(const QStringList& arguments)
         {QStringLiteral("w"), QStringLiteral("Window width (default 50)."), QStringLiteral("W")},
         {QStringLiteral("h"), QStringLiteral("Window height (default 22)."), QStringLiteral("H")},
         {QStringLiteral("feature-type"), QStringLiteral("HAAR (default)."), QStringLiteral("TYPE")},
-        {QStringLiteral("max-weak-count"), QStringLiteral("Weak classifiers per stage at most "
-                                                          "(default 100)."),
+        {QStringLiteral("max-weak-count"),
+            QStringLiteral("Weak classifiers per stage at most "
+                           "(default 100)."),
             QStringLiteral("N")},
         {QStringLiteral("features-per-round"),
             QStringLiteral("Features drawn from the pool per boosting round (default 2000)."),
@@ -87,9 +90,10 @@ int runTrain(const QStringList& arguments)
     }
     OptionReader read(parser);
     TrainerOptions o;
-    o.window.width = read.integer(QStringLiteral("w"), 50, 4, 400);
-    o.window.height = read.integer(QStringLiteral("h"), 22, 4, 400);
-    o.numPos = read.integer(QStringLiteral("num-pos"), o.numPos, 1, 1000000);
+    // The feature pool grows with the fourth power of the window: keep it to a few million.
+    o.window.width = read.integer(QStringLiteral("w"), 50, 4, 64);
+    o.window.height = read.integer(QStringLiteral("h"), 22, 4, 64);
+    o.numPos = read.integer(QStringLiteral("num-pos"), o.numPos, 10, 1000000);
     o.numNeg = read.integer(QStringLiteral("num-neg"), o.numNeg, 1, 1000000);
     o.numStages = read.integer(QStringLiteral("num-stages"), o.numStages, 1, 100);
     o.minHitRate = read.number(QStringLiteral("min-hit-rate"), o.minHitRate, 0.5, 1.0);
@@ -108,6 +112,11 @@ int runTrain(const QStringList& arguments)
             QStringLiteral("fb_extreme"), QStringLiteral("side_extreme")});
     if (!read.ok()) {
         err() << "tandem-cli train: " << read.error() << "\n";
+        return ExitUsage;
+    }
+    if (o.window.area() > 2500) {
+        err() << "tandem-cli train: -w " << o.window.width << " -h " << o.window.height
+              << ": the window may cover at most 2500 pixels (50x50)\n";
         return ExitUsage;
     }
     haarModeFromName(mode, &o.mode);
@@ -142,9 +151,8 @@ int runTrain(const QStringList& arguments)
         return ExitFailure;
     }
     if (sources == 0) {
-        err() << "tandem-cli train: no positives: no box of "
-              << (data.isEmpty() ? crops : data) << " matches and is at least " << o.window.width
-              << "x" << o.window.height << "\n";
+        err() << "tandem-cli train: no positives: no box of " << (data.isEmpty() ? crops : data)
+              << " matches and is at least " << o.window.width << "x" << o.window.height << "\n";
         return ExitFailure;
     }
     // Stages drop up to 1 - minHitRate of the positives each; keep enough in reserve.

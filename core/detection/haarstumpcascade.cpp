@@ -81,9 +81,24 @@ cv::Mat paddedPlane(cv::Mat& buffer, cv::Size size)
     return buffer(cv::Rect(0, 0, size.width, size.height));
 }
 
+/** p0 - p1 - p2 + p3, wrapping: the squared-sum integrals wrap around 32 bits by design. */
 inline int rectSum(const int* p, const int* o)
 {
-    return p[o[0]] - p[o[1]] - p[o[2]] + p[o[3]];
+    return int(std::uint32_t(p[o[0]]) - std::uint32_t(p[o[1]]) - std::uint32_t(p[o[2]])
+        + std::uint32_t(p[o[3]]));
+}
+
+/** Whether a feature rectangle's corners lie in the (w+1) x (h+1) integral image. */
+bool rectInWindow(const cv::Rect& r, bool tilted, cv::Size window)
+{
+    if (r.width <= 0 || r.height <= 0 || r.x < 0 || r.y < 0) {
+        return false;
+    }
+    if (tilted) {
+        return r.x - r.height >= 0 && r.x + r.width <= window.width
+            && r.y + r.width + r.height <= window.height;
+    }
+    return r.x + r.width <= window.width && r.y + r.height <= window.height;
 }
 
 /** A feature's value at one window (HaarEvaluator::OptFeature::calc), before normalisation. */
@@ -223,6 +238,14 @@ bool HaarStumpCascade::load(const QString& path, QString* why)
                 ++feature.rectCount;
             }
             feature.tilted = (int)f["tilted"] != 0;
+            if (feature.rectCount < 2) {
+                return refuse("a feature with fewer than two rectangles");
+            }
+            for (int k = 0; k < feature.rectCount; ++k) {
+                if (!rectInWindow(feature.rect[k], feature.tilted, model->window)) {
+                    return refuse("a feature rectangle outside the window");
+                }
+            }
             model->hasTilted = model->hasTilted || feature.tilted;
             model->features.push_back(feature);
         }

@@ -100,20 +100,22 @@ LeaderTrajectory::Command LeaderTrajectory::at(double tS) const
         return {std::fmod(tS, 6.0) < 4.0 ? 0.25 : 0.0, 0.0};
     case TrajectoryKind::Random: {
         // Piecewise-constant segments; each one's length and command come from the seed and
-        // the segment's index, so any time can be asked for in any order.
-        double start = 0.0;
-        for (std::uint32_t segment = 0;; ++segment) {
+        // the segment's index, so any time can be asked for in any order. Segments are drawn
+        // once and kept: a long run does not redraw them all at every step.
+        while (m_segments.empty() || m_segments.back().endS <= tS) {
+            const auto segment = std::uint32_t(m_segments.size());
             std::mt19937 rng(m_seed * 7919u + segment);
             std::uniform_real_distribution<double> length(1.0, 3.0);
             std::uniform_real_distribution<double> speed(0.0, 0.3);
             std::uniform_real_distribution<double> turn(-0.6, 0.6);
+            const double start = m_segments.empty() ? 0.0 : m_segments.back().endS;
             const double end = start + length(rng);
-            if (tS < end) {
-                const double v = speed(rng);
-                return {v, turn(rng)};
-            }
-            start = end;
+            const double v = speed(rng);
+            m_segments.push_back({end, {v, turn(rng)}});
         }
+        const auto it = std::upper_bound(m_segments.begin(), m_segments.end(), tS,
+            [](double t, const Segment& s) { return t < s.endS; });
+        return it->command;
     }
     }
     return {};

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <random>
+#include <vector>
 
 #include <QString>
 #include <QStringList>
@@ -101,8 +102,16 @@ public:
     TrajectoryKind kind() const { return m_kind; }
 
 private:
+    struct Segment
+    {
+        double endS;
+        Command command;
+    };
+
     TrajectoryKind m_kind;
     std::uint32_t m_seed;
+    /** The random walk's segments drawn so far (each from the seed and its index). */
+    mutable std::vector<Segment> m_segments;
 };
 
 } // namespace tandem

@@ -106,7 +106,8 @@ void SoftwareRenderer::renderRoom(const Pose2D& follower, const SceneStyle& styl
     const cv::Vec3d light = lightDirection(style);
     const double cx = m_camera.size.width / 2.0;
     const double cy = m_camera.size.height / 2.0;
-    const double L = style.roomHalfSizeM;
+    // The hall always holds the camera: robots that drive far push its walls out.
+    const double L = std::max({style.roomHalfSizeM, std::fabs(c[0]) + 5.0, std::fabs(c[1]) + 5.0});
     const double H = style.wallHeightM;
     const double floorLight = style.ambient + style.lightIntensity * std::max(0.0, light[2]);
 
@@ -127,14 +128,14 @@ void SoftwareRenderer::renderRoom(const Pose2D& follower, const SceneStyle& styl
             }
             if (dir[0] != 0) {
                 const double tw = ((dir[0] > 0 ? L : -L) - c[0]) / dir[0];
-                if (tw < t) {
+                if (tw > 0 && tw < t) {
                     t = tw;
                     surface = 1;
                 }
             }
             if (dir[1] != 0) {
                 const double tw = ((dir[1] > 0 ? L : -L) - c[1]) / dir[1];
-                if (tw < t) {
+                if (tw > 0 && tw < t) {
                     t = tw;
                     surface = 2;
                 }

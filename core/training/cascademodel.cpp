@@ -176,6 +176,12 @@ std::optional<TrainedCascade> TrainedCascade::load(const QString& path, QString*
         for (const cv::FileNode& f : root["features"]) {
             HaarFeature feature;
             for (const cv::FileNode& r : f["rects"]) {
+                if (feature.count == 3 || r.size() != 5) {
+                    *error = QStringLiteral("%1: feature %2: a rectangle too many or malformed")
+                                 .arg(path)
+                                 .arg(c.features.size());
+                    return std::nullopt;
+                }
                 cv::FileNodeIterator it = r.begin();
                 cv::Rect& rect = feature.rect[feature.count];
                 rect.x = (int)*it;
@@ -191,6 +197,17 @@ std::optional<TrainedCascade> TrainedCascade::load(const QString& path, QString*
             }
             feature.tilted = (int)f["tilted"] != 0;
             c.features.push_back(feature);
+        }
+        for (const TrainedStage& stage : c.stages) {
+            for (const WeakStump& w : stage.weaks) {
+                if (w.feature < 0 || w.feature >= int(c.features.size())) {
+                    *error = QStringLiteral("%1: a weak classifier names feature %2 of %3")
+                                 .arg(path)
+                                 .arg(w.feature)
+                                 .arg(c.features.size());
+                    return std::nullopt;
+                }
+            }
         }
     } catch (const cv::Exception& e) {
         *error = QStringLiteral("%1: %2").arg(path, QString::fromStdString(e.err));

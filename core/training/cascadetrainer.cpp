@@ -5,6 +5,7 @@
 #include <cmath>
 #include <mutex>
 #include <numeric>
+#include <tuple>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -50,8 +51,9 @@ double windowsScanned(cv::Size size, cv::Size window, double factor)
             break;
         }
         const int step = s >= 2 ? 1 : 2;
-        n += double(std::max(0, w + 1 - window.width) / step)
-            * double(std::max(0, h + 1 - window.height) / step);
+        // Rows and columns of windows as the detector steps them: ceil(work / step).
+        n += double((std::max(0, w + 1 - window.width) + step - 1) / step)
+            * double((std::max(0, h + 1 - window.height) + step - 1) / step);
     }
     return n;
 }
@@ -211,6 +213,12 @@ bool CascadeTrainer::mineNegatives(
             scanned += windowsScanned(image.size(), win, 1.1);
             std::vector<HaarStumpCascade::RawWindow> hits
                 = detector.detectRawWindows(image, 1.1, {}, {});
+            // Hits arrive from parallel stripes in any order: sort before the seeded shuffle,
+            // so that the same seed trains the same cascade.
+            std::sort(hits.begin(), hits.end(), [](const auto& a, const auto& b) {
+                return std::tie(a.layer, a.inLayer.y, a.inLayer.x)
+                    < std::tie(b.layer, b.inLayer.y, b.inLayer.x);
+            });
             for (size_t i = hits.size(); i > 1; --i) {
                 std::swap(hits[i - 1], hits[size_t(nextRandom(m_rngState) % i)]);
             }
@@ -306,12 +314,13 @@ TrainedStage CascadeTrainer::trainStage(
                         continue;
                     }
                     const double score = sl * sl / wl + sr * sr / wr;
-                    if (score > local.score) {
+                    const int feature = candidates[size_t(c)];
+                    if (score > local.score || (score == local.score && feature < local.feature)) {
                         float t = 0.5f * (v[size_t(k)].first + v[size_t(k + 1)].first);
                         if (!(v[size_t(k)].first < t)) {
                             t = v[size_t(k + 1)].first;
                         }
-                        local = {score, candidates[size_t(c)], t, float(sl / wl), float(sr / wr)};
+                        local = {score, feature, t, float(sl / wl), float(sr / wr)};
                     }
                 }
             }
@@ -417,11 +426,15 @@ std::optional<TrainedCascade> CascadeTrainer::train(
             }
         }
         if (pos.size() < 10) {
-            *error = QStringLiteral("stage %1: only %2 positives are left that the cascade "
-                                    "accepts")
-                         .arg(s)
-                         .arg(pos.size());
-            return cascade.stages.empty() ? std::nullopt : std::optional(cascade);
+            const QString why = QStringLiteral("only %1 positives are left that the cascade "
+                                               "accepts (10 at least)")
+                                    .arg(pos.size());
+            if (cascade.stages.empty()) {
+                *error = QStringLiteral("stage 0: %1").arg(why);
+                return std::nullopt;
+            }
+            m_stopReason = QStringLiteral("stopped before stage %1: %2").arg(s).arg(why);
+            break;
         }
         SampleSet neg(m_options.window);
         double acceptance = 1.0;

@@ -1,6 +1,7 @@
 #include "training/haarfeature.h"
 
 #include <cmath>
+#include <cstdint>
 
 #include <opencv2/imgproc.hpp>
 
@@ -154,9 +155,11 @@ void SampleSet::add(const cv::Mat& window)
     // HaarEvaluator::setWindow's normalisation over the window less a one-pixel border.
     const int step = m_window.width + 1;
     const cv::Rect n(1, 1, m_window.width - 2, m_window.height - 2);
+    // Wrapping 32-bit arithmetic: the squared sums wrap, as OpenCV's do.
     auto rectSum = [&](const int* p) {
-        return p[n.x + step * n.y] - p[n.x + n.width + step * n.y]
-            - p[n.x + step * (n.y + n.height)] + p[n.x + n.width + step * (n.y + n.height)];
+        return int(std::uint32_t(p[n.x + step * n.y]) - std::uint32_t(p[n.x + n.width + step * n.y])
+            - std::uint32_t(p[n.x + step * (n.y + n.height)])
+            + std::uint32_t(p[n.x + n.width + step * (n.y + n.height)]));
     };
     const int valsum = rectSum(sum.ptr<int>());
     const auto valsqsum = unsigned(rectSum(sqsum.ptr<int>()));

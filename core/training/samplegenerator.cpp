@@ -40,11 +40,10 @@ SampleGenerator::SampleGenerator(cv::Size window, std::uint32_t seed, AugmentOpt
     : m_window(window)
     , m_rng(seed * 0x9E3779B97F4A7C15ull + 7)
     , m_augment(augment)
-{
-}
+{ }
 
-int SampleGenerator::addDataset(const QString& datasetXml, const QStringList& labels,
-    QString* error)
+int SampleGenerator::addDataset(
+    const QString& datasetXml, const QStringList& labels, QString* error)
 {
     const auto dataset = ImglabDataset::load(datasetXml, error);
     if (!dataset) {
@@ -68,9 +67,22 @@ int SampleGenerator::addDataset(const QString& datasetXml, const QStringList& la
             return -1;
         }
         for (const ImglabBox* b : boxes) {
+            const cv::Rect image(0, 0, grey.cols, grey.rows);
+            if ((b->rect & image).area() < b->rect.area() / 2) {
+                *error = QStringLiteral("%1: a box of '%2' (%3x%4 at %5,%6) lies mostly outside "
+                                        "the %7x%8 image")
+                             .arg(datasetXml, path)
+                             .arg(b->rect.width)
+                             .arg(b->rect.height)
+                             .arg(b->rect.x)
+                             .arg(b->rect.y)
+                             .arg(grey.cols)
+                             .arg(grey.rows);
+                return -1;
+            }
             // The window's aspect at the box's width, on the box's bottom edge.
-            const int h = std::max(1, int(std::lround(b->rect.width * double(m_window.height)
-                                          / m_window.width)));
+            const int h = std::max(
+                1, int(std::lround(b->rect.width * double(m_window.height) / m_window.width)));
             const cv::Rect crop(b->rect.x, b->rect.y + b->rect.height - h, b->rect.width, h);
             if (crop.width < m_window.width || crop.height < m_window.height) {
                 continue; // smaller than the window: it would only be blown up

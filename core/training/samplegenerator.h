@@ -15,10 +15,10 @@ namespace tandem {
  */
 struct AugmentOptions
 {
-    double maxRotationDeg = 4.0;  ///< uniform in +-this
-    double contrast = 0.25;       ///< gain uniform in [1 - c, 1 + c]
-    double brightness = 25.0;     ///< offset uniform in +-this grey levels
-    bool mirror = true;           ///< flip half the samples left-right (views symmetric in grey)
+    double maxRotationDeg = 4.0;    ///< uniform in +-this
+    double contrast = 0.25;         ///< gain uniform in [1 - c, 1 + c]
+    double brightness = 25.0;       ///< offset uniform in +-this grey levels
+    bool mirror = true;             ///< flip half the samples left-right (views symmetric in grey)
     double maxShiftFraction = 0.04; ///< crop jitter, fraction of the box size
 };
 

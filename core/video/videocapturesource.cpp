@@ -46,8 +46,11 @@ bool VideoCaptureSource::read(Frame& frame)
         return false;
     }
     if (!ok || image.empty()) {
+        // A file ends; a stream that stops has failed.
         if (m_next == 0) {
             m_error = QStringLiteral("'%1': no frame could be decoded").arg(m_input);
+        } else if (m_isStream) {
+            m_error = QStringLiteral("stream '%1': lost after %2 frames").arg(m_input).arg(m_next);
         }
         return false;
     }

@@ -65,36 +65,33 @@ private Q_SLOTS:
         QTest::addColumn<QString>("mention");
         const QString t = QStringLiteral("train");
         const QString out = QDir::tempPath() + QStringLiteral("/tandem-train-refused.xml");
-        QTest::newRow("no positives")
-            << QStringList{t, QStringLiteral("--data"), m_data, QStringLiteral("--labels"),
-                   QStringLiteral("nothing"), QStringLiteral("--bg"), m_data,
-                   QStringLiteral("--out"), out}
-            << QStringLiteral("no positives");
-        QTest::newRow("unreadable backgrounds")
-            << QStringList{t, QStringLiteral("--data"), m_data, QStringLiteral("--bg"),
-                   QStringLiteral("/nonexistent/bg"), QStringLiteral("--out"), out}
-            << QStringLiteral("/nonexistent/bg");
-        QTest::newRow("crops smaller than the window")
-            << QStringList{t, QStringLiteral("--crops"), QStringLiteral(TANDEM_TEST_DATA_DIR "/small"),
-                   QStringLiteral("--bg"), m_data, QStringLiteral("--out"), out}
-            << QStringLiteral("smaller than the 50x22 window");
-        QTest::newRow("too few negatives")
-            << QStringList{t, QStringLiteral("--data"), m_data, QStringLiteral("--bg"),
-                   QStringLiteral(TANDEM_TEST_DATA_DIR "/small"), QStringLiteral("--out"), out}
-            << QStringLiteral("--num-neg");
+        QTest::newRow("no positives") << QStringList{t, QStringLiteral("--data"), m_data,
+            QStringLiteral("--labels"), QStringLiteral("nothing"), QStringLiteral("--bg"), m_data,
+            QStringLiteral("--out"), out}
+                                      << QStringLiteral("no positives");
+        QTest::newRow("unreadable backgrounds") << QStringList{t, QStringLiteral("--data"), m_data,
+            QStringLiteral("--bg"), QStringLiteral("/nonexistent/bg"), QStringLiteral("--out"), out}
+                                                << QStringLiteral("/nonexistent/bg");
+        QTest::newRow("crops smaller than the window") << QStringList{t, QStringLiteral("--crops"),
+            QStringLiteral(TANDEM_TEST_DATA_DIR "/small"), QStringLiteral("--bg"), m_data,
+            QStringLiteral("--out"), out} << QStringLiteral("smaller than the 50x22 window");
+        QTest::newRow("too few negatives") << QStringList{t, QStringLiteral("--data"), m_data,
+            QStringLiteral("--bg"), QStringLiteral(TANDEM_TEST_DATA_DIR "/small"),
+            QStringLiteral("--out"), out} << QStringLiteral("--num-neg");
         QTest::newRow("lbp") << QStringList{t, QStringLiteral("--data"), m_data,
             QStringLiteral("--bg"), m_data, QStringLiteral("--out"), out,
             QStringLiteral("--feature-type"), QStringLiteral("LBP")}
                              << QStringLiteral("LBP");
         QTest::newRow("bad mode") << QStringList{t, QStringLiteral("--data"), m_data,
             QStringLiteral("--bg"), m_data, QStringLiteral("--out"), out, QStringLiteral("--mode"),
-            QStringLiteral("TILTED")} << QStringLiteral("--mode");
-        QTest::newRow("missing dataset")
-            << QStringList{t, QStringLiteral("--data"), QStringLiteral("/nonexistent/d.xml"),
-                   QStringLiteral("--bg"), m_data, QStringLiteral("--out"), out}
-            << QStringLiteral("/nonexistent/d.xml");
+            QStringLiteral("TILTED")}
+                                  << QStringLiteral("--mode");
+        QTest::newRow("missing dataset") << QStringList{t, QStringLiteral("--data"),
+            QStringLiteral("/nonexistent/d.xml"), QStringLiteral("--bg"), m_data,
+            QStringLiteral("--out"), out} << QStringLiteral("/nonexistent/d.xml");
         QTest::newRow("no out") << QStringList{t, QStringLiteral("--data"), m_data,
-            QStringLiteral("--bg"), m_data} << QStringLiteral("--out");
+            QStringLiteral("--bg"), m_data}
+                                << QStringLiteral("--out");
     }
     void refusals()
     {

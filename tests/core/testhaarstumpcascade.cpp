@@ -2,7 +2,9 @@
 #include <opencv2/objdetect.hpp>
 
 #include <QDir>
+#include <QFile>
 #include <QScopeGuard>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include "detection/haarstumpcascade.h"
@@ -87,17 +89,45 @@ private Q_SLOTS:
 
     void repeatedCallsAndNewSizesReuseNothingStale()
     {
-        // Buffers are kept between calls; a smaller, then a larger frame must not see old data.
+        // Buffers are kept between calls: two different images of one size (the buffers are
+        // reused as they are), then another size (they are made anew), then the first again.
         HaarStumpCascade mine;
         QVERIFY(mine.load(test::stockCascade(QStringLiteral("haarcascade_eye.xml"))));
         cv::CascadeClassifier theirs(
             test::stockCascade(QStringLiteral("haarcascade_eye.xml")).toStdString());
-        const cv::Mat big = grey(test::readImage(QStringLiteral("messi5.jpg")));
-        for (const cv::Mat& g : {big, cv::Mat(big(cv::Rect(100, 0, 300, 200))), big}) {
+        const cv::Mat a = grey(test::readImage(QStringLiteral("left01.jpg")));
+        const cv::Mat b = grey(test::readImage(QStringLiteral("left02.jpg")));
+        QCOMPARE(a.size(), b.size());
+        const cv::Mat small = grey(test::readImage(QStringLiteral("messi5.jpg")));
+        int total = 0;
+        for (const cv::Mat& g : {a, b, small, a}) {
             std::vector<cv::Rect> expected;
             theirs.detectMultiScale(g, expected, 1.1, 0);
             QCOMPARE(test::sorted(mine.detectRaw(g, 1.1, {}, {})), test::sorted(expected));
+            total += int(expected.size());
         }
+        QVERIFY(total > 20);
+    }
+
+    void refusesFeaturesOutsideTheWindow()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("bad.xml"));
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        // A tilted rectangle reaching left of the window (x - h < 0).
+        f.write("<?xml version=\"1.0\"?><opencv_storage><cascade><stageType>BOOST</stageType>"
+                "<featureType>HAAR</featureType><height>10</height><width>10</width>"
+                "<stages><_><maxWeakCount>1</maxWeakCount><stageThreshold>0</stageThreshold>"
+                "<weakClassifiers><_><internalNodes>0 -1 0 0.5</internalNodes>"
+                "<leafValues>-1 1</leafValues></_></weakClassifiers></_></stages>"
+                "<features><_><rects><_>1 0 4 3 -1.</_><_>1 0 2 3 2.</_></rects>"
+                "<tilted>1</tilted></_></features></cascade></opencv_storage>");
+        f.close();
+        HaarStumpCascade c;
+        QString why;
+        QVERIFY(!c.load(path, &why));
+        QVERIFY2(why.contains(QStringLiteral("outside the window")), qPrintable(why));
     }
 
     void sizeLimitsEqualOpenCv()

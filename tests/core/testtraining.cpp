@@ -54,7 +54,10 @@ std::vector<cv::Mat> backgrounds()
 {
     std::vector<cv::Mat> out;
     for (const char* name : {"baboon.jpg", "building.jpg", "fruits.jpg", "home.jpg", "board.jpg",
-             "pic1.png", "pic3.png", "pic5.png", "leuvenA.jpg", "stuff.jpg"}) {
+             "pic1.png", "pic3.png", "pic5.png", "leuvenA.jpg", "stuff.jpg", "aero1.jpg",
+             "apple.jpg", "butterfly.jpg", "orange.jpg", "graf1.png", "smarties.png",
+             "rubberwhale1.png", "starry_night.jpg", "squirrel_cls.jpg", "left.jpg", "right03.jpg",
+             "chicky_512.png", "blox.jpg", "HappyFish.jpg"}) {
         cv::Mat g;
         cv::cvtColor(test::readImage(QString::fromLatin1(name)), g, cv::COLOR_BGR2GRAY);
         out.push_back(g);
@@ -134,10 +137,13 @@ private Q_SLOTS:
         const auto cascade
             = trainer.train([&](const StageReport& r) { reports.push_back(r); }, &error);
         QVERIFY2(cascade, qPrintable(error));
+        QVERIFY(reports.size() >= 3);
         QVERIFY(reports[0].resumed && reports[1].resumed && !reports[2].resumed);
+        // The resumed stages are the interrupted run's; the new one is trained on top of them.
+        QCOMPARE(int(cascade->stages[0].weaks.size()), int(twoStages->stages[0].weaks.size()));
         QCOMPARE(cascade->stages[1].threshold, twoStages->stages[1].threshold);
-        // With ten backgrounds the cascade soon rejects every window they hold: training stops
-        // early and says why.
+        // With two dozen backgrounds the cascade may come to reject every window they hold:
+        // training then stops early and says why.
         if (cascade->stages.size() < 6) {
             QVERIFY(trainer.stopReason().contains(QStringLiteral("ran out of windows")));
         }
@@ -151,6 +157,8 @@ private Q_SLOTS:
             QVERIFY(r.falseAlarm <= 0.5 || r.weakCount == 20);
         }
         QVERIFY(reports.back().negativeAcceptance < 0.05);
+        qInfo("%d stages; last stage lets %.2g of the background windows through",
+            int(cascade->stages.size()), reports.back().negativeAcceptance);
 
         const QString xml = dir.filePath(QStringLiteral("pattern.xml"));
         QVERIFY2(cascade->save(xml, &error), qPrintable(error));
@@ -223,6 +231,25 @@ private Q_SLOTS:
         QCOMPARE(back->stages.size(), cascade->stages.size());
         QCOMPARE(back->stages[1].threshold, cascade->stages[1].threshold);
         QCOMPARE(back->stages[1].weaks[0].threshold, cascade->stages[1].weaks[0].threshold);
+    }
+
+    void sameSeedSameCascade()
+    {
+        QString error;
+        TrainedCascade runs[2];
+        for (TrainedCascade& run : runs) {
+            CascadeTrainer trainer(smallRun(3));
+            trainer.setPositives(positives(400));
+            trainer.setBackgrounds(backgrounds());
+            auto c = trainer.train({}, &error);
+            QVERIFY2(c, qPrintable(error));
+            run = *c;
+        }
+        QCOMPARE(runs[0].stages.size(), runs[1].stages.size());
+        for (size_t s = 0; s < runs[0].stages.size(); ++s) {
+            QCOMPARE(runs[0].stages[s].threshold, runs[1].stages[s].threshold);
+            QCOMPARE(runs[0].stages[s].weaks.size(), runs[1].stages[s].weaks.size());
+        }
     }
 
     void refusesBadInputs()
