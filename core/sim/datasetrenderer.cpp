@@ -193,6 +193,10 @@ bool renderDataset(
             ImglabBox box;
             box.rect = b;
             box.label = datasetLabel(int(frame.geometry.viewClass));
+            // A leader cut by the frame's edge is marked ignore: neither a positive to train on
+            // nor a miss to count against a detector.
+            box.ignore = b.x == 0 || b.y == 0 || b.br().x == frame.image.cols
+                || b.br().y == frame.image.rows;
             image.boxes.push_back(box);
         }
         dataset.images.push_back(image);

@@ -71,6 +71,8 @@ private Q_SLOTS:
                 QCOMPARE(b,
                     cv::Rect(cols[6].toInt(), cols[7].toInt(), cols[8].toInt(), cols[9].toInt()));
                 QCOMPARE(image.boxes[0].label, cols[5]);
+                const bool cut = b.x == 0 || b.y == 0 || b.br().x == 640 || b.br().y == 480;
+                QCOMPARE(image.boxes[0].ignore, cut);
                 ++boxes;
             } else {
                 QVERIFY(image.boxes.empty());
