@@ -51,6 +51,7 @@ add_library(tandem_core STATIC
     training/cascademodel.h
     training/cascadetrainer.cpp
     training/cascadetrainer.h
+    training/splitmix.h
     training/samplegenerator.cpp
     training/samplegenerator.h
     training/haarfeature.cpp

@@ -12,10 +12,15 @@ target_include_directories(tandem_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_compile_definitions(tandem_testsupport PUBLIC ${TANDEM_TEST_DEFINITIONS})
 target_link_libraries(tandem_testsupport PUBLIC tandem_core Qt6::Test)
 
-# tandem_add_test(<name> SOURCES <files> LABELS <labels> [LIBRARIES <libs>] [ENVIRONMENT <vars>])
+# tandem_add_test(<name> SOURCES <files> LABELS <labels> [LIBRARIES <libs>] [ENVIRONMENT <vars>]
+#                 [CLI])   CLI: the test runs tandem-cli, found through TANDEM_CLI
 function(tandem_add_test name)
-    cmake_parse_arguments(T "" "" "SOURCES;LABELS;LIBRARIES;ENVIRONMENT" ${ARGN})
+    cmake_parse_arguments(T "CLI" "" "SOURCES;LABELS;LIBRARIES;ENVIRONMENT" ${ARGN})
     add_executable(${name} ${T_SOURCES})
+    if(T_CLI)
+        target_compile_definitions(${name} PRIVATE TANDEM_CLI="$<TARGET_FILE:tandem-cli>")
+        add_dependencies(${name} tandem-cli)
+    endif()
     target_link_libraries(${name} PRIVATE tandem_testsupport ${T_LIBRARIES})
     set_target_properties(${name} PROPERTIES AUTOMOC ON)
     add_test(NAME ${name} COMMAND ${name})
@@ -37,20 +42,12 @@ tandem_add_test(test_kinematics SOURCES sim/testkinematics.cpp LABELS sim)
 tandem_add_test(test_renderer SOURCES sim/testrenderer.cpp LABELS sim)
 tandem_add_test(test_inprocess SOURCES sim/testinprocess.cpp LABELS sim)
 tandem_add_test(test_simserver SOURCES sim/testsimserver.cpp LABELS sim)
-tandem_add_test(test_simserve_cli SOURCES sim/testsimservecli.cpp LABELS sim)
-target_compile_definitions(test_simserve_cli PRIVATE TANDEM_CLI="$<TARGET_FILE:tandem-cli>")
-add_dependencies(test_simserve_cli tandem-cli)
-tandem_add_test(test_render_cli SOURCES sim/testrendercli.cpp LABELS sim)
-target_compile_definitions(test_render_cli PRIVATE TANDEM_CLI="$<TARGET_FILE:tandem-cli>")
-add_dependencies(test_render_cli tandem-cli)
+tandem_add_test(test_simserve_cli SOURCES sim/testsimservecli.cpp LABELS sim CLI)
+tandem_add_test(test_render_cli SOURCES sim/testrendercli.cpp LABELS sim CLI)
 
-tandem_add_test(test_cli_detect SOURCES cli/testclidetect.cpp LABELS cli)
-target_compile_definitions(test_cli_detect PRIVATE TANDEM_CLI="$<TARGET_FILE:tandem-cli>")
-add_dependencies(test_cli_detect tandem-cli)
+tandem_add_test(test_cli_detect SOURCES cli/testclidetect.cpp LABELS cli CLI)
 
-tandem_add_test(test_cli_train SOURCES cli/testclitrain.cpp LABELS cli)
-target_compile_definitions(test_cli_train PRIVATE TANDEM_CLI="$<TARGET_FILE:tandem-cli>")
-add_dependencies(test_cli_train tandem-cli)
+tandem_add_test(test_cli_train SOURCES cli/testclitrain.cpp LABELS cli CLI)
 
 tandem_add_test(test_mainwindow SOURCES gui/testmainwindow.cpp LABELS gui
     LIBRARIES tandem_gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)

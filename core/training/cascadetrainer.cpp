@@ -20,20 +20,6 @@ namespace tandem {
 
 namespace {
 
-/** splitmix64: a small, fast, seedable generator whose stream is the same on every platform. */
-std::uint64_t nextRandom(std::uint64_t& state)
-{
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-}
-
-double uniform(std::uint64_t& state)
-{
-    return double(nextRandom(state) >> 11) * (1.0 / 9007199254740992.0);
-}
-
 bool sameParameters(const TrainedCascade& c, const TrainerOptions& o)
 {
     return c.window == o.window && c.mode == o.mode && c.minHitRate == o.minHitRate
@@ -71,7 +57,7 @@ struct Split
 
 CascadeTrainer::CascadeTrainer(TrainerOptions options)
     : m_options(options)
-    , m_rngState(options.seed * 0x2545F4914F6CDD1Dull + 1)
+    , m_rng(options.seed * 0x2545F4914F6CDD1Dull + 1)
 {
     m_pool = generateHaarFeatures(m_options.window, m_options.mode);
 }
@@ -141,20 +127,19 @@ bool CascadeTrainer::mineNegatives(
         // Stage 0: random windows at random scales, skipping those OpenCV would call flat.
         int tries = 0;
         while (out.size() < want && tries++ < 100 * want) {
-            const cv::Mat& bg
-                = m_backgrounds[size_t(nextRandom(m_rngState) % m_backgrounds.size())];
+            const cv::Mat& bg = m_backgrounds[size_t(m_rng.next() % m_backgrounds.size())];
             const double maxScale
                 = std::min(double(bg.cols) / win.width, double(bg.rows) / win.height);
             if (maxScale < 1.0) {
                 continue;
             }
-            const double scale = std::exp(uniform(m_rngState) * std::log(maxScale));
+            const double scale = std::exp(m_rng.uniform() * std::log(maxScale));
             cv::Mat layer;
             const cv::Size size(std::max(win.width, cvRound(bg.cols / scale)),
                 std::max(win.height, cvRound(bg.rows / scale)));
             cv::resize(bg, layer, size, 0, 0, cv::INTER_LINEAR_EXACT);
-            const int x = int(nextRandom(m_rngState) % unsigned(layer.cols - win.width + 1));
-            const int y = int(nextRandom(m_rngState) % unsigned(layer.rows - win.height + 1));
+            const int x = int(m_rng.next() % unsigned(layer.cols - win.width + 1));
+            const int y = int(m_rng.next() % unsigned(layer.rows - win.height + 1));
             SampleSet one(win);
             one.add(layer(cv::Rect(x, y, win.width, win.height)).clone());
             if (!one.isFlat(0)) {
@@ -194,14 +179,14 @@ bool CascadeTrainer::mineNegatives(
     size_t imagesScanned = 0;
     for (int pass = 0; pass < 12 && (out.size() < want || imagesScanned < minImages); ++pass) {
         for (size_t i = order.size(); i > 1; --i) {
-            std::swap(order[i - 1], order[size_t(nextRandom(m_rngState) % i)]);
+            std::swap(order[i - 1], order[size_t(m_rng.next() % i)]);
         }
         for (size_t k = 0; k < order.size() && (out.size() < want || imagesScanned < minImages);
              ++k) {
             ++imagesScanned;
             const cv::Mat& bg = m_backgrounds[order[k]];
             // Each pass sees the image at a slightly different scale: other windows.
-            const double pre = pass == 0 ? 1.0 : 1.0 + 0.1 * uniform(m_rngState);
+            const double pre = pass == 0 ? 1.0 : 1.0 + 0.1 * m_rng.uniform();
             cv::Mat image = bg;
             if (pre != 1.0) {
                 cv::resize(bg, image, cv::Size(cvRound(bg.cols / pre), cvRound(bg.rows / pre)), 0,
@@ -220,7 +205,7 @@ bool CascadeTrainer::mineNegatives(
                     < std::tie(b.layer, b.inLayer.y, b.inLayer.x);
             });
             for (size_t i = hits.size(); i > 1; --i) {
-                std::swap(hits[i - 1], hits[size_t(nextRandom(m_rngState) % i)]);
+                std::swap(hits[i - 1], hits[size_t(m_rng.next() % i)]);
             }
             // Every window of this image the cascade accepts counts for the rate, also those
             // not needed any more.
@@ -278,7 +263,7 @@ TrainedStage CascadeTrainer::trainStage(
     for (int round = 0; round < m_options.maxWeakCount; ++round) {
         std::vector<int> candidates(static_cast<size_t>(perRound));
         for (int& c : candidates) {
-            c = int(nextRandom(m_rngState) % m_pool.size());
+            c = int(m_rng.next() % m_pool.size());
         }
         // Gentle AdaBoost: the stump minimising the weighted squared error, i.e. maximising
         // S_L^2 / W_L + S_R^2 / W_R over thresholds between sorted values.
@@ -406,7 +391,7 @@ std::optional<TrainedCascade> CascadeTrainer::train(
             }
             // Skip as much randomness as the stages before used, roughly, so that a resumed
             // run does not retrain the same negatives.
-            m_rngState += std::uint64_t(cascade.stages.size()) * 0x9E3779B97F4A7C15ull;
+            m_rng.skip(std::uint64_t(cascade.stages.size()) * 0x9E3779B97F4A7C15ull);
         }
     }
 

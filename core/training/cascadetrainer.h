@@ -10,6 +10,7 @@
 #include <QString>
 
 #include "training/cascademodel.h"
+#include "training/splitmix.h"
 
 namespace tandem {
 
@@ -99,7 +100,7 @@ private:
     std::vector<cv::Mat> m_positives;
     std::vector<cv::Mat> m_backgrounds;
     std::vector<HaarFeature> m_pool;
-    std::uint64_t m_rngState;
+    SplitMix64 m_rng;
     QString m_stopReason;
 };
 

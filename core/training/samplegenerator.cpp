@@ -16,19 +16,6 @@ namespace tandem {
 
 namespace {
 
-std::uint64_t next(std::uint64_t& s)
-{
-    std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-}
-
-double uniform(std::uint64_t& s, double lo, double hi)
-{
-    return lo + (hi - lo) * double(next(s) >> 11) * (1.0 / 9007199254740992.0);
-}
-
 cv::Mat readGrey(const QString& path)
 {
     return cv::imread(QFile::encodeName(path).toStdString(), cv::IMREAD_GRAYSCALE);
@@ -135,12 +122,12 @@ cv::Mat SampleGenerator::cut(const Source& s, bool augment)
     bool flip = false;
     if (augment) {
         const double j = m_augment.maxShiftFraction;
-        crop.x += int(std::lround(uniform(m_rng, -j, j) * crop.width));
-        crop.y += int(std::lround(uniform(m_rng, -j, j) * crop.height));
-        angle = uniform(m_rng, -m_augment.maxRotationDeg, m_augment.maxRotationDeg);
-        gain = uniform(m_rng, 1 - m_augment.contrast, 1 + m_augment.contrast);
-        offset = uniform(m_rng, -m_augment.brightness, m_augment.brightness);
-        flip = m_augment.mirror && (next(m_rng) & 1);
+        crop.x += int(std::lround(m_rng.uniform(-j, j) * crop.width));
+        crop.y += int(std::lround(m_rng.uniform(-j, j) * crop.height));
+        angle = m_rng.uniform(-m_augment.maxRotationDeg, m_augment.maxRotationDeg);
+        gain = m_rng.uniform(1 - m_augment.contrast, 1 + m_augment.contrast);
+        offset = m_rng.uniform(-m_augment.brightness, m_augment.brightness);
+        flip = m_augment.mirror && (m_rng.next() & 1);
     }
     // Rotate about the crop's centre, then cut, replicating the border where the crop
     // reaches outside the image.

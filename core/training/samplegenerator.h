@@ -8,6 +8,8 @@
 #include <QString>
 #include <QStringList>
 
+#include "training/splitmix.h"
+
 namespace tandem {
 
 /**
@@ -59,7 +61,7 @@ private:
     cv::Mat cut(const Source& s, bool augment);
 
     cv::Size m_window;
-    std::uint64_t m_rng;
+    SplitMix64 m_rng;
     AugmentOptions m_augment;
     std::vector<Source> m_sources;
 };
