@@ -36,6 +36,8 @@ add_executable(tandem-cli
     cli/cliutil.h
     cli/detectcommand.cpp
     cli/detectcommand.h
+    cli/evaluatecommand.cpp
+    cli/evaluatecommand.h
     cli/main.cpp
     cli/rendercommand.cpp
     cli/rendercommand.h

@@ -3,6 +3,8 @@
 add_library(tandem_core STATIC
     annotation/imglabdataset.cpp
     annotation/imglabdataset.h
+    evaluation/cascadeevaluation.cpp
+    evaluation/cascadeevaluation.h
     detection/cascadebank.cpp
     detection/cascadebank.h
     detection/decision.cpp

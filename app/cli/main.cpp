@@ -8,6 +8,7 @@
 
 #include "cliutil.h"
 #include "detectcommand.h"
+#include "evaluatecommand.h"
 #include "rendercommand.h"
 #include "simservecommand.h"
 #include "traincommand.h"
@@ -49,6 +50,9 @@ int main(int argc, char* argv[])
     try {
         if (command == QLatin1String("detect")) {
             return runDetect(args);
+        }
+        if (command == QLatin1String("evaluate")) {
+            return runEvaluate(args);
         }
         if (command == QLatin1String("render")) {
             return runRender(args);

@@ -14,8 +14,7 @@ class SplitMix64
 public:
     explicit SplitMix64(std::uint64_t seed = 0)
         : m_state(seed)
-    {
-    }
+    { }
 
     std::uint64_t next()
     {

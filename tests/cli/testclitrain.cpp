@@ -2,6 +2,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -57,6 +58,46 @@ private Q_SLOTS:
         cv::CascadeClassifier opencv;
         QVERIFY(opencv.load(out.toStdString()));
         QCOMPARE(opencv.getOriginalWindowSize(), cv::Size(50, 22));
+    }
+
+    void evaluatesTheTrainedCascade()
+    {
+        // Trained above on seed 41; evaluated on the same frames it has every chance on, and
+        // with a face cascade that can find no robot.
+        const QString cascade = m_dir.filePath(QStringLiteral("wifi_all.xml"));
+        const QString data = m_dir.filePath(QStringLiteral("renders"));
+        const QStringList firstFrames{QStringLiteral("--max-frames"), QStringLiteral("20"),
+            QStringLiteral("--scale-factor"), QStringLiteral("1.25")};
+        const test::ProcessRun r
+            = cli(QStringList{QStringLiteral("evaluate"), QStringLiteral("--cascade"), cascade,
+                      QStringLiteral("--data"), data}
+                + firstFrames);
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        static const QRegularExpression line(QStringLiteral(
+            "^frames=20 leaders=(\\d+) found=(\\d+) found_percent=[0-9.]+ "
+            "false_positives_per_frame=[0-9.]+ overlapping=\\d+ mean_best_iou=[0-9.]+ "
+            "leader_free_frames=(\\d+) leader_free_false_positives=\\d+$"));
+        const auto m = line.match(r.out.trimmed());
+        QVERIFY2(m.hasMatch(), qPrintable(r.out));
+        QVERIFY(m.captured(1).toInt() >= 3);
+        QVERIFY(m.captured(3).toInt() >= 3);
+
+        const test::ProcessRun face
+            = cli(QStringList{QStringLiteral("evaluate"), QStringLiteral("--cascade"),
+                      test::stockCascade(QStringLiteral("haarcascade_frontalface_alt.xml")),
+                      QStringLiteral("--data"), data}
+                + firstFrames);
+        QVERIFY2(face.exitCode == 0, qPrintable(face.err));
+        QVERIFY2(face.out.contains(QStringLiteral(" found=0 ")), qPrintable(face.out));
+
+        QVERIFY(cli({QStringLiteral("evaluate"), QStringLiteral("--cascade"),
+                        QStringLiteral("/nonexistent.xml"), QStringLiteral("--data"), data})
+                    .err.contains(QStringLiteral("/nonexistent.xml")));
+        const test::ProcessRun noData
+            = cli({QStringLiteral("evaluate"), QStringLiteral("--cascade"), cascade,
+                QStringLiteral("--data"), QStringLiteral(TANDEM_TEST_DATA_DIR)});
+        QVERIFY(noData.exitCode != 0);
+        QVERIFY(noData.err.contains(QStringLiteral("truth.csv")));
     }
 
     void refusals_data()
