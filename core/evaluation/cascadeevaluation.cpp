@@ -18,8 +18,8 @@ double intersectionOverUnion(const cv::Rect& a, const cv::Rect& b)
     return uni > 0 ? inter / uni : 0.0;
 }
 
-FrameMatch matchDetections(const std::vector<cv::Rect>& truth,
-    const std::vector<cv::Rect>& detections, double minIou)
+FrameMatch matchDetections(
+    const std::vector<cv::Rect>& truth, const std::vector<cv::Rect>& detections, double minIou)
 {
     FrameMatch m;
     m.truths = int(truth.size());
@@ -116,8 +116,8 @@ bool evaluateCascade(const QString& cascadePath, const QString& dirPath,
         ++r->frames;
         std::vector<cv::Rect> truth;
         if (f[cVisible] == QLatin1String("1")) {
-            truth.emplace_back(f[cLeft].toInt(), f[cLeft + 1].toInt(), f[cLeft + 2].toInt(),
-                f[cLeft + 3].toInt());
+            truth.emplace_back(
+                f[cLeft].toInt(), f[cLeft + 1].toInt(), f[cLeft + 2].toInt(), f[cLeft + 3].toInt());
         }
         const FrameMatch m = matchDetections(truth, detections, o.minIou);
         r->falsePositives += m.falsePositives;

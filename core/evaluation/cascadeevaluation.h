@@ -24,8 +24,8 @@ struct FrameMatch
     std::vector<double> bestIou; ///< per truth box
 };
 
-FrameMatch matchDetections(const std::vector<cv::Rect>& truth,
-    const std::vector<cv::Rect>& detections, double minIou);
+FrameMatch matchDetections(
+    const std::vector<cv::Rect>& truth, const std::vector<cv::Rect>& detections, double minIou);
 
 /**
  * @brief A cascade on a rendered data set (images/, truth.csv), the issue's way:

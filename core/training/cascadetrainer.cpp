@@ -395,7 +395,6 @@ std::optional<TrainedCascade> CascadeTrainer::train(
         }
     }
 
-    std::vector<SampleSet> allPositives;
     const auto start = std::chrono::steady_clock::now();
     for (int s = int(cascade.stages.size()); s < m_options.numStages; ++s) {
         // Positives the cascade so far still accepts, up to numPos.

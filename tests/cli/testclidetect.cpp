@@ -198,9 +198,8 @@ private Q_SLOTS:
         QFETCH(QStringList, args);
         QFETCH(QString, mention);
         const test::ProcessRun r = cli(args, 30000);
-        QVERIFY(!r.crashed);
-        QVERIFY2(r.exitCode != 0, qPrintable(r.out));
-        QVERIFY2(r.err.contains(mention), qPrintable(r.err));
+        const QString problem = test::refusalProblem(r, mention);
+        QVERIFY2(problem.isEmpty(), qPrintable(problem));
         // One clear message: a short error, not a dump.
         QVERIFY2(r.err.count(QLatin1Char('\n')) <= 6, qPrintable(r.err));
     }

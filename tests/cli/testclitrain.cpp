@@ -138,10 +138,8 @@ private Q_SLOTS:
     {
         QFETCH(QStringList, args);
         QFETCH(QString, mention);
-        const test::ProcessRun r = cli(args);
-        QVERIFY(!r.crashed);
-        QVERIFY(r.exitCode != 0);
-        QVERIFY2(r.err.contains(mention), qPrintable(r.err));
+        const QString problem = test::refusalProblem(cli(args), mention);
+        QVERIFY2(problem.isEmpty(), qPrintable(problem));
     }
 };
 

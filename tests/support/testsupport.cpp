@@ -69,6 +69,20 @@ ProcessRun runProcess(const QString& program, const QStringList& args, int timeo
     return r;
 }
 
+QString refusalProblem(const ProcessRun& run, const QString& mention)
+{
+    if (run.crashed) {
+        return QStringLiteral("crashed or timed out; stderr: ") + run.err;
+    }
+    if (run.exitCode == 0) {
+        return QStringLiteral("exited 0; stdout: ") + run.out;
+    }
+    if (!run.err.contains(mention)) {
+        return QStringLiteral("stderr does not mention '%1': %2").arg(mention, run.err);
+    }
+    return {};
+}
+
 int maxCornerDistance(const cv::Rect& a, const cv::Rect& b)
 {
     return std::max({std::abs(a.x - b.x), std::abs(a.y - b.y),

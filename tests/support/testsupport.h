@@ -37,6 +37,12 @@ struct ProcessRun
 /** @brief Runs @p program with @p args and waits for it at most @p timeoutMs. */
 ProcessRun runProcess(const QString& program, const QStringList& args, int timeoutMs = 120000);
 
+/**
+ * @brief Empty when @p run was refused as a bad input should be: a normal exit, a non-zero
+ *        code and @p mention in its stderr; otherwise what went wrong.
+ */
+QString refusalProblem(const ProcessRun& run, const QString& mention);
+
 /** @brief Largest absolute coordinate difference between two rectangles. */
 int maxCornerDistance(const cv::Rect& a, const cv::Rect& b);
 
