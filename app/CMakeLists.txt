@@ -39,6 +39,8 @@ add_executable(tandem-cli
     cli/evaluatecommand.cpp
     cli/evaluatecommand.h
     cli/main.cpp
+    cli/posturescommand.cpp
+    cli/posturescommand.h
     cli/rendercommand.cpp
     cli/rendercommand.h
     cli/simservecommand.cpp

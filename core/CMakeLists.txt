@@ -5,6 +5,8 @@ add_library(tandem_core STATIC
     annotation/imglabdataset.h
     evaluation/cascadeevaluation.cpp
     evaluation/cascadeevaluation.h
+    evaluation/posturetable.cpp
+    evaluation/posturetable.h
     detection/cascadebank.cpp
     detection/cascadebank.h
     detection/decision.cpp

@@ -9,6 +9,7 @@
 #include "cliutil.h"
 #include "detectcommand.h"
 #include "evaluatecommand.h"
+#include "posturescommand.h"
 #include "rendercommand.h"
 #include "simservecommand.h"
 #include "traincommand.h"
@@ -19,9 +20,12 @@ const char* const overview
     = "Usage: tandem-cli COMMAND [OPTIONS]\n"
       "\n"
       "Commands:\n"
-      "  detect   run cascades over an image, folder, video or stream\n"
-      "  render   write a data set of simulated Wifibot renders\n"
+      "  detect     run cascades over an image, folder, video or stream\n"
+      "  render     write a data set of simulated Wifibot renders\n"
       "  sim-serve  the simulated follower: Wifibot TCP protocol and MJPEG camera\n"
+      "  train      train a Haar cascade (traincascade's job) from renders or crops\n"
+      "  evaluate   a cascade's (or the bank's) hit rate on rendered frames\n"
+      "  postures   the paper's Fig. 15a table for the five cascades\n"
       "\n"
       "'tandem-cli COMMAND --help' describes a command.\n";
 
@@ -53,6 +57,9 @@ int main(int argc, char* argv[])
         }
         if (command == QLatin1String("evaluate")) {
             return runEvaluate(args);
+        }
+        if (command == QLatin1String("postures")) {
+            return runPostures(args);
         }
         if (command == QLatin1String("render")) {
             return runRender(args);

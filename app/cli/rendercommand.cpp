@@ -8,6 +8,7 @@
 #include <QFile>
 
 #include "cliutil.h"
+#include "detection/viewclass.h"
 #include "sim/datasetrenderer.h"
 
 namespace tandem::cli {
@@ -17,6 +18,7 @@ namespace {
 const char* const usage
     = "Usage: tandem-cli render --out DIR --count N --seed S [--leader-free FRACTION]\n"
       "                         [--sequence --trajectory T] [--backgrounds DIR] [--fps F]\n"
+      "                         [--view-classes fb_extreme,front_back,diagonal,side,...]\n"
       "       tandem-cli render --contact-sheet FILE [--seed S]\n";
 
 } // namespace
@@ -43,6 +45,9 @@ int runRender(const QStringList& arguments)
             QStringLiteral("F")},
         {QStringLiteral("backgrounds"),
             QStringLiteral("Folder of photographs to paint on the walls."), QStringLiteral("DIR")},
+        {QStringLiteral("view-classes"),
+            QStringLiteral("Random frames: only leaders of these view classes (comma-separated)."),
+            QStringLiteral("LIST")},
         {QStringLiteral("contact-sheet"),
             QStringLiteral("Only write a grid of renders (yaws x distances) to FILE (PNG)."),
             QStringLiteral("FILE")},
@@ -92,6 +97,21 @@ int runRender(const QStringList& arguments)
         return ExitUsage;
     }
     trajectoryFromName(trajectory, &o.trajectory);
+    if (parser.isSet(QStringLiteral("view-classes"))) {
+        for (const QString& name : parser.value(QStringLiteral("view-classes")).split(u',')) {
+            const ViewClass c = viewClassFromName(name);
+            if (c == ViewClass::Unknown && name != QLatin1String("diagonal")) {
+                err() << "tandem-cli render: --view-classes: '" << name
+                      << "' is not one of fb_extreme, front_back, diagonal, side, side_extreme\n";
+                return ExitUsage;
+            }
+            o.viewClasses.push_back(c);
+        }
+        if (o.sequence) {
+            err() << "tandem-cli render: --view-classes goes with random frames, not --sequence\n";
+            return ExitUsage;
+        }
+    }
     if (parser.isSet(QStringLiteral("trajectory")) && !o.sequence) {
         err() << "tandem-cli render: --trajectory goes with --sequence\n";
         return ExitUsage;

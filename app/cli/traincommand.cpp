@@ -1,6 +1,7 @@
 #include "traincommand.h"
 
 #include <chrono>
+#include <iterator>
 
 #include <QCommandLineParser>
 #include <QFile>
@@ -17,7 +18,7 @@ namespace {
 
 const char* const usage
     = "Usage: tandem-cli train (--data DATASET.xml [--role ROLE | --labels L,...] | --crops DIR)\n"
-      "                        --bg DIR|DATASET.xml --out CASCADE.xml\n"
+      "                        --bg DIR|DATASET.xml [--bg ...] --out CASCADE.xml\n"
       "                        [--num-pos N] [--num-neg N] [--num-stages N] [--min-hit-rate R]\n"
       "                        [--max-false-alarm-rate R] [--mode BASIC|CORE|ALL] [-w W] [-h H]\n"
       "                        [--feature-type HAAR] [--max-weak-count N]\n"
@@ -55,7 +56,7 @@ int runTrain(const QStringList& arguments)
             QStringLiteral("DIR")},
         {QStringLiteral("bg"),
             QStringLiteral("Backgrounds: a folder of images, or a dataset.xml (its images without "
-                           "boxes)."),
+                           "boxes); may be given more than once."),
             QStringLiteral("PATH")},
         {QStringLiteral("out"), QStringLiteral("The cascade XML to write."),
             QStringLiteral("FILE")},
@@ -157,10 +158,16 @@ int runTrain(const QStringList& arguments)
     }
     // Stages drop up to 1 - minHitRate of the positives each; keep enough in reserve.
     const int needed = int(o.numPos * (1.0 + (1.0 - o.minHitRate) * o.numStages) + 0.5) + 10;
-    std::vector<cv::Mat> backgrounds = loadBackgrounds(bg, &error);
-    if (backgrounds.empty()) {
-        err() << "tandem-cli train: " << error << "\n";
-        return ExitFailure;
+    // --bg may be given more than once: leader-free renders, and for an oriented cascade the
+    // renders of the views it must not take for its own.
+    std::vector<cv::Mat> backgrounds;
+    for (const QString& path : parser.values(QStringLiteral("bg"))) {
+        std::vector<cv::Mat> more = loadBackgrounds(path, &error);
+        if (more.empty()) {
+            err() << "tandem-cli train: " << error << "\n";
+            return ExitFailure;
+        }
+        std::move(more.begin(), more.end(), std::back_inserter(backgrounds));
     }
 
     o.checkpointPath = outFile + QStringLiteral(".checkpoint.xml");

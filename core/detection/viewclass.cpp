@@ -104,6 +104,13 @@ bool roleCovers(CascadeRole role, ViewClass sample)
     return false;
 }
 
+QStringList wifiCascadeNames()
+{
+    return {QStringLiteral("wifi_all"), QStringLiteral("wifi_front_back"),
+        QStringLiteral("wifi_side"), QStringLiteral("wifi_fb_extreme"),
+        QStringLiteral("wifi_side_extreme")};
+}
+
 ViewClass viewClassFromName(const QString& name)
 {
     for (ViewClass c : {ViewClass::FrontBack, ViewClass::Side, ViewClass::FrontBackExtreme,

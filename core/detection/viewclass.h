@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QString>
+#include <QStringList>
 
 namespace tandem {
 
@@ -64,6 +65,9 @@ ViewClass viewClassFromName(const QString& name);
 /** @brief The role of a cascade named @p baseName (case-insensitive, '-' read as '_'). */
 CascadeRole cascadeRoleFromName(const QString& baseName);
 
+/** @brief The base names of the five shipped cascades, Wifi_All first, then Wifi_Front_Back,
+ *         Wifi_Side, Wifi_FB_Extreme, Wifi_Side_Extreme (the paper's order). */
+QStringList wifiCascadeNames();
 /** @brief True for the four oriented roles, the ones that give the angle-of-view class. */
 bool isOriented(CascadeRole role);
 

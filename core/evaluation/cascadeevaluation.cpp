@@ -9,6 +9,8 @@
 #include <QFile>
 #include <QTextStream>
 
+#include "detection/viewclass.h"
+
 namespace tandem {
 
 double intersectionOverUnion(const cv::Rect& a, const cv::Rect& b)
@@ -55,20 +57,37 @@ FrameMatch matchDetections(
     return m;
 }
 
-bool evaluateCascade(const QString& cascadePath, const QString& dirPath,
-    const CascadeEvaluationOptions& o, CascadeEvaluation* r, QString* error)
+bool loadCascadeFile(const QString& path, cv::CascadeClassifier* cascade, QString* error)
 {
-    cv::CascadeClassifier cascade;
     try {
-        cascade.load(QFile::encodeName(cascadePath).toStdString());
+        cascade->load(QFile::encodeName(path).toStdString());
     } catch (const cv::Exception& e) {
-        *error = QStringLiteral("cascade '%1': %2").arg(cascadePath, QString::fromStdString(e.err));
+        *error = QStringLiteral("cascade '%1': %2").arg(path, QString::fromStdString(e.err));
         return false;
     }
-    if (cascade.empty()) {
-        *error = QStringLiteral("cascade '%1': cannot be loaded").arg(cascadePath);
+    if (cascade->empty()) {
+        *error = QStringLiteral("cascade '%1': cannot be loaded").arg(path);
         return false;
     }
+    return true;
+}
+
+namespace {
+
+/** Whether a row's leader is one to count: wholly in the image, in view, in range. */
+bool counted(const TruthRow& row, const cv::Size& image, const CascadeEvaluationOptions& o)
+{
+    const cv::Rect& t = row.window;
+    return row.visible && (t & cv::Rect(0, 0, image.width, image.height)) == t
+        && row.visibleFraction >= o.minVisibleFraction && row.distanceCm >= o.minDistanceCm
+        && row.distanceCm <= o.maxDistanceCm
+        && (o.viewClasses.isEmpty() || o.viewClasses.contains(row.viewClass));
+}
+
+} // namespace
+
+bool readTruthTable(const QString& dirPath, std::vector<TruthRow>* rows, QString* error)
+{
     const QDir dir(dirPath);
     QFile csv(dir.filePath(QStringLiteral("truth.csv")));
     if (!csv.open(QIODevice::ReadOnly | QIODevice::Text)) {
@@ -81,16 +100,24 @@ bool evaluateCascade(const QString& cascadePath, const QString& dirPath,
     const int cFile = column("file");
     const int cVisible = column("leader_visible");
     const int cDistance = column("distance_cm");
-    const int cLeft = column("left");
+    const int cYaw = column("yaw_deg");
+    const int cClass = column("view_class");
     const int cInScene = column("leader_in_scene");
-    if (cFile < 0 || cVisible < 0 || cDistance < 0 || cLeft < 0 || cInScene < 0) {
+    const int cWindow = column("window_left");
+    const int cFraction = column("visible_fraction");
+    if (cFile < 0 || cVisible < 0 || cDistance < 0 || cYaw < 0 || cClass < 0 || cInScene < 0) {
         *error = QStringLiteral("%1:1: not a Tandem truth.csv header").arg(csv.fileName());
         return false;
     }
-    *r = {};
-    double iouSum = 0;
+    if (cWindow < 0 || cFraction < 0) {
+        *error = QStringLiteral("%1:1: no window_left or visible_fraction column: rendered by an "
+                                "older tandem-cli, render the data set again")
+                     .arg(csv.fileName());
+        return false;
+    }
+    rows->clear();
     int line = 1;
-    while (!in.atEnd() && (o.maxFrames < 0 || r->frames < o.maxFrames)) {
+    while (!in.atEnd()) {
         ++line;
         const QStringList f = in.readLine().split(QLatin1Char(','));
         if (f.size() < header.size()) {
@@ -101,45 +128,150 @@ bool evaluateCascade(const QString& cascadePath, const QString& dirPath,
                          .arg(header.size());
             return false;
         }
-        const QString imagePath = dir.filePath(f[cFile]);
+        TruthRow row;
+        row.line = line;
+        row.imagePath = dir.filePath(f[cFile]);
+        row.inScene = f[cInScene] == QLatin1String("1");
+        row.visible = f[cVisible] == QLatin1String("1");
+        row.distanceCm = f[cDistance].toDouble();
+        row.yawDeg = f[cYaw].toDouble();
+        row.viewClass = f[cClass];
+        if (row.visible) {
+            row.window = cv::Rect(f[cWindow].toInt(), f[cWindow + 1].toInt(),
+                f[cWindow + 2].toInt(), f[cWindow + 3].toInt());
+            row.visibleFraction = f[cFraction].toDouble();
+        }
+        rows->push_back(row);
+    }
+    return true;
+}
+
+bool evaluateCascade(const QString& cascadePath, const QString& dirPath,
+    const CascadeEvaluationOptions& o, CascadeEvaluation* r, QString* error)
+{
+    cv::CascadeClassifier cascade;
+    std::vector<TruthRow> rows;
+    if (!loadCascadeFile(cascadePath, &cascade, error) || !readTruthTable(dirPath, &rows, error)) {
+        return false;
+    }
+    *r = {};
+    double iouSum = 0;
+    for (const TruthRow& row : rows) {
+        if (o.maxFrames >= 0 && r->frames >= o.maxFrames) {
+            break;
+        }
         const cv::Mat grey
-            = cv::imread(QFile::encodeName(imagePath).toStdString(), cv::IMREAD_GRAYSCALE);
+            = cv::imread(QFile::encodeName(row.imagePath).toStdString(), cv::IMREAD_GRAYSCALE);
         if (grey.empty()) {
-            *error = QStringLiteral("%1:%2: image '%3' cannot be read")
-                         .arg(csv.fileName())
-                         .arg(line)
-                         .arg(imagePath);
+            *error = QStringLiteral("%1/truth.csv:%2: image '%3' cannot be read")
+                         .arg(dirPath)
+                         .arg(row.line)
+                         .arg(row.imagePath);
             return false;
         }
         std::vector<cv::Rect> detections;
         cascade.detectMultiScale(grey, detections, o.scaleFactor, o.minNeighbours);
         ++r->frames;
         std::vector<cv::Rect> truth;
-        if (f[cVisible] == QLatin1String("1")) {
-            truth.emplace_back(
-                f[cLeft].toInt(), f[cLeft + 1].toInt(), f[cLeft + 2].toInt(), f[cLeft + 3].toInt());
+        if (row.visible) {
+            truth.push_back(row.window);
         }
         const FrameMatch m = matchDetections(truth, detections, o.minIou);
         r->falsePositives += m.falsePositives;
-        if (f[cInScene] == QLatin1String("0")) {
+        if (!row.inScene) {
             ++r->leaderFreeFrames;
             r->leaderFreeFalsePositives += int(detections.size());
         }
-        if (!truth.empty()) {
-            const cv::Rect& t = truth.front();
-            const double distance = f[cDistance].toDouble();
-            const bool whole = t.x > 0 && t.y > 0 && t.br().x < grey.cols && t.br().y < grey.rows;
-            if (whole && distance >= o.minDistanceCm && distance <= o.maxDistanceCm) {
-                ++r->leaders;
-                r->found += m.found;
-                if (m.bestIou.front() > 0.1) {
-                    ++r->overlapping;
-                    iouSum += m.bestIou.front();
-                }
+        if (counted(row, grey.size(), o)) {
+            ++r->leaders;
+            r->found += m.found;
+            if (m.bestIou.front() > 0.1) {
+                ++r->overlapping;
+                iouSum += m.bestIou.front();
             }
         }
     }
     r->meanBestIou = r->overlapping ? iouSum / r->overlapping : 0.0;
+    return true;
+}
+
+bool evaluateOrientation(const QString& cascadeDir, const QString& dirPath,
+    const CascadeEvaluationOptions& o, OrientationEvaluation* r, QString* error)
+{
+    const QDir cascades(cascadeDir);
+    struct Oriented
+    {
+        ViewClass viewClass;
+        cv::CascadeClassifier cascade;
+    };
+    std::vector<Oriented> oriented;
+    for (const QString& name : wifiCascadeNames()) {
+        const CascadeRole role = cascadeRoleFromName(name);
+        if (!isOriented(role)) {
+            continue;
+        }
+        Oriented c{viewClassOf(role), {}};
+        if (!loadCascadeFile(cascades.filePath(name + QStringLiteral(".xml")), &c.cascade, error)) {
+            return false;
+        }
+        oriented.push_back(std::move(c));
+    }
+    std::vector<TruthRow> rows;
+    if (!readTruthTable(dirPath, &rows, error)) {
+        return false;
+    }
+    *r = {};
+    for (const TruthRow& row : rows) {
+        if (o.maxFrames >= 0 && r->frames >= o.maxFrames) {
+            break;
+        }
+        ++r->frames;
+        const ViewClass truth = viewClassFromName(row.viewClass);
+        const bool frontBack
+            = truth == ViewClass::FrontBack || truth == ViewClass::FrontBackExtreme;
+        const bool side = truth == ViewClass::Side || truth == ViewClass::SideExtreme;
+        if (!frontBack && !side) {
+            continue;
+        }
+        const cv::Mat grey
+            = cv::imread(QFile::encodeName(row.imagePath).toStdString(), cv::IMREAD_GRAYSCALE);
+        if (grey.empty()) {
+            *error = QStringLiteral("%1/truth.csv:%2: image '%3' cannot be read")
+                         .arg(dirPath)
+                         .arg(row.line)
+                         .arg(row.imagePath);
+            return false;
+        }
+        if (!counted(row, grey.size(), o)) {
+            continue;
+        }
+        // Each group's strength: the most neighbours any of its cascades gathers on the leader.
+        int frontBackScore = 0;
+        int sideScore = 0;
+        for (Oriented& c : oriented) {
+            std::vector<cv::Rect> found;
+            std::vector<int> neighbours;
+            c.cascade.detectMultiScale(grey, found, neighbours, o.scaleFactor, o.minNeighbours);
+            int best = 0;
+            for (size_t i = 0; i < found.size(); ++i) {
+                if (intersectionOverUnion(found[i], row.window) >= o.minIou) {
+                    best = std::max(best, neighbours[i]);
+                }
+            }
+            const bool fb
+                = c.viewClass == ViewClass::FrontBack || c.viewClass == ViewClass::FrontBackExtreme;
+            int& score = fb ? frontBackScore : sideScore;
+            score = std::max(score, best);
+        }
+        ++r->leaders;
+        (frontBack ? r->frontBackLeaders : r->sideLeaders) += 1;
+        if (frontBackScore == 0 && sideScore == 0) {
+            ++r->undecided;
+        } else if (frontBack ? frontBackScore > sideScore : sideScore > frontBackScore) {
+            ++r->correct;
+            (frontBack ? r->frontBackCorrect : r->sideCorrect) += 1;
+        }
+    }
     return true;
 }
 

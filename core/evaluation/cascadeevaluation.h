@@ -3,10 +3,18 @@
 #include <vector>
 
 #include <opencv2/core/types.hpp>
+#include <opencv2/objdetect.hpp>
 
 #include <QString>
+#include <QStringList>
 
 namespace tandem {
+
+/**
+ * @brief Loads a cascade for `cv::CascadeClassifier`.
+ * @param error set to a message naming @p path on failure
+ */
+bool loadCascadeFile(const QString& path, cv::CascadeClassifier* cascade, QString* error);
 
 /** @brief Intersection over union of two rectangles (0 when either is empty). */
 double intersectionOverUnion(const cv::Rect& a, const cv::Rect& b);
@@ -29,8 +37,9 @@ FrameMatch matchDetections(
 
 /**
  * @brief A cascade on a rendered data set (images/, truth.csv), the issue's way:
- *        `cv::CascadeClassifier::detectMultiScale(scaleFactor, minNeighbours)`, counting the
- *        fully visible leaders (box off the image border) within a distance range.
+ *        `cv::CascadeClassifier::detectMultiScale(scaleFactor, minNeighbours)` against the
+ *        leaders' window boxes, counting the leaders wholly in the image, not hidden by
+ *        clutter and within a distance range.
  */
 struct CascadeEvaluationOptions
 {
@@ -40,6 +49,10 @@ struct CascadeEvaluationOptions
     double minDistanceCm = 100;
     double maxDistanceCm = 350;
     int maxFrames = -1; ///< only the first frames; -1 for all
+    /** Leaders with less of their body in view are neither counted nor false positives. */
+    double minVisibleFraction = 0.9;
+    /** Count only leaders of these view classes (truth.csv names); empty for all. */
+    QStringList viewClasses;
 };
 
 struct CascadeEvaluation
@@ -56,6 +69,55 @@ struct CascadeEvaluation
     double foundPercent() const { return leaders ? 100.0 * found / leaders : 0.0; }
     double falsePositivesPerFrame() const { return frames ? double(falsePositives) / frames : 0.0; }
 };
+
+/** @brief One row of a rendered data set's truth.csv, as the evaluations read it. */
+struct TruthRow
+{
+    int line = 0; ///< in truth.csv
+    QString imagePath;
+    bool inScene = false;
+    bool visible = false;
+    double distanceCm = 0;
+    double yawDeg = 0;
+    QString viewClass;
+    cv::Rect window; ///< the leader's window box when visible
+    double visibleFraction = 0;
+};
+
+/**
+ * @brief Reads `truth.csv` of the data set in @p dir.
+ * @param error set to a message naming the file and line on failure
+ */
+bool readTruthTable(const QString& dir, std::vector<TruthRow>* rows, QString* error);
+
+/**
+ * @brief How well the oriented cascades tell a front/back view from a side view.
+ *
+ * For every counted leader of class fb_extreme or front_back (front/back) or side or
+ * side_extreme (side), each group's score is the most neighbours (detectMultiScale's count)
+ * that any of its two cascades gathers in a window on the leader (IoU >= minIou); the frame is
+ * told right when the leader's own group scores higher. Diagonal leaders are left out.
+ */
+struct OrientationEvaluation
+{
+    int frames = 0;
+    int leaders = 0; ///< counted front/back and side leaders
+    int correct = 0;
+    int undecided = 0; ///< neither group detected the leader
+    int frontBackLeaders = 0;
+    int frontBackCorrect = 0;
+    int sideLeaders = 0;
+    int sideCorrect = 0;
+
+    double correctPercent() const { return leaders ? 100.0 * correct / leaders : 0.0; }
+};
+
+/**
+ * @brief Runs the four oriented cascades of @p cascadeDir (wifi_front_back.xml,
+ *        wifi_fb_extreme.xml, wifi_side.xml, wifi_side_extreme.xml) over the data set in @p dir.
+ */
+bool evaluateOrientation(const QString& cascadeDir, const QString& dir,
+    const CascadeEvaluationOptions& options, OrientationEvaluation* result, QString* error);
 
 /**
  * @brief Runs @p cascadePath over the data set in @p dir.

@@ -21,7 +21,8 @@ namespace tandem {
 QString truthCsvHeader()
 {
     return QStringLiteral("file,leader_visible,distance_cm,offset_cm,yaw_deg,view_class,left,top,"
-                          "width,height,visible_pixels,red_visible,green_visible,leader_in_scene");
+                          "width,height,visible_pixels,red_visible,green_visible,leader_in_scene,"
+                          "window_left,window_top,window_width,window_height,visible_fraction");
 }
 
 QString datasetLabel(int viewClass)
@@ -90,9 +91,11 @@ cv::Mat renderContactSheet(std::uint32_t seed)
         for (double yaw : {0.0, 45.0, 90.0, 135.0, 180.0}) {
             const Pose2D leader{eye[0] + distance, eye[1], yaw * std::numbers::pi / 180.0};
             cv::Mat image = renderer.render(follower, wifibotMesh(leader).triangles(), style);
-            const LeaderTruth truth = renderer.leaderTruth();
+            LeaderTruth truth = renderer.leaderTruth();
+            renderer.measureBody(follower, wifibotMesh(leader).triangles(), &truth);
             const LeaderGeometry g = leaderGeometry(renderer.camera(), follower, leader);
             cv::rectangle(image, truth.box, cv::Scalar(0, 230, 255), 1);
+            cv::rectangle(image, truth.windowBox, cv::Scalar(255, 160, 0), 1);
             const std::string label = cv::format("%.0f cm, yaw %.0f, %s, w %d px", g.distanceCm,
                 g.yawDeg, datasetLabel(int(g.viewClass)).toStdString().c_str(), truth.box.width);
             cv::rectangle(
@@ -121,6 +124,7 @@ bool renderDataset(
         return false;
     }
     SimWorld world(o.seed);
+    world.setViewClasses(o.viewClasses);
     if (!o.backgroundsDir.isEmpty()) {
         std::vector<cv::Mat> backdrops;
         if (!loadBackdrops(o.backgroundsDir, &backdrops, error)) {
@@ -186,17 +190,25 @@ bool renderDataset(
             truth << ",,,,";
         }
         truth << frame.truth.visiblePixels << ',' << (frame.truth.redVisible ? 1 : 0) << ','
-              << (frame.truth.greenVisible ? 1 : 0) << ',' << (frame.leaderInScene ? 1 : 0) << "\n";
+              << (frame.truth.greenVisible ? 1 : 0) << ',' << (frame.leaderInScene ? 1 : 0);
+        const cv::Rect& w = frame.truth.windowBox;
+        if (visible) {
+            truth << ',' << w.x << ',' << w.y << ',' << w.width << ',' << w.height << ','
+                  << number(frame.truth.visibleFraction) << "\n";
+        } else {
+            truth << ",,,,,\n";
+        }
 
         ImglabImage image{file, {}};
         if (visible) {
             ImglabBox box;
-            box.rect = b;
+            box.rect = frame.truth.windowBox;
             box.label = datasetLabel(int(frame.geometry.viewClass));
-            // A leader cut by the frame's edge is marked ignore: neither a positive to train on
-            // nor a miss to count against a detector.
-            box.ignore = b.x == 0 || b.y == 0 || b.br().x == frame.image.cols
-                || b.br().y == frame.image.rows;
+            // A leader cut by the frame's edge or hidden in part is marked ignore: neither a
+            // positive to train on nor a miss to count against a detector.
+            const cv::Rect whole(0, 0, frame.image.cols, frame.image.rows);
+            box.ignore = (box.rect & whole) != box.rect
+                || frame.truth.visibleFraction < kMinVisibleFraction;
             image.boxes.push_back(box);
         }
         dataset.images.push_back(image);

@@ -2,11 +2,13 @@
 
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include <opencv2/core/mat.hpp>
 
 #include <QString>
 
+#include "detection/viewclass.h"
 #include "sim/kinematics.h"
 
 namespace tandem {
@@ -24,6 +26,8 @@ struct RenderDatasetOptions
     TrajectoryKind trajectory = TrajectoryKind::Circle;
     double fps = 15.0;      ///< frame rate of a sequence
     QString backgroundsDir; ///< photographs for the walls; empty: none
+    /** Random frames: only leaders of these view classes; empty for any. */
+    std::vector<ViewClass> viewClasses;
 };
 
 /**
@@ -31,6 +35,9 @@ struct RenderDatasetOptions
  *        and 100, 160, 300 cm (rows), in one room with light and shadows, each tile 320x240.
  */
 cv::Mat renderContactSheet(std::uint32_t seed);
+
+/** @brief Below this share of its body in view a leader's box is marked ignore. */
+inline constexpr double kMinVisibleFraction = 0.9;
 
 /** @brief The header of truth.csv; its first ten columns are a stable interface. */
 QString truthCsvHeader();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -244,6 +245,12 @@ void SoftwareRenderer::renderShadows(
 
 void SoftwareRenderer::rasterise(const Pose2D& follower, const Triangle& t, const cv::Vec3f& shaded)
 {
+    rasteriseInto(follower, t, shaded, m_depth, m_ids, &m_colour);
+}
+
+void SoftwareRenderer::rasteriseInto(const Pose2D& follower, const Triangle& t,
+    const cv::Vec3f& shaded, cv::Mat& depthBuffer, cv::Mat& idBuffer, cv::Mat* colourBuffer) const
+{
     std::array<cv::Vec3d, 3> cam;
     for (int i = 0; i < 3; ++i) {
         cam[size_t(i)] = m_camera.toCamera(follower, t.v[i]);
@@ -275,9 +282,9 @@ void SoftwareRenderer::rasterise(const Pose2D& follower, const Triangle& t, cons
             = std::min(m_camera.size.height - 1, int(std::ceil(std::max({a.v, b.v, c.v}))));
         const double inv = 1.0 / area;
         for (int v = v0; v <= v1; ++v) {
-            auto* colour = m_colour.ptr<cv::Vec3f>(v);
-            auto* depth = m_depth.ptr<float>(v);
-            uchar* ids = m_ids.ptr<uchar>(v);
+            auto* colour = colourBuffer ? colourBuffer->ptr<cv::Vec3f>(v) : nullptr;
+            auto* depth = depthBuffer.ptr<float>(v);
+            uchar* ids = idBuffer.ptr<uchar>(v);
             const double pv = v + 0.5;
             for (int u = u0; u <= u1; ++u) {
                 const double pu = u + 0.5;
@@ -291,7 +298,9 @@ void SoftwareRenderer::rasterise(const Pose2D& follower, const Triangle& t, cons
                 const double z = 1.0 / (w0 / a.z + w1 / b.z + w2 / c.z);
                 if (z < depth[u]) {
                     depth[u] = float(z);
-                    colour[u] = shaded;
+                    if (colour) {
+                        colour[u] = shaded;
+                    }
                     ids[u] = id;
                 }
             }
@@ -370,6 +379,77 @@ LeaderTruth SoftwareRenderer::leaderTruth(int minPixels, int minBatteryPixels) c
     truth.redCentroidX = truth.redPixels > 0 ? int(redX / truth.redPixels) : -1;
     truth.greenCentroidX = truth.greenPixels > 0 ? int(greenX / truth.greenPixels) : -1;
     return truth;
+}
+
+void SoftwareRenderer::measureBody(
+    const Pose2D& follower, const std::vector<Triangle>& leader, LeaderTruth* truth) const
+{
+    // The body alone: where its pixels would be with nothing in front, and how far it reaches
+    // past the image (from the projected vertices).
+    cv::Mat depth(m_camera.size, CV_32F, cv::Scalar(std::numeric_limits<float>::max()));
+    cv::Mat ids(m_camera.size, CV_8U, cv::Scalar(0));
+    double u0 = std::numeric_limits<double>::max();
+    double v0 = u0;
+    double u1 = -u0;
+    double v1 = -u0;
+    for (const Triangle& t : leader) {
+        if (!isLeader(t.id) || t.id == SurfaceId::LeaderMast) {
+            continue;
+        }
+        rasteriseInto(follower, t, {}, depth, ids, nullptr);
+        for (const cv::Vec3d& world : t.v) {
+            const cv::Vec3d q = m_camera.toCamera(follower, world);
+            if (q[2] <= 0.05) {
+                continue;
+            }
+            const double u = m_camera.focalPx * q[0] / q[2] + m_camera.size.width / 2.0;
+            const double v = m_camera.focalPx * q[1] / q[2] + m_camera.size.height / 2.0;
+            u0 = std::min(u0, u);
+            v0 = std::min(v0, v);
+            u1 = std::max(u1, u);
+            v1 = std::max(v1, v);
+        }
+    }
+    if (u1 < u0) {
+        truth->bodyBox = {};
+        truth->windowBox = {};
+        truth->visibleFraction = 0;
+        return;
+    }
+    truth->bodyBox = cv::Rect(cv::Point(int(std::floor(u0)), int(std::floor(v0))),
+        cv::Point(int(std::ceil(u1)), int(std::ceil(v1))));
+    truth->windowBox = windowAround(truth->bodyBox, kLeaderWindow);
+
+    int unhidden = 0;
+    int seen = 0;
+    for (int v = 0; v < ids.rows; ++v) {
+        const uchar* alone = ids.ptr<uchar>(v);
+        const uchar* rendered = m_ids.ptr<uchar>(v);
+        for (int u = 0; u < ids.cols; ++u) {
+            if (alone[u] != 0) {
+                ++unhidden;
+                // Its own mast may cover the body in a front view: that is not hiding it.
+                seen += isLeader(SurfaceId(rendered[u]));
+            }
+        }
+    }
+    truth->visibleFraction = unhidden ? double(seen) / unhidden : 0.0;
+}
+
+cv::Rect windowAround(const cv::Rect& box, const cv::Size& window)
+{
+    const double aspect = double(window.width) / window.height;
+    double w = box.width;
+    double h = box.height;
+    if (w < h * aspect) {
+        w = h * aspect;
+    } else {
+        h = w / aspect;
+    }
+    const double cx = box.x + box.width / 2.0;
+    const double cy = box.y + box.height / 2.0;
+    return {int(std::lround(cx - w / 2)), int(std::lround(cy - h / 2)), int(std::lround(w)),
+        int(std::lround(h))};
 }
 
 void SoftwareRenderer::applyEffects(cv::Mat& image, const SensorEffects& e)

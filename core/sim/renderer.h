@@ -76,7 +76,22 @@ struct LeaderTruth
     int greenPixels = 0;
     int redCentroidX = -1; ///< image column of the red battery's pixels, -1 when unseen
     int greenCentroidX = -1;
+
+    /** The body (chassis, wheels, batteries; not the mast) as if nothing hid it; it may reach
+     *  past the image. Set by SoftwareRenderer::measureBody(). */
+    cv::Rect bodyBox;
+    /** bodyBox grown to the detection window's aspect about its centre: the box a cascade
+     *  should find, and the box a data set labels. */
+    cv::Rect windowBox;
+    /** Of the body's pixels inside the image, the share not hidden by clutter (0-1). */
+    double visibleFraction = 0;
 };
+
+/** @brief The window of the Wifibot cascades, the paper's 50x22. */
+inline const cv::Size kLeaderWindow{50, 22};
+
+/** @brief The smallest box of @p window's aspect that holds @p box, with the same centre. */
+cv::Rect windowAround(const cv::Rect& box, const cv::Size& window);
 
 /**
  * @brief A small software rasteriser: ray-cast room (textured floor, walls), z-buffered
@@ -100,6 +115,12 @@ public:
     const cv::Mat& idBuffer() const { return m_ids; }
     /** @brief The leader's truth read off the last render's id buffer. */
     LeaderTruth leaderTruth(int minPixels = 30, int minBatteryPixels = 12) const;
+    /**
+     * @brief Fills @p truth's bodyBox, windowBox and visibleFraction: @p leader's triangles
+     *        (the leader's mesh) rasterised alone and compared with the last render.
+     */
+    void measureBody(
+        const Pose2D& follower, const std::vector<Triangle>& leader, LeaderTruth* truth) const;
 
     const PinholeCamera& camera() const { return m_camera; }
 
@@ -111,6 +132,8 @@ private:
     void renderShadows(
         const Pose2D& follower, const std::vector<Triangle>& objects, const SceneStyle& style);
     void rasterise(const Pose2D& follower, const Triangle& t, const cv::Vec3f& shaded);
+    void rasteriseInto(const Pose2D& follower, const Triangle& t, const cv::Vec3f& shaded,
+        cv::Mat& depthBuffer, cv::Mat& idBuffer, cv::Mat* colourBuffer) const;
 
     PinholeCamera m_camera;
     cv::Mat m_colour; // CV_32FC3

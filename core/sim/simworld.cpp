@@ -1,5 +1,6 @@
 #include "sim/simworld.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -157,6 +158,7 @@ SimFrame SimWorld::finish(const cv::Mat& image, const Pose2D& follower, const Po
     frame.truth = m_renderer.leaderTruth();
     if (leader) {
         frame.geometry = leaderGeometry(m_renderer.camera(), follower, *leader);
+        m_renderer.measureBody(follower, wifibotMesh(*leader).triangles(), &frame.truth);
     }
     return frame;
 }
@@ -176,8 +178,17 @@ SimFrame SimWorld::renderRandom(double leaderFree)
     const cv::Vec3d eye = cam.centre(follower);
     const double ct = std::cos(follower.theta);
     const double st = std::sin(follower.theta);
-    const Pose2D leader{eye[0] + depth * ct + lateral * st, eye[1] + depth * st - lateral * ct,
+    Pose2D leader{eye[0] + depth * ct + lateral * st, eye[1] + depth * st - lateral * ct,
         2.0 * kPi * u(m_rng)};
+    // A wanted view class: other headings at the same place (the classes cover a quarter of
+    // the circle at least, so a few draws do).
+    for (int tries = 0; !m_viewClasses.empty() && tries < 1000; ++tries) {
+        const ViewClass c = leaderGeometry(cam, follower, leader).viewClass;
+        if (std::find(m_viewClasses.begin(), m_viewClasses.end(), c) != m_viewClasses.end()) {
+            break;
+        }
+        leader.theta = 2.0 * kPi * u(m_rng);
+    }
 
     const SceneStyle style = randomStyle();
     // Somewhere ahead of the camera, 0.8-8 m away, within +-60 degrees.

@@ -48,6 +48,9 @@ class SimWorld
 public:
     explicit SimWorld(std::uint32_t seed = 1, PinholeCamera camera = {});
 
+    /** @brief renderRandom() draws leader headings until their view class is one of these;
+     *         empty (the default) for any heading. */
+    void setViewClasses(std::vector<ViewClass> classes) { m_viewClasses = std::move(classes); }
     /** @brief Photographs (8-bit BGR) to paint on the walls of some renders. */
     void setBackdrops(std::vector<cv::Mat> backdrops);
 
@@ -82,6 +85,7 @@ private:
     std::mt19937 m_rng;
     SoftwareRenderer m_renderer;
     std::vector<cv::Mat> m_backdrops;
+    std::vector<ViewClass> m_viewClasses;
     // The fixed world of renderPoses().
     SceneStyle m_style;
     Mesh m_clutter;

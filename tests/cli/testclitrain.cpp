@@ -100,6 +100,83 @@ private Q_SLOTS:
         QVERIFY(noData.err.contains(QStringLiteral("truth.csv")));
     }
 
+    void evaluatesABankAndItsPostures()
+    {
+        // The trained cascade under all five names: the bank's report has a line per cascade,
+        // and five equal cascades can never tell front/back from side (ties are not right).
+        const QString bank = m_dir.filePath(QStringLiteral("bank"));
+        QVERIFY(QDir().mkpath(bank));
+        const QStringList names{QStringLiteral("wifi_all"), QStringLiteral("wifi_front_back"),
+            QStringLiteral("wifi_side"), QStringLiteral("wifi_fb_extreme"),
+            QStringLiteral("wifi_side_extreme")};
+        for (const QString& name : names) {
+            QFile::remove(QDir(bank).filePath(name + QStringLiteral(".xml")));
+            QVERIFY(QFile::copy(m_dir.filePath(QStringLiteral("wifi_all.xml")),
+                QDir(bank).filePath(name + QStringLiteral(".xml"))));
+        }
+        const QString data = m_dir.filePath(QStringLiteral("renders"));
+        const test::ProcessRun r = cli({QStringLiteral("evaluate"), QStringLiteral("--cascades"),
+            bank, QStringLiteral("--data"), data, QStringLiteral("--max-frames"),
+            QStringLiteral("12"), QStringLiteral("--scale-factor"), QStringLiteral("1.5")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QStringList lines = r.out.trimmed().split(QLatin1Char('\n'));
+        QCOMPARE(lines.size(), 6);
+        for (int i = 0; i < 5; ++i) {
+            QVERIFY2(lines[i].startsWith(QStringLiteral("cascade=") + names[i]
+                         + QStringLiteral(" frames=12 leaders=")),
+                qPrintable(lines[i]));
+        }
+        static const QRegularExpression orientation(
+            QStringLiteral("^orientation leaders=(\\d+) told_apart=0 told_apart_percent=0.0 "
+                           "front_back=0/(\\d+) side=0/(\\d+) undetected=(\\d+)$"));
+        const auto m = orientation.match(lines[5]);
+        QVERIFY2(m.hasMatch(), qPrintable(lines[5]));
+        QCOMPARE(m.captured(2).toInt() + m.captured(3).toInt(), m.captured(1).toInt());
+
+        // Fig. 15a, two postures at one distance, two frames each.
+        const QString csv = m_dir.filePath(QStringLiteral("postures.csv"));
+        const test::ProcessRun p = cli({QStringLiteral("postures"), QStringLiteral("--cascades"),
+            bank, QStringLiteral("--frames"), QStringLiteral("2"), QStringLiteral("--yaws"),
+            QStringLiteral("0,90"), QStringLiteral("--distances"), QStringLiteral("150"),
+            QStringLiteral("--scale-factor"), QStringLiteral("1.5"), QStringLiteral("--csv"), csv});
+        QVERIFY2(p.exitCode == 0, qPrintable(p.err));
+        const QStringList table = p.out.trimmed().split(QLatin1Char('\n'));
+        QCOMPARE(table.size(), 4);
+        QVERIFY(table[0].contains(QStringLiteral("wifi_side_extreme")));
+        QVERIFY2(table[2].startsWith(QStringLiteral("| 1 | 0° | 150 cm | fb_extreme |")),
+            qPrintable(table[2]));
+        QVERIFY2(table[3].startsWith(QStringLiteral("| 2 | 90° | 150 cm | side_extreme |")),
+            qPrintable(table[3]));
+        QVERIFY(!table[2].contains(QLatin1Char('*'))); // equal cascades: none dominates
+        QFile file(csv);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QStringList rows = QString::fromUtf8(file.readAll()).trimmed().split(u'\n');
+        QCOMPARE(rows.size(), 3);
+        QCOMPARE(rows[0],
+            QStringLiteral("image,yaw_deg,distance_cm,view_class,wifi_all,wifi_front_back,"
+                           "wifi_side,wifi_fb_extreme,wifi_side_extreme"));
+        const QStringList cells = rows[1].split(u',');
+        QCOMPARE(cells.size(), 9);
+        for (int k = 5; k < 9; ++k) {
+            QCOMPARE(cells[k], cells[4]);
+        }
+
+        // A bank without one of its cascades: the missing file is named.
+        QVERIFY(QFile::remove(QDir(bank).filePath(QStringLiteral("wifi_side.xml"))));
+        for (const QString& command : {QStringLiteral("evaluate"), QStringLiteral("postures")}) {
+            QStringList args{command, QStringLiteral("--cascades"), bank,
+                QStringLiteral("--frames"), QStringLiteral("1")};
+            if (command == QLatin1String("evaluate")) {
+                args = QStringList{
+                    command, QStringLiteral("--cascades"), bank, QStringLiteral("--data"), data};
+            }
+            const test::ProcessRun missing = cli(args);
+            QCOMPARE(missing.exitCode, 1);
+            QVERIFY2(
+                missing.err.contains(QStringLiteral("wifi_side.xml")), qPrintable(missing.err));
+        }
+    }
+
     void refusals_data()
     {
         QTest::addColumn<QStringList>("args");
@@ -113,6 +190,10 @@ private Q_SLOTS:
         QTest::newRow("unreadable backgrounds") << QStringList{t, QStringLiteral("--data"), m_data,
             QStringLiteral("--bg"), QStringLiteral("/nonexistent/bg"), QStringLiteral("--out"), out}
                                                 << QStringLiteral("/nonexistent/bg");
+        QTest::newRow("second background unreadable") << QStringList{t, QStringLiteral("--data"),
+            m_data, QStringLiteral("--bg"), m_data, QStringLiteral("--bg"),
+            QStringLiteral("/nonexistent/bg2"), QStringLiteral("--out"), out}
+                                                      << QStringLiteral("/nonexistent/bg2");
         QTest::newRow("crops smaller than the window") << QStringList{t, QStringLiteral("--crops"),
             QStringLiteral(TANDEM_TEST_DATA_DIR "/small"), QStringLiteral("--bg"), m_data,
             QStringLiteral("--out"), out} << QStringLiteral("smaller than the 50x22 window");

@@ -1,6 +1,9 @@
+#include <cmath>
+
 #include <QDir>
 #include <QFile>
 #include <QProcess>
+#include <QSet>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -53,7 +56,9 @@ private Q_SLOTS:
         const QStringList truth = lines(QDir(out).filePath(QStringLiteral("truth.csv")));
         QCOMPARE(truth.size(), 25);
         QVERIFY(truth[0].startsWith(QStringLiteral(
-            "file,leader_visible,distance_cm,offset_cm,yaw_deg,view_class,left,top,width,height")));
+            "file,leader_visible,distance_cm,offset_cm,yaw_deg,view_class,left,top,width,height,"
+            "visible_pixels,red_visible,green_visible,leader_in_scene,window_left,window_top,"
+            "window_width,window_height,visible_fraction")));
         QString error;
         const auto dataset
             = ImglabDataset::load(QDir(out).filePath(QStringLiteral("dataset.xml")), &error);
@@ -67,12 +72,21 @@ private Q_SLOTS:
             QVERIFY(QFile::exists(QDir(out).filePath(cols[0])));
             if (cols[1] == QLatin1String("1")) {
                 QCOMPARE(int(image.boxes.size()), 1);
+                // The data set's box is the window box of truth.csv; the tight box holds the
+                // visible pixels, all but the mast inside the window box.
                 const cv::Rect b = image.boxes[0].rect;
                 QCOMPARE(b,
-                    cv::Rect(cols[6].toInt(), cols[7].toInt(), cols[8].toInt(), cols[9].toInt()));
+                    cv::Rect(
+                        cols[14].toInt(), cols[15].toInt(), cols[16].toInt(), cols[17].toInt()));
                 QCOMPARE(image.boxes[0].label, cols[5]);
-                const bool cut = b.x == 0 || b.y == 0 || b.br().x == 640 || b.br().y == 480;
-                QCOMPARE(image.boxes[0].ignore, cut);
+                QVERIFY(std::abs(b.width * 22.0 / 50.0 - b.height) <= 1.0);
+                const cv::Rect tight(
+                    cols[6].toInt(), cols[7].toInt(), cols[8].toInt(), cols[9].toInt());
+                QVERIFY(tight.x >= b.x - 1 && tight.br().x <= b.br().x + 1);
+                const double fraction = cols[18].toDouble();
+                QVERIFY(fraction >= 0.0 && fraction <= 1.0);
+                const bool cut = (b & cv::Rect(0, 0, 640, 480)) != b;
+                QCOMPARE(image.boxes[0].ignore, cut || fraction < kMinVisibleFraction);
                 ++boxes;
             } else {
                 QVERIFY(image.boxes.empty());
@@ -83,6 +97,33 @@ private Q_SLOTS:
         QVERIFY(QDir(QDir(out).filePath(QStringLiteral("images")))
                     .entryList({QStringLiteral("*.part*")}, QDir::Files)
                     .isEmpty());
+    }
+
+    void onlyTheViewClassesAsked()
+    {
+        QTemporaryDir dir;
+        const QString out = dir.filePath(QStringLiteral("side"));
+        const test::ProcessRun r = cli(
+            {QStringLiteral("render"), QStringLiteral("--out"), out, QStringLiteral("--count"),
+                QStringLiteral("12"), QStringLiteral("--seed"), QStringLiteral("9"),
+                QStringLiteral("--view-classes"), QStringLiteral("side_extreme,fb_extreme")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QStringList truth = lines(QDir(out).filePath(QStringLiteral("truth.csv")));
+        QCOMPARE(truth.size(), 13);
+        QSet<QString> seen;
+        for (int i = 1; i < truth.size(); ++i) {
+            const QString viewClass = truth[i].split(QLatin1Char(','))[5];
+            QVERIFY2(viewClass == QLatin1String("side_extreme")
+                    || viewClass == QLatin1String("fb_extreme"),
+                qPrintable(truth[i]));
+            seen.insert(viewClass);
+        }
+        QCOMPARE(seen.size(), 2);
+        const test::ProcessRun bad = cli({QStringLiteral("render"), QStringLiteral("--out"), out,
+            QStringLiteral("--count"), QStringLiteral("2"), QStringLiteral("--seed"),
+            QStringLiteral("9"), QStringLiteral("--view-classes"), QStringLiteral("sideways")});
+        QCOMPARE(bad.exitCode, 2);
+        QVERIFY(bad.err.contains(QStringLiteral("'sideways'")));
     }
 
     void sameSeedSameFiles()

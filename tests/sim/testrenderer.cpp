@@ -72,6 +72,65 @@ private Q_SLOTS:
         }
     }
 
+    void windowBoxHoldsTheBody()
+    {
+        // The window box has the cascade window's aspect, holds the body (all but the mast),
+        // and with nothing in the way all of the body is in view.
+        SoftwareRenderer renderer;
+        const Pose2D follower{0, 0, 0};
+        for (double yaw : {0.0, 45.0, 90.0, 170.0}) {
+            const Pose2D leader = leaderAhead(renderer.camera(), 2.0, yaw);
+            const std::vector<Triangle> mesh = wifibotMesh(leader).triangles();
+            renderer.render(follower, mesh, plainStyle());
+            LeaderTruth truth = renderer.leaderTruth();
+            renderer.measureBody(follower, mesh, &truth);
+            const QString where = QStringLiteral("yaw %1").arg(yaw);
+            QVERIFY2(truth.visibleFraction > 0.99, qPrintable(where));
+            QVERIFY2(std::abs(truth.windowBox.width * 22.0 / 50.0 - truth.windowBox.height) <= 1.0,
+                qPrintable(where));
+            cv::Mat body = renderer.idBuffer() >= uchar(SurfaceId::LeaderBody)
+                & renderer.idBuffer() != uchar(SurfaceId::LeaderMast);
+            const cv::Rect seen = cv::boundingRect(body);
+            QVERIFY2((seen & truth.windowBox) == seen, qPrintable(where));
+            // The tight body box and the projected one agree to a pixel or two.
+            QVERIFY2(std::abs(seen.width - truth.bodyBox.width) <= 2
+                    && std::abs(seen.height - truth.bodyBox.height) <= 2,
+                qPrintable(where));
+            // Centred on the body, and as tight as the aspect allows on one axis.
+            QVERIFY(std::abs(truth.windowBox.width - truth.bodyBox.width) <= 1
+                || std::abs(truth.windowBox.height - truth.bodyBox.height) <= 1);
+        }
+    }
+
+    void occlusionLowersTheVisibleFraction()
+    {
+        // A box between camera and leader hiding its left half.
+        SoftwareRenderer renderer;
+        const Pose2D follower{0, 0, 0};
+        const Pose2D leader = leaderAhead(renderer.camera(), 2.0, 0.0);
+        Mesh scene;
+        const cv::Vec3d eye = renderer.camera().centre(follower);
+        scene.addBox(Pose2D{eye[0] + 1.0, eye[1] + 0.1, 0}, {0, 0, 0.25}, {0.05, 0.2, 0.5},
+            cv::Vec3f(90, 90, 90), SurfaceId::Clutter);
+        const std::vector<Triangle> mesh = wifibotMesh(leader).triangles();
+        scene.append(wifibotMesh(leader));
+        renderer.render(follower, scene.triangles(), plainStyle());
+        LeaderTruth truth = renderer.leaderTruth();
+        renderer.measureBody(follower, mesh, &truth);
+        QVERIFY2(truth.visibleFraction > 0.2 && truth.visibleFraction < 0.8,
+            qPrintable(QString::number(truth.visibleFraction)));
+        // The window box is where the whole body would be, not only the part in view.
+        QVERIFY(truth.box.width < truth.windowBox.width * 0.8);
+    }
+
+    void windowAroundKeepsTheCentre()
+    {
+        const cv::Rect tall = windowAround(cv::Rect(100, 100, 40, 40), cv::Size(50, 22));
+        QCOMPARE(tall, cv::Rect(75, 100, 91, 40));
+        const cv::Rect wide = windowAround(cv::Rect(0, 0, 100, 10), cv::Size(50, 22));
+        QCOMPARE(wide, cv::Rect(0, -17, 100, 44));
+    }
+
     void sizeMatchesThePinholeCamera()
     {
         // Seen from behind at 160 cm the robot's ~36 cm width spans about 575 * 0.36 / 1.5 px
