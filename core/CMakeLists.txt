@@ -3,6 +3,12 @@
 add_library(tandem_core STATIC
     annotation/imglabdataset.cpp
     annotation/imglabdataset.h
+    estimation/distancemodel.cpp
+    estimation/distancemodel.h
+    estimation/ekf.cpp
+    estimation/ekf.h
+    estimation/measurementfilters.cpp
+    estimation/measurementfilters.h
     evaluation/cascadeevaluation.cpp
     evaluation/cascadeevaluation.h
     evaluation/posturetable.cpp

@@ -36,6 +36,7 @@ tandem_add_test(test_haarstumpcascade SOURCES core/testhaarstumpcascade.cpp LABE
 tandem_add_test(test_tracking SOURCES core/testtracking.cpp LABELS core)
 tandem_add_test(test_wifibotprotocol SOURCES core/testwifibotprotocol.cpp LABELS core)
 tandem_add_test(test_evaluation SOURCES core/testevaluation.cpp LABELS core)
+tandem_add_test(test_estimation SOURCES core/testestimation.cpp LABELS core)
 tandem_add_test(test_training SOURCES core/testtraining.cpp LABELS core)
 tandem_add_test(test_framesource SOURCES core/testframesource.cpp LABELS core)
 

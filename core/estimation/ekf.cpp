@@ -1,0 +1,152 @@
+#include "estimation/ekf.h"
+
+#include <cmath>
+
+#include <Eigen/Dense>
+
+namespace tandem {
+
+TwoStateEkf::TwoStateEkf(const EkfTuning& tuning)
+    : m_tuning(tuning)
+{ }
+
+void TwoStateEkf::reset()
+{
+    m_initialised = false;
+    m_pending.clear();
+    m_rejected = 0;
+}
+
+void TwoStateEkf::initialise(double position)
+{
+    m_state = Eigen::Vector2d(position, 0.0);
+    m_p = m_tuning.p0;
+    m_initialised = true;
+    m_rejected = 0;
+}
+
+void TwoStateEkf::predict(Eigen::Vector2d& x, Eigen::Matrix2d& p, double inputIncrement) const
+{
+    const double t = m_tuning.periodS;
+    Eigen::Matrix2d f;
+    f << 1.0, t, 0.0, 1.0;
+    x = f * x + Eigen::Vector2d(inputIncrement, 0.0);
+    p = f * p * f.transpose() + m_tuning.q;
+}
+
+void TwoStateEkf::advance(double inputIncrement)
+{
+    m_pending.push_back(inputIncrement);
+    while (int(m_pending.size()) > std::max(0, m_tuning.delaySteps)) {
+        if (m_initialised) {
+            predict(m_state, m_p, m_pending.front());
+        }
+        m_pending.pop_front();
+    }
+}
+
+bool TwoStateEkf::update(double z, double predicted, double jacobian)
+{
+    const Eigen::RowVector2d h(jacobian, 0.0);
+    const double s = (h * m_p * h.transpose())(0, 0) + m_tuning.r;
+    const double innovation = z - predicted;
+    m_innovation = innovation;
+    m_innovationVariance = s;
+    if (m_tuning.gateSigma > 0 && innovation * innovation > m_tuning.gateSigma * m_tuning.gateSigma * s) {
+        ++m_rejected;
+        return false;
+    }
+    m_rejected = 0;
+    const Eigen::Vector2d k = m_p * h.transpose() / s;
+    m_state += k * innovation;
+    m_p = (Eigen::Matrix2d::Identity() - k * h) * m_p;
+    return true;
+}
+
+Eigen::Vector2d TwoStateEkf::estimate() const
+{
+    Eigen::Vector2d x = m_state;
+    Eigen::Matrix2d p = m_p;
+    for (double u : m_pending) {
+        predict(x, p, u);
+    }
+    return x;
+}
+
+Eigen::Matrix2d TwoStateEkf::estimateCovariance() const
+{
+    Eigen::Vector2d x = m_state;
+    Eigen::Matrix2d p = m_p;
+    for (double u : m_pending) {
+        predict(x, p, u);
+    }
+    return p;
+}
+
+DistanceEkf::DistanceEkf(const DistanceProfile& profile, const EkfTuning& tuning, double gain)
+    : m_profile(profile)
+    , m_ekf(tuning)
+    , m_gain(gain)
+{ }
+
+bool DistanceEkf::step(double meanWheelSpeed, std::optional<double> widthPx)
+{
+    const double t = m_ekf.tuning().periodS;
+    m_ekf.advance(-m_gain * t * meanWheelSpeed);
+    if (!widthPx || !(*widthPx > 0)) {
+        return false;
+    }
+    if (!m_ekf.initialised()) {
+        m_ekf.initialise(m_profile.distanceCm(*widthPx));
+        return true;
+    }
+    const double d = m_ekf.measurementState()[0];
+    if (m_ekf.update(*widthPx, m_profile.widthPx(d), m_profile.widthSlope(d))) {
+        return true;
+    }
+    if (m_ekf.rejectedInARow() > m_ekf.tuning().maxRejections) {
+        m_ekf.initialise(m_profile.distanceCm(*widthPx));
+        return true;
+    }
+    return false;
+}
+
+double OffsetEkf::paperRotationGain(double trackCm, double halfBaseCm)
+{
+    const double r2 = trackCm * trackCm / 4.0 + halfBaseCm * halfBaseCm;
+    return trackCm / r2;
+}
+
+OffsetEkf::OffsetEkf(const DistanceProfile& profile, const EkfTuning& tuning, double rotationGain,
+    double robotWidthCm)
+    : m_profile(profile)
+    , m_ekf(tuning)
+    , m_rotationGain(rotationGain)
+    , m_robotWidthCm(robotWidthCm)
+{ }
+
+bool OffsetEkf::step(double wheelSpeedDifference, double distanceCm,
+    double measurementDistanceCm, std::optional<double> offsetPx)
+{
+    const double t = m_ekf.tuning().periodS;
+    m_ekf.advance(m_rotationGain * distanceCm * t * wheelSpeedDifference);
+    if (!offsetPx || !std::isfinite(*offsetPx) || !(measurementDistanceCm > 0)) {
+        return false;
+    }
+    // Pixels per cm sideways at the leader's distance.
+    const double scale = m_profile.widthPx(measurementDistanceCm) / m_robotWidthCm;
+    if (!m_ekf.initialised()) {
+        m_ekf.initialise(*offsetPx / scale);
+        return true;
+    }
+    if (m_ekf.update(*offsetPx, m_ekf.measurementState()[0] * scale, scale)) {
+        return true;
+    }
+    if (m_ekf.rejectedInARow() > m_ekf.tuning().maxRejections) {
+        m_ekf.initialise(*offsetPx / scale);
+        return true;
+    }
+    return false;
+}
+
+} // namespace tandem

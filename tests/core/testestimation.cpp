@@ -1,0 +1,261 @@
+#include <cmath>
+#include <random>
+
+#include <QTest>
+
+#include "estimation/distancemodel.h"
+#include "estimation/ekf.h"
+#include "estimation/measurementfilters.h"
+
+using namespace tandem;
+
+class TestEstimation : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void paperProfile()
+    {
+        // d(w) = 50850 exp(-0.07287 w) + 311.2 exp(-0.005298 w), values from a calculator.
+        const DistanceProfile paper;
+        QCOMPARE(paper.distanceCm(133), 156.9650841241653);
+        QCOMPARE(paper.distanceCm(100), 218.01113191801576);
+        // The slope against a central difference.
+        for (double w : {60.0, 133.0, 250.0}) {
+            const double numeric = (paper.distanceCm(w + 1e-4) - paper.distanceCm(w - 1e-4)) / 2e-4;
+            QVERIFY(std::fabs(paper.slope(w) - numeric) < 1e-6 * std::fabs(numeric));
+        }
+    }
+
+    void inverseUndoesTheModel()
+    {
+        const DistanceProfile paper;
+        for (double w = 20; w <= 600; w += 7.3) {
+            QVERIFY2(std::fabs(paper.widthPx(paper.distanceCm(w)) - w) < 1e-9 * w,
+                qPrintable(QString::number(w)));
+        }
+        for (double d : {80.0, 160.0, 300.0}) {
+            QVERIFY(std::fabs(paper.distanceCm(paper.widthPx(d)) - d) < 1e-9 * d);
+            QVERIFY(std::fabs(paper.widthSlope(d) * paper.slope(paper.widthPx(d)) - 1.0) < 1e-12);
+        }
+        // Beyond the model's reach the inverse is clamped, not wild.
+        QCOMPARE(paper.widthPx(1e9), 0.5);
+        QCOMPARE(paper.widthPx(0.0), 5000.0);
+    }
+
+    void calibrationRecoversThePaperConstants()
+    {
+        // Pairs over the range a follower sees (70-300 px, about 4.3 m to 70 cm), distances off
+        // by 1 % noise; started 20-30 % away from the truth.
+        const DistanceProfile paper;
+        std::mt19937 rng(7);
+        std::normal_distribution<double> noise(0.0, 0.01);
+        std::vector<CalibrationSample> samples;
+        for (double w = 70; w <= 300; w += 2) {
+            samples.push_back({w, paper.distanceCm(w) * (1.0 + noise(rng))});
+        }
+        const DistanceProfile start{paper.a1 * 1.3, paper.b1 * 0.8, paper.a2 * 0.7, paper.b2 * 1.2};
+        const CalibrationResult fit = calibrateDistanceProfile(samples, start);
+        QVERIFY(fit.converged);
+        QCOMPARE(int(fit.residualsCm.size()), int(samples.size()));
+        const auto near = [](double got, double want, double tolerance) {
+            return std::fabs(got - want) <= tolerance * std::fabs(want);
+        };
+        QVERIFY2(near(fit.profile.a1, paper.a1, 0.25) && near(fit.profile.b1, paper.b1, 0.05)
+                && near(fit.profile.a2, paper.a2, 0.05) && near(fit.profile.b2, paper.b2, 0.05),
+            qPrintable(QStringLiteral("%1 %2 %3 %4")
+                           .arg(fit.profile.a1)
+                           .arg(fit.profile.b1)
+                           .arg(fit.profile.a2)
+                           .arg(fit.profile.b2)));
+        // The curve itself is recovered far better than the noise.
+        for (double w = 80; w <= 290; w += 10) {
+            QVERIFY(near(fit.profile.distanceCm(w), paper.distanceCm(w), 0.005));
+        }
+        // Residuals at the noise's level: 1 % of distances of about 0.7-4.3 m.
+        QVERIFY(fit.rmsResidualCm > 0.5 && fit.rmsResidualCm < 3.0);
+
+        // Exact pairs: exact constants.
+        std::vector<CalibrationSample> exact;
+        for (double w = 70; w <= 300; w += 10) {
+            exact.push_back({w, paper.distanceCm(w)});
+        }
+        const CalibrationResult perfect = calibrateDistanceProfile(exact, start);
+        QVERIFY(perfect.rmsResidualCm < 1e-6);
+        QVERIFY(near(perfect.profile.b1, paper.b1, 1e-6));
+
+        // Too few pairs to fit four constants: not converged, the start kept.
+        const CalibrationResult few
+            = calibrateDistanceProfile({{100, 200}, {150, 140}, {200, 110}}, start);
+        QVERIFY(!few.converged);
+        QCOMPARE(few.profile, start);
+    }
+
+    void offsetModel()
+    {
+        QCOMPARE(offsetCm(37, 37), 37.0);
+        QCOMPARE(offsetCm(-50, 133), -50 * 37.0 / 133);
+        QCOMPARE(offsetCm(10, 100, 40), 4.0);
+        QCOMPARE(offsetCm(10, 0), 0.0);
+    }
+
+    void medianFilter()
+    {
+        MedianFilter m(3);
+        QCOMPARE(m.filter(1), 1.0);
+        QCOMPARE(m.filter(5), 3.0); // mean of the two middle values
+        QCOMPARE(m.filter(2), 2.0);
+        QCOMPARE(m.filter(8), 5.0);
+        QCOMPARE(m.filter(3), 3.0);
+        QCOMPARE(m.filter(100), 8.0); // one outlier does not get through
+        m.reset();
+        QCOMPARE(m.filter(-4), -4.0);
+    }
+
+    void maxChangeFilter()
+    {
+        MaxChangeFilter f(10);
+        QCOMPARE(f.filter(0), 0.0);
+        QCOMPARE(f.filter(100), 10.0);
+        QCOMPARE(f.filter(100), 20.0);
+        QCOMPARE(f.filter(15), 15.0);
+        QCOMPARE(f.filter(-30), 5.0);
+        f.reset();
+        QCOMPARE(f.filter(-30), -30.0);
+    }
+
+    void ekfStepByHand()
+    {
+        // P0 = diag(10, 10), Q = diag(0.01, 0.01), R = 10, T = 0.05: one predict with an input
+        // of -1, one update with H = 2 and an innovation of 4, worked out by hand.
+        TwoStateEkf ekf;
+        ekf.initialise(100);
+        ekf.advance(-1);
+        QCOMPARE(ekf.measurementState()[0], 99.0);
+        QCOMPARE(ekf.measurementCovariance()(0, 0), 10.035);
+        QCOMPARE(ekf.measurementCovariance()(0, 1), 0.5);
+        QCOMPARE(ekf.measurementCovariance()(1, 1), 10.01);
+        QVERIFY(ekf.update(202, 198, 2));
+        QCOMPARE(ekf.lastInnovationVariance(), 50.14);
+        QVERIFY(std::fabs(ekf.measurementState()[0] - 100.60111687275628) < 1e-12);
+        QVERIFY(std::fabs(ekf.measurementState()[1] - 0.07977662544874352) < 1e-12);
+        const Eigen::Matrix2d& p = ekf.measurementCovariance();
+        QVERIFY(std::fabs(p(0, 0) - 2.001396090945353) < 1e-12);
+        QVERIFY(std::fabs(p(0, 1) - 0.09972078181092942) < 1e-12);
+        QVERIFY(std::fabs(p(1, 0) - 0.09972078181092942) < 1e-12);
+        QVERIFY(std::fabs(p(1, 1) - 9.990055843637814) < 1e-12);
+    }
+
+    void delayIsCarriedForward()
+    {
+        // A measurement that arrives three periods late, applied to the state of its time and
+        // carried forward with the logged inputs, gives the estimate of a filter that had it
+        // on time.
+        EkfTuning late;
+        late.delaySteps = 3;
+        TwoStateEkf onTime;
+        TwoStateEkf delayed(late);
+        onTime.initialise(100);
+        delayed.initialise(100);
+        const double inputs[] = {-1.0, -0.5, 0.25, -2.0, 1.0, 0.0, -0.75, 0.5};
+        for (int k = 0; k < 8; ++k) {
+            onTime.advance(inputs[k]);
+            delayed.advance(inputs[k]);
+            if (k == 1) {
+                onTime.update(95, onTime.measurementState()[0] * 2, 2);
+            }
+            if (k == 4) {
+                // The measurement of step 1: the delayed filter's measurement state is there.
+                delayed.update(95, delayed.measurementState()[0] * 2, 2);
+            }
+        }
+        QVERIFY((onTime.estimate() - delayed.estimate()).norm() < 1e-12);
+        QVERIFY((onTime.estimateCovariance() - delayed.estimateCovariance()).norm() < 1e-12);
+        // Without the compensation the late measurement lands on the wrong state.
+        TwoStateEkf naive;
+        naive.initialise(100);
+        for (int k = 0; k < 8; ++k) {
+            naive.advance(inputs[k]);
+            if (k == 4) {
+                naive.update(95, naive.measurementState()[0] * 2, 2);
+            }
+        }
+        QVERIFY((onTime.estimate() - naive.estimate()).norm() > 0.1);
+    }
+
+    void gateRejectsOutliersThenGivesIn()
+    {
+        EkfTuning gated;
+        gated.gateSigma = 3;
+        gated.maxRejections = 2;
+        DistanceEkf ekf(DistanceProfile{}, gated);
+        const DistanceProfile paper;
+        const double w160 = paper.widthPx(160);
+        QVERIFY(ekf.step(0, w160));
+        for (int i = 0; i < 20; ++i) {
+            QVERIFY(ekf.step(0, w160));
+        }
+        QVERIFY(std::fabs(ekf.distanceCm() - 160) < 0.5);
+        // A window of a far-away robot: rejected, the estimate stays.
+        const double w300 = paper.widthPx(300);
+        QVERIFY(!ekf.step(0, w300));
+        QVERIFY(!ekf.step(0, w300));
+        QVERIFY(std::fabs(ekf.distanceCm() - 160) < 0.5);
+        // A third in a row: the leader really is there; start again from it.
+        QVERIFY(ekf.step(0, w300));
+        QVERIFY(std::fabs(ekf.distanceCm() - 300) < 1e-6);
+    }
+
+    void distanceFilterTracksAnApproach()
+    {
+        // The follower drives at 20 cm/s towards a still leader 250 cm away for 5 s; the camera
+        // sees the window width with 2 px of noise. The filter, told the wheel speeds, ends
+        // closer to the truth than the raw measurements are on average.
+        const DistanceProfile paper;
+        DistanceEkf ekf;
+        std::mt19937 rng(3);
+        std::normal_distribution<double> noise(0.0, 2.0);
+        double truth = 250;
+        double rawError = 0;
+        double ekfError = 0;
+        int n = 0;
+        for (int k = 0; k < 100; ++k) {
+            truth -= 20 * 0.05;
+            const double w = paper.widthPx(truth) + noise(rng);
+            ekf.step(20, w);
+            if (k >= 20) {
+                rawError += std::pow(paper.distanceCm(w) - truth, 2);
+                ekfError += std::pow(ekf.distanceCm() - truth, 2);
+                ++n;
+            }
+        }
+        QVERIFY2(std::sqrt(ekfError / n) < 0.5 * std::sqrt(rawError / n),
+            qPrintable(QStringLiteral("ekf %1 raw %2")
+                           .arg(std::sqrt(ekfError / n))
+                           .arg(std::sqrt(rawError / n))));
+        // Without detections it predicts with the wheels alone.
+        const double before = ekf.distanceCm();
+        QVERIFY(!ekf.step(20, std::nullopt));
+        QVERIFY(std::fabs(ekf.distanceCm() - (before - 1.0 + 0.05 * ekf.velocityCmPerS())) < 1e-9);
+    }
+
+    void offsetFilter()
+    {
+        QVERIFY(std::fabs(OffsetEkf::paperRotationGain(30, 8) - 30.0 / 289.0) < 1e-15);
+        // An ideal differential drive (c = 1/d): turning left at 0.1 rad/s (wheel speed
+        // difference 3 cm/s on a 30 cm track) moves a leader 200 cm ahead 20 cm/s to the right.
+        const DistanceProfile paper;
+        OffsetEkf ekf(paper, {}, 1.0 / 30.0);
+        const double scale = paper.widthPx(200) / 37.0;
+        QVERIFY(ekf.step(0, 200, 200, 0.0));
+        QCOMPARE(ekf.offsetCm(), 0.0);
+        QVERIFY(!ekf.step(3, 200, 200, std::nullopt));
+        QVERIFY(std::fabs(ekf.offsetCm() - 1.0) < 1e-12); // 20 cm/s for 50 ms
+        // A measurement pulls it towards offsetPx / scale.
+        QVERIFY(ekf.step(0, 200, 200, 10 * scale));
+        QVERIFY(ekf.offsetCm() > 1.0 && ekf.offsetCm() < 10.0);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestEstimation)
+#include "testestimation.moc"
