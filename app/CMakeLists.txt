@@ -3,6 +3,7 @@ set(TANDEM_PATH_DEFINITIONS
     TANDEM_CASCADES_DIR="${PROJECT_SOURCE_DIR}/cascades"
     TANDEM_STOCK_CASCADES_DIR="/usr/share/opencv4/haarcascades"
     TANDEM_DEFAULT_IMAGE="/usr/share/doc/opencv-doc/examples/data/messi5.jpg"
+    TANDEM_SIM_IMAGE="${PROJECT_SOURCE_DIR}/docs/sim-leader.png"
 )
 
 # The GUI's window classes, in a library so that the GUI tests drive the very same code.
@@ -38,6 +39,8 @@ add_executable(tandem-cli
     cli/detectcommand.h
     cli/evaluatecommand.cpp
     cli/evaluatecommand.h
+    cli/followcommand.cpp
+    cli/followcommand.h
     cli/main.cpp
     cli/posturescommand.cpp
     cli/posturescommand.h

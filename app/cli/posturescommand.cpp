@@ -87,9 +87,8 @@ int runPostures(const QStringList& arguments)
         return ExitUsage;
     }
     PostureTable table;
-    const bool ran = runPostureTable(o, &table, &error, [](int done, int total) {
-        err() << "case " << done << "/" << total << "\n";
-    });
+    const bool ran = runPostureTable(o, &table, &error,
+        [](int done, int total) { err() << "case " << done << "/" << total << "\n"; });
     if (!ran) {
         err() << "tandem-cli postures: " << error << "\n";
         return ExitFailure;

@@ -188,15 +188,22 @@ int runTrain(const QStringList& arguments)
     const auto start = std::chrono::steady_clock::now();
     const auto cascade = trainer.train(
         [](const StageReport& r) {
+            if (r.resumed) {
+                // The checkpoint keeps the stages, not the figures they were trained with.
+                out() << QStringLiteral("stage %1: %2 weak, resumed from the checkpoint")
+                             .arg(r.stage)
+                             .arg(r.weakCount)
+                      << "\n";
+                return;
+            }
             out() << QStringLiteral("stage %1: %2 weak, hit rate %3, false alarm %4, "
-                                    "negatives accepted %5, %6 s%7")
+                                    "negatives accepted %5, %6 s")
                          .arg(r.stage)
                          .arg(r.weakCount)
                          .arg(r.hitRate, 0, 'f', 4)
                          .arg(r.falseAlarm, 0, 'f', 4)
                          .arg(r.negativeAcceptance, 0, 'g', 3)
                          .arg(r.elapsedS, 0, 'f', 1)
-                         .arg(r.resumed ? QStringLiteral(" (resumed)") : QString())
                   << "\n";
             out().flush();
         },

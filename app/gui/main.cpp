@@ -10,6 +10,7 @@
 #include <QTimer>
 #include <QTranslator>
 
+#include "detection/viewclass.h"
 #include "mainwindow.h"
 
 namespace {
@@ -19,9 +20,10 @@ QStringList defaultCascades()
 {
     QStringList files;
     const QDir shipped(QStringLiteral(TANDEM_CASCADES_DIR));
-    for (const QString& name :
-        shipped.entryList({QStringLiteral("*.xml")}, QDir::Files, QDir::Name)) {
-        files << shipped.filePath(name);
+    for (const QString& name : tandem::wifiCascadeNames()) {
+        if (shipped.exists(name + QStringLiteral(".xml"))) {
+            files << shipped.filePath(name + QStringLiteral(".xml"));
+        }
     }
     if (!files.isEmpty()) {
         return files;
@@ -97,7 +99,13 @@ int main(int argc, char* argv[])
     }
     window.setCascades(cascades);
     const QStringList images = parser.positionalArguments();
-    window.openImage(images.isEmpty() ? QStringLiteral(TANDEM_DEFAULT_IMAGE) : images.first());
+    // Without an image: a render of the simulated leader for the Wifibot cascades, a photo
+    // for OpenCV's face cascades.
+    const bool wifibot
+        = QDir(QStringLiteral(TANDEM_CASCADES_DIR)).exists(QStringLiteral("wifi_all.xml"));
+    const QString fallback
+        = wifibot ? QStringLiteral(TANDEM_SIM_IMAGE) : QStringLiteral(TANDEM_DEFAULT_IMAGE);
+    window.openImage(images.isEmpty() ? fallback : images.first());
 
     const QString screenshot = parser.value(QStringLiteral("screenshot"));
     if (!screenshot.isEmpty()) {

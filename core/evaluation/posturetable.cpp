@@ -40,8 +40,7 @@ bool runPostureTable(const PostureTableOptions& o, PostureTable* table, QString*
             SimWorld world(o.seed * 1000u + std::uint32_t(image));
             const Pose2D follower{0, 0, 0};
             const cv::Vec3d eye = world.camera().centre(follower);
-            const Pose2D leader{
-                eye[0] + distance / 100.0, eye[1], yaw * std::numbers::pi / 180.0};
+            const Pose2D leader{eye[0] + distance / 100.0, eye[1], yaw * std::numbers::pi / 180.0};
             PostureCase c;
             c.image = image;
             std::vector<int> hits(cascades.size(), 0);

@@ -12,6 +12,7 @@
 #include <QDir>
 
 #include "detection/detector.h"
+#include "sim/simworld.h"
 #include "testsupport.h"
 
 using namespace tandem;
@@ -40,10 +41,21 @@ QStringList cascadeFiles()
     return files;
 }
 
-/** A 640x480 frame: the first vtest.avi frame with messi5.jpg's face region pasted in. */
+/**
+ * A 640x480 frame. With the Wifibot cascades: the simulated leader 160 cm ahead, a little
+ * turned, in the simulated hall. With the stock ones: the first vtest.avi frame with
+ * messi5.jpg's face region pasted in.
+ */
 const cv::Mat& benchFrame()
 {
     static const cv::Mat frame = [] {
+        if (cascadeFiles().front().endsWith(QStringLiteral("wifi_all.xml"))) {
+            SimWorld world(5);
+            const Pose2D follower{0, 0, 0};
+            const cv::Vec3d eye = world.camera().centre(follower);
+            const Pose2D leader{eye[0] + 1.6, eye[1], 0.3};
+            return world.renderPoses(follower, &leader, 0).image;
+        }
         cv::Mat background = test::readFrames(QStringLiteral("vtest.avi"), 1).front();
         cv::resize(background, background, cv::Size(640, 480));
         const cv::Mat messi = test::readImage(QStringLiteral("messi5.jpg"));
