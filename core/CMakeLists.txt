@@ -7,12 +7,16 @@ add_library(tandem_core STATIC
     estimation/distancemodel.h
     estimation/ekf.cpp
     estimation/ekf.h
+    estimation/profilefile.cpp
+    estimation/profilefile.h
     estimation/measurementfilters.cpp
     estimation/measurementfilters.h
     evaluation/cascadeevaluation.cpp
     evaluation/cascadeevaluation.h
     evaluation/posturetable.cpp
     evaluation/posturetable.h
+    control/followcontroller.cpp
+    control/followcontroller.h
     detection/cascadebank.cpp
     detection/cascadebank.h
     detection/decision.cpp
@@ -34,6 +38,8 @@ add_library(tandem_core STATIC
     robot/wifibotprotocol.h
     sim/datasetrenderer.cpp
     sim/datasetrenderer.h
+    sim/followsimulation.cpp
+    sim/followsimulation.h
     sim/kinematics.cpp
     sim/kinematics.h
     sim/mjpegserver.cpp

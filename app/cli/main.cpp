@@ -9,6 +9,7 @@
 #include "cliutil.h"
 #include "detectcommand.h"
 #include "evaluatecommand.h"
+#include "followcommand.h"
 #include "posturescommand.h"
 #include "rendercommand.h"
 #include "simservecommand.h"
@@ -26,6 +27,8 @@ const char* const overview
       "  train      train a Haar cascade (traincascade's job) from renders or crops\n"
       "  evaluate   a cascade's (or the bank's) hit rate on rendered frames\n"
       "  postures   the paper's Fig. 15a table for the five cascades\n"
+      "  calibrate  fit the distance profile d(w) from rendered frames\n"
+      "  follow     the closed follow loop in the simulated world (--sim)\n"
       "\n"
       "'tandem-cli COMMAND --help' describes a command.\n";
 
@@ -57,6 +60,12 @@ int main(int argc, char* argv[])
         }
         if (command == QLatin1String("evaluate")) {
             return runEvaluate(args);
+        }
+        if (command == QLatin1String("follow")) {
+            return runFollow(args);
+        }
+        if (command == QLatin1String("calibrate")) {
+            return runCalibrate(args);
         }
         if (command == QLatin1String("postures")) {
             return runPostures(args);

@@ -52,7 +52,8 @@ bool TwoStateEkf::update(double z, double predicted, double jacobian)
     const double innovation = z - predicted;
     m_innovation = innovation;
     m_innovationVariance = s;
-    if (m_tuning.gateSigma > 0 && innovation * innovation > m_tuning.gateSigma * m_tuning.gateSigma * s) {
+    if (m_tuning.gateSigma > 0
+        && innovation * innovation > m_tuning.gateSigma * m_tuning.gateSigma * s) {
         ++m_rejected;
         return false;
     }
@@ -125,8 +126,8 @@ OffsetEkf::OffsetEkf(const DistanceProfile& profile, const EkfTuning& tuning, do
     , m_robotWidthCm(robotWidthCm)
 { }
 
-bool OffsetEkf::step(double wheelSpeedDifference, double distanceCm,
-    double measurementDistanceCm, std::optional<double> offsetPx)
+bool OffsetEkf::step(double wheelSpeedDifference, double distanceCm, double measurementDistanceCm,
+    std::optional<double> offsetPx)
 {
     const double t = m_ekf.tuning().periodS;
     m_ekf.advance(m_rotationGain * distanceCm * t * wheelSpeedDifference);

@@ -14,7 +14,7 @@ struct EkfTuning
 {
     Eigen::Matrix2d p0 = Eigen::Vector2d(10.0, 10.0).asDiagonal();
     Eigen::Matrix2d q = Eigen::Vector2d(0.01, 0.01).asDiagonal();
-    double r = 10.0;      ///< measurement variance, px^2
+    double r = 10.0;       ///< measurement variance, px^2
     double periodS = 0.05; ///< T, the control period
     /** Innovation gate: a measurement further than this many standard deviations of the
      *  innovation is rejected (0: no gate). Beyond the paper. */

@@ -195,6 +195,55 @@ bool evaluateCascade(const QString& cascadePath, const QString& dirPath,
     return true;
 }
 
+bool collectCalibrationPairs(const QString& cascadePath, const QString& dirPath,
+    const CascadeEvaluationOptions& o, std::vector<CalibrationSample>* pairs, QString* error)
+{
+    cv::CascadeClassifier cascade;
+    std::vector<TruthRow> rows;
+    if ((!cascadePath.isEmpty() && !loadCascadeFile(cascadePath, &cascade, error))
+        || !readTruthTable(dirPath, &rows, error)) {
+        return false;
+    }
+    pairs->clear();
+    const cv::Size frame(640, 480);
+    for (const TruthRow& row : rows) {
+        if (!row.visible || (cascadePath.isEmpty() && !counted(row, frame, o))) {
+            continue;
+        }
+        if (cascadePath.isEmpty()) {
+            pairs->push_back({double(row.window.width), row.distanceCm});
+            continue;
+        }
+        const cv::Mat grey
+            = cv::imread(QFile::encodeName(row.imagePath).toStdString(), cv::IMREAD_GRAYSCALE);
+        if (grey.empty()) {
+            *error = QStringLiteral("%1/truth.csv:%2: image '%3' cannot be read")
+                         .arg(dirPath)
+                         .arg(row.line)
+                         .arg(row.imagePath);
+            return false;
+        }
+        if (!counted(row, grey.size(), o)) {
+            continue;
+        }
+        std::vector<cv::Rect> found;
+        cascade.detectMultiScale(grey, found, o.scaleFactor, o.minNeighbours);
+        double best = 0;
+        const cv::Rect* match = nullptr;
+        for (const cv::Rect& r : found) {
+            const double iou = intersectionOverUnion(r, row.window);
+            if (iou >= o.minIou && iou > best) {
+                best = iou;
+                match = &r;
+            }
+        }
+        if (match) {
+            pairs->push_back({double(match->width), row.distanceCm});
+        }
+    }
+    return true;
+}
+
 bool evaluateOrientation(const QString& cascadeDir, const QString& dirPath,
     const CascadeEvaluationOptions& o, OrientationEvaluation* r, QString* error)
 {

@@ -8,6 +8,8 @@
 #include <QString>
 #include <QStringList>
 
+#include "estimation/distancemodel.h"
+
 namespace tandem {
 
 /**
@@ -118,6 +120,14 @@ struct OrientationEvaluation
  */
 bool evaluateOrientation(const QString& cascadeDir, const QString& dir,
     const CascadeEvaluationOptions& options, OrientationEvaluation* result, QString* error);
+
+/**
+ * @brief (window width, distance) pairs for a distance calibration, from the counted leaders
+ *        of the data set in @p dir: the width of @p cascadePath's best detection on the leader
+ *        (IoU >= minIou), or with an empty @p cascadePath the width of the truth window box.
+ */
+bool collectCalibrationPairs(const QString& cascadePath, const QString& dir,
+    const CascadeEvaluationOptions& options, std::vector<CalibrationSample>* pairs, QString* error);
 
 /**
  * @brief Runs @p cascadePath over the data set in @p dir.

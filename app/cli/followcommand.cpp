@@ -1,0 +1,244 @@
+#include "followcommand.h"
+
+#include <QCommandLineParser>
+#include <QDir>
+#include <QFile>
+#include <QSaveFile>
+#include <QTextStream>
+
+#include "cliutil.h"
+#include "estimation/profilefile.h"
+#include "evaluation/cascadeevaluation.h"
+#include "sim/followsimulation.h"
+
+namespace tandem::cli {
+
+namespace {
+
+const char* const followUsage
+    = "Usage: tandem-cli follow --sim [--trajectory T] [--duration S] [--set-point CM] [--seed N]\n"
+      "                         [--filter raw|median|ekf] [--csv FILE]\n"
+      "                         [--cascades DIR] [--profile FILE] [--no-gate] [--no-delay]\n";
+
+const char* const calibrateUsage
+    = "Usage: tandem-cli calibrate --data DIR [--cascade FILE] [--out PROFILE.json]\n"
+      "                            [--min-distance 60] [--max-distance 450]\n";
+
+QString shippedProfile()
+{
+    return QStringLiteral(TANDEM_CASCADES_DIR "/sim-distance-profile.json");
+}
+
+QString cell(const std::optional<double>& v)
+{
+    return v ? QString::number(*v, 'f', 2) : QString();
+}
+
+} // namespace
+
+int runFollow(const QStringList& arguments)
+{
+    QCommandLineParser parser;
+    parser.addOptions({
+        {QStringLiteral("sim"), QStringLiteral("Follow in the built-in simulated world.")},
+        {QStringLiteral("trajectory"),
+            QStringLiteral("The leader's: circle (default), line, figure8, stopgo, random."),
+            QStringLiteral("T")},
+        {QStringLiteral("duration"), QStringLiteral("Seconds of simulated time (60)."),
+            QStringLiteral("S")},
+        {QStringLiteral("set-point"), QStringLiteral("Distance to keep, cm (160)."),
+            QStringLiteral("CM")},
+        {QStringLiteral("seed"), QStringLiteral("Seed of the world (1)."), QStringLiteral("N")},
+        {QStringLiteral("filter"), QStringLiteral("What the controller uses: raw, median, ekf."),
+            QStringLiteral("F")},
+        {QStringLiteral("csv"), QStringLiteral("One row per control period to FILE."),
+            QStringLiteral("FILE")},
+        {QStringLiteral("cascades"), QStringLiteral("The five cascades (the shipped ones)."),
+            QStringLiteral("DIR")},
+        {QStringLiteral("profile"),
+            QStringLiteral("Distance profile JSON (the shipped simulated-camera fit)."),
+            QStringLiteral("FILE")},
+        {QStringLiteral("no-gate"), QStringLiteral("EKFs without the innovation gate.")},
+        {QStringLiteral("no-delay"), QStringLiteral("EKFs without the delay compensation.")},
+        {QStringLiteral("help"), QStringLiteral("Show this help.")},
+    });
+    if (const auto done = parseCommandLine(parser, arguments, "follow", followUsage)) {
+        return *done;
+    }
+    if (!parser.isSet(QStringLiteral("sim"))) {
+        err() << "tandem-cli follow: only --sim for now: following a real Wifibot needs its link "
+                 "(tandem-cli drive) and camera\n"
+              << followUsage;
+        return ExitUsage;
+    }
+    OptionReader read(parser);
+    FollowSimulationOptions o;
+    o.durationS = read.number(QStringLiteral("duration"), o.durationS, 0.05, 86400);
+    o.follow.setPointCm = read.number(QStringLiteral("set-point"), 160, 60, 450);
+    o.seed = std::uint32_t(read.integer(QStringLiteral("seed"), 1, 0, 1 << 30));
+    const QString trajectory
+        = read.choice(QStringLiteral("trajectory"), QStringLiteral("circle"), trajectoryNames());
+    const QString filter
+        = read.choice(QStringLiteral("filter"), QStringLiteral("ekf"), measurementPathNames());
+    if (!read.ok()) {
+        err() << "tandem-cli follow: " << read.error() << "\n";
+        return ExitUsage;
+    }
+    trajectoryFromName(trajectory, &o.trajectory);
+    measurementPathFromName(filter, &o.follow.path);
+    o.cascadeDir = parser.isSet(QStringLiteral("cascades"))
+        ? parser.value(QStringLiteral("cascades"))
+        : QStringLiteral(TANDEM_CASCADES_DIR);
+    const QString profilePath = parser.isSet(QStringLiteral("profile"))
+        ? parser.value(QStringLiteral("profile"))
+        : shippedProfile();
+    QString error;
+    const auto profile = loadDistanceProfile(profilePath, &error);
+    if (!profile) {
+        err() << "tandem-cli follow: " << error << "\n";
+        return ExitFailure;
+    }
+    o.follow.profile = *profile;
+    // The simulated follower is an ideal differential drive: c = 1/track.
+    o.follow.offsetRotationGain = 1.0 / o.follow.trackCm;
+    if (parser.isSet(QStringLiteral("no-gate"))) {
+        o.follow.tuning.gateSigma = 0;
+    }
+    if (parser.isSet(QStringLiteral("no-delay"))) {
+        o.follow.tuning.delaySteps = 0;
+    }
+
+    std::unique_ptr<QSaveFile> csvFile;
+    std::unique_ptr<QTextStream> csv;
+    if (parser.isSet(QStringLiteral("csv"))) {
+        csvFile = std::make_unique<QSaveFile>(parser.value(QStringLiteral("csv")));
+        if (!csvFile->open(QIODevice::WriteOnly | QIODevice::Text)) {
+            err() << "tandem-cli follow: " << csvFile->fileName()
+                  << ": cannot be written: " << csvFile->errorString() << "\n";
+            return ExitFailure;
+        }
+        csv = std::make_unique<QTextStream>(csvFile.get());
+        *csv << "t_s,true_distance_cm,raw_distance_cm,ekf_distance_cm,true_offset_cm,"
+                "raw_offset_cm,ekf_offset_cm,median_distance_cm,median_offset_cm,left_cm_s,"
+                "right_cm_s,tracking,view_class,true_yaw_deg\n";
+    }
+    FollowSimulationSummary s;
+    const bool ran = runFollowSimulation(
+        o,
+        [&](const FollowSimulationRow& r) {
+            if (!csv) {
+                return;
+            }
+            const FollowStep& f = r.step;
+            *csv << QString::number(r.tS, 'f', 2) << ',' << QString::number(r.trueDistanceCm, 'f', 2)
+                 << ',' << cell(f.rawDistanceCm) << ',' << QString::number(f.ekfDistanceCm, 'f', 2)
+                 << ',' << QString::number(r.trueOffsetCm, 'f', 2) << ',' << cell(f.rawOffsetCm)
+                 << ',' << QString::number(f.ekfOffsetCm, 'f', 2) << ','
+                 << QString::number(f.medianDistanceCm, 'f', 2) << ','
+                 << QString::number(f.medianOffsetCm, 'f', 2) << ','
+                 << QString::number(f.leftCmS, 'f', 2) << ',' << QString::number(f.rightCmS, 'f', 2)
+                 << ',' << (f.tracking ? 1 : 0) << ',' << r.viewClass << ','
+                 << QString::number(r.trueYawDeg, 'f', 1) << '\n';
+        },
+        &s, &error);
+    if (!ran) {
+        err() << "tandem-cli follow: " << error << "\n";
+        return ExitFailure;
+    }
+    if (csv) {
+        csv->flush();
+        if (!csvFile->commit()) {
+            err() << "tandem-cli follow: " << csvFile->fileName()
+                  << ": write failed: " << csvFile->errorString() << "\n";
+            return ExitFailure;
+        }
+    }
+    const auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
+    out() << QStringLiteral("filter=%1 trajectory=%2 set_point_cm=%3 judged_s=%4 detections=%5\n")
+                 .arg(filter, trajectory)
+                 .arg(o.follow.setPointCm, 0, 'f', 0)
+                 .arg(s.periods * 0.05, 0, 'f', 1)
+                 .arg(s.detections)
+          << QStringLiteral("within_10cm_percent=%1 within_5cm_percent=%2 distance_rms_error_cm=%3\n")
+                 .arg(s.within10Percent, 0, 'f', 1)
+                 .arg(s.within5Percent, 0, 'f', 1)
+                 .arg(s.trueDistanceRmsErrorCm, 0, 'f', 2)
+          << QStringLiteral("distance_rmse_cm raw=%1 median=%2 ekf=%3 ekf_over_raw=%4\n")
+                 .arg(s.rawDistanceRmseCm, 0, 'f', 2)
+                 .arg(s.medianDistanceRmseCm, 0, 'f', 2)
+                 .arg(s.ekfDistanceRmseCm, 0, 'f', 2)
+                 .arg(ratio(s.ekfDistanceRmseCm, s.rawDistanceRmseCm), 0, 'f', 3)
+          << QStringLiteral("offset_rmse_cm raw=%1 median=%2 ekf=%3 ekf_over_raw=%4\n")
+                 .arg(s.rawOffsetRmseCm, 0, 'f', 2)
+                 .arg(s.medianOffsetRmseCm, 0, 'f', 2)
+                 .arg(s.ekfOffsetRmseCm, 0, 'f', 2)
+                 .arg(ratio(s.ekfOffsetRmseCm, s.rawOffsetRmseCm), 0, 'f', 3)
+          << QStringLiteral("wall_seconds=%1\n").arg(s.seconds, 0, 'f', 1);
+    return ExitOk;
+}
+
+int runCalibrate(const QStringList& arguments)
+{
+    QCommandLineParser parser;
+    parser.addOptions({
+        {QStringLiteral("data"), QStringLiteral("A folder written by tandem-cli render."),
+            QStringLiteral("DIR")},
+        {QStringLiteral("cascade"),
+            QStringLiteral("Pair the widths of this cascade's detections with the distances; "
+                           "without it the truth window boxes' widths."),
+            QStringLiteral("FILE")},
+        {QStringLiteral("out"), QStringLiteral("Write the profile as JSON."),
+            QStringLiteral("FILE")},
+        {QStringLiteral("min-distance"), QStringLiteral("From this distance, cm (60)."),
+            QStringLiteral("CM")},
+        {QStringLiteral("max-distance"), QStringLiteral("Up to this distance, cm (450)."),
+            QStringLiteral("CM")},
+        {QStringLiteral("help"), QStringLiteral("Show this help.")},
+    });
+    if (const auto done = parseCommandLine(parser, arguments, "calibrate", calibrateUsage)) {
+        return *done;
+    }
+    OptionReader read(parser);
+    CascadeEvaluationOptions o;
+    o.minDistanceCm = read.number(QStringLiteral("min-distance"), 60, 0, 100000);
+    o.maxDistanceCm = read.number(QStringLiteral("max-distance"), 450, 0, 100000);
+    const QString data = parser.value(QStringLiteral("data"));
+    if (!read.ok() || data.isEmpty()) {
+        err() << "tandem-cli calibrate: " << (read.ok() ? QStringLiteral("--data is required")
+                                                        : read.error())
+              << "\n"
+              << calibrateUsage;
+        return ExitUsage;
+    }
+    std::vector<CalibrationSample> pairs;
+    QString error;
+    if (!collectCalibrationPairs(parser.value(QStringLiteral("cascade")), data, o, &pairs, &error)) {
+        err() << "tandem-cli calibrate: " << error << "\n";
+        return ExitFailure;
+    }
+    if (pairs.size() < 4) {
+        err() << "tandem-cli calibrate: " << data << ": " << pairs.size()
+              << " (width, distance) pairs, at least 4 needed\n";
+        return ExitFailure;
+    }
+    const CalibrationResult fit = calibrateDistanceProfile(pairs);
+    out() << QStringLiteral("pairs=%1 a1=%2 b1=%3 a2=%4 b2=%5 rms_residual_cm=%6 "
+                            "max_abs_residual_cm=%7 converged=%8\n")
+                 .arg(pairs.size())
+                 .arg(fit.profile.a1, 0, 'g', 8)
+                 .arg(fit.profile.b1, 0, 'g', 8)
+                 .arg(fit.profile.a2, 0, 'g', 8)
+                 .arg(fit.profile.b2, 0, 'g', 8)
+                 .arg(fit.rmsResidualCm, 0, 'f', 2)
+                 .arg(fit.maxAbsResidualCm, 0, 'f', 2)
+                 .arg(fit.converged ? 1 : 0);
+    if (parser.isSet(QStringLiteral("out"))
+        && !saveDistanceProfile(
+            parser.value(QStringLiteral("out")), fit.profile, &fit, int(pairs.size()), &error)) {
+        err() << "tandem-cli calibrate: " << error << "\n";
+        return ExitFailure;
+    }
+    return fit.converged ? ExitOk : ExitFailure;
+}
+
+} // namespace tandem::cli

@@ -1,0 +1,136 @@
+#include "control/followcontroller.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tandem {
+
+QString measurementPathName(MeasurementPath path)
+{
+    switch (path) {
+    case MeasurementPath::Raw:
+        return QStringLiteral("raw");
+    case MeasurementPath::Median:
+        return QStringLiteral("median");
+    case MeasurementPath::Ekf:
+        break;
+    }
+    return QStringLiteral("ekf");
+}
+
+QStringList measurementPathNames()
+{
+    return {QStringLiteral("raw"), QStringLiteral("median"), QStringLiteral("ekf")};
+}
+
+bool measurementPathFromName(const QString& name, MeasurementPath* path)
+{
+    for (MeasurementPath p : {MeasurementPath::Raw, MeasurementPath::Median, MeasurementPath::Ekf}) {
+        if (measurementPathName(p) == name) {
+            *path = p;
+            return true;
+        }
+    }
+    return false;
+}
+
+EkfTuning FollowOptions::defaultTuning()
+{
+    EkfTuning t;
+    t.gateSigma = 3.0;
+    t.delaySteps = 5;
+    return t;
+}
+
+FollowController::FollowController(const FollowOptions& options)
+    : m_options(options)
+    , m_medianDistance(std::size_t(options.medianWindow))
+    , m_medianOffset(std::size_t(options.medianWindow))
+    , m_maxChangeDistance(options.maxChangeDistanceCm)
+    , m_maxChangeOffset(options.maxChangeOffsetCm)
+    , m_distanceEkf(options.profile, options.tuning)
+    , m_offsetEkf(options.profile, options.tuning, options.offsetRotationGain, options.robotWidthCm)
+{ }
+
+void FollowController::reset()
+{
+    *this = FollowController(m_options);
+}
+
+FollowStep FollowController::step(
+    double leftCmS, double rightCmS, std::optional<FollowMeasurement> measurement)
+{
+    const FollowOptions& o = m_options;
+    FollowStep s;
+    if (measurement && !(measurement->widthPx > 0)) {
+        measurement.reset();
+    }
+    m_periodsWithout = measurement ? 0 : m_periodsWithout + 1;
+    if (measurement) {
+        s.rawDistanceCm = o.profile.distanceCm(measurement->widthPx);
+        s.rawOffsetCm = offsetCm(measurement->offsetPx, measurement->widthPx, o.robotWidthCm);
+        m_heldDistance = s.rawDistanceCm;
+        m_heldOffset = s.rawOffsetCm;
+        m_medianDistanceValue
+            = m_maxChangeDistance.filter(m_medianDistance.filter(*s.rawDistanceCm));
+        m_medianOffsetValue = m_maxChangeOffset.filter(m_medianOffset.filter(*s.rawOffsetCm));
+    }
+    // The EKFs run every period: they predict with the wheels and update when there is a
+    // detection (which shows the scene tuning.delaySteps periods ago).
+    const double mean = 0.5 * (leftCmS + rightCmS);
+    const double difference = rightCmS - leftCmS;
+    m_distanceEkf.step(mean,
+        measurement ? std::optional<double>(measurement->widthPx) : std::optional<double>());
+    if (m_distanceEkf.initialised()) {
+        m_offsetEkf.step(difference, m_distanceEkf.distanceCm(),
+            m_distanceEkf.measurementTimeDistanceCm(),
+            measurement ? std::optional<double>(measurement->offsetPx) : std::optional<double>());
+    }
+    s.medianDistanceCm = m_medianDistanceValue;
+    s.medianOffsetCm = m_medianOffsetValue;
+    s.ekfDistanceCm = m_distanceEkf.initialised() ? m_distanceEkf.distanceCm() : 0.0;
+    s.ekfOffsetCm = m_offsetEkf.initialised() ? m_offsetEkf.offsetCm() : 0.0;
+
+    s.tracking = m_heldDistance.has_value() && m_periodsWithout < o.lostAfterPeriods;
+    if (!s.tracking) {
+        return s; // stopped: no leader to follow
+    }
+    double distance = 0;
+    double offset = 0;
+    double leaderSpeed = 0;
+    double leaderSideways = 0;
+    switch (o.path) {
+    case MeasurementPath::Raw:
+        distance = *m_heldDistance;
+        offset = *m_heldOffset;
+        break;
+    case MeasurementPath::Median:
+        distance = m_medianDistanceValue;
+        offset = m_medianOffsetValue;
+        break;
+    case MeasurementPath::Ekf:
+        distance = s.ekfDistanceCm;
+        offset = s.ekfOffsetCm;
+        if (o.feedForward) {
+            leaderSpeed = m_distanceEkf.velocityCmPerS();
+            leaderSideways = m_offsetEkf.initialised() ? m_offsetEkf.velocityCmPerS() : 0.0;
+        }
+        break;
+    }
+    s.distanceErrorCm = distance - o.setPointCm;
+    s.offsetErrorCm = offset;
+    // Distance: forward speed on the error (plus the leader's own speed along the line of
+    // sight). Bearing: the wheel-speed difference that turns the follower towards the leader.
+    const double forward = std::clamp(
+        o.distanceGain * s.distanceErrorCm + leaderSpeed, -o.maxForwardCmS, o.maxForwardCmS);
+    const double bearing = std::max(distance, 1.0);
+    const double turn = std::clamp(
+        o.trackCm * (o.bearingGain * offset + leaderSideways) / bearing, -o.maxTurnCmS,
+        o.maxTurnCmS);
+    // A leader to the right (positive offset) needs a right turn: the left wheel faster.
+    s.leftCmS = forward + 0.5 * turn;
+    s.rightCmS = forward - 0.5 * turn;
+    return s;
+}
+
+} // namespace tandem

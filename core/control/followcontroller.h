@@ -1,0 +1,115 @@
+#pragma once
+
+#include <optional>
+
+#include <QString>
+#include <QStringList>
+
+#include "estimation/distancemodel.h"
+#include "estimation/ekf.h"
+#include "estimation/measurementfilters.h"
+
+namespace tandem {
+
+/** @brief Which measurement the controller acts on (paper §4-5). */
+enum class MeasurementPath
+{
+    Raw,    ///< the last detection's distance and offset, held between detections
+    Median, ///< raw through Median then MaxChange, the paper's loop before the EKF
+    Ekf     ///< the two EKFs, with the wheels' inputs and the camera delay
+};
+
+QString measurementPathName(MeasurementPath path);
+/** @brief `raw`, `median` or `ekf`; false for anything else. */
+bool measurementPathFromName(const QString& name, MeasurementPath* path);
+QStringList measurementPathNames();
+
+/** @brief Everything the follow loop can be tuned with; the defaults follow the paper. */
+struct FollowOptions
+{
+    double setPointCm = 160.0;
+    /** Forward speed per cm of distance error, cm/s per cm. */
+    double distanceGain = 2.0;
+    /** Turn rate per radian of bearing (offset / distance), 1/s. */
+    double bearingGain = 3.0;
+    double maxForwardCmS = 60.0;
+    double maxTurnCmS = 40.0; ///< largest wheel-speed difference
+    double trackCm = 30.0;    ///< the follower's wheel track
+    /** With the EKF path: add the leader's own speed estimates to the command. */
+    bool feedForward = true;
+    MeasurementPath path = MeasurementPath::Ekf;
+    /** Stop after this many periods without a detection. */
+    int lostAfterPeriods = 20;
+
+    DistanceProfile profile;
+    double robotWidthCm = 37.0;
+    int medianWindow = 5;
+    double maxChangeDistanceCm = 15.0;
+    double maxChangeOffsetCm = 10.0;
+    EkfTuning tuning = defaultTuning();
+    /** The offset EKF's c: the paper's d/R² by default; 1/track for an ideal diff drive. */
+    double offsetRotationGain = OffsetEkf::paperRotationGain();
+
+    /** @brief The paper's P0, Q, R with a 3-sigma gate and the 250 ms camera delay. */
+    static EkfTuning defaultTuning();
+};
+
+/** @brief A detection as the follow loop needs it: its window's width and horizontal offset. */
+struct FollowMeasurement
+{
+    double widthPx = 0;
+    double offsetPx = 0; ///< window centre minus image centre, positive to the right
+};
+
+/** @brief What one control period computed. */
+struct FollowStep
+{
+    std::optional<double> rawDistanceCm; ///< this period's measurement, if it had one
+    std::optional<double> rawOffsetCm;
+    double medianDistanceCm = 0;
+    double medianOffsetCm = 0;
+    double ekfDistanceCm = 0;
+    double ekfOffsetCm = 0;
+    bool tracking = false;      ///< a leader seen within lostAfterPeriods
+    double leftCmS = 0;         ///< the command
+    double rightCmS = 0;
+    double distanceErrorCm = 0; ///< of the path in use
+    double offsetErrorCm = 0;
+};
+
+/**
+ * @brief The paper's follower: detections to distance and offset, the chosen filter, and two
+ *        proportional controllers (distance error to forward speed, bearing to rotation), with
+ *        saturation; one call per control period.
+ */
+class FollowController
+{
+public:
+    explicit FollowController(const FollowOptions& options = {});
+
+    /**
+     * @brief One control period.
+     * @param leftCmS, rightCmS the follower's wheel speeds over the last period (odometry)
+     * @param measurement this period's new detection, if any
+     */
+    FollowStep step(double leftCmS, double rightCmS, std::optional<FollowMeasurement> measurement);
+
+    void reset();
+    const FollowOptions& options() const { return m_options; }
+
+private:
+    FollowOptions m_options;
+    MedianFilter m_medianDistance;
+    MedianFilter m_medianOffset;
+    MaxChangeFilter m_maxChangeDistance;
+    MaxChangeFilter m_maxChangeOffset;
+    DistanceEkf m_distanceEkf;
+    OffsetEkf m_offsetEkf;
+    std::optional<double> m_heldDistance;
+    std::optional<double> m_heldOffset;
+    double m_medianDistanceValue = 0;
+    double m_medianOffsetValue = 0;
+    int m_periodsWithout = 1 << 20;
+};
+
+} // namespace tandem

@@ -1,0 +1,139 @@
+#include "sim/followsimulation.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "detection/cascadebank.h"
+#include "detection/detector.h"
+#include "robot/wifibotprotocol.h"
+#include "sim/simsession.h"
+#include "sim/simworld.h"
+
+namespace tandem {
+
+namespace {
+
+struct Rms
+{
+    double sum = 0;
+    int n = 0;
+    void add(double e)
+    {
+        sum += e * e;
+        ++n;
+    }
+    double value() const { return n ? std::sqrt(sum / n) : 0.0; }
+};
+
+} // namespace
+
+bool runFollowSimulation(const FollowSimulationOptions& o,
+    const std::function<void(const FollowSimulationRow&)>& onRow, FollowSimulationSummary* summary,
+    QString* error)
+{
+    CascadeBank bank;
+    for (const QString& name : wifiCascadeNames()) {
+        if (!bank.load(o.cascadeDir + QLatin1Char('/') + name + QStringLiteral(".xml"))) {
+            *error = bank.errors().back().message;
+            return false;
+        }
+    }
+    Detector detector(std::move(bank));
+    SimSession::Options sessionOptions;
+    sessionOptions.robots.trajectory = o.trajectory;
+    sessionOptions.robots.seed = o.seed;
+    sessionOptions.seed = o.seed;
+    sessionOptions.cameraFps = o.cameraFps;
+    sessionOptions.cameraDelayMs = o.cameraDelayMs;
+    SimSession session(sessionOptions);
+    FollowController controller(o.follow);
+    const WifibotModel model;
+    const PinholeCamera camera;
+    const double periodS = model.controlPeriodS;
+    const auto periodMs = std::int64_t(std::lround(periodS * 1000));
+    const double frameMs = 1000.0 / o.cameraFps;
+    // Wheel speed from odometry ticks counted over one period, and back to command ticks.
+    const double cmPerTick = 100.0 / model.ticksPerMetre;
+    const auto ticksOf = [&](double cmS) {
+        return int(std::lround(cmS / 100.0 * model.ticksPerMetre * periodS));
+    };
+
+    *summary = {};
+    const auto started = std::chrono::steady_clock::now();
+    wifibot::Reply last = session.robots().reply();
+    double nextFrameMs = 0;
+    Rms truthError, rawD, medianD, ekfD, rawX, medianX, ekfX;
+    int judged = 0, within10 = 0, within5 = 0;
+    const int periods = int(std::lround(o.durationS / periodS));
+    for (int k = 0; k < periods; ++k) {
+        FollowSimulationRow row;
+        row.tS = k * periodS;
+        std::optional<FollowMeasurement> measurement;
+        while (double(session.nowMs()) >= nextFrameMs) {
+            nextFrameMs += frameMs;
+            const SimFrame frame = session.cameraFrame();
+            const FrameDetection detection = detector.detect(frame.image);
+            const Decision& d = detection.decision;
+            if (d.hit && d.location) {
+                const cv::Rect& r = *d.location;
+                measurement = FollowMeasurement{double(r.width),
+                    r.x + r.width / 2.0 - frame.image.cols / 2.0};
+                row.viewClass = viewClassName(d.viewClass);
+            }
+        }
+        const wifibot::Reply now = session.robots().reply();
+        const double leftCmS = (now.leftOdometry - last.leftOdometry) * cmPerTick / periodS;
+        const double rightCmS = (now.rightOdometry - last.rightOdometry) * cmPerTick / periodS;
+        last = now;
+        row.step = controller.step(leftCmS, rightCmS, measurement);
+
+        wifibot::Command command;
+        command.left = ticksOf(row.step.leftCmS);
+        command.right = ticksOf(row.step.rightCmS);
+        session.robots().command(command, session.nowMs());
+
+        const LeaderGeometry g = leaderGeometry(
+            camera, session.robots().followerPose(), session.robots().leaderPose());
+        row.trueDistanceCm = g.distanceCm;
+        row.trueOffsetCm = g.offsetCm;
+        row.trueYawDeg = g.yawDeg;
+        if (onRow) {
+            onRow(row);
+        }
+        if (row.tS >= o.judgedAfterS) {
+            ++judged;
+            const double e = g.distanceCm - o.follow.setPointCm;
+            truthError.add(e);
+            within10 += std::fabs(e) <= 10.0;
+            within5 += std::fabs(e) <= 5.0;
+            if (measurement) {
+                ++summary->detections;
+                rawD.add(*row.step.rawDistanceCm - g.distanceCm);
+                rawX.add(*row.step.rawOffsetCm - g.offsetCm);
+            }
+            medianD.add(row.step.medianDistanceCm - g.distanceCm);
+            medianX.add(row.step.medianOffsetCm - g.offsetCm);
+            ekfD.add(row.step.ekfDistanceCm - g.distanceCm);
+            ekfX.add(row.step.ekfOffsetCm - g.offsetCm);
+        }
+        session.advance(periodMs);
+    }
+    // The end of the run: the follower is left standing.
+    session.robots().command(wifibot::Command{}, session.nowMs());
+
+    summary->periods = judged;
+    summary->within10Percent = judged ? 100.0 * within10 / judged : 0.0;
+    summary->within5Percent = judged ? 100.0 * within5 / judged : 0.0;
+    summary->trueDistanceRmsErrorCm = truthError.value();
+    summary->rawDistanceRmseCm = rawD.value();
+    summary->medianDistanceRmseCm = medianD.value();
+    summary->ekfDistanceRmseCm = ekfD.value();
+    summary->rawOffsetRmseCm = rawX.value();
+    summary->medianOffsetRmseCm = medianX.value();
+    summary->ekfOffsetRmseCm = ekfX.value();
+    summary->seconds
+        = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return true;
+}
+
+} // namespace tandem

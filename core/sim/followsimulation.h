@@ -1,0 +1,66 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+
+#include <QString>
+
+#include "control/followcontroller.h"
+#include "sim/kinematics.h"
+
+namespace tandem {
+
+/** @brief `tandem-cli follow --sim`: the closed loop in the simulated world. */
+struct FollowSimulationOptions
+{
+    TrajectoryKind trajectory = TrajectoryKind::Circle;
+    double durationS = 60.0;
+    std::uint32_t seed = 1;
+    QString cascadeDir; ///< the bank the follower detects with
+    FollowOptions follow;
+    double cameraFps = 15.0;
+    int cameraDelayMs = 250;
+    double judgedAfterS = 5.0; ///< the summary leaves out the start
+};
+
+/** @brief One control period of the run, truth beside what the follower knew. */
+struct FollowSimulationRow
+{
+    double tS = 0;
+    double trueDistanceCm = 0;
+    double trueOffsetCm = 0;
+    double trueYawDeg = 0;
+    FollowStep step;
+    QString viewClass; ///< decided by the cascades this period; empty without a detection
+};
+
+/** @brief What a run amounted to, over the periods after judgedAfterS. */
+struct FollowSimulationSummary
+{
+    int periods = 0;
+    int detections = 0; ///< periods with a new detection
+    double within10Percent = 0; ///< % of periods with |true distance - set point| <= 10 cm
+    double within5Percent = 0;
+    double trueDistanceRmsErrorCm = 0; ///< true distance against the set point
+    double rawDistanceRmseCm = 0;      ///< measurement against truth, periods with one
+    double medianDistanceRmseCm = 0;
+    double ekfDistanceRmseCm = 0;
+    double rawOffsetRmseCm = 0;
+    double medianOffsetRmseCm = 0;
+    double ekfOffsetRmseCm = 0;
+    double seconds = 0;           ///< wall time of the run
+};
+
+/**
+ * @brief Runs the loop: every 50 ms the follower's odometry and the newest detection go into
+ *        the controller and its command drives the simulated follower through the Wifibot
+ *        protocol; frames come at cameraFps, each showing the scene cameraDelayMs ago.
+ * @param onRow called for every period; may be empty
+ * @param error names the cascade folder on failure
+ */
+bool runFollowSimulation(const FollowSimulationOptions& options,
+    const std::function<void(const FollowSimulationRow&)>& onRow,
+    FollowSimulationSummary* summary, QString* error);
+
+} // namespace tandem

@@ -1,0 +1,137 @@
+#include <cmath>
+
+#include <QDir>
+#include <QFile>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "estimation/profilefile.h"
+#include "testsupport.h"
+
+using namespace tandem;
+
+namespace {
+
+test::ProcessRun cli(const QStringList& args)
+{
+    return test::runProcess(QStringLiteral(TANDEM_CLI), args, 300000);
+}
+
+} // namespace
+
+class TestCliFollow : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void followsInTheSimulatedWorld()
+    {
+        // Three seconds of the closed loop with the shipped cascades and profile: one CSV row per
+        // 50 ms period, the header first, and a summary.
+        QTemporaryDir dir;
+        const QString csv = dir.filePath(QStringLiteral("follow.csv"));
+        const test::ProcessRun r = cli({QStringLiteral("follow"), QStringLiteral("--sim"),
+            QStringLiteral("--duration"), QStringLiteral("3"), QStringLiteral("--csv"), csv});
+        QVERIFY(!r.crashed);
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QFile file(csv);
+        QVERIFY(file.open(QIODevice::ReadOnly | QIODevice::Text));
+        const QStringList rows = QString::fromUtf8(file.readAll()).trimmed().split(u'\n');
+        QCOMPARE(rows.size(), 61);
+        QVERIFY(rows[0].startsWith(QStringLiteral("t_s,true_distance_cm,raw_distance_cm,"
+                                                  "ekf_distance_cm,true_offset_cm,raw_offset_cm,"
+                                                  "ekf_offset_cm")));
+        const int columns = int(rows[0].split(u',').size());
+        int measured = 0;
+        for (int i = 1; i < rows.size(); ++i) {
+            const QStringList f = rows[i].split(u',');
+            QCOMPARE(int(f.size()), columns);
+            QCOMPARE(f[0].toDouble(), (i - 1) * 0.05);
+            // The leader starts 150 cm ahead of the camera and stays in sight for 3 s.
+            QVERIFY(f[1].toDouble() > 100 && f[1].toDouble() < 220);
+            QCOMPARE(f[2].isEmpty(), f[5].isEmpty()); // raw columns empty together
+            if (!f[2].isEmpty()) {
+                ++measured;
+                QVERIFY2(std::fabs(f[2].toDouble() - f[1].toDouble()) < 40, qPrintable(rows[i]));
+            }
+        }
+        // 15 fps against 20 periods a second: most periods with a frame carry a detection.
+        QVERIFY2(measured >= 20, qPrintable(QString::number(measured)));
+        QVERIFY(r.out.contains(QStringLiteral("filter=ekf trajectory=circle set_point_cm=160")));
+        QVERIFY(QRegularExpression(QStringLiteral("distance_rmse_cm raw=[0-9.]+ median=[0-9.]+ "
+                                                  "ekf=[0-9.]+ ekf_over_raw=[0-9.]+"))
+                    .match(r.out)
+                    .hasMatch());
+    }
+
+    void refusals_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<int>("exitCode");
+        QTest::addColumn<QString>("mention");
+        const QString f = QStringLiteral("follow");
+        QTest::newRow("no --sim") << QStringList{f} << 2 << QStringLiteral("--sim");
+        QTest::newRow("bad filter") << QStringList{f, QStringLiteral("--sim"),
+            QStringLiteral("--filter"), QStringLiteral("kalman")} << 2 << QStringLiteral("--filter");
+        QTest::newRow("bad trajectory") << QStringList{f, QStringLiteral("--sim"),
+            QStringLiteral("--trajectory"), QStringLiteral("spiral")}
+                                        << 2 << QStringLiteral("--trajectory");
+        QTest::newRow("missing profile") << QStringList{f, QStringLiteral("--sim"),
+            QStringLiteral("--profile"), QStringLiteral("/nonexistent/p.json")}
+                                         << 1 << QStringLiteral("/nonexistent/p.json");
+        QTest::newRow("missing cascades") << QStringList{f, QStringLiteral("--sim"),
+            QStringLiteral("--cascades"), QStringLiteral("/nonexistent/bank")}
+                                          << 1 << QStringLiteral("/nonexistent/bank");
+        QTest::newRow("bad profile field") << QStringList{f, QStringLiteral("--sim"),
+            QStringLiteral("--profile"), QStringLiteral(TANDEM_TEST_DATA_DIR "/bad_profile.json")}
+                                           << 1 << QStringLiteral("'b1'");
+    }
+
+    void refusals()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(int, exitCode);
+        QFETCH(QString, mention);
+        const test::ProcessRun r = cli(args);
+        QVERIFY(!r.crashed);
+        QCOMPARE(r.exitCode, exitCode);
+        QVERIFY2(r.err.contains(mention), qPrintable(r.err));
+    }
+
+    void calibrateWritesAProfile()
+    {
+        // Truth window widths of a few renders: a profile that reads back, and maps a window of
+        // the width seen at 160 cm back to about 160 cm.
+        QTemporaryDir dir;
+        const QString renders = dir.filePath(QStringLiteral("renders"));
+        QCOMPARE(cli({QStringLiteral("render"), QStringLiteral("--out"), renders,
+                         QStringLiteral("--count"), QStringLiteral("120"),
+                         QStringLiteral("--seed"), QStringLiteral("77")})
+                     .exitCode,
+            0);
+        const QString profile = dir.filePath(QStringLiteral("profile.json"));
+        const test::ProcessRun r = cli({QStringLiteral("calibrate"), QStringLiteral("--data"),
+            renders, QStringLiteral("--out"), profile});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err + r.out));
+        QVERIFY(r.out.contains(QStringLiteral("converged=1")));
+        QString error;
+        const auto loaded = loadDistanceProfile(profile, &error);
+        QVERIFY2(loaded, qPrintable(error));
+        const auto shipped
+            = loadDistanceProfile(QStringLiteral(TANDEM_CASCADES_DIR "/sim-distance-profile.json"),
+                &error);
+        QVERIFY2(shipped, qPrintable(error));
+        for (double d : {100.0, 160.0, 300.0}) {
+            QVERIFY2(std::fabs(loaded->distanceCm(shipped->widthPx(d)) - d) < 0.1 * d,
+                qPrintable(QString::number(d)));
+        }
+        const test::ProcessRun none = cli({QStringLiteral("calibrate"), QStringLiteral("--data"),
+            QStringLiteral(TANDEM_TEST_DATA_DIR)});
+        QCOMPARE(none.exitCode, 1);
+        QVERIFY(none.err.contains(QStringLiteral("truth.csv")));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliFollow)
+#include "testclifollow.moc"

@@ -1,0 +1,118 @@
+#include <cmath>
+
+#include <QTest>
+
+#include "control/followcontroller.h"
+
+using namespace tandem;
+
+namespace {
+
+/** A detection of a leader @p distanceCm away, @p offsetCm to the right, by @p options' model. */
+FollowMeasurement seen(const FollowOptions& options, double distanceCm, double offsetCm)
+{
+    const double w = options.profile.widthPx(distanceCm);
+    return {w, offsetCm * w / options.robotWidthCm};
+}
+
+} // namespace
+
+class TestFollowController : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void pathNames()
+    {
+        MeasurementPath p = MeasurementPath::Raw;
+        QVERIFY(measurementPathFromName(QStringLiteral("median"), &p));
+        QCOMPARE(p, MeasurementPath::Median);
+        QVERIFY(!measurementPathFromName(QStringLiteral("kalman"), &p));
+        QCOMPARE(measurementPathNames(),
+            QStringList({QStringLiteral("raw"), QStringLiteral("median"), QStringLiteral("ekf")}));
+    }
+
+    void proportionalOnDistanceAndBearing()
+    {
+        FollowOptions o;
+        o.path = MeasurementPath::Raw;
+        FollowController c(o);
+        // At the set point, straight ahead: stand still.
+        FollowStep s = c.step(0, 0, seen(o, 160, 0));
+        QVERIFY(s.tracking);
+        QVERIFY(std::fabs(s.leftCmS) < 1e-6 && std::fabs(s.rightCmS) < 1e-6);
+        // 20 cm too far: forward at gain x error on both wheels.
+        s = c.step(0, 0, seen(o, 180, 0));
+        QVERIFY(std::fabs(s.distanceErrorCm - 20) < 1e-6);
+        QVERIFY(std::fabs(s.leftCmS - o.distanceGain * 20) < 1e-6);
+        QVERIFY(std::fabs(s.rightCmS - s.leftCmS) < 1e-9);
+        // Too near: backwards.
+        s = c.step(0, 0, seen(o, 140, 0));
+        QVERIFY(s.leftCmS < 0 && s.rightCmS < 0);
+        // A leader to the right: turn right, the left wheel faster, by track x gain x bearing.
+        s = c.step(0, 0, seen(o, 160, 16));
+        const double turn = o.trackCm * o.bearingGain * 16 / 160;
+        QVERIFY(std::fabs((s.leftCmS - s.rightCmS) - turn) < 1e-6);
+        QVERIFY(std::fabs(s.leftCmS + s.rightCmS) < 1e-6);
+        // Saturation.
+        s = c.step(0, 0, seen(o, 440, 300));
+        QVERIFY(0.5 * (s.leftCmS + s.rightCmS) <= o.maxForwardCmS + 1e-9);
+        QVERIFY(s.leftCmS - s.rightCmS <= o.maxTurnCmS + 1e-9);
+    }
+
+    void holdsThenStopsWhenTheLeaderIsLost()
+    {
+        FollowOptions o;
+        o.path = MeasurementPath::Raw;
+        o.lostAfterPeriods = 4;
+        FollowController c(o);
+        FollowStep s = c.step(0, 0, std::nullopt);
+        QVERIFY(!s.tracking); // nothing seen yet: stand
+        QCOMPARE(s.leftCmS, 0.0);
+        c.step(0, 0, seen(o, 200, 0));
+        for (int i = 0; i < 3; ++i) {
+            s = c.step(0, 0, std::nullopt);
+            QVERIFY(s.tracking);
+            QVERIFY(!s.rawDistanceCm);
+            QVERIFY(s.leftCmS > 0); // the last measurement held
+        }
+        s = c.step(0, 0, std::nullopt);
+        QVERIFY(!s.tracking);
+        QCOMPARE(s.leftCmS, 0.0);
+        QCOMPARE(s.rightCmS, 0.0);
+    }
+
+    void medianPathIgnoresAnOutlier()
+    {
+        FollowOptions o;
+        o.path = MeasurementPath::Median;
+        FollowController c(o);
+        for (int i = 0; i < 5; ++i) {
+            c.step(0, 0, seen(o, 200, 0));
+        }
+        const FollowStep s = c.step(0, 0, seen(o, 400, 0));
+        QVERIFY(std::fabs(*s.rawDistanceCm - 400) < 1e-6);
+        QVERIFY(std::fabs(s.medianDistanceCm - 200) < 1e-6);
+        QVERIFY(std::fabs(s.distanceErrorCm - 40) < 1e-6);
+    }
+
+    void ekfPathFollowsTheFilter()
+    {
+        // Measurements of a still leader while the follower drives at it: the EKF (with the
+        // wheels' input and the delay) ends near the truth.
+        FollowOptions o;
+        o.tuning.delaySteps = 0;
+        FollowController c(o);
+        double truth = 250;
+        FollowStep s;
+        for (int k = 0; k < 60; ++k) {
+            truth -= 20 * 0.05;
+            s = c.step(20, 20, seen(o, truth, 0));
+        }
+        QVERIFY2(std::fabs(s.ekfDistanceCm - truth) < 2.0, qPrintable(QString::number(s.ekfDistanceCm)));
+        QVERIFY(std::fabs(s.distanceErrorCm - (s.ekfDistanceCm - o.setPointCm)) < 1e-9);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestFollowController)
+#include "testfollowcontroller.moc"
