@@ -3,6 +3,7 @@
 #include <QCommandLineParser>
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QSaveFile>
 #include <QTextStream>
 
@@ -18,7 +19,8 @@ namespace {
 const char* const followUsage
     = "Usage: tandem-cli follow --sim [--trajectory T] [--duration S] [--set-point CM] [--seed N]\n"
       "                         [--filter raw|median|ekf] [--csv FILE]\n"
-      "                         [--cascades DIR] [--profile FILE] [--no-gate] [--no-delay]\n";
+      "                         [--cascades DIR] [--profile FILE] [--no-gate] [--no-delay]\n"
+      "                         [--r PX2] [--q-position Q] [--q-velocity Q]\n";
 
 const char* const calibrateUsage
     = "Usage: tandem-cli calibrate --data DIR [--cascade FILE] [--out PROFILE.json]\n"
@@ -59,6 +61,12 @@ int runFollow(const QStringList& arguments)
             QStringLiteral("Distance profile JSON (the shipped simulated-camera fit)."),
             QStringLiteral("FILE")},
         {QStringLiteral("no-gate"), QStringLiteral("EKFs without the innovation gate.")},
+        {QStringLiteral("r"), QStringLiteral("EKF measurement variance R, px^2 (the paper's 10)."),
+            QStringLiteral("PX2")},
+        {QStringLiteral("q-position"), QStringLiteral("EKF process noise of the position (0.01)."),
+            QStringLiteral("Q")},
+        {QStringLiteral("q-velocity"), QStringLiteral("EKF process noise of the velocity (0.01)."),
+            QStringLiteral("Q")},
         {QStringLiteral("no-delay"), QStringLiteral("EKFs without the delay compensation.")},
         {QStringLiteral("help"), QStringLiteral("Show this help.")},
     });
@@ -76,6 +84,10 @@ int runFollow(const QStringList& arguments)
     o.durationS = read.number(QStringLiteral("duration"), o.durationS, 0.05, 86400);
     o.follow.setPointCm = read.number(QStringLiteral("set-point"), 160, 60, 450);
     o.seed = std::uint32_t(read.integer(QStringLiteral("seed"), 1, 0, 1 << 30));
+    EkfTuning& tuning = o.follow.tuning;
+    tuning.r = read.number(QStringLiteral("r"), tuning.r, 1e-6, 1e9);
+    tuning.q(0, 0) = read.number(QStringLiteral("q-position"), tuning.q(0, 0), 0, 1e9);
+    tuning.q(1, 1) = read.number(QStringLiteral("q-velocity"), tuning.q(1, 1), 0, 1e9);
     const QString trajectory
         = read.choice(QStringLiteral("trajectory"), QStringLiteral("circle"), trajectoryNames());
     const QString filter
@@ -93,12 +105,12 @@ int runFollow(const QStringList& arguments)
         ? parser.value(QStringLiteral("profile"))
         : shippedProfile();
     QString error;
-    const auto profile = loadDistanceProfile(profilePath, &error);
-    if (!profile) {
+    const auto calibration = loadDistanceCalibration(profilePath, &error);
+    if (!calibration) {
         err() << "tandem-cli follow: " << error << "\n";
         return ExitFailure;
     }
-    o.follow.profile = *profile;
+    o.follow.calibration = *calibration;
     // The simulated follower is an ideal differential drive: c = 1/track.
     o.follow.offsetRotationGain = 1.0 / o.follow.trackCm;
     if (parser.isSet(QStringLiteral("no-gate"))) {
@@ -130,10 +142,11 @@ int runFollow(const QStringList& arguments)
                 return;
             }
             const FollowStep& f = r.step;
-            *csv << QString::number(r.tS, 'f', 2) << ',' << QString::number(r.trueDistanceCm, 'f', 2)
-                 << ',' << cell(f.rawDistanceCm) << ',' << QString::number(f.ekfDistanceCm, 'f', 2)
-                 << ',' << QString::number(r.trueOffsetCm, 'f', 2) << ',' << cell(f.rawOffsetCm)
-                 << ',' << QString::number(f.ekfOffsetCm, 'f', 2) << ','
+            *csv << QString::number(r.tS, 'f', 2) << ','
+                 << QString::number(r.trueDistanceCm, 'f', 2) << ',' << cell(f.rawDistanceCm) << ','
+                 << QString::number(f.ekfDistanceCm, 'f', 2) << ','
+                 << QString::number(r.trueOffsetCm, 'f', 2) << ',' << cell(f.rawOffsetCm) << ','
+                 << QString::number(f.ekfOffsetCm, 'f', 2) << ','
                  << QString::number(f.medianDistanceCm, 'f', 2) << ','
                  << QString::number(f.medianOffsetCm, 'f', 2) << ','
                  << QString::number(f.leftCmS, 'f', 2) << ',' << QString::number(f.rightCmS, 'f', 2)
@@ -159,7 +172,8 @@ int runFollow(const QStringList& arguments)
                  .arg(o.follow.setPointCm, 0, 'f', 0)
                  .arg(s.periods * 0.05, 0, 'f', 1)
                  .arg(s.detections)
-          << QStringLiteral("within_10cm_percent=%1 within_5cm_percent=%2 distance_rms_error_cm=%3\n")
+          << QStringLiteral(
+                 "within_10cm_percent=%1 within_5cm_percent=%2 distance_rms_error_cm=%3\n")
                  .arg(s.within10Percent, 0, 'f', 1)
                  .arg(s.within5Percent, 0, 'f', 1)
                  .arg(s.trueDistanceRmsErrorCm, 0, 'f', 2)
@@ -204,41 +218,99 @@ int runCalibrate(const QStringList& arguments)
     o.maxDistanceCm = read.number(QStringLiteral("max-distance"), 450, 0, 100000);
     const QString data = parser.value(QStringLiteral("data"));
     if (!read.ok() || data.isEmpty()) {
-        err() << "tandem-cli calibrate: " << (read.ok() ? QStringLiteral("--data is required")
-                                                        : read.error())
-              << "\n"
+        err() << "tandem-cli calibrate: "
+              << (read.ok() ? QStringLiteral("--data is required") : read.error()) << "\n"
               << calibrateUsage;
         return ExitUsage;
     }
-    std::vector<CalibrationSample> pairs;
+    std::vector<CalibrationPair> pairs;
     QString error;
-    if (!collectCalibrationPairs(parser.value(QStringLiteral("cascade")), data, o, &pairs, &error)) {
+    if (!collectCalibrationPairs(
+            parser.value(QStringLiteral("cascade")), data, o, &pairs, &error)) {
         err() << "tandem-cli calibrate: " << error << "\n";
         return ExitFailure;
     }
-    if (pairs.size() < 4) {
+    // Every view, then each group of views on its own.
+    const auto fit = [&](const QStringList& classes, CalibrationResult* result) {
+        std::vector<CalibrationSample> samples;
+        for (const CalibrationPair& p : pairs) {
+            if (classes.isEmpty() || classes.contains(p.viewClass)) {
+                samples.push_back({p.widthPx, p.distanceCm});
+            }
+        }
+        if (samples.size() < 8) {
+            return 0;
+        }
+        *result = calibrateDistanceProfile(samples);
+        return int(samples.size());
+    };
+    CalibrationResult all;
+    CalibrationResult frontBack;
+    CalibrationResult side;
+    const int nAll = fit({}, &all);
+    if (nAll == 0 || !all.converged) {
         err() << "tandem-cli calibrate: " << data << ": " << pairs.size()
-              << " (width, distance) pairs, at least 4 needed\n";
+              << " leaders, not enough for a fit of the four constants\n";
         return ExitFailure;
     }
-    const CalibrationResult fit = calibrateDistanceProfile(pairs);
-    out() << QStringLiteral("pairs=%1 a1=%2 b1=%3 a2=%4 b2=%5 rms_residual_cm=%6 "
-                            "max_abs_residual_cm=%7 converged=%8\n")
-                 .arg(pairs.size())
-                 .arg(fit.profile.a1, 0, 'g', 8)
-                 .arg(fit.profile.b1, 0, 'g', 8)
-                 .arg(fit.profile.a2, 0, 'g', 8)
-                 .arg(fit.profile.b2, 0, 'g', 8)
-                 .arg(fit.rmsResidualCm, 0, 'f', 2)
-                 .arg(fit.maxAbsResidualCm, 0, 'f', 2)
-                 .arg(fit.converged ? 1 : 0);
+    DistanceCalibration calibration;
+    calibration.profile = all.profile;
+    const int nFrontBack
+        = fit({QStringLiteral("fb_extreme"), QStringLiteral("front_back")}, &frontBack);
+    const int nSide = fit({QStringLiteral("side"), QStringLiteral("side_extreme")}, &side);
+    if (nFrontBack && frontBack.converged) {
+        calibration.frontBack = frontBack.profile;
+    }
+    if (nSide && side.converged) {
+        calibration.side = side.profile;
+    }
+    // The offset constant: least squares of true offset against offset px / standard width.
+    double num = 0;
+    double den = 0;
+    for (const CalibrationPair& p : pairs) {
+        const double u
+            = p.offsetPx / calibration.standardWidth(p.widthPx, viewClassFromName(p.viewClass));
+        num += u * p.offsetCm;
+        den += u * u;
+    }
+    if (den > 0) {
+        calibration.robotWidthCm = num / den;
+    }
+    const auto line = [](const char* name, int n, const CalibrationResult& r) {
+        return QStringLiteral("%1 pairs=%2 a1=%3 b1=%4 a2=%5 b2=%6 rms_residual_cm=%7 "
+                              "max_abs_residual_cm=%8 converged=%9\n")
+            .arg(QLatin1String(name))
+            .arg(n)
+            .arg(r.profile.a1, 0, 'g', 8)
+            .arg(r.profile.b1, 0, 'g', 8)
+            .arg(r.profile.a2, 0, 'g', 8)
+            .arg(r.profile.b2, 0, 'g', 8)
+            .arg(r.rmsResidualCm, 0, 'f', 2)
+            .arg(r.maxAbsResidualCm, 0, 'f', 2)
+            .arg(r.converged ? 1 : 0);
+    };
+    out() << line("all", nAll, all);
+    if (nFrontBack) {
+        out() << line("front_back", nFrontBack, frontBack);
+    }
+    if (nSide) {
+        out() << line("side", nSide, side);
+    }
+    out() << QStringLiteral("robot_width_cm=%1\n").arg(calibration.robotWidthCm, 0, 'f', 2);
+    const QString comment
+        = QStringLiteral("tandem-cli calibrate from %1 (%2 leaders, %3)")
+              .arg(QDir(data).dirName())
+              .arg(pairs.size())
+              .arg(parser.isSet(QStringLiteral("cascade")) ? QStringLiteral("detections of ")
+                          + QFileInfo(parser.value(QStringLiteral("cascade"))).fileName()
+                                                           : QStringLiteral("truth window boxes"));
     if (parser.isSet(QStringLiteral("out"))
-        && !saveDistanceProfile(
-            parser.value(QStringLiteral("out")), fit.profile, &fit, int(pairs.size()), &error)) {
+        && !saveDistanceCalibration(
+            parser.value(QStringLiteral("out")), calibration, comment, &error)) {
         err() << "tandem-cli calibrate: " << error << "\n";
         return ExitFailure;
     }
-    return fit.converged ? ExitOk : ExitFailure;
+    return ExitOk;
 }
 
 } // namespace tandem::cli

@@ -25,7 +25,8 @@ QStringList measurementPathNames()
 
 bool measurementPathFromName(const QString& name, MeasurementPath* path)
 {
-    for (MeasurementPath p : {MeasurementPath::Raw, MeasurementPath::Median, MeasurementPath::Ekf}) {
+    for (MeasurementPath p :
+        {MeasurementPath::Raw, MeasurementPath::Median, MeasurementPath::Ekf}) {
         if (measurementPathName(p) == name) {
             *path = p;
             return true;
@@ -48,8 +49,9 @@ FollowController::FollowController(const FollowOptions& options)
     , m_medianOffset(std::size_t(options.medianWindow))
     , m_maxChangeDistance(options.maxChangeDistanceCm)
     , m_maxChangeOffset(options.maxChangeOffsetCm)
-    , m_distanceEkf(options.profile, options.tuning)
-    , m_offsetEkf(options.profile, options.tuning, options.offsetRotationGain, options.robotWidthCm)
+    , m_distanceEkf(options.calibration.profile, options.tuning)
+    , m_offsetEkf(options.calibration.profile, options.tuning, options.offsetRotationGain,
+          options.calibration.robotWidthCm)
 { }
 
 void FollowController::reset()
@@ -65,10 +67,16 @@ FollowStep FollowController::step(
     if (measurement && !(measurement->widthPx > 0)) {
         measurement.reset();
     }
+    if (measurement) {
+        // One width scale for every view: the width under the every-view profile.
+        measurement->widthPx
+            = o.calibration.standardWidth(measurement->widthPx, measurement->viewClass);
+    }
     m_periodsWithout = measurement ? 0 : m_periodsWithout + 1;
     if (measurement) {
-        s.rawDistanceCm = o.profile.distanceCm(measurement->widthPx);
-        s.rawOffsetCm = offsetCm(measurement->offsetPx, measurement->widthPx, o.robotWidthCm);
+        s.rawDistanceCm = o.calibration.profile.distanceCm(measurement->widthPx);
+        s.rawOffsetCm
+            = offsetCm(measurement->offsetPx, measurement->widthPx, o.calibration.robotWidthCm);
         m_heldDistance = s.rawDistanceCm;
         m_heldOffset = s.rawOffsetCm;
         m_medianDistanceValue
@@ -79,8 +87,8 @@ FollowStep FollowController::step(
     // detection (which shows the scene tuning.delaySteps periods ago).
     const double mean = 0.5 * (leftCmS + rightCmS);
     const double difference = rightCmS - leftCmS;
-    m_distanceEkf.step(mean,
-        measurement ? std::optional<double>(measurement->widthPx) : std::optional<double>());
+    m_distanceEkf.step(
+        mean, measurement ? std::optional<double>(measurement->widthPx) : std::optional<double>());
     if (m_distanceEkf.initialised()) {
         m_offsetEkf.step(difference, m_distanceEkf.distanceCm(),
             m_distanceEkf.measurementTimeDistanceCm(),
@@ -124,9 +132,8 @@ FollowStep FollowController::step(
     const double forward = std::clamp(
         o.distanceGain * s.distanceErrorCm + leaderSpeed, -o.maxForwardCmS, o.maxForwardCmS);
     const double bearing = std::max(distance, 1.0);
-    const double turn = std::clamp(
-        o.trackCm * (o.bearingGain * offset + leaderSideways) / bearing, -o.maxTurnCmS,
-        o.maxTurnCmS);
+    const double turn = std::clamp(o.trackCm * (o.bearingGain * offset + leaderSideways) / bearing,
+        -o.maxTurnCmS, o.maxTurnCmS);
     // A leader to the right (positive offset) needs a right turn: the left wheel faster.
     s.leftCmS = forward + 0.5 * turn;
     s.rightCmS = forward - 0.5 * turn;

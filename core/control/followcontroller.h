@@ -8,6 +8,7 @@
 #include "estimation/distancemodel.h"
 #include "estimation/ekf.h"
 #include "estimation/measurementfilters.h"
+#include "estimation/profilefile.h"
 
 namespace tandem {
 
@@ -41,8 +42,8 @@ struct FollowOptions
     /** Stop after this many periods without a detection. */
     int lostAfterPeriods = 20;
 
-    DistanceProfile profile;
-    double robotWidthCm = 37.0;
+    /** The camera's distance profiles (every view, per view group) and offset constant. */
+    DistanceCalibration calibration;
     int medianWindow = 5;
     double maxChangeDistanceCm = 15.0;
     double maxChangeOffsetCm = 10.0;
@@ -59,6 +60,8 @@ struct FollowMeasurement
 {
     double widthPx = 0;
     double offsetPx = 0; ///< window centre minus image centre, positive to the right
+    /** The decided view class: picks the profile of its group when the calibration has one. */
+    ViewClass viewClass = ViewClass::Unknown;
 };
 
 /** @brief What one control period computed. */
@@ -70,8 +73,8 @@ struct FollowStep
     double medianOffsetCm = 0;
     double ekfDistanceCm = 0;
     double ekfOffsetCm = 0;
-    bool tracking = false;      ///< a leader seen within lostAfterPeriods
-    double leftCmS = 0;         ///< the command
+    bool tracking = false; ///< a leader seen within lostAfterPeriods
+    double leftCmS = 0;    ///< the command
     double rightCmS = 0;
     double distanceErrorCm = 0; ///< of the path in use
     double offsetErrorCm = 0;

@@ -7,28 +7,31 @@
 
 namespace tandem {
 
-bool saveDistanceProfile(const QString& path, const DistanceProfile& p,
-    const CalibrationResult* fit, int samples, QString* error)
+namespace {
+
+QJsonObject profileObject(const DistanceProfile& p)
 {
-    QJsonObject o{{QStringLiteral("model"), QStringLiteral("d(w) = a1 exp(-b1 w) + a2 exp(-b2 w)")},
-        {QStringLiteral("a1"), p.a1}, {QStringLiteral("b1"), p.b1}, {QStringLiteral("a2"), p.a2},
-        {QStringLiteral("b2"), p.b2}};
-    if (fit) {
-        o.insert(QStringLiteral("samples"), samples);
-        o.insert(QStringLiteral("rms_residual_cm"), fit->rmsResidualCm);
-        o.insert(QStringLiteral("max_abs_residual_cm"), fit->maxAbsResidualCm);
-        o.insert(QStringLiteral("converged"), fit->converged);
-    }
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly)
-        || file.write(QJsonDocument(o).toJson(QJsonDocument::Indented)) < 0 || !file.commit()) {
-        *error = QStringLiteral("%1: cannot be written: %2").arg(path, file.errorString());
-        return false;
+    return {{QStringLiteral("a1"), p.a1}, {QStringLiteral("b1"), p.b1},
+        {QStringLiteral("a2"), p.a2}, {QStringLiteral("b2"), p.b2}};
+}
+
+bool readProfile(const QJsonObject& o, const QString& path, const QString& prefix,
+    DistanceProfile* p, QString* error)
+{
+    for (auto [name, value] : {std::pair{"a1", &p->a1}, std::pair{"b1", &p->b1},
+             std::pair{"a2", &p->a2}, std::pair{"b2", &p->b2}}) {
+        const QJsonValue v = o.value(QLatin1String(name));
+        if (!v.isDouble() || !(v.toDouble() > 0)) {
+            *error = QStringLiteral("%1: field '%2%3' must be a positive number")
+                         .arg(path, prefix, QLatin1String(name));
+            return false;
+        }
+        *value = v.toDouble();
     }
     return true;
 }
 
-std::optional<DistanceProfile> loadDistanceProfile(const QString& path, QString* error)
+std::optional<QJsonObject> readObject(const QString& path, QString* error)
 {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) {
@@ -43,19 +46,78 @@ std::optional<DistanceProfile> loadDistanceProfile(const QString& path, QString*
                      .arg(parse.offset);
         return std::nullopt;
     }
-    const QJsonObject o = doc.object();
-    DistanceProfile p;
-    for (auto [name, value] : {std::pair{"a1", &p.a1}, std::pair{"b1", &p.b1},
-             std::pair{"a2", &p.a2}, std::pair{"b2", &p.b2}}) {
-        const QJsonValue v = o.value(QLatin1String(name));
-        if (!v.isDouble() || !(v.toDouble() > 0)) {
-            *error = QStringLiteral("%1: field '%2' must be a positive number")
-                         .arg(path, QLatin1String(name));
+    return doc.object();
+}
+
+} // namespace
+
+double DistanceCalibration::standardWidth(double widthPx, ViewClass c) const
+{
+    const bool fb = c == ViewClass::FrontBack || c == ViewClass::FrontBackExtreme;
+    const bool sideView = c == ViewClass::Side || c == ViewClass::SideExtreme;
+    const std::optional<DistanceProfile>& own = fb ? frontBack : sideView ? side : std::nullopt;
+    return own ? profile.widthPx(own->distanceCm(widthPx)) : widthPx;
+}
+
+bool saveDistanceCalibration(
+    const QString& path, const DistanceCalibration& c, const QString& comment, QString* error)
+{
+    QJsonObject o = profileObject(c.profile);
+    o.insert(QStringLiteral("model"), QStringLiteral("d(w) = a1 exp(-b1 w) + a2 exp(-b2 w)"));
+    o.insert(QStringLiteral("comment"), comment);
+    o.insert(QStringLiteral("robot_width_cm"), c.robotWidthCm);
+    if (c.frontBack) {
+        o.insert(QStringLiteral("front_back"), profileObject(*c.frontBack));
+    }
+    if (c.side) {
+        o.insert(QStringLiteral("side"), profileObject(*c.side));
+    }
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly)
+        || file.write(QJsonDocument(o).toJson(QJsonDocument::Indented)) < 0 || !file.commit()) {
+        *error = QStringLiteral("%1: cannot be written: %2").arg(path, file.errorString());
+        return false;
+    }
+    return true;
+}
+
+std::optional<DistanceCalibration> loadDistanceCalibration(const QString& path, QString* error)
+{
+    const auto o = readObject(path, error);
+    if (!o) {
+        return std::nullopt;
+    }
+    DistanceCalibration c;
+    if (!readProfile(*o, path, QString(), &c.profile, error)) {
+        return std::nullopt;
+    }
+    for (auto [name, group] : {std::pair{"front_back", &c.frontBack}, std::pair{"side", &c.side}}) {
+        if (!o->contains(QLatin1String(name))) {
+            continue;
+        }
+        DistanceProfile p;
+        if (!readProfile(o->value(QLatin1String(name)).toObject(), path,
+                QLatin1String(name) + QLatin1Char('.'), &p, error)) {
             return std::nullopt;
         }
-        *value = v.toDouble();
+        *group = p;
     }
-    return p;
+    if (o->contains(QStringLiteral("robot_width_cm"))) {
+        const QJsonValue v = o->value(QStringLiteral("robot_width_cm"));
+        if (!v.isDouble() || !(v.toDouble() > 0)) {
+            *error
+                = QStringLiteral("%1: field 'robot_width_cm' must be a positive number").arg(path);
+            return std::nullopt;
+        }
+        c.robotWidthCm = v.toDouble();
+    }
+    return c;
+}
+
+std::optional<DistanceProfile> loadDistanceProfile(const QString& path, QString* error)
+{
+    const auto c = loadDistanceCalibration(path, error);
+    return c ? std::optional<DistanceProfile>(c->profile) : std::nullopt;
 }
 
 } // namespace tandem

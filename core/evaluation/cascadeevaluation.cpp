@@ -101,11 +101,13 @@ bool readTruthTable(const QString& dirPath, std::vector<TruthRow>* rows, QString
     const int cVisible = column("leader_visible");
     const int cDistance = column("distance_cm");
     const int cYaw = column("yaw_deg");
+    const int cOffset = column("offset_cm");
     const int cClass = column("view_class");
     const int cInScene = column("leader_in_scene");
     const int cWindow = column("window_left");
     const int cFraction = column("visible_fraction");
-    if (cFile < 0 || cVisible < 0 || cDistance < 0 || cYaw < 0 || cClass < 0 || cInScene < 0) {
+    if (cFile < 0 || cVisible < 0 || cDistance < 0 || cYaw < 0 || cOffset < 0 || cClass < 0
+        || cInScene < 0) {
         *error = QStringLiteral("%1:1: not a Tandem truth.csv header").arg(csv.fileName());
         return false;
     }
@@ -135,6 +137,7 @@ bool readTruthTable(const QString& dirPath, std::vector<TruthRow>* rows, QString
         row.visible = f[cVisible] == QLatin1String("1");
         row.distanceCm = f[cDistance].toDouble();
         row.yawDeg = f[cYaw].toDouble();
+        row.offsetCm = f[cOffset].toDouble();
         row.viewClass = f[cClass];
         if (row.visible) {
             row.window = cv::Rect(f[cWindow].toInt(), f[cWindow + 1].toInt(),
@@ -196,7 +199,7 @@ bool evaluateCascade(const QString& cascadePath, const QString& dirPath,
 }
 
 bool collectCalibrationPairs(const QString& cascadePath, const QString& dirPath,
-    const CascadeEvaluationOptions& o, std::vector<CalibrationSample>* pairs, QString* error)
+    const CascadeEvaluationOptions& o, std::vector<CalibrationPair>* pairs, QString* error)
 {
     cv::CascadeClassifier cascade;
     std::vector<TruthRow> rows;
@@ -210,8 +213,12 @@ bool collectCalibrationPairs(const QString& cascadePath, const QString& dirPath,
         if (!row.visible || (cascadePath.isEmpty() && !counted(row, frame, o))) {
             continue;
         }
+        const auto pair = [&](const cv::Rect& r) {
+            return CalibrationPair{double(r.width), r.x + r.width / 2.0 - frame.width / 2.0,
+                row.distanceCm, row.offsetCm, row.viewClass};
+        };
         if (cascadePath.isEmpty()) {
-            pairs->push_back({double(row.window.width), row.distanceCm});
+            pairs->push_back(pair(row.window));
             continue;
         }
         const cv::Mat grey
@@ -238,7 +245,7 @@ bool collectCalibrationPairs(const QString& cascadePath, const QString& dirPath,
             }
         }
         if (match) {
-            pairs->push_back({double(match->width), row.distanceCm});
+            pairs->push_back(pair(*match));
         }
     }
     return true;

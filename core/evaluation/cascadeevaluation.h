@@ -81,6 +81,7 @@ struct TruthRow
     bool visible = false;
     double distanceCm = 0;
     double yawDeg = 0;
+    double offsetCm = 0;
     QString viewClass;
     cv::Rect window; ///< the leader's window box when visible
     double visibleFraction = 0;
@@ -121,13 +122,23 @@ struct OrientationEvaluation
 bool evaluateOrientation(const QString& cascadeDir, const QString& dir,
     const CascadeEvaluationOptions& options, OrientationEvaluation* result, QString* error);
 
+/** @brief One leader for a calibration: its window, where it really was, its view class. */
+struct CalibrationPair
+{
+    double widthPx = 0;
+    double offsetPx = 0; ///< window centre minus image centre
+    double distanceCm = 0;
+    double offsetCm = 0;
+    QString viewClass;
+};
+
 /**
- * @brief (window width, distance) pairs for a distance calibration, from the counted leaders
- *        of the data set in @p dir: the width of @p cascadePath's best detection on the leader
- *        (IoU >= minIou), or with an empty @p cascadePath the width of the truth window box.
+ * @brief Calibration pairs from the counted leaders of the data set in @p dir: the window of
+ *        @p cascadePath's best detection on the leader (IoU >= minIou), or with an empty
+ *        @p cascadePath the truth window box.
  */
 bool collectCalibrationPairs(const QString& cascadePath, const QString& dir,
-    const CascadeEvaluationOptions& options, std::vector<CalibrationSample>* pairs, QString* error);
+    const CascadeEvaluationOptions& options, std::vector<CalibrationPair>* pairs, QString* error);
 
 /**
  * @brief Runs @p cascadePath over the data set in @p dir.

@@ -54,9 +54,8 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
     const double frameMs = 1000.0 / o.cameraFps;
     // Wheel speed from odometry ticks counted over one period, and back to command ticks.
     const double cmPerTick = 100.0 / model.ticksPerMetre;
-    const auto ticksOf = [&](double cmS) {
-        return int(std::lround(cmS / 100.0 * model.ticksPerMetre * periodS));
-    };
+    const auto ticksOf
+        = [&](double cmS) { return int(std::lround(cmS / 100.0 * model.ticksPerMetre * periodS)); };
 
     *summary = {};
     const auto started = std::chrono::steady_clock::now();
@@ -76,8 +75,8 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
             const Decision& d = detection.decision;
             if (d.hit && d.location) {
                 const cv::Rect& r = *d.location;
-                measurement = FollowMeasurement{double(r.width),
-                    r.x + r.width / 2.0 - frame.image.cols / 2.0};
+                measurement = FollowMeasurement{
+                    double(r.width), r.x + r.width / 2.0 - frame.image.cols / 2.0, d.viewClass};
                 row.viewClass = viewClassName(d.viewClass);
             }
         }

@@ -39,7 +39,7 @@ struct FollowSimulationRow
 struct FollowSimulationSummary
 {
     int periods = 0;
-    int detections = 0; ///< periods with a new detection
+    int detections = 0;         ///< periods with a new detection
     double within10Percent = 0; ///< % of periods with |true distance - set point| <= 10 cm
     double within5Percent = 0;
     double trueDistanceRmsErrorCm = 0; ///< true distance against the set point
@@ -49,7 +49,7 @@ struct FollowSimulationSummary
     double rawOffsetRmseCm = 0;
     double medianOffsetRmseCm = 0;
     double ekfOffsetRmseCm = 0;
-    double seconds = 0;           ///< wall time of the run
+    double seconds = 0; ///< wall time of the run
 };
 
 /**
@@ -60,7 +60,7 @@ struct FollowSimulationSummary
  * @param error names the cascade folder on failure
  */
 bool runFollowSimulation(const FollowSimulationOptions& options,
-    const std::function<void(const FollowSimulationRow&)>& onRow,
-    FollowSimulationSummary* summary, QString* error);
+    const std::function<void(const FollowSimulationRow&)>& onRow, FollowSimulationSummary* summary,
+    QString* error);
 
 } // namespace tandem

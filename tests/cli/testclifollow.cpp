@@ -73,7 +73,8 @@ private Q_SLOTS:
         const QString f = QStringLiteral("follow");
         QTest::newRow("no --sim") << QStringList{f} << 2 << QStringLiteral("--sim");
         QTest::newRow("bad filter") << QStringList{f, QStringLiteral("--sim"),
-            QStringLiteral("--filter"), QStringLiteral("kalman")} << 2 << QStringLiteral("--filter");
+            QStringLiteral("--filter"), QStringLiteral("kalman")}
+                                    << 2 << QStringLiteral("--filter");
         QTest::newRow("bad trajectory") << QStringList{f, QStringLiteral("--sim"),
             QStringLiteral("--trajectory"), QStringLiteral("spiral")}
                                         << 2 << QStringLiteral("--trajectory");
@@ -106,8 +107,8 @@ private Q_SLOTS:
         QTemporaryDir dir;
         const QString renders = dir.filePath(QStringLiteral("renders"));
         QCOMPARE(cli({QStringLiteral("render"), QStringLiteral("--out"), renders,
-                         QStringLiteral("--count"), QStringLiteral("120"),
-                         QStringLiteral("--seed"), QStringLiteral("77")})
+                         QStringLiteral("--count"), QStringLiteral("120"), QStringLiteral("--seed"),
+                         QStringLiteral("77")})
                      .exitCode,
             0);
         const QString profile = dir.filePath(QStringLiteral("profile.json"));
@@ -118,9 +119,8 @@ private Q_SLOTS:
         QString error;
         const auto loaded = loadDistanceProfile(profile, &error);
         QVERIFY2(loaded, qPrintable(error));
-        const auto shipped
-            = loadDistanceProfile(QStringLiteral(TANDEM_CASCADES_DIR "/sim-distance-profile.json"),
-                &error);
+        const auto shipped = loadDistanceProfile(
+            QStringLiteral(TANDEM_CASCADES_DIR "/sim-distance-profile.json"), &error);
         QVERIFY2(shipped, qPrintable(error));
         for (double d : {100.0, 160.0, 300.0}) {
             QVERIFY2(std::fabs(loaded->distanceCm(shipped->widthPx(d)) - d) < 0.1 * d,

@@ -11,8 +11,8 @@ namespace {
 /** A detection of a leader @p distanceCm away, @p offsetCm to the right, by @p options' model. */
 FollowMeasurement seen(const FollowOptions& options, double distanceCm, double offsetCm)
 {
-    const double w = options.profile.widthPx(distanceCm);
-    return {w, offsetCm * w / options.robotWidthCm};
+    const double w = options.calibration.profile.widthPx(distanceCm);
+    return {w, offsetCm * w / options.calibration.robotWidthCm};
 }
 
 } // namespace
@@ -96,6 +96,26 @@ private Q_SLOTS:
         QVERIFY(std::fabs(s.distanceErrorCm - 40) < 1e-6);
     }
 
+    void viewGroupProfiles()
+    {
+        // A side view's window narrower at the same distance: with a side profile the
+        // controller reads it at the every-view scale.
+        FollowOptions o;
+        o.path = MeasurementPath::Raw;
+        DistanceProfile side = o.calibration.profile;
+        side.b1 *= 1.1;
+        side.b2 *= 1.1;
+        o.calibration.side = side;
+        FollowController c(o);
+        const double w = side.widthPx(200);
+        FollowStep s = c.step(0, 0, FollowMeasurement{w, 0, ViewClass::SideExtreme});
+        QVERIFY(std::fabs(*s.rawDistanceCm - 200) < 1e-6);
+        // Without a profile of its group (front/back here) the width is taken as it is.
+        s = c.step(0, 0, FollowMeasurement{w, 0, ViewClass::FrontBack});
+        QVERIFY(std::fabs(*s.rawDistanceCm - o.calibration.profile.distanceCm(w)) < 1e-6);
+        QVERIFY(*s.rawDistanceCm > 205); // narrower: farther on the every-view scale
+    }
+
     void ekfPathFollowsTheFilter()
     {
         // Measurements of a still leader while the follower drives at it: the EKF (with the
@@ -109,7 +129,8 @@ private Q_SLOTS:
             truth -= 20 * 0.05;
             s = c.step(20, 20, seen(o, truth, 0));
         }
-        QVERIFY2(std::fabs(s.ekfDistanceCm - truth) < 2.0, qPrintable(QString::number(s.ekfDistanceCm)));
+        QVERIFY2(
+            std::fabs(s.ekfDistanceCm - truth) < 2.0, qPrintable(QString::number(s.ekfDistanceCm)));
         QVERIFY(std::fabs(s.distanceErrorCm - (s.ekfDistanceCm - o.setPointCm)) < 1e-9);
     }
 };
