@@ -20,7 +20,8 @@ const char* const followUsage
     = "Usage: tandem-cli follow --sim [--trajectory T] [--duration S] [--set-point CM] [--seed N]\n"
       "                         [--filter raw|median|ekf] [--csv FILE]\n"
       "                         [--cascades DIR] [--profile FILE] [--no-gate] [--no-delay]\n"
-      "                         [--r PX2] [--q-position Q] [--q-velocity Q]\n";
+      "                         [--r PX2] [--q-position Q] [--q-velocity Q]\n"
+      "                         [--distance-gain K] [--bearing-gain K] [--no-feed-forward]\n";
 
 const char* const calibrateUsage
     = "Usage: tandem-cli calibrate --data DIR [--cascade FILE] [--out PROFILE.json]\n"
@@ -61,6 +62,13 @@ int runFollow(const QStringList& arguments)
             QStringLiteral("Distance profile JSON (the shipped simulated-camera fit)."),
             QStringLiteral("FILE")},
         {QStringLiteral("no-gate"), QStringLiteral("EKFs without the innovation gate.")},
+        {QStringLiteral("distance-gain"),
+            QStringLiteral("Forward speed per cm of distance error, 1/s (2)."),
+            QStringLiteral("K")},
+        {QStringLiteral("bearing-gain"),
+            QStringLiteral("Turn rate per radian of bearing, 1/s (3)."), QStringLiteral("K")},
+        {QStringLiteral("no-feed-forward"),
+            QStringLiteral("Do not add the EKFs' leader speeds to the command.")},
         {QStringLiteral("r"), QStringLiteral("EKF measurement variance R, px^2 (the paper's 10)."),
             QStringLiteral("PX2")},
         {QStringLiteral("q-position"), QStringLiteral("EKF process noise of the position (0.01)."),
@@ -84,6 +92,11 @@ int runFollow(const QStringList& arguments)
     o.durationS = read.number(QStringLiteral("duration"), o.durationS, 0.05, 86400);
     o.follow.setPointCm = read.number(QStringLiteral("set-point"), 160, 60, 450);
     o.seed = std::uint32_t(read.integer(QStringLiteral("seed"), 1, 0, 1 << 30));
+    o.follow.distanceGain
+        = read.number(QStringLiteral("distance-gain"), o.follow.distanceGain, 0, 100);
+    o.follow.bearingGain
+        = read.number(QStringLiteral("bearing-gain"), o.follow.bearingGain, 0, 100);
+    o.follow.feedForward = !parser.isSet(QStringLiteral("no-feed-forward"));
     EkfTuning& tuning = o.follow.tuning;
     tuning.r = read.number(QStringLiteral("r"), tuning.r, 1e-6, 1e9);
     tuning.q(0, 0) = read.number(QStringLiteral("q-position"), tuning.q(0, 0), 0, 1e9);

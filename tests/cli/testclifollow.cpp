@@ -78,6 +78,12 @@ private Q_SLOTS:
         QTest::newRow("bad trajectory") << QStringList{f, QStringLiteral("--sim"),
             QStringLiteral("--trajectory"), QStringLiteral("spiral")}
                                         << 2 << QStringLiteral("--trajectory");
+        QTest::newRow("bad gain") << QStringList{f, QStringLiteral("--sim"),
+            QStringLiteral("--distance-gain"), QStringLiteral("fast")}
+                                  << 2 << QStringLiteral("--distance-gain");
+        QTest::newRow("negative R")
+            << QStringList{f, QStringLiteral("--sim"), QStringLiteral("--r"), QStringLiteral("-1")}
+            << 2 << QStringLiteral("--r");
         QTest::newRow("missing profile") << QStringList{f, QStringLiteral("--sim"),
             QStringLiteral("--profile"), QStringLiteral("/nonexistent/p.json")}
                                          << 1 << QStringLiteral("/nonexistent/p.json");
