@@ -21,7 +21,8 @@ const char* const followUsage
       "                         [--filter raw|median|ekf] [--csv FILE]\n"
       "                         [--cascades DIR] [--profile FILE] [--no-gate] [--no-delay]\n"
       "                         [--r PX2] [--q-position Q] [--q-velocity Q]\n"
-      "                         [--distance-gain K] [--bearing-gain K] [--no-feed-forward]\n";
+      "                         [--distance-gain K] [--bearing-gain K] [--no-feed-forward]\n"
+      "                         [--ideal-detections]\n";
 
 const char* const calibrateUsage
     = "Usage: tandem-cli calibrate --data DIR [--cascade FILE] [--out PROFILE.json]\n"
@@ -67,6 +68,8 @@ int runFollow(const QStringList& arguments)
             QStringLiteral("K")},
         {QStringLiteral("bearing-gain"),
             QStringLiteral("Turn rate per radian of bearing, 1/s (3)."), QStringLiteral("K")},
+        {QStringLiteral("ideal-detections"),
+            QStringLiteral("Measure the true window instead of detecting: the loop's own limit.")},
         {QStringLiteral("no-feed-forward"),
             QStringLiteral("Do not add the EKFs' leader speeds to the command.")},
         {QStringLiteral("r"), QStringLiteral("EKF measurement variance R, px^2 (the paper's 10)."),
@@ -97,6 +100,7 @@ int runFollow(const QStringList& arguments)
     o.follow.bearingGain
         = read.number(QStringLiteral("bearing-gain"), o.follow.bearingGain, 0, 100);
     o.follow.feedForward = !parser.isSet(QStringLiteral("no-feed-forward"));
+    o.idealDetections = parser.isSet(QStringLiteral("ideal-detections"));
     EkfTuning& tuning = o.follow.tuning;
     tuning.r = read.number(QStringLiteral("r"), tuning.r, 1e-6, 1e9);
     tuning.q(0, 0) = read.number(QStringLiteral("q-position"), tuning.q(0, 0), 0, 1e9);

@@ -71,9 +71,17 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
         while (double(session.nowMs()) >= nextFrameMs) {
             nextFrameMs += frameMs;
             const SimFrame frame = session.cameraFrame();
-            const FrameDetection detection = detector.detect(frame.image);
+            const FrameDetection detection
+                = o.idealDetections ? FrameDetection{} : detector.detect(frame.image);
             const Decision& d = detection.decision;
-            if (d.hit && d.location) {
+            if (o.idealDetections) {
+                // The window the leader's true distance and offset give, at capture time:
+                // what the loop does with perfect detections (still delayed, at the frame rate).
+                const double w = o.follow.calibration.profile.widthPx(frame.geometry.distanceCm);
+                measurement = FollowMeasurement{
+                    w, frame.geometry.offsetCm * w / o.follow.calibration.robotWidthCm};
+                row.viewClass = viewClassName(frame.geometry.viewClass);
+            } else if (d.hit && d.location) {
                 const cv::Rect& r = *d.location;
                 measurement = FollowMeasurement{
                     double(r.width), r.x + r.width / 2.0 - frame.image.cols / 2.0, d.viewClass};

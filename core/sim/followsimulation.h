@@ -22,6 +22,9 @@ struct FollowSimulationOptions
     double cameraFps = 15.0;
     int cameraDelayMs = 250;
     double judgedAfterS = 5.0; ///< the summary leaves out the start
+    /** Instead of the cascades' window, the one the true distance and offset give (at the
+     *  capture time, at the frame rate): the loop's own limit, without detection errors. */
+    bool idealDetections = false;
 };
 
 /** @brief One control period of the run, truth beside what the follower knew. */

@@ -65,6 +65,36 @@ private Q_SLOTS:
                     .hasMatch());
     }
 
+    void idealDetectionsAreTheDelayedTruth()
+    {
+        // Without the cascades the measurement is the truth at capture time: 250 ms old, so it
+        // differs from the truth now by what the robots moved in between (up to 40 cm/s
+        // apart at the start), a couple of cm on average.
+        QTemporaryDir dir;
+        const QString csv = dir.filePath(QStringLiteral("ideal.csv"));
+        const test::ProcessRun r = cli({QStringLiteral("follow"), QStringLiteral("--sim"),
+            QStringLiteral("--duration"), QStringLiteral("4"), QStringLiteral("--ideal-detections"),
+            QStringLiteral("--filter"), QStringLiteral("raw"), QStringLiteral("--csv"), csv});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QFile file(csv);
+        QVERIFY(file.open(QIODevice::ReadOnly | QIODevice::Text));
+        const QStringList rows = QString::fromUtf8(file.readAll()).trimmed().split(u'\n');
+        int measured = 0;
+        double sum = 0;
+        for (int i = 1; i < rows.size(); ++i) {
+            const QStringList f = rows[i].split(u',');
+            if (!f[2].isEmpty()) {
+                ++measured;
+                const double e = std::fabs(f[2].toDouble() - f[1].toDouble());
+                QVERIFY2(e < 12.0, qPrintable(rows[i]));
+                sum += e;
+            }
+        }
+        QVERIFY2(sum / measured < 3.0, qPrintable(QString::number(sum / measured)));
+        // A frame every 66.7 ms: 60 of the 80 periods carry one.
+        QVERIFY2(measured >= 55 && measured <= 61, qPrintable(QString::number(measured)));
+    }
+
     void refusals_data()
     {
         QTest::addColumn<QStringList>("args");
