@@ -37,6 +37,8 @@ add_executable(tandem-cli
     cli/cliutil.h
     cli/detectcommand.cpp
     cli/detectcommand.h
+    cli/drivecommand.cpp
+    cli/drivecommand.h
     cli/evaluatecommand.cpp
     cli/evaluatecommand.h
     cli/followcommand.cpp

@@ -34,6 +34,8 @@ add_library(tandem_core STATIC
     detection/viewclass.cpp
     detection/viewclass.h
     robot/robotlink.h
+    robot/tcprobotlink.cpp
+    robot/tcprobotlink.h
     robot/wifibotprotocol.cpp
     robot/wifibotprotocol.h
     sim/datasetrenderer.cpp

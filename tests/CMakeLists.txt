@@ -38,6 +38,7 @@ tandem_add_test(test_wifibotprotocol SOURCES core/testwifibotprotocol.cpp LABELS
 tandem_add_test(test_evaluation SOURCES core/testevaluation.cpp LABELS core)
 tandem_add_test(test_estimation SOURCES core/testestimation.cpp LABELS core)
 tandem_add_test(test_followcontroller SOURCES core/testfollowcontroller.cpp LABELS core)
+tandem_add_test(test_tcprobotlink SOURCES core/testtcprobotlink.cpp LABELS core)
 tandem_add_test(test_training SOURCES core/testtraining.cpp LABELS core)
 tandem_add_test(test_framesource SOURCES core/testframesource.cpp LABELS core)
 
@@ -52,6 +53,7 @@ tandem_add_test(test_cli_detect SOURCES cli/testclidetect.cpp LABELS cli CLI)
 
 tandem_add_test(test_cli_train SOURCES cli/testclitrain.cpp LABELS cli CLI)
 tandem_add_test(test_cli_follow SOURCES cli/testclifollow.cpp LABELS cli CLI)
+tandem_add_test(test_cli_drive SOURCES cli/testclidrive.cpp LABELS cli CLI)
 
 tandem_add_test(test_mainwindow SOURCES gui/testmainwindow.cpp LABELS gui
     LIBRARIES tandem_gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)

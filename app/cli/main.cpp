@@ -8,6 +8,7 @@
 
 #include "cliutil.h"
 #include "detectcommand.h"
+#include "drivecommand.h"
 #include "evaluatecommand.h"
 #include "followcommand.h"
 #include "posturescommand.h"
@@ -29,6 +30,7 @@ const char* const overview
       "  postures   the paper's Fig. 15a table for the five cascades\n"
       "  calibrate  fit the distance profile d(w) from rendered frames\n"
       "  follow     the closed follow loop in the simulated world (--sim)\n"
+      "  drive      drive a Wifibot (or sim-serve) at given wheel speeds, then stop\n"
       "\n"
       "'tandem-cli COMMAND --help' describes a command.\n";
 
@@ -60,6 +62,9 @@ int main(int argc, char* argv[])
         }
         if (command == QLatin1String("evaluate")) {
             return runEvaluate(args);
+        }
+        if (command == QLatin1String("drive")) {
+            return runDrive(args);
         }
         if (command == QLatin1String("follow")) {
             return runFollow(args);

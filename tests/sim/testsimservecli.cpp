@@ -5,6 +5,7 @@
 #include <QTest>
 
 #include "robot/wifibotprotocol.h"
+#include "testsupport.h"
 
 using namespace tandem::wifibot;
 
@@ -22,23 +23,12 @@ private Q_SLOTS:
                 QStringLiteral("--quit-after"), QStringLiteral("4"), QStringLiteral("--trajectory"),
                 QStringLiteral("figure8")});
         QVERIFY(p.waitForStarted());
-        QByteArray out;
-        static const QRegularExpression protocolLine(
-            QStringLiteral("Wifibot protocol on 127\\.0\\.0\\.1:(\\d+)"));
-        static const QRegularExpression cameraLine(
-            QStringLiteral("camera on http://127\\.0\\.0\\.1:(\\d+)/\\?action=stream"));
-        QElapsedTimer t;
-        t.start();
-        while (!out.contains("Ctrl+C") && t.elapsed() < 10000) {
-            p.waitForReadyRead(100);
-            out += p.readAllStandardOutput();
-        }
-        const auto pm = protocolLine.match(QString::fromUtf8(out));
-        const auto cm = cameraLine.match(QString::fromUtf8(out));
-        QVERIFY2(pm.hasMatch() && cm.hasMatch(), out.constData());
+        const tandem::test::SimServePorts ports = tandem::test::waitForSimServe(p);
+        QByteArray out = ports.banner;
+        QVERIFY2(ports.protocol != 0 && ports.camera != 0, out.constData());
 
         QTcpSocket robot;
-        robot.connectToHost(QHostAddress::LocalHost, quint16(pm.captured(1).toInt()));
+        robot.connectToHost(QHostAddress::LocalHost, ports.protocol);
         QVERIFY(robot.waitForConnected(3000));
         const auto frame = encodeCommand({50, 50});
         robot.write(reinterpret_cast<const char*>(frame.data()), qint64(frame.size()));

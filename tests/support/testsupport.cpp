@@ -8,8 +8,10 @@
 #include <opencv2/videoio.hpp>
 
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QProcess>
+#include <QRegularExpression>
 
 namespace tandem::test {
 
@@ -87,6 +89,29 @@ int maxCornerDistance(const cv::Rect& a, const cv::Rect& b)
 {
     return std::max({std::abs(a.x - b.x), std::abs(a.y - b.y),
         std::abs(a.x + a.width - b.x - b.width), std::abs(a.y + a.height - b.y - b.height)});
+}
+
+SimServePorts waitForSimServe(QProcess& process)
+{
+    SimServePorts ports;
+    QElapsedTimer t;
+    t.start();
+    while (!ports.banner.contains("Ctrl+C") && t.elapsed() < 10000) {
+        process.waitForReadyRead(100);
+        ports.banner += process.readAllStandardOutput();
+    }
+    static const QRegularExpression protocolLine(
+        QStringLiteral("Wifibot protocol on 127\\.0\\.0\\.1:(\\d+)"));
+    static const QRegularExpression cameraLine(
+        QStringLiteral("camera on http://127\\.0\\.0\\.1:(\\d+)/\\?action=stream"));
+    const QString text = QString::fromUtf8(ports.banner);
+    if (const auto m = protocolLine.match(text); m.hasMatch()) {
+        ports.protocol = quint16(m.captured(1).toInt());
+    }
+    if (const auto m = cameraLine.match(text); m.hasMatch()) {
+        ports.camera = quint16(m.captured(1).toInt());
+    }
+    return ports;
 }
 
 } // namespace tandem::test

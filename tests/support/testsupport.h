@@ -5,6 +5,7 @@
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
+#include <QProcess>
 #include <QString>
 #include <QStringList>
 
@@ -44,6 +45,15 @@ ProcessRun runProcess(const QString& program, const QStringList& args, int timeo
 QString refusalProblem(const ProcessRun& run, const QString& mention);
 
 /** @brief Largest absolute coordinate difference between two rectangles. */
+/** @brief The ports a started `tandem-cli sim-serve` listens on, read off its banner. */
+struct SimServePorts
+{
+    quint16 protocol = 0; ///< 0 when the banner did not come within 10 s
+    quint16 camera = 0;
+    QByteArray banner; ///< what it printed until then
+};
+SimServePorts waitForSimServe(QProcess& process);
+
 int maxCornerDistance(const cv::Rect& a, const cv::Rect& b);
 
 } // namespace tandem::test

@@ -1,0 +1,178 @@
+#include <QElapsedTimer>
+#include <QSignalSpy>
+#include <QTcpServer>
+#include <QTcpSocket>
+#include <QTest>
+
+#include "robot/tcprobotlink.h"
+
+using namespace tandem;
+using namespace tandem::wifibot;
+
+namespace {
+
+/** A stand-in robot on loopback: records every command frame and answers each one. */
+class FakeRobot : public QObject
+{
+public:
+    FakeRobot()
+    {
+        QVERIFY(m_server.listen(QHostAddress::LocalHost));
+        connect(&m_server, &QTcpServer::newConnection, this, [this] {
+            m_client = m_server.nextPendingConnection();
+            connect(m_client, &QTcpSocket::readyRead, this, [this] {
+                const QByteArray bytes = m_client->readAll();
+                for (const Command& c : m_parser.feed(
+                         reinterpret_cast<const std::uint8_t*>(bytes.constData()), bytes.size())) {
+                    commands.push_back({m_clock.elapsed(), c});
+                    if (answer) {
+                        Reply r;
+                        r.leftSpeed = std::int16_t(c.left);
+                        r.rightSpeed = std::int16_t(c.right);
+                        r.batteryDeciVolts = 121;
+                        auto frame = encodeReply(r);
+                        if (corruptNext) {
+                            frame[5] ^= 0x40; // a flipped bit: the CRC no longer matches
+                            corruptNext = false;
+                        }
+                        m_client->write(reinterpret_cast<const char*>(frame.data()), 21);
+                    }
+                }
+            });
+        });
+        m_clock.start();
+    }
+    quint16 port() const { return m_server.serverPort(); }
+    void hangUp()
+    {
+        if (m_client) {
+            m_client->abort();
+        }
+    }
+
+    struct Received
+    {
+        qint64 ms;
+        Command command;
+    };
+    std::vector<Received> commands;
+    bool answer = true;
+    bool corruptNext = false;
+
+private:
+    QTcpServer m_server;
+    QTcpSocket* m_client = nullptr;
+    CommandParser m_parser;
+    QElapsedTimer m_clock;
+};
+
+TcpRobotLink::Options optionsFor(const FakeRobot& robot)
+{
+    TcpRobotLink::Options o;
+    o.port = robot.port();
+    return o;
+}
+
+} // namespace
+
+class TestTcpRobotLink : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void sendsEveryPeriodAndTheDeadmanStops()
+    {
+        FakeRobot robot;
+        TcpRobotLink link(optionsFor(robot));
+        QSignalSpy replies(&link, &RobotLink::replyReceived);
+        link.open();
+        QTRY_COMPARE_WITH_TIMEOUT(link.state(), RobotLink::State::Connected, 3000);
+        robot.commands.clear();
+        link.setSpeeds(120, -80);
+        QTest::qWait(600);
+        // About one frame per 50 ms, the speeds while the command is fresh, then a stop.
+        QVERIFY2(robot.commands.size() >= 8 && robot.commands.size() <= 16,
+            qPrintable(QString::number(robot.commands.size())));
+        QCOMPARE(robot.commands.front().command.left, 120);
+        QCOMPARE(robot.commands.front().command.right, -80);
+        const qint64 first = robot.commands.front().ms;
+        for (const auto& r : robot.commands) {
+            if (r.ms - first > 350) {
+                QCOMPARE(r.command.left, 0); // the deadman (250 ms) has expired
+                QCOMPARE(r.command.right, 0);
+            }
+        }
+        QCOMPARE(robot.commands.back().command.left, 0);
+        QVERIFY(replies.count() >= 8);
+        QCOMPARE(link.crcErrors(), 0u);
+    }
+
+    void refreshedCommandsKeepDriving()
+    {
+        FakeRobot robot;
+        TcpRobotLink link(optionsFor(robot));
+        link.open();
+        QTRY_COMPARE_WITH_TIMEOUT(link.state(), RobotLink::State::Connected, 3000);
+        for (int i = 0; i < 6; ++i) {
+            link.setSpeeds(50, 50);
+            QTest::qWait(100);
+        }
+        QCOMPARE(robot.commands.back().command.left, 50);
+        // close() sends a stop frame before it hangs up.
+        link.close();
+        QTRY_VERIFY_WITH_TIMEOUT(robot.commands.back().command.left == 0, 2000);
+        QCOMPARE(robot.commands.back().command.right, 0);
+        QCOMPARE(link.state(), RobotLink::State::Disconnected);
+    }
+
+    void corruptRepliesAreCountedAndSurvived()
+    {
+        FakeRobot robot;
+        TcpRobotLink link(optionsFor(robot));
+        QSignalSpy replies(&link, &RobotLink::replyReceived);
+        link.open();
+        QTRY_COMPARE_WITH_TIMEOUT(link.state(), RobotLink::State::Connected, 3000);
+        QTest::qWait(120);
+        robot.corruptNext = true;
+        const int before = int(replies.count());
+        QTest::qWait(300);
+        QCOMPARE(link.crcErrors(), 1u);
+        QVERIFY(replies.count() >= before + 3); // the stream resynchronised
+        QCOMPARE(link.state(), RobotLink::State::Connected);
+    }
+
+    void silenceIsALostLinkThatReconnects()
+    {
+        FakeRobot robot;
+        TcpRobotLink link(optionsFor(robot));
+        QSignalSpy states(&link, &RobotLink::stateChanged);
+        link.open();
+        QTRY_COMPARE_WITH_TIMEOUT(link.state(), RobotLink::State::Connected, 3000);
+        robot.answer = false; // the robot stops answering
+        QTRY_COMPARE_WITH_TIMEOUT(link.state(), RobotLink::State::Lost, 3000);
+        QVERIFY(!link.lastError().isEmpty());
+        robot.answer = true;
+        QTRY_COMPARE_WITH_TIMEOUT(link.state(), RobotLink::State::Connected, 5000);
+        // A hang-up is lost, then regained too.
+        robot.hangUp();
+        QTRY_COMPARE_WITH_TIMEOUT(link.state(), RobotLink::State::Lost, 3000);
+        QTRY_COMPARE_WITH_TIMEOUT(link.state(), RobotLink::State::Connected, 5000);
+    }
+
+    void nobodyThereIsReported()
+    {
+        QTcpServer probe;
+        QVERIFY(probe.listen(QHostAddress::LocalHost));
+        TcpRobotLink::Options o;
+        o.port = probe.serverPort();
+        probe.close(); // a port where nobody listens
+        TcpRobotLink link(o);
+        link.open();
+        QTRY_VERIFY_WITH_TIMEOUT(!link.lastError().isEmpty(), 3000);
+        QVERIFY(link.lastError().contains(QString::number(o.port)));
+        QVERIFY(link.state() != RobotLink::State::Connected);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestTcpRobotLink)
+#include "testtcprobotlink.moc"
