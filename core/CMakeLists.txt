@@ -33,6 +33,8 @@ add_library(tandem_core STATIC
     detection/searchoptions.h
     detection/viewclass.cpp
     detection/viewclass.h
+    robot/odometry.cpp
+    robot/odometry.h
     robot/robotlink.h
     robot/tcprobotlink.cpp
     robot/tcprobotlink.h

@@ -69,7 +69,8 @@ int runDrive(const QStringList& arguments)
     QObject::connect(&link, &RobotLink::stateChanged, [&](RobotLink::State s) {
         if (s == RobotLink::State::Connected) {
             if (everConnected) {
-                out() << QStringLiteral("t=%1 link regained\n").arg(clock.elapsed() / 1000.0, 0, 'f', 1);
+                out() << QStringLiteral("t=%1 link regained\n")
+                             .arg(clock.elapsed() / 1000.0, 0, 'f', 1);
             }
             everConnected = true;
         } else if (s == RobotLink::State::Lost) {
@@ -99,7 +100,8 @@ int runDrive(const QStringList& arguments)
             line += QStringLiteral("no reply yet");
         }
         if (link.crcErrors() != crcReported) {
-            line += QStringLiteral(" (CRC errors: %1 corrupt replies dropped)").arg(link.crcErrors());
+            line += QStringLiteral(" (CRC errors: %1 corrupt replies dropped)")
+                        .arg(link.crcErrors());
             crcReported = link.crcErrors();
         }
         out() << line << "\n";

@@ -156,8 +156,8 @@ void TcpRobotLink::onDisconnected()
         setState(State::Disconnected);
         return;
     }
-    setState(m_state == State::Connected || m_state == State::Lost ? State::Lost
-                                                                   : State::Connecting);
+    setState(
+        m_state == State::Connected || m_state == State::Lost ? State::Lost : State::Connecting);
     scheduleReconnect();
 }
 

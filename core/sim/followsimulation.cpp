@@ -5,6 +5,7 @@
 
 #include "detection/cascadebank.h"
 #include "detection/detector.h"
+#include "robot/odometry.h"
 #include "robot/wifibotprotocol.h"
 #include "sim/simsession.h"
 #include "sim/simworld.h"
@@ -52,14 +53,14 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
     const double periodS = model.controlPeriodS;
     const auto periodMs = std::int64_t(std::lround(periodS * 1000));
     const double frameMs = 1000.0 / o.cameraFps;
-    // Wheel speed from odometry ticks counted over one period, and back to command ticks.
-    const double cmPerTick = 100.0 / model.ticksPerMetre;
+    // Command ticks per 50 ms of a wheel speed in cm/s.
     const auto ticksOf
         = [&](double cmS) { return int(std::lround(cmS / 100.0 * model.ticksPerMetre * periodS)); };
 
     *summary = {};
     const auto started = std::chrono::steady_clock::now();
-    wifibot::Reply last = session.robots().reply();
+    OdometryTracker odometry(model.ticksPerMetre);
+    odometry.add(session.robots().reply(), 0.0);
     double nextFrameMs = 0;
     Rms truthError, rawD, medianD, ekfD, rawX, medianX, ekfX;
     int judged = 0, within10 = 0, within5 = 0;
@@ -88,11 +89,10 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
                 row.viewClass = viewClassName(d.viewClass);
             }
         }
-        const wifibot::Reply now = session.robots().reply();
-        const double leftCmS = (now.leftOdometry - last.leftOdometry) * cmPerTick / periodS;
-        const double rightCmS = (now.rightOdometry - last.rightOdometry) * cmPerTick / periodS;
-        last = now;
-        row.step = controller.step(leftCmS, rightCmS, measurement);
+        const std::optional<WheelMotion> wheels
+            = odometry.add(session.robots().reply(), session.nowMs() / 1000.0);
+        row.step = controller.step(
+            wheels ? wheels->leftCmS : 0.0, wheels ? wheels->rightCmS : 0.0, measurement);
 
         wifibot::Command command;
         command.left = ticksOf(row.step.leftCmS);

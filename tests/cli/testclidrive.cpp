@@ -19,8 +19,8 @@ private Q_SLOTS:
         QProcess server;
         server.start(QStringLiteral(TANDEM_CLI),
             {QStringLiteral("sim-serve"), QStringLiteral("--port"), QStringLiteral("0"),
-                QStringLiteral("--camera-port"), QStringLiteral("0"), QStringLiteral("--quit-after"),
-                QStringLiteral("8")});
+                QStringLiteral("--camera-port"), QStringLiteral("0"),
+                QStringLiteral("--quit-after"), QStringLiteral("8")});
         QVERIFY(server.waitForStarted());
         const test::SimServePorts ports = test::waitForSimServe(server);
         QVERIFY2(ports.protocol != 0, ports.banner.constData());
@@ -35,8 +35,9 @@ private Q_SLOTS:
         QVERIFY2(r.exitCode == 0, qPrintable(r.err + r.out));
         // A line a second with odometry and battery; turning on the spot, the wheels count
         // opposite ways.
-        static const QRegularExpression odometry(QStringLiteral(
-            "odometry left=(-?\\d+) right=(-?\\d+) speed left=(-?\\d+) right=(-?\\d+) battery=([0-9.]+) V"));
+        static const QRegularExpression odometry(
+            QStringLiteral("odometry left=(-?\\d+) right=(-?\\d+) speed left=(-?\\d+) "
+                           "right=(-?\\d+) battery=([0-9.]+) V"));
         auto it = odometry.globalMatch(r.out);
         int lines = 0;
         int lastLeft = 0;
@@ -49,7 +50,8 @@ private Q_SLOTS:
             ++lines;
         }
         QVERIFY2(lines >= 2, qPrintable(r.out));
-        static const QRegularExpression stopped(QStringLiteral("stopped: replies=(\\d+) crc_errors=0"));
+        static const QRegularExpression stopped(
+            QStringLiteral("stopped: replies=(\\d+) crc_errors=0"));
         const auto s = stopped.match(r.out);
         QVERIFY2(s.hasMatch(), qPrintable(r.out));
         QVERIFY(s.captured(1).toInt() >= 35); // one reply per 50 ms frame
@@ -85,8 +87,9 @@ private Q_SLOTS:
                     QStringLiteral("1")}}) {
             const test::ProcessRun r = test::runProcess(QStringLiteral(TANDEM_CLI), args, 30000);
             QCOMPARE(r.exitCode, 2);
-            QVERIFY2(r.err.contains(args.contains(QStringLiteral("400")) ? QStringLiteral("--left")
-                                                                         : QStringLiteral("--host")),
+            QVERIFY2(
+                r.err.contains(args.contains(QStringLiteral("400")) ? QStringLiteral("--left")
+                                                                    : QStringLiteral("--host")),
                 qPrintable(r.err));
         }
     }
