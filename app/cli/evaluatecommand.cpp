@@ -6,6 +6,7 @@
 #include "cliutil.h"
 #include "detection/viewclass.h"
 #include "evaluation/cascadeevaluation.h"
+#include "sim/datasetrenderer.h"
 
 namespace tandem::cli {
 
@@ -120,13 +121,7 @@ int runEvaluate(const QStringList& arguments)
         const CascadeRole role = cascadeRoleFromName(name);
         CascadeEvaluationOptions own = o;
         if (role != CascadeRole::All) {
-            own.viewClasses.clear();
-            for (ViewClass c : {ViewClass::FrontBack, ViewClass::Side, ViewClass::FrontBackExtreme,
-                     ViewClass::SideExtreme}) {
-                if (roleCovers(role, c)) {
-                    own.viewClasses << viewClassName(c);
-                }
-            }
+            own.viewClasses = datasetLabelsForRole(role);
         }
         CascadeEvaluation r;
         if (!evaluateCascade(dir.filePath(name + QStringLiteral(".xml")), data, own, &r, &error)) {

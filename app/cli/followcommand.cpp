@@ -10,6 +10,7 @@
 #include "cliutil.h"
 #include "estimation/profilefile.h"
 #include "evaluation/cascadeevaluation.h"
+#include "sim/datasetrenderer.h"
 #include "sim/followsimulation.h"
 
 namespace tandem::cli {
@@ -272,9 +273,8 @@ int runCalibrate(const QStringList& arguments)
     }
     DistanceCalibration calibration;
     calibration.profile = all.profile;
-    const int nFrontBack
-        = fit({QStringLiteral("fb_extreme"), QStringLiteral("front_back")}, &frontBack);
-    const int nSide = fit({QStringLiteral("side"), QStringLiteral("side_extreme")}, &side);
+    const int nFrontBack = fit(datasetLabelsForRole(CascadeRole::FrontBack), &frontBack);
+    const int nSide = fit(datasetLabelsForRole(CascadeRole::Side), &side);
     if (nFrontBack && frontBack.converged) {
         calibration.frontBack = frontBack.profile;
     }

@@ -24,19 +24,6 @@ const char* const usage
       "                        [--feature-type HAAR] [--max-weak-count N]\n"
       "                        [--features-per-round N] [--seed S] [--no-resume]\n";
 
-/** The dataset labels a cascade of @p role trains on. */
-QStringList labelsForRole(CascadeRole role)
-{
-    QStringList labels;
-    for (ViewClass c : {ViewClass::FrontBack, ViewClass::Side, ViewClass::FrontBackExtreme,
-             ViewClass::SideExtreme, ViewClass::Unknown}) {
-        if (roleCovers(role, c)) {
-            labels << datasetLabel(int(c));
-        }
-    }
-    return labels;
-}
-
 } // namespace
 
 int runTrain(const QStringList& arguments)
@@ -142,7 +129,7 @@ int runTrain(const QStringList& arguments)
     if (!data.isEmpty()) {
         QStringList labels = parser.isSet(QStringLiteral("labels"))
             ? parser.value(QStringLiteral("labels")).split(QLatin1Char(','), Qt::SkipEmptyParts)
-            : labelsForRole(cascadeRoleFromName(QStringLiteral("wifi_") + role));
+            : datasetLabelsForRole(cascadeRoleFromName(QStringLiteral("wifi_") + role));
         sources = samples.addDataset(data, labels, &error);
     } else {
         sources = samples.addCrops(crops, &error);

@@ -64,24 +64,24 @@ bool TwoStateEkf::update(double z, double predicted, double jacobian)
     return true;
 }
 
-Eigen::Vector2d TwoStateEkf::estimate() const
+std::pair<Eigen::Vector2d, Eigen::Matrix2d> TwoStateEkf::carriedForward() const
 {
     Eigen::Vector2d x = m_state;
     Eigen::Matrix2d p = m_p;
     for (double u : m_pending) {
         predict(x, p, u);
     }
-    return x;
+    return {x, p};
+}
+
+Eigen::Vector2d TwoStateEkf::estimate() const
+{
+    return carriedForward().first;
 }
 
 Eigen::Matrix2d TwoStateEkf::estimateCovariance() const
 {
-    Eigen::Vector2d x = m_state;
-    Eigen::Matrix2d p = m_p;
-    for (double u : m_pending) {
-        predict(x, p, u);
-    }
-    return p;
+    return carriedForward().second;
 }
 
 DistanceEkf::DistanceEkf(const DistanceProfile& profile, const EkfTuning& tuning, double gain)

@@ -2,6 +2,7 @@
 
 #include <deque>
 #include <optional>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -75,6 +76,8 @@ public:
 
 private:
     void predict(Eigen::Vector2d& x, Eigen::Matrix2d& p, double inputIncrement) const;
+    /** The measurement-time state and covariance predicted over the logged inputs. */
+    std::pair<Eigen::Vector2d, Eigen::Matrix2d> carriedForward() const;
 
     EkfTuning m_tuning;
     bool m_initialised = false;

@@ -53,9 +53,9 @@ std::optional<QJsonObject> readObject(const QString& path, QString* error)
 
 double DistanceCalibration::standardWidth(double widthPx, ViewClass c) const
 {
-    const bool fb = c == ViewClass::FrontBack || c == ViewClass::FrontBackExtreme;
-    const bool sideView = c == ViewClass::Side || c == ViewClass::SideExtreme;
-    const std::optional<DistanceProfile>& own = fb ? frontBack : sideView ? side : std::nullopt;
+    const std::optional<DistanceProfile>& own = roleCovers(CascadeRole::FrontBack, c) ? frontBack
+        : roleCovers(CascadeRole::Side, c)                                            ? side
+                                           : std::nullopt;
     return own ? profile.widthPx(own->distanceCm(widthPx)) : widthPx;
 }
 

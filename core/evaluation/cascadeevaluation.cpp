@@ -74,6 +74,19 @@ bool loadCascadeFile(const QString& path, cv::CascadeClassifier* cascade, QStrin
 
 namespace {
 
+/** The grey image of a truth row; the error names truth.csv's line. */
+cv::Mat readRowImage(const QString& dirPath, const TruthRow& row, QString* error)
+{
+    cv::Mat grey = cv::imread(QFile::encodeName(row.imagePath).toStdString(), cv::IMREAD_GRAYSCALE);
+    if (grey.empty()) {
+        *error = QStringLiteral("%1/truth.csv:%2: image '%3' cannot be read")
+                     .arg(dirPath)
+                     .arg(row.line)
+                     .arg(row.imagePath);
+    }
+    return grey;
+}
+
 /** Whether a row's leader is one to count: wholly in the image, in view, in range. */
 bool counted(const TruthRow& row, const cv::Size& image, const CascadeEvaluationOptions& o)
 {
@@ -163,13 +176,8 @@ bool evaluateCascade(const QString& cascadePath, const QString& dirPath,
         if (o.maxFrames >= 0 && r->frames >= o.maxFrames) {
             break;
         }
-        const cv::Mat grey
-            = cv::imread(QFile::encodeName(row.imagePath).toStdString(), cv::IMREAD_GRAYSCALE);
+        const cv::Mat grey = readRowImage(dirPath, row, error);
         if (grey.empty()) {
-            *error = QStringLiteral("%1/truth.csv:%2: image '%3' cannot be read")
-                         .arg(dirPath)
-                         .arg(row.line)
-                         .arg(row.imagePath);
             return false;
         }
         std::vector<cv::Rect> detections;
@@ -208,9 +216,19 @@ bool collectCalibrationPairs(const QString& cascadePath, const QString& dirPath,
         return false;
     }
     pairs->clear();
-    const cv::Size frame(640, 480);
+    cv::Size frame; // the data set's frame size, read off its first image
     for (const TruthRow& row : rows) {
-        if (!row.visible || (cascadePath.isEmpty() && !counted(row, frame, o))) {
+        if (!row.visible) {
+            continue;
+        }
+        if (frame.empty()) {
+            const cv::Mat first = readRowImage(dirPath, row, error);
+            if (first.empty()) {
+                return false;
+            }
+            frame = first.size();
+        }
+        if (cascadePath.isEmpty() && !counted(row, frame, o)) {
             continue;
         }
         const auto pair = [&](const cv::Rect& r) {
@@ -221,13 +239,8 @@ bool collectCalibrationPairs(const QString& cascadePath, const QString& dirPath,
             pairs->push_back(pair(row.window));
             continue;
         }
-        const cv::Mat grey
-            = cv::imread(QFile::encodeName(row.imagePath).toStdString(), cv::IMREAD_GRAYSCALE);
+        const cv::Mat grey = readRowImage(dirPath, row, error);
         if (grey.empty()) {
-            *error = QStringLiteral("%1/truth.csv:%2: image '%3' cannot be read")
-                         .arg(dirPath)
-                         .arg(row.line)
-                         .arg(row.imagePath);
             return false;
         }
         if (!counted(row, grey.size(), o)) {
@@ -283,19 +296,13 @@ bool evaluateOrientation(const QString& cascadeDir, const QString& dirPath,
         }
         ++r->frames;
         const ViewClass truth = viewClassFromName(row.viewClass);
-        const bool frontBack
-            = truth == ViewClass::FrontBack || truth == ViewClass::FrontBackExtreme;
-        const bool side = truth == ViewClass::Side || truth == ViewClass::SideExtreme;
+        const bool frontBack = roleCovers(CascadeRole::FrontBack, truth);
+        const bool side = roleCovers(CascadeRole::Side, truth);
         if (!frontBack && !side) {
             continue;
         }
-        const cv::Mat grey
-            = cv::imread(QFile::encodeName(row.imagePath).toStdString(), cv::IMREAD_GRAYSCALE);
+        const cv::Mat grey = readRowImage(dirPath, row, error);
         if (grey.empty()) {
-            *error = QStringLiteral("%1/truth.csv:%2: image '%3' cannot be read")
-                         .arg(dirPath)
-                         .arg(row.line)
-                         .arg(row.imagePath);
             return false;
         }
         if (!counted(row, grey.size(), o)) {
@@ -314,8 +321,7 @@ bool evaluateOrientation(const QString& cascadeDir, const QString& dirPath,
                     best = std::max(best, neighbours[i]);
                 }
             }
-            const bool fb
-                = c.viewClass == ViewClass::FrontBack || c.viewClass == ViewClass::FrontBackExtreme;
+            const bool fb = roleCovers(CascadeRole::FrontBack, c.viewClass);
             int& score = fb ? frontBackScore : sideScore;
             score = std::max(score, best);
         }

@@ -31,6 +31,18 @@ QString datasetLabel(int viewClass)
     return c == ViewClass::Unknown ? QStringLiteral("diagonal") : viewClassName(c);
 }
 
+QStringList datasetLabelsForRole(CascadeRole role)
+{
+    QStringList labels;
+    for (ViewClass c : {ViewClass::FrontBack, ViewClass::Side, ViewClass::FrontBackExtreme,
+             ViewClass::SideExtreme, ViewClass::Unknown}) {
+        if (roleCovers(role, c)) {
+            labels << datasetLabel(int(c));
+        }
+    }
+    return labels;
+}
+
 namespace {
 
 bool loadBackdrops(const QString& dir, std::vector<cv::Mat>* out, QString* error)

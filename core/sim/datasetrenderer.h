@@ -7,6 +7,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include <QString>
+#include <QStringList>
 
 #include "detection/viewclass.h"
 #include "sim/kinematics.h"
@@ -44,6 +45,9 @@ QString truthCsvHeader();
 
 /** @brief The label a dataset box carries for a view class (`diagonal` for 40-50 degrees). */
 QString datasetLabel(int viewClass);
+
+/** @brief The labels of the view classes a cascade of @p role is trained on (roleCovers()). */
+QStringList datasetLabelsForRole(CascadeRole role);
 
 /**
  * @brief Renders a data set: PNG frames in `images/`, `dataset.xml` (imglab, one box per visible

@@ -46,9 +46,7 @@ private Q_SLOTS:
         OdometryTracker t(1000.0);
         const std::int32_t max = std::numeric_limits<std::int32_t>::max();
         t.add(ticks(max - 4, std::numeric_limits<std::int32_t>::min() + 4), 0.0);
-        const auto m = t.add(ticks(std::numeric_limits<std::int32_t>::min() + 5,
-                                 max - 5),
-            0.1);
+        const auto m = t.add(ticks(std::numeric_limits<std::int32_t>::min() + 5, max - 5), 0.1);
         QVERIFY(m);
         // +10 ticks and -10 ticks across the wrap, at 1000 ticks per metre in 0.1 s: +-10 cm/s.
         QVERIFY(std::fabs(m->leftCmS - 10.0) < 1e-9);
