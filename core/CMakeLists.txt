@@ -26,8 +26,8 @@ add_library(tandem_core STATIC
     detection/detectionresult.h
     detection/detector.cpp
     detection/detector.h
-    detection/haarstumpcascade.cpp
-    detection/haarstumpcascade.h
+    detection/stumpcascade.cpp
+    detection/stumpcascade.h
     detection/neighbours.cpp
     detection/neighbours.h
     detection/searchoptions.h
@@ -76,6 +76,8 @@ add_library(tandem_core STATIC
     training/samplegenerator.h
     training/haarfeature.cpp
     training/haarfeature.h
+    training/lbpfeature.cpp
+    training/lbpfeature.h
     video/framesource.cpp
     video/framesource.h
     video/imagefoldersource.cpp
@@ -97,5 +99,5 @@ set_target_properties(tandem_core PROPERTIES AUTOMOC ON)
 
 # The Haar evaluator must round exactly as OpenCV does: no fused multiply-add, ever (its AVX2
 # path is chosen at run time, per function, so the file itself stays baseline x86-64).
-set_source_files_properties(detection/haarstumpcascade.cpp training/haarfeature.cpp
+set_source_files_properties(detection/stumpcascade.cpp training/haarfeature.cpp
     PROPERTIES COMPILE_OPTIONS "-O3;-ffp-contract=off")

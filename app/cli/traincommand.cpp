@@ -21,7 +21,7 @@ const char* const usage
       "                        --bg DIR|DATASET.xml [--bg ...] --out CASCADE.xml\n"
       "                        [--num-pos N] [--num-neg N] [--num-stages N] [--min-hit-rate R]\n"
       "                        [--max-false-alarm-rate R] [--mode BASIC|CORE|ALL] [-w W] [-h H]\n"
-      "                        [--feature-type HAAR] [--max-weak-count N]\n"
+      "                        [--feature-type HAAR|LBP] [--max-weak-count N]\n"
       "                        [--features-per-round N] [--seed S] [--no-resume]\n";
 
 } // namespace
@@ -60,7 +60,9 @@ int runTrain(const QStringList& arguments)
             QStringLiteral("MODE")},
         {QStringLiteral("w"), QStringLiteral("Window width (default 50)."), QStringLiteral("W")},
         {QStringLiteral("h"), QStringLiteral("Window height (default 22)."), QStringLiteral("H")},
-        {QStringLiteral("feature-type"), QStringLiteral("HAAR (default)."), QStringLiteral("TYPE")},
+        {QStringLiteral("feature-type"),
+            QStringLiteral("HAAR (default) or LBP (multi-block LBP; --mode does not apply)."),
+            QStringLiteral("TYPE")},
         {QStringLiteral("max-weak-count"),
             QStringLiteral("Weak classifiers per stage at most "
                            "(default 100)."),
@@ -108,8 +110,10 @@ int runTrain(const QStringList& arguments)
         return ExitUsage;
     }
     haarModeFromName(mode, &o.mode);
-    if (featureType == QLatin1String("LBP")) {
-        err() << "tandem-cli train: --feature-type LBP: Tandem trains HAAR cascades only so far\n";
+    featureTypeFromName(featureType, &o.featureType);
+    if (o.featureType == FeatureType::Lbp && parser.isSet(QStringLiteral("mode"))) {
+        err() << "tandem-cli train: --mode applies to HAAR features only, not to "
+                 "--feature-type LBP\n";
         return ExitUsage;
     }
     const QString outFile = parser.value(QStringLiteral("out"));
@@ -169,7 +173,9 @@ int runTrain(const QStringList& arguments)
         return ExitFailure;
     }
     out() << "training " << outFile << ": " << sources << " positive boxes, " << needed
-          << " samples, window " << o.window.width << "x" << o.window.height << ", mode " << mode
+          << " samples, window " << o.window.width << "x" << o.window.height << ", "
+          << (o.featureType == FeatureType::Lbp ? QStringLiteral("LBP features")
+                                                : QStringLiteral("HAAR mode ") + mode)
           << "\n";
     out().flush();
     const auto start = std::chrono::steady_clock::now();

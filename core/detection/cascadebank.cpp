@@ -1,6 +1,6 @@
 #include "detection/cascadebank.h"
 
-#include "detection/haarstumpcascade.h"
+#include "detection/stumpcascade.h"
 
 #include <opencv2/objdetect.hpp>
 
@@ -14,7 +14,7 @@ struct CascadeBank::Entry
 {
     CascadeInfo info;
     cv::CascadeClassifier classifier;
-    HaarStumpCascade own;
+    StumpCascade own;
 };
 
 CascadeBank::CascadeBank() = default;
@@ -155,7 +155,7 @@ cv::CascadeClassifier& CascadeBank::classifier(int index)
     return m_cascades.at(size_t(index))->classifier;
 }
 
-const HaarStumpCascade* CascadeBank::ownEvaluator(int index) const
+const StumpCascade* CascadeBank::ownEvaluator(int index) const
 {
     const Entry& e = *m_cascades.at(size_t(index));
     return e.info.ownEvaluator ? &e.own : nullptr;

@@ -16,7 +16,7 @@ class CascadeClassifier;
 
 namespace tandem {
 
-class HaarStumpCascade;
+class StumpCascade;
 
 /**
  * @brief What the bank knows of one loaded cascade.
@@ -82,7 +82,7 @@ public:
     const CascadeInfo& info(int index) const;
     cv::CascadeClassifier& classifier(int index);
     /** @brief Tandem's evaluator of the cascade, or null when it does not cover it. */
-    const HaarStumpCascade* ownEvaluator(int index) const;
+    const StumpCascade* ownEvaluator(int index) const;
     /** @brief Index of the cascade named @p name, or -1. */
     int indexOf(const QString& name) const;
     QStringList names() const;

@@ -9,7 +9,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 
-#include "detection/haarstumpcascade.h"
+#include "detection/stumpcascade.h"
 #include "detection/neighbours.h"
 
 namespace tandem {
@@ -66,7 +66,7 @@ std::vector<CascadeDetection> Detector::runCascades(
     const cv::Mat view = grey(roi);
     auto runOne = [&](int i) {
         CascadeDetection& result = out[size_t(i)];
-        const HaarStumpCascade* own = m_search.ownEvaluator ? m_bank.ownEvaluator(i) : nullptr;
+        const StumpCascade* own = m_search.ownEvaluator ? m_bank.ownEvaluator(i) : nullptr;
         if (own) {
             result.rawHits = own->detectRaw(view, m_search.scaleFactor, minSize, maxSize);
         } else {

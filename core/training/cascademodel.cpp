@@ -23,6 +23,42 @@ bool sameFeature(const HaarFeature& a, const HaarFeature& b)
 
 } // namespace
 
+QString featureTypeName(FeatureType type)
+{
+    return type == FeatureType::Lbp ? QStringLiteral("LBP") : QStringLiteral("HAAR");
+}
+
+bool featureTypeFromName(const QString& name, FeatureType* type)
+{
+    for (FeatureType t : {FeatureType::Haar, FeatureType::Lbp}) {
+        if (name.compare(featureTypeName(t), Qt::CaseInsensitive) == 0) {
+            *type = t;
+            return true;
+        }
+    }
+    return false;
+}
+
+int TrainedCascade::addFeature(const LbpFeature& f)
+{
+    for (int i = 0; i < int(lbpFeatures.size()); ++i) {
+        if (lbpFeatures[size_t(i)].block == f.block) {
+            return i;
+        }
+    }
+    lbpFeatures.push_back(f);
+    return int(lbpFeatures.size()) - 1;
+}
+
+float TrainedCascade::weakOutput(const WeakStump& w, const SampleSet& samples, int i) const
+{
+    if (featureType == FeatureType::Lbp) {
+        const int c = samples.lbpCode(lbpFeatures[size_t(w.feature)], i);
+        return (w.subset[size_t(c >> 5)] & (1 << (c & 31))) != 0 ? w.left : w.right;
+    }
+    return samples.value(features[size_t(w.feature)], i) < w.threshold ? w.left : w.right;
+}
+
 int TrainedCascade::addFeature(const HaarFeature& f)
 {
     for (int i = 0; i < int(features.size()); ++i) {
@@ -38,15 +74,14 @@ double TrainedCascade::stageSum(const SampleSet& samples, int i, int s) const
 {
     double sum = 0;
     for (const WeakStump& w : stages[size_t(s)].weaks) {
-        const float v = samples.value(features[size_t(w.feature)], i);
-        sum += double(v < w.threshold ? w.left : w.right);
+        sum += double(weakOutput(w, samples, i));
     }
     return sum;
 }
 
 bool TrainedCascade::accepts(const SampleSet& samples, int i, int stageCount) const
 {
-    if (samples.isFlat(i)) {
+    if (featureType == FeatureType::Haar && samples.isFlat(i)) {
         return false;
     }
     const int n = stageCount < 0 ? int(stages.size()) : stageCount;
@@ -72,8 +107,8 @@ bool TrainedCascade::save(const QString& path, QString* error) const
            << "{";
         fs << "stageType"
            << "BOOST";
-        fs << "featureType"
-           << "HAAR";
+        const bool lbp = featureType == FeatureType::Lbp;
+        fs << "featureType" << featureTypeName(featureType).toStdString();
         fs << "height" << window.height;
         fs << "width" << window.width;
         fs << "stageParams"
@@ -84,8 +119,11 @@ bool TrainedCascade::save(const QString& path, QString* error) const
            << 0.95 << "maxDepth" << 1 << "maxWeakCount" << maxWeakCount << "}";
         fs << "featureParams"
            << "{"
-           << "maxCatCount" << 0 << "featSize" << 1 << "mode" << haarModeName(mode).toStdString()
-           << "}";
+           << "maxCatCount" << (lbp ? 256 : 0) << "featSize" << 1;
+        if (!lbp) {
+            fs << "mode" << haarModeName(mode).toStdString();
+        }
+        fs << "}";
         fs << "stageNum" << int(stages.size());
         fs << "stages"
            << "[";
@@ -97,7 +135,15 @@ bool TrainedCascade::save(const QString& path, QString* error) const
             for (const WeakStump& w : s.weaks) {
                 fs << "{"
                    << "internalNodes"
-                   << "[:" << 0 << -1 << w.feature << w.threshold << "]";
+                   << "[:" << 0 << -1 << w.feature;
+                if (lbp) {
+                    for (int bits : w.subset) {
+                        fs << bits;
+                    }
+                } else {
+                    fs << w.threshold;
+                }
+                fs << "]";
                 fs << "leafValues"
                    << "[:" << w.left << w.right << "]"
                    << "}";
@@ -108,6 +154,12 @@ bool TrainedCascade::save(const QString& path, QString* error) const
         fs << "]";
         fs << "features"
            << "[";
+        for (const LbpFeature& f : lbpFeatures) {
+            fs << "{"
+               << "rect"
+               << "[:" << f.block.x << f.block.y << f.block.width << f.block.height << "]"
+               << "}";
+        }
         for (const HaarFeature& f : features) {
             fs << "{"
                << "rects"
@@ -144,13 +196,18 @@ std::optional<TrainedCascade> TrainedCascade::load(const QString& path, QString*
             return std::nullopt;
         }
         const cv::FileNode root = fs["cascade"];
-        if (root.empty() || (std::string)root["featureType"] != "HAAR") {
-            *error = QStringLiteral("%1: not a HAAR cascade written by Tandem").arg(path);
+        if (root.empty()
+            || !featureTypeFromName(
+                QString::fromStdString((std::string)root["featureType"]), &c.featureType)) {
+            *error = QStringLiteral("%1: not a HAAR or LBP cascade written by Tandem").arg(path);
             return std::nullopt;
         }
+        const bool lbp = c.featureType == FeatureType::Lbp;
         c.window = cv::Size((int)root["width"], (int)root["height"]);
-        haarModeFromName(
-            QString::fromStdString((std::string)root["featureParams"]["mode"]), &c.mode);
+        if (!lbp) {
+            haarModeFromName(
+                QString::fromStdString((std::string)root["featureParams"]["mode"]), &c.mode);
+        }
         c.minHitRate = (double)root["stageParams"]["minHitRate"];
         c.maxFalseAlarm = (double)root["stageParams"]["maxFalseAlarm"];
         c.maxWeakCount = (int)root["stageParams"]["maxWeakCount"];
@@ -158,13 +215,27 @@ std::optional<TrainedCascade> TrainedCascade::load(const QString& path, QString*
             TrainedStage stage;
             stage.threshold = (float)s["stageThreshold"];
             for (const cv::FileNode& w : s["weakClassifiers"]) {
-                cv::FileNodeIterator it = w["internalNodes"].begin();
+                const cv::FileNode nodes = w["internalNodes"];
+                if (nodes.size() != (lbp ? 11u : 4u)) {
+                    *error = QStringLiteral("%1: stage %2: a weak classifier is not a stump")
+                                 .arg(path)
+                                 .arg(c.stages.size());
+                    return std::nullopt;
+                }
+                cv::FileNodeIterator it = nodes.begin();
                 ++it;
                 ++it;
                 WeakStump stump;
                 stump.feature = (int)*it;
                 ++it;
-                stump.threshold = (float)*it;
+                if (lbp) {
+                    for (int& bits : stump.subset) {
+                        bits = (int)*it;
+                        ++it;
+                    }
+                } else {
+                    stump.threshold = (float)*it;
+                }
                 cv::FileNodeIterator leaf = w["leafValues"].begin();
                 stump.left = (float)*leaf;
                 ++leaf;
@@ -174,6 +245,19 @@ std::optional<TrainedCascade> TrainedCascade::load(const QString& path, QString*
             c.stages.push_back(stage);
         }
         for (const cv::FileNode& f : root["features"]) {
+            if (lbp) {
+                std::vector<int> v;
+                f["rect"] >> v;
+                if (v.size() != 4 || v[2] <= 0 || v[3] <= 0 || v[0] < 0 || v[1] < 0
+                    || v[0] + 3 * v[2] > c.window.width || v[1] + 3 * v[3] > c.window.height) {
+                    *error = QStringLiteral("%1: LBP feature %2: missing or outside the window")
+                                 .arg(path)
+                                 .arg(c.lbpFeatures.size());
+                    return std::nullopt;
+                }
+                c.lbpFeatures.push_back({cv::Rect(v[0], v[1], v[2], v[3])});
+                continue;
+            }
             HaarFeature feature;
             for (const cv::FileNode& r : f["rects"]) {
                 if (feature.count == 3 || r.size() != 5) {
@@ -198,13 +282,14 @@ std::optional<TrainedCascade> TrainedCascade::load(const QString& path, QString*
             feature.tilted = (int)f["tilted"] != 0;
             c.features.push_back(feature);
         }
+        const int featureCount = int(lbp ? c.lbpFeatures.size() : c.features.size());
         for (const TrainedStage& stage : c.stages) {
             for (const WeakStump& w : stage.weaks) {
-                if (w.feature < 0 || w.feature >= int(c.features.size())) {
+                if (w.feature < 0 || w.feature >= featureCount) {
                     *error = QStringLiteral("%1: a weak classifier names feature %2 of %3")
                                  .arg(path)
                                  .arg(w.feature)
-                                 .arg(c.features.size());
+                                 .arg(featureCount);
                     return std::nullopt;
                 }
             }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -9,11 +10,25 @@
 
 namespace tandem {
 
-/** @brief A weak classifier: value < threshold gives left, else right (OpenCV's stump). */
+/** @brief traincascade's feature types: Haar-like features or multi-block LBP codes. */
+enum class FeatureType
+{
+    Haar,
+    Lbp
+};
+
+QString featureTypeName(FeatureType type);
+bool featureTypeFromName(const QString& name, FeatureType* type);
+
+/**
+ * @brief A weak classifier (OpenCV's stump). HAAR: value < threshold gives left, else right.
+ *        LBP (categorical): code c gives left when bit c of subset is set, else right.
+ */
 struct WeakStump
 {
-    int feature = 0; ///< index into TrainedCascade::features
+    int feature = 0; ///< index into TrainedCascade::features or lbpFeatures
     float threshold = 0.f;
+    std::array<int, 8> subset{}; ///< LBP: bit (c & 31) of subset[c >> 5] for code c
     float left = 0.f;
     float right = 0.f;
 };
@@ -28,20 +43,28 @@ struct TrainedStage
 };
 
 /**
- * @brief A cascade being trained or trained: OpenCV traincascade's BOOST/HAAR model.
+ * @brief A cascade being trained or trained: OpenCV traincascade's BOOST model with HAAR or
+ *        LBP features.
  */
 struct TrainedCascade
 {
     cv::Size window{50, 22};
-    HaarMode mode = HaarMode::All;
+    FeatureType featureType = FeatureType::Haar;
+    HaarMode mode = HaarMode::All; ///< HAAR only
     double minHitRate = 0.995;
     double maxFalseAlarm = 0.5;
     int maxWeakCount = 100;
-    std::vector<HaarFeature> features; ///< the features the stages use
+    std::vector<HaarFeature> features;   ///< HAAR: the features the stages use
+    std::vector<LbpFeature> lbpFeatures; ///< LBP: the features the stages use
     std::vector<TrainedStage> stages;
 
     /** @brief Index of @p f in features, appending it when new. */
     int addFeature(const HaarFeature& f);
+    /** @brief Index of @p f in lbpFeatures, appending it when new. */
+    int addFeature(const LbpFeature& f);
+
+    /** @brief Weak classifier @p w's output on sample @p i. */
+    float weakOutput(const WeakStump& w, const SampleSet& samples, int i) const;
 
     /** @brief Whether a sample passes stages [0, @p stageCount) in OpenCV's arithmetic. */
     bool accepts(const SampleSet& samples, int i, int stageCount = -1) const;

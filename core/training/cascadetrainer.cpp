@@ -1,6 +1,7 @@
 #include "training/cascadetrainer.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <mutex>
@@ -14,7 +15,7 @@
 #include <QFileInfo>
 #include <QTemporaryDir>
 
-#include "detection/haarstumpcascade.h"
+#include "detection/stumpcascade.h"
 
 namespace tandem {
 
@@ -22,7 +23,8 @@ namespace {
 
 bool sameParameters(const TrainedCascade& c, const TrainerOptions& o)
 {
-    return c.window == o.window && c.mode == o.mode && c.minHitRate == o.minHitRate
+    return c.window == o.window && c.featureType == o.featureType
+        && (c.featureType == FeatureType::Lbp || c.mode == o.mode) && c.minHitRate == o.minHitRate
         && c.maxFalseAlarm == o.maxFalseAlarmRate && c.maxWeakCount == o.maxWeakCount;
 }
 
@@ -49,9 +51,157 @@ struct Split
     double score = -1.0;
     int feature = -1;
     float threshold = 0.f;
+    std::array<int, 8> subset{};
     float left = 0.f;
     float right = 0.f;
 };
+
+/** Keeps the better of two splits; ties to the lower feature index, so that the result does
+ *  not depend on threads. */
+void keepBetter(Split& best, const Split& candidate)
+{
+    if (candidate.score > best.score
+        || (candidate.score == best.score && candidate.feature < best.feature)) {
+        best = candidate;
+    }
+}
+
+/** Weighted samples of one stage: P positives then N negatives, labels +1 / -1. */
+struct Weighted
+{
+    const SampleSet& pos;
+    const SampleSet& neg;
+    const std::vector<double>& w;
+    const std::vector<double>& y;
+    int size() const { return pos.size() + neg.size(); }
+};
+
+/** Gentle AdaBoost's stump over Haar values: the threshold maximising S_L^2 / W_L + S_R^2 / W_R
+ *  (the least weighted squared error) over cuts between sorted values. */
+Split bestHaarSplit(
+    const std::vector<HaarFeature>& pool, const std::vector<int>& candidates, const Weighted& s)
+{
+    const int P = s.pos.size();
+    const int M = s.size();
+    Split best;
+    std::mutex mutex;
+    cv::parallel_for_(cv::Range(0, int(candidates.size())), [&](const cv::Range& range) {
+        Split local;
+        std::vector<std::pair<float, int>> v(static_cast<size_t>(M));
+        for (int c = range.start; c < range.end; ++c) {
+            const int feature = candidates[size_t(c)];
+            const HaarFeature& f = pool[size_t(feature)];
+            for (int i = 0; i < M; ++i) {
+                v[size_t(i)] = {i < P ? s.pos.value(f, i) : s.neg.value(f, i - P), i};
+            }
+            std::sort(v.begin(), v.end());
+            double totalW = 0;
+            double totalS = 0;
+            for (const auto& [value, i] : v) {
+                totalW += s.w[size_t(i)];
+                totalS += s.w[size_t(i)] * s.y[size_t(i)];
+            }
+            double wl = 0;
+            double sl = 0;
+            for (int k = 0; k + 1 < M; ++k) {
+                const int i = v[size_t(k)].second;
+                wl += s.w[size_t(i)];
+                sl += s.w[size_t(i)] * s.y[size_t(i)];
+                if (!(v[size_t(k)].first < v[size_t(k + 1)].first)) {
+                    continue;
+                }
+                const double wr = totalW - wl;
+                const double sr = totalS - sl;
+                if (wl <= 0 || wr <= 0) {
+                    continue;
+                }
+                const double score = sl * sl / wl + sr * sr / wr;
+                if (score > local.score || (score == local.score && feature < local.feature)) {
+                    float t = 0.5f * (v[size_t(k)].first + v[size_t(k + 1)].first);
+                    if (!(v[size_t(k)].first < t)) {
+                        t = v[size_t(k + 1)].first;
+                    }
+                    local = {score, feature, t, {}, float(sl / wl), float(sr / wr)};
+                }
+            }
+        }
+        const std::lock_guard lock(mutex);
+        keepBetter(best, local);
+    });
+    return best;
+}
+
+/** Gentle AdaBoost's categorical stump over LBP codes: codes ordered by weighted mean label,
+ *  the best single cut of that order; the lower side (and the unseen codes) is the subset. */
+Split bestLbpSplit(
+    const std::vector<LbpFeature>& pool, const std::vector<int>& candidates, const Weighted& s)
+{
+    const int P = s.pos.size();
+    const int M = s.size();
+    Split best;
+    std::mutex mutex;
+    cv::parallel_for_(cv::Range(0, int(candidates.size())), [&](const cv::Range& range) {
+        Split local;
+        for (int c = range.start; c < range.end; ++c) {
+            const int feature = candidates[size_t(c)];
+            const LbpFeature& f = pool[size_t(feature)];
+            std::array<double, 256> wc{};
+            std::array<double, 256> sc{};
+            for (int i = 0; i < M; ++i) {
+                const int code = i < P ? s.pos.lbpCode(f, i) : s.neg.lbpCode(f, i - P);
+                wc[size_t(code)] += s.w[size_t(i)];
+                sc[size_t(code)] += s.w[size_t(i)] * s.y[size_t(i)];
+            }
+            std::array<int, 256> seen{};
+            int n = 0;
+            double totalW = 0;
+            double totalS = 0;
+            for (int code = 0; code < 256; ++code) {
+                if (wc[size_t(code)] > 0) {
+                    seen[size_t(n++)] = code;
+                    totalW += wc[size_t(code)];
+                    totalS += sc[size_t(code)];
+                }
+            }
+            std::sort(seen.begin(), seen.begin() + n, [&](int a, int b) {
+                const double ma = sc[size_t(a)] / wc[size_t(a)];
+                const double mb = sc[size_t(b)] / wc[size_t(b)];
+                return ma < mb || (ma == mb && a < b);
+            });
+            double wl = 0;
+            double sl = 0;
+            int cut = -1;
+            Split here;
+            for (int k = 0; k + 1 < n; ++k) {
+                wl += wc[size_t(seen[size_t(k)])];
+                sl += sc[size_t(seen[size_t(k)])];
+                const double wr = totalW - wl;
+                const double sr = totalS - sl;
+                if (wl <= 0 || wr <= 0) {
+                    continue;
+                }
+                const double score = sl * sl / wl + sr * sr / wr;
+                if (score > here.score) {
+                    here = {score, feature, 0.f, {}, float(sl / wl), float(sr / wr)};
+                    cut = k;
+                }
+            }
+            if (cut < 0) {
+                continue; // one code only: nothing to split
+            }
+            // Left (bit set): the codes up to the cut and every code no sample shows.
+            here.subset.fill(-1);
+            for (int k = cut + 1; k < n; ++k) {
+                const int code = seen[size_t(k)];
+                here.subset[size_t(code >> 5)] &= ~int(1u << (code & 31));
+            }
+            keepBetter(local, here);
+        }
+        const std::lock_guard lock(mutex);
+        keepBetter(best, local);
+    });
+    return best;
+}
 
 } // namespace
 
@@ -59,7 +209,16 @@ CascadeTrainer::CascadeTrainer(TrainerOptions options)
     : m_options(options)
     , m_rng(options.seed * 0x2545F4914F6CDD1Dull + 1)
 {
-    m_pool = generateHaarFeatures(m_options.window, m_options.mode);
+    if (m_options.featureType == FeatureType::Lbp) {
+        m_lbpPool = generateLbpFeatures(m_options.window);
+    } else {
+        m_pool = generateHaarFeatures(m_options.window, m_options.mode);
+    }
+}
+
+bool CascadeTrainer::usable(const SampleSet& one) const
+{
+    return m_options.featureType == FeatureType::Lbp || !one.isFlat(0);
 }
 
 void CascadeTrainer::setPositives(std::vector<cv::Mat> windows)
@@ -112,8 +271,9 @@ QString CascadeTrainer::check() const
             .arg(w.height)
             .arg(m_options.numNeg);
     }
-    if (m_pool.empty()) {
-        return QStringLiteral("no Haar feature fits the window");
+    if (m_pool.empty() && m_lbpPool.empty()) {
+        return QStringLiteral("no %1 feature fits the window")
+            .arg(featureTypeName(m_options.featureType));
     }
     return {};
 }
@@ -124,7 +284,8 @@ bool CascadeTrainer::mineNegatives(
     const cv::Size win = m_options.window;
     const int want = m_options.numNeg;
     if (cascade.stages.empty()) {
-        // Stage 0: random windows at random scales, skipping those OpenCV would call flat.
+        // Stage 0: random windows at random scales, skipping those OpenCV would call flat
+        // (HAAR; its LBP evaluator looks at every window).
         int tries = 0;
         while (out.size() < want && tries++ < 100 * want) {
             const cv::Mat& bg = m_backgrounds[size_t(m_rng.next() % m_backgrounds.size())];
@@ -142,7 +303,7 @@ bool CascadeTrainer::mineNegatives(
             const int y = int(m_rng.next() % unsigned(layer.rows - win.height + 1));
             SampleSet one(win);
             one.add(layer(cv::Rect(x, y, win.width, win.height)).clone());
-            if (!one.isFlat(0)) {
+            if (usable(one)) {
                 out.add(layer(cv::Rect(x, y, win.width, win.height)).clone());
             }
         }
@@ -164,7 +325,7 @@ bool CascadeTrainer::mineNegatives(
     if (!dir.isValid() || !cascade.save(xml, error)) {
         return false;
     }
-    HaarStumpCascade detector;
+    StumpCascade detector;
     QString why;
     if (!detector.load(xml, &why)) {
         *error = QStringLiteral("the cascade so far cannot be read back: %1").arg(why);
@@ -196,7 +357,7 @@ bool CascadeTrainer::mineNegatives(
                 continue;
             }
             scanned += windowsScanned(image.size(), win, 1.1);
-            std::vector<HaarStumpCascade::RawWindow> hits
+            std::vector<StumpCascade::RawWindow> hits
                 = detector.detectRawWindows(image, 1.1, {}, {});
             // Hits arrive from parallel stripes in any order: sort before the seeded shuffle,
             // so that the same seed trains the same cascade.
@@ -210,7 +371,7 @@ bool CascadeTrainer::mineNegatives(
             // Every window of this image the cascade accepts counts for the rate, also those
             // not needed any more.
             accepted += int(hits.size());
-            for (const HaarStumpCascade::RawWindow& hit : hits) {
+            for (const StumpCascade::RawWindow& hit : hits) {
                 if (out.size() >= want) {
                     break;
                 }
@@ -247,89 +408,42 @@ TrainedStage CascadeTrainer::trainStage(
     const int P = pos.size();
     const int N = neg.size();
     const int M = P + N;
-    auto valueOf = [&](const HaarFeature& f, int i) {
-        return i < P ? pos.value(f, i) : neg.value(f, i - P);
-    };
     std::vector<double> y(static_cast<size_t>(M));
     std::vector<double> w(static_cast<size_t>(M));
     for (int i = 0; i < M; ++i) {
         y[size_t(i)] = i < P ? 1.0 : -1.0;
         w[size_t(i)] = i < P ? 0.5 / P : 0.5 / N;
     }
+    const Weighted weighted{pos, neg, w, y};
+    const bool lbp = m_options.featureType == FeatureType::Lbp;
+    const size_t poolSize = lbp ? m_lbpPool.size() : m_pool.size();
     std::vector<double> sums(static_cast<size_t>(M), 0.0);
     TrainedStage stage;
-    const int perRound = std::min<int>(m_options.featuresPerRound, int(m_pool.size()));
+    const int perRound = std::min<int>(m_options.featuresPerRound, int(poolSize));
 
     for (int round = 0; round < m_options.maxWeakCount; ++round) {
         std::vector<int> candidates(static_cast<size_t>(perRound));
         for (int& c : candidates) {
-            c = int(m_rng.next() % m_pool.size());
+            c = int(m_rng.next() % poolSize);
         }
-        // Gentle AdaBoost: the stump minimising the weighted squared error, i.e. maximising
-        // S_L^2 / W_L + S_R^2 / W_R over thresholds between sorted values.
-        Split best;
-        std::mutex mutex;
-        cv::parallel_for_(cv::Range(0, perRound), [&](const cv::Range& range) {
-            Split local;
-            std::vector<std::pair<float, int>> v(static_cast<size_t>(M));
-            for (int c = range.start; c < range.end; ++c) {
-                const HaarFeature& f = m_pool[size_t(candidates[size_t(c)])];
-                for (int i = 0; i < M; ++i) {
-                    v[size_t(i)] = {valueOf(f, i), i};
-                }
-                std::sort(v.begin(), v.end());
-                double totalW = 0;
-                double totalS = 0;
-                for (const auto& [value, i] : v) {
-                    totalW += w[size_t(i)];
-                    totalS += w[size_t(i)] * y[size_t(i)];
-                }
-                double wl = 0;
-                double sl = 0;
-                for (int k = 0; k + 1 < M; ++k) {
-                    const int i = v[size_t(k)].second;
-                    wl += w[size_t(i)];
-                    sl += w[size_t(i)] * y[size_t(i)];
-                    if (!(v[size_t(k)].first < v[size_t(k + 1)].first)) {
-                        continue;
-                    }
-                    const double wr = totalW - wl;
-                    const double sr = totalS - sl;
-                    if (wl <= 0 || wr <= 0) {
-                        continue;
-                    }
-                    const double score = sl * sl / wl + sr * sr / wr;
-                    const int feature = candidates[size_t(c)];
-                    if (score > local.score || (score == local.score && feature < local.feature)) {
-                        float t = 0.5f * (v[size_t(k)].first + v[size_t(k + 1)].first);
-                        if (!(v[size_t(k)].first < t)) {
-                            t = v[size_t(k + 1)].first;
-                        }
-                        local = {score, feature, t, float(sl / wl), float(sr / wr)};
-                    }
-                }
-            }
-            const std::lock_guard lock(mutex);
-            // Ties to the lower feature index, so that the result does not depend on threads.
-            if (local.score > best.score
-                || (local.score == best.score && local.feature < best.feature)) {
-                best = local;
-            }
-        });
+        const Split best = lbp ? bestLbpSplit(m_lbpPool, candidates, weighted)
+                               : bestHaarSplit(m_pool, candidates, weighted);
         if (best.feature < 0) {
             break; // every candidate was constant over the samples
         }
         WeakStump stump;
-        stump.feature = cascade.addFeature(m_pool[size_t(best.feature)]);
+        stump.feature = lbp ? cascade.addFeature(m_lbpPool[size_t(best.feature)])
+                            : cascade.addFeature(m_pool[size_t(best.feature)]);
         stump.threshold = best.threshold;
+        stump.subset = best.subset;
         stump.left = best.left;
         stump.right = best.right;
         stage.weaks.push_back(stump);
 
-        const HaarFeature& f = cascade.features[size_t(stump.feature)];
         double total = 0;
         for (int i = 0; i < M; ++i) {
-            const float out = valueOf(f, i) < stump.threshold ? stump.left : stump.right;
+            const float out
+                = i < P ? cascade.weakOutput(stump, pos, i) : cascade.weakOutput(stump, neg, i - P);
             sums[size_t(i)] += double(out);
             w[size_t(i)] *= std::exp(-y[size_t(i)] * double(out));
             total += w[size_t(i)];
@@ -371,6 +485,7 @@ std::optional<TrainedCascade> CascadeTrainer::train(
     }
     TrainedCascade cascade;
     cascade.window = m_options.window;
+    cascade.featureType = m_options.featureType;
     cascade.mode = m_options.mode;
     cascade.minHitRate = m_options.minHitRate;
     cascade.maxFalseAlarm = m_options.maxFalseAlarmRate;
@@ -405,7 +520,7 @@ std::optional<TrainedCascade> CascadeTrainer::train(
             }
             SampleSet one(m_options.window);
             one.add(p);
-            if (cascade.stages.empty() ? !one.isFlat(0) : cascade.accepts(one, 0)) {
+            if (cascade.stages.empty() ? usable(one) : cascade.accepts(one, 0)) {
                 pos.add(p);
             }
         }

@@ -19,18 +19,20 @@ namespace tandem {
  */
 struct TrainerOptions
 {
-    cv::Size window{50, 22};        ///< -w, -h
-    HaarMode mode = HaarMode::All;  ///< --mode
-    int numPos = 2000;              ///< --num-pos: positives per stage
-    int numNeg = 4000;              ///< --num-neg: negatives per stage
-    int numStages = 20;             ///< --num-stages
-    double minHitRate = 0.995;      ///< --min-hit-rate, per stage
-    double maxFalseAlarmRate = 0.5; ///< --max-false-alarm-rate, per stage
-    int maxWeakCount = 100;         ///< --max-weak-count, per stage
+    cv::Size window{50, 22};                     ///< -w, -h
+    FeatureType featureType = FeatureType::Haar; ///< --feature-type
+    HaarMode mode = HaarMode::All;               ///< --mode (HAAR only)
+    int numPos = 2000;                           ///< --num-pos: positives per stage
+    int numNeg = 4000;                           ///< --num-neg: negatives per stage
+    int numStages = 20;                          ///< --num-stages
+    double minHitRate = 0.995;                   ///< --min-hit-rate, per stage
+    double maxFalseAlarmRate = 0.5;              ///< --max-false-alarm-rate, per stage
+    int maxWeakCount = 100;                      ///< --max-weak-count, per stage
     /**
      * Features tried per boosting round, drawn at random from the whole pool (a 50x22 ALL pool
-     * holds about a million): each round looks at a fresh sample, so over a stage's rounds the
-     * search still reaches across the pool, at a few percent of the cost.
+     * holds about a million Haar features, the LBP pool about 31 000): each round looks at a
+     * fresh sample, so over a stage's rounds the search still reaches across the pool, at a few
+     * percent of the cost.
      */
     int featuresPerRound = 2000;
     std::uint32_t seed = 1;
@@ -53,7 +55,13 @@ struct StageReport
 };
 
 /**
- * @brief Trains a stump-based Gentle AdaBoost Haar cascade, as opencv_traincascade did.
+ * @brief Trains a stump-based Gentle AdaBoost cascade of Haar or LBP features, as
+ *        opencv_traincascade did.
+ *
+ * A Haar stump splits a feature's value at a threshold. An LBP stump is categorical: it splits
+ * the 256 codes into two sets, the best of which for Gentle AdaBoost's squared error is found
+ * exactly by ordering the codes by their weighted mean label and cutting that order once
+ * (Breiman's result for two classes); codes no sample shows go to the lower, rejecting side.
  *
  * Each stage trains on positives the cascade so far still accepts and on negatives mined
  * from the backgrounds: at stage 0 random windows at random scales, later the windows the
@@ -99,7 +107,11 @@ private:
     TrainerOptions m_options;
     std::vector<cv::Mat> m_positives;
     std::vector<cv::Mat> m_backgrounds;
+    /** Whether OpenCV's evaluator would look at this one-sample set's window at all. */
+    bool usable(const SampleSet& one) const;
+
     std::vector<HaarFeature> m_pool;
+    std::vector<LbpFeature> m_lbpPool;
     SplitMix64 m_rng;
     QString m_stopReason;
 };

@@ -196,4 +196,22 @@ float SampleSet::value(const HaarFeature& f, int i) const
     return value * m_invNorm[size_t(i)];
 }
 
+int SampleSet::lbpCode(const LbpFeature& feature, int i) const
+{
+    const int step = m_window.width + 1;
+    const int* p = m_sums.data() + size_t(i) * size_t(m_stride);
+    const cv::Rect& r = feature.block;
+    auto corner
+        = [&](int row, int col) { return p[r.x + col * r.width + step * (r.y + row * r.height)]; };
+    auto block = [&](int row, int col) {
+        return corner(row, col) - corner(row, col + 1) - corner(row + 1, col)
+            + corner(row + 1, col + 1);
+    };
+    const int centre = block(1, 1);
+    return (block(0, 0) >= centre ? 128 : 0) | (block(0, 1) >= centre ? 64 : 0)
+        | (block(0, 2) >= centre ? 32 : 0) | (block(1, 2) >= centre ? 16 : 0)
+        | (block(2, 2) >= centre ? 8 : 0) | (block(2, 1) >= centre ? 4 : 0)
+        | (block(2, 0) >= centre ? 2 : 0) | (block(1, 0) >= centre ? 1 : 0);
+}
+
 } // namespace tandem

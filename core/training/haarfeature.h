@@ -7,6 +7,8 @@
 
 #include <QString>
 
+#include "training/lbpfeature.h"
+
 namespace tandem {
 
 /** @brief traincascade's feature sets: BASIC (upright), CORE (+ wide lines, centre-surround),
@@ -64,7 +66,12 @@ public:
      */
     float value(const HaarFeature& feature, int i) const;
 
-    /** @brief True when OpenCV would skip the window as flat (too little variance). */
+    /** @brief The LBP code (0..255) of @p feature on sample @p i, as LBPEvaluator computes it
+     *         (no variance normalisation for LBP). */
+    int lbpCode(const LbpFeature& feature, int i) const;
+
+    /** @brief True when OpenCV would skip the window as flat (too little variance); HAAR
+     *         only, OpenCV's LBP evaluator skips no window. */
     bool isFlat(int i) const { return m_flat[size_t(i)] != 0; }
 
 private:

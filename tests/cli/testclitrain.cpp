@@ -60,6 +60,32 @@ private Q_SLOTS:
         QCOMPARE(opencv.getOriginalWindowSize(), cv::Size(50, 22));
     }
 
+    void trainsAnLbpCascadeOnRenders()
+    {
+        const QString out = m_dir.filePath(QStringLiteral("wifi_all_lbp.xml"));
+        const test::ProcessRun r = cli({QStringLiteral("train"), QStringLiteral("--data"), m_data,
+            QStringLiteral("--bg"), m_data, QStringLiteral("--out"), out,
+            QStringLiteral("--num-pos"), QStringLiteral("60"), QStringLiteral("--num-neg"),
+            QStringLiteral("120"), QStringLiteral("--num-stages"), QStringLiteral("3"),
+            QStringLiteral("--max-weak-count"), QStringLiteral("10"),
+            QStringLiteral("--features-per-round"), QStringLiteral("200"),
+            QStringLiteral("--feature-type"), QStringLiteral("LBP")});
+        QVERIFY(!r.crashed);
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err + r.out));
+        QVERIFY2(r.out.contains(QStringLiteral("LBP features")), qPrintable(r.out));
+        QVERIFY(r.out.contains(QStringLiteral("stage 2: ")));
+        cv::CascadeClassifier opencv;
+        QVERIFY(opencv.load(out.toStdString()));
+        QCOMPARE(opencv.getFeatureType(), 1); // LBP
+        QCOMPARE(opencv.getOriginalWindowSize(), cv::Size(50, 22));
+        // evaluate reads it like any other cascade.
+        const test::ProcessRun e = cli({QStringLiteral("evaluate"), QStringLiteral("--cascade"),
+            out, QStringLiteral("--data"), m_dir.filePath(QStringLiteral("renders")),
+            QStringLiteral("--max-frames"), QStringLiteral("10")});
+        QVERIFY2(e.exitCode == 0, qPrintable(e.err));
+        QVERIFY2(e.out.startsWith(QStringLiteral("frames=10 ")), qPrintable(e.out));
+    }
+
     void evaluatesTheTrainedCascade()
     {
         // Trained above on seed 41; evaluated on the same frames it has every chance on, and
@@ -200,10 +226,10 @@ private Q_SLOTS:
         QTest::newRow("too few negatives") << QStringList{t, QStringLiteral("--data"), m_data,
             QStringLiteral("--bg"), QStringLiteral(TANDEM_TEST_DATA_DIR "/small"),
             QStringLiteral("--out"), out} << QStringLiteral("--num-neg");
-        QTest::newRow("lbp") << QStringList{t, QStringLiteral("--data"), m_data,
+        QTest::newRow("lbp with a mode") << QStringList{t, QStringLiteral("--data"), m_data,
             QStringLiteral("--bg"), m_data, QStringLiteral("--out"), out,
-            QStringLiteral("--feature-type"), QStringLiteral("LBP")}
-                             << QStringLiteral("LBP");
+            QStringLiteral("--feature-type"), QStringLiteral("LBP"), QStringLiteral("--mode"),
+            QStringLiteral("ALL")} << QStringLiteral("--mode applies to HAAR");
         QTest::newRow("bad mode") << QStringList{t, QStringLiteral("--data"), m_data,
             QStringLiteral("--bg"), m_data, QStringLiteral("--out"), out, QStringLiteral("--mode"),
             QStringLiteral("TILTED")}

@@ -5,7 +5,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
-#include "detection/haarstumpcascade.h"
+#include "detection/stumpcascade.h"
 #include "testsupport.h"
 #include "training/cascadetrainer.h"
 
@@ -85,6 +85,89 @@ class TestTraining : public QObject
 {
     Q_OBJECT
 
+    /** Saves @p cascade to @p xml and checks it against OpenCV: it loads, agrees with the
+     *  trainer on every window, finds the pattern in an unseen scene, gives Tandem's own
+     *  evaluator the same raw hits, and reads back as written. */
+    void verifyAgainstOpenCv(
+        const TrainedCascade* cascade, const QString& xml, int featureType, int minNeighbors)
+    {
+        QString error;
+        QVERIFY2(cascade->save(xml, &error), qPrintable(error));
+        QVERIFY(!QFile::exists(xml + QStringLiteral(".part.xml")));
+        cv::CascadeClassifier opencv;
+        QVERIFY(opencv.load(xml.toStdString()));
+        QCOMPARE(opencv.getOriginalWindowSize(), kWindow);
+        QCOMPARE(opencv.getFeatureType(), featureType);
+
+        // The trainer and OpenCV agree on every window: the exact same arithmetic.
+        cv::RNG rng(99);
+        const std::vector<cv::Mat> scenes = backgrounds();
+        int agreeing = 0;
+        int acceptedPos = 0;
+        for (int i = 0; i < 60; ++i) {
+            cv::Mat window = i % 2 ? pattern(kWindow, rng) : cv::Mat(kWindow, CV_8U);
+            if (i % 2 == 0) {
+                const cv::Mat& bg = scenes[size_t(i / 2) % scenes.size()];
+                bg(cv::Rect((37 * i) % (bg.cols - kWindow.width),
+                       (23 * i) % (bg.rows - kWindow.height), kWindow.width, kWindow.height))
+                    .copyTo(window);
+            }
+            SampleSet one(kWindow);
+            one.add(window);
+            std::vector<cv::Rect> hits;
+            opencv.detectMultiScale(window, hits, 1.1, 0);
+            const bool mine = cascade->accepts(one, 0);
+            agreeing += mine == !hits.empty() ? 1 : 0;
+            acceptedPos += (i % 2 && mine) ? 1 : 0;
+        }
+        QCOMPARE(agreeing, 60);
+        QVERIFY(acceptedPos >= 27);
+
+        // It finds the object in a scene it has never seen, at three sizes.
+        cv::Mat scene;
+        cv::cvtColor(test::readImage(QStringLiteral("messi5.jpg")), scene, cv::COLOR_BGR2GRAY);
+        const std::vector<cv::Rect> placed{{30, 40, 48, 24}, {200, 200, 72, 36}, {380, 60, 96, 48}};
+        for (const cv::Rect& r : placed) {
+            pattern(r.size(), rng).copyTo(scene(r));
+        }
+        std::vector<cv::Rect> found;
+        opencv.detectMultiScale(scene, found, 1.1, minNeighbors);
+        for (const cv::Rect& r : placed) {
+            double best = 0;
+            for (const cv::Rect& f : found) {
+                best = std::max(best, double((r & f).area()) / double((r | f).area()));
+            }
+            QVERIFY2(best >= 0.5,
+                qPrintable(QStringLiteral("IoU %1 for %2x%3 at %4,%5; %6 found, %7 stages")
+                               .arg(best)
+                               .arg(r.width)
+                               .arg(r.height)
+                               .arg(r.x)
+                               .arg(r.y)
+                               .arg(found.size())
+                               .arg(cascade->stages.size())));
+        }
+        QVERIFY2(found.size() <= placed.size() + 3, qPrintable(QString::number(found.size())));
+
+        // Tandem's own evaluator reads the trained cascade too, with OpenCV's raw hits.
+        StumpCascade own;
+        QVERIFY(own.load(xml));
+        std::vector<cv::Rect> raw;
+        opencv.detectMultiScale(scene, raw, 1.1, 0);
+        QCOMPARE(test::sorted(own.detectRaw(scene, 1.1, {}, {})), test::sorted(raw));
+
+        // The file reads back as it was written.
+        const auto back = TrainedCascade::load(xml, &error);
+        QVERIFY2(back, qPrintable(error));
+        QCOMPARE(back->stages.size(), cascade->stages.size());
+        QCOMPARE(back->stages[1].threshold, cascade->stages[1].threshold);
+        QCOMPARE(back->featureType, cascade->featureType);
+        QCOMPARE(back->stages[1].weaks[0].threshold, cascade->stages[1].weaks[0].threshold);
+        QCOMPARE(back->stages[1].weaks[0].subset, cascade->stages[1].weaks[0].subset);
+        QCOMPARE(back->features.size(), cascade->features.size());
+        QCOMPARE(back->lbpFeatures.size(), cascade->lbpFeatures.size());
+    }
+
 private Q_SLOTS:
     void featurePools()
     {
@@ -110,6 +193,32 @@ private Q_SLOTS:
         for (const HaarFeature& f : basic) {
             QVERIFY(!f.tilted);
         }
+
+        // LBP: every 3x3 grid of equal blocks, (sum over w of W - 3w + 1) x (sum over h ...).
+        QCOMPARE(generateLbpFeatures({50, 22}).size(), size_t(408 * 77));
+        QCOMPARE(generateLbpFeatures({24, 12}).size(), size_t(92 * 22));
+        for (const LbpFeature& f : generateLbpFeatures({24, 12})) {
+            QVERIFY(f.block.x + 3 * f.block.width <= 24 && f.block.y + 3 * f.block.height <= 12);
+        }
+    }
+
+    void lbpCodeByHand()
+    {
+        // Nine 2x1 blocks around a centre of 50: clockwise from the top left 60, 40, 50, 10,
+        // 90, 50, 30, 70 gives bits 128, -, 32, -, 8, 4, -, 1 (ties count as >=).
+        const int grid[3][3] = {{60, 40, 50}, {70, 50, 10}, {30, 50, 90}};
+        cv::Mat window(kWindow, CV_8U, cv::Scalar(0));
+        for (int r = 0; r < 3; ++r) {
+            for (int c = 0; c < 3; ++c) {
+                window(cv::Rect(3 + 2 * c, 2 + r, 2, 1)).setTo(grid[r][c]);
+            }
+        }
+        SampleSet one(kWindow);
+        one.add(window);
+        QCOMPARE(one.lbpCode({cv::Rect(3, 2, 2, 1)}, 0), 128 + 32 + 8 + 4 + 1);
+        // 1x1 blocks from the same corner: 60 60 40 / 70 [70] 50 / 30 30 50; only the left
+        // one reaches the centre.
+        QCOMPARE(one.lbpCode({cv::Rect(3, 2, 1, 1)}, 0), 1);
     }
 
     void trainsACascadeOpenCvRuns()
@@ -160,77 +269,35 @@ private Q_SLOTS:
         qInfo("%d stages; last stage lets %.2g of the background windows through",
             int(cascade->stages.size()), reports.back().negativeAcceptance);
 
-        const QString xml = dir.filePath(QStringLiteral("pattern.xml"));
-        QVERIFY2(cascade->save(xml, &error), qPrintable(error));
-        QVERIFY(!QFile::exists(xml + QStringLiteral(".part.xml")));
-        cv::CascadeClassifier opencv;
-        QVERIFY(opencv.load(xml.toStdString()));
-        QCOMPARE(opencv.getOriginalWindowSize(), kWindow);
-        QCOMPARE(opencv.getFeatureType(), 0); // HAAR
+        verifyAgainstOpenCv(
+            &*cascade, dir.filePath(QStringLiteral("pattern.xml")), 0 /* HAAR */, 3);
+    }
 
-        // The trainer and OpenCV agree on every window: the exact same arithmetic.
-        cv::RNG rng(99);
-        const std::vector<cv::Mat> scenes = backgrounds();
-        int agreeing = 0;
-        int acceptedPos = 0;
-        for (int i = 0; i < 60; ++i) {
-            cv::Mat window = i % 2 ? pattern(kWindow, rng) : cv::Mat(kWindow, CV_8U);
-            if (i % 2 == 0) {
-                const cv::Mat& bg = scenes[size_t(i / 2) % scenes.size()];
-                bg(cv::Rect((37 * i) % (bg.cols - kWindow.width),
-                       (23 * i) % (bg.rows - kWindow.height), kWindow.width, kWindow.height))
-                    .copyTo(window);
-            }
-            SampleSet one(kWindow);
-            one.add(window);
-            std::vector<cv::Rect> hits;
-            opencv.detectMultiScale(window, hits, 1.1, 0);
-            const bool mine = cascade->accepts(one, 0);
-            agreeing += mine == !hits.empty() ? 1 : 0;
-            acceptedPos += (i % 2 && mine) ? 1 : 0;
+    void trainsAnLbpCascadeOpenCvRuns()
+    {
+        TrainerOptions options = smallRun(6);
+        options.featureType = FeatureType::Lbp;
+        CascadeTrainer trainer(options);
+        trainer.setPositives(positives(400));
+        trainer.setBackgrounds(backgrounds());
+        QCOMPARE(trainer.check(), QString());
+        std::vector<StageReport> reports;
+        QString error;
+        const auto cascade
+            = trainer.train([&](const StageReport& r) { reports.push_back(r); }, &error);
+        QVERIFY2(cascade, qPrintable(error));
+        QVERIFY(cascade->stages.size() >= 3);
+        QVERIFY(cascade->features.empty() && !cascade->lbpFeatures.empty());
+        for (const StageReport& r : reports) {
+            QVERIFY(r.hitRate >= 0.995);
+            QVERIFY(r.falseAlarm <= 0.5 || r.weakCount == 20);
         }
-        QCOMPARE(agreeing, 60);
-        QVERIFY(acceptedPos >= 27);
-
-        // It finds the object in a scene it has never seen, at three sizes.
-        cv::Mat scene;
-        cv::cvtColor(test::readImage(QStringLiteral("messi5.jpg")), scene, cv::COLOR_BGR2GRAY);
-        const std::vector<cv::Rect> placed{{30, 40, 48, 24}, {200, 200, 72, 36}, {380, 60, 96, 48}};
-        for (const cv::Rect& r : placed) {
-            pattern(r.size(), rng).copyTo(scene(r));
-        }
-        std::vector<cv::Rect> found;
-        opencv.detectMultiScale(scene, found, 1.1, 3);
-        for (const cv::Rect& r : placed) {
-            double best = 0;
-            for (const cv::Rect& f : found) {
-                best = std::max(best, double((r & f).area()) / double((r | f).area()));
-            }
-            QVERIFY2(best >= 0.5,
-                qPrintable(QStringLiteral("IoU %1 for %2x%3 at %4,%5; %6 found, %7 stages")
-                               .arg(best)
-                               .arg(r.width)
-                               .arg(r.height)
-                               .arg(r.x)
-                               .arg(r.y)
-                               .arg(found.size())
-                               .arg(cascade->stages.size())));
-        }
-        QVERIFY2(found.size() <= placed.size() + 3, qPrintable(QString::number(found.size())));
-
-        // Tandem's own evaluator reads the trained cascade too, with OpenCV's raw hits.
-        HaarStumpCascade own;
-        QVERIFY(own.load(xml));
-        std::vector<cv::Rect> raw;
-        opencv.detectMultiScale(scene, raw, 1.1, 0);
-        QCOMPARE(test::sorted(own.detectRaw(scene, 1.1, {}, {})), test::sorted(raw));
-
-        // The file reads back as it was written.
-        const auto back = TrainedCascade::load(xml, &error);
-        QVERIFY2(back, qPrintable(error));
-        QCOMPARE(back->stages.size(), cascade->stages.size());
-        QCOMPARE(back->stages[1].threshold, cascade->stages[1].threshold);
-        QCOMPARE(back->stages[1].weaks[0].threshold, cascade->stages[1].weaks[0].threshold);
+        qInfo("LBP: %d stages; last stage lets %.2g of the background windows through",
+            int(cascade->stages.size()), reports.back().negativeAcceptance);
+        // LBP codes flip with a pixel's shift, and these positives hardly move: each object
+        // draws three raw hits, so it is found at minNeighbors 2 (a group needs more hits).
+        QTemporaryDir dir;
+        verifyAgainstOpenCv(&*cascade, dir.filePath(QStringLiteral("lbp.xml")), 1 /* LBP */, 2);
     }
 
     void sameSeedSameCascade()

@@ -10,32 +10,34 @@
 namespace tandem {
 
 /**
- * @brief A stump-based Haar cascade evaluated by Tandem itself, with the raw hits of OpenCV's.
+ * @brief A stump-based cascade (HAAR or LBP) evaluated by Tandem itself, with the raw hits of
+ *        OpenCV's.
  *
  * `cv::CascadeClassifier::detectMultiScale(minNeighbors = 0)` evaluates every window on its
- * own. This evaluator builds the same image pyramid and integral images, then computes the
- * window variance and the first stage for a whole row of windows at once, in loops the compiler
- * vectorises; only the windows that pass the first stage go on, one by one, through the rest.
- * The arithmetic is OpenCV's step for step (float features, double stage sums, its stage
- * threshold epsilon, the skip of the next window after a first-stage rejection), so the raw hits
- * are the same rectangles. The tests compare them on real images.
+ * own. This evaluator builds the same image pyramid and integral images, then, for HAAR,
+ * computes the window variance and the first stage for a whole row of windows at once, in
+ * loops the compiler vectorises; only the windows that pass the first stage go on, one by one,
+ * through the rest. The arithmetic is OpenCV's step for step (float features, double stage
+ * sums, its stage threshold epsilon, the skip of the next window after a first-stage
+ * rejection), so the raw hits are the same rectangles. The tests compare them on real images.
  *
- * Covers the traincascade XML format with HAAR features (tilted included) and stumps (trees of
- * depth one): the format Tandem's trainer writes and most of OpenCV's stock cascades. Anything
- * else (LBP, deeper trees, the old haartraining format) is refused by load(); the caller then
- * uses OpenCV.
+ * Covers the traincascade XML format with HAAR features (tilted included) or LBP features
+ * (multi-block LBP codes with categorical stumps over 256 codes), and stumps (trees of depth
+ * one): the formats Tandem's trainer writes and most of OpenCV's stock cascades. Anything else
+ * (deeper trees, the old haartraining format) is refused by load(); the caller then uses
+ * OpenCV. LBP cascades take the portable path only.
  */
-class HaarStumpCascade
+class StumpCascade
 {
 public:
-    HaarStumpCascade();
-    ~HaarStumpCascade();
-    HaarStumpCascade(HaarStumpCascade&&) noexcept;
-    HaarStumpCascade& operator=(HaarStumpCascade&&) noexcept;
+    StumpCascade();
+    ~StumpCascade();
+    StumpCascade(StumpCascade&&) noexcept;
+    StumpCascade& operator=(StumpCascade&&) noexcept;
 
     /**
      * @brief Reads a cascade file.
-     * @param why set to the reason when the file is not a stump-based HAAR cascade
+     * @param why set to the reason when the file is not a stump-based HAAR or LBP cascade
      */
     bool load(const QString& path, QString* why = nullptr);
 

@@ -1,4 +1,4 @@
-#include "detection/haarstumpcascade.h"
+#include "detection/stumpcascade.h"
 
 #include <algorithm>
 #include <array>
@@ -43,6 +43,32 @@ struct Stage
     int count = 0;
     float threshold = 0.f;
 };
+
+/** An LBP feature (Ahonen et al.'s multi-block LBP): a 3x3 grid of blocks of rect's size. */
+using LbpFeature = cv::Rect;
+
+/** A categorical stump's 256-bit subset: code c goes left when bit c is set (OpenCV's). */
+using Subset = std::array<int, 8>;
+
+/** The sixteen grid corners of an LBP feature in an integral image of row step `step`. */
+struct LbpOffsets
+{
+    int ofs[16] = {};
+};
+
+/** LBPEvaluator::Feature::calc: each outer block's sum against the centre's, clockwise from the
+ *  top left, 128 down to 1. */
+inline int lbpCode(const LbpOffsets& f, const int* p)
+{
+    auto block = [&](int a, int b, int c, int d) {
+        return p[f.ofs[a]] - p[f.ofs[b]] - p[f.ofs[c]] + p[f.ofs[d]];
+    };
+    const int centre = block(5, 6, 9, 10);
+    return (block(0, 1, 4, 5) >= centre ? 128 : 0) | (block(1, 2, 5, 6) >= centre ? 64 : 0)
+        | (block(2, 3, 6, 7) >= centre ? 32 : 0) | (block(6, 7, 10, 11) >= centre ? 16 : 0)
+        | (block(10, 11, 14, 15) >= centre ? 8 : 0) | (block(9, 10, 13, 14) >= centre ? 4 : 0)
+        | (block(8, 9, 12, 13) >= centre ? 2 : 0) | (block(4, 5, 8, 9) >= centre ? 1 : 0);
+}
 
 /** A feature's corner offsets in an integral image of row step `step`. */
 struct OffsetFeature
@@ -114,11 +140,14 @@ inline float featureValue(const OffsetFeature& f, const int* p)
 
 } // namespace
 
-struct HaarStumpCascade::Model
+struct StumpCascade::Model
 {
     cv::Size window;
-    std::vector<Feature> features;
+    bool lbp = false;
+    std::vector<Feature> features;    // HAAR
+    std::vector<LbpFeature> lbpRects; // LBP
     std::vector<Stump> stumps;
+    std::vector<Subset> subsets; // LBP: one per stump
     std::vector<Stage> stages;
     bool hasTilted = false;
     cv::Rect normRect;
@@ -127,32 +156,38 @@ struct HaarStumpCascade::Model
     mutable std::vector<Layer> layers;
 
     std::vector<OffsetFeature> offsetsFor(int step) const;
+    std::vector<LbpOffsets> lbpOffsetsFor(int step) const;
+    /** Stage sums of predictCategoricalStump at the window at @p p: 1 when all pass, else -si
+     *  for the first stage si that rejects. */
+    int runLbp(const std::vector<LbpOffsets>& feats, const int* p) const;
+    void scanRowLbp(const Layer& layer, int layerIndex, const std::vector<LbpOffsets>& feats, int y,
+        std::vector<StumpCascade::RawWindow>& hits) const;
     /** Whether the window at @p x passes stages @p from to the last (predictOrderedStump). */
     bool passesFrom(int from, const std::vector<OffsetFeature>& feats, const int* sumRow,
         const int* tiltRow, int x, float vnf) const;
     void scanRowAvx2(const Layer& layer, int layerIndex, const std::vector<OffsetFeature>& feats,
-        const int* nofs, int y, std::vector<HaarStumpCascade::RawWindow>& hits) const;
+        const int* nofs, int y, std::vector<StumpCascade::RawWindow>& hits) const;
     void scanRow(const Layer& layer, int layerIndex, const std::vector<OffsetFeature>& feats,
-        const int* nofs, int y, std::vector<HaarStumpCascade::RawWindow>& hits,
-        std::vector<float>& vnf, std::vector<uint8_t>& flat, std::vector<double>& stage0) const;
+        const int* nofs, int y, std::vector<StumpCascade::RawWindow>& hits, std::vector<float>& vnf,
+        std::vector<uint8_t>& flat, std::vector<double>& stage0) const;
 };
 
-HaarStumpCascade::HaarStumpCascade() = default;
-HaarStumpCascade::~HaarStumpCascade() = default;
-HaarStumpCascade::HaarStumpCascade(HaarStumpCascade&&) noexcept = default;
-HaarStumpCascade& HaarStumpCascade::operator=(HaarStumpCascade&&) noexcept = default;
+StumpCascade::StumpCascade() = default;
+StumpCascade::~StumpCascade() = default;
+StumpCascade::StumpCascade(StumpCascade&&) noexcept = default;
+StumpCascade& StumpCascade::operator=(StumpCascade&&) noexcept = default;
 
-bool HaarStumpCascade::isLoaded() const
+bool StumpCascade::isLoaded() const
 {
     return m_model != nullptr;
 }
 
-cv::Size HaarStumpCascade::windowSize() const
+cv::Size StumpCascade::windowSize() const
 {
     return m_model ? m_model->window : cv::Size();
 }
 
-bool HaarStumpCascade::load(const QString& path, QString* why)
+bool StumpCascade::load(const QString& path, QString* why)
 {
     m_model.reset();
     auto refuse = [why](const char* reason) {
@@ -171,8 +206,13 @@ bool HaarStumpCascade::load(const QString& path, QString* why)
         if (root.empty() || !root.isMap() || (std::string)root["stageType"] != "BOOST") {
             return refuse("not a traincascade BOOST cascade");
         }
-        if ((std::string)root["featureType"] != "HAAR") {
-            return refuse("not a HAAR cascade");
+        const std::string featureType = (std::string)root["featureType"];
+        if (featureType != "HAAR" && featureType != "LBP") {
+            return refuse("neither a HAAR nor an LBP cascade");
+        }
+        model->lbp = featureType == "LBP";
+        if (model->lbp && (int)root["featureParams"]["maxCatCount"] != 256) {
+            return refuse("an LBP cascade without 256 categories");
         }
         model->window = cv::Size((int)root["width"], (int)root["height"]);
         if (model->window.width <= 2 || model->window.height <= 2) {
@@ -182,6 +222,9 @@ bool HaarStumpCascade::load(const QString& path, QString* why)
         if (stages.empty() || !stages.isSeq()) {
             return refuse("no stages");
         }
+        // internalNodes: left, right, feature, then a threshold (HAAR) or a subset of eight
+        // ints (LBP); a stump has left = 0 and right = -1.
+        const size_t nodeSize = model->lbp ? 11 : 4;
         for (const cv::FileNode& s : stages) {
             Stage stage;
             stage.first = int(model->stumps.size());
@@ -192,18 +235,27 @@ bool HaarStumpCascade::load(const QString& path, QString* why)
                 std::vector<float> leaves;
                 w["internalNodes"] >> nodes;
                 w["leafValues"] >> leaves;
-                if (nodes.size() != 4 || leaves.size() != 2 || nodes[0] != 0.f
+                if (nodes.size() != nodeSize || leaves.size() != 2 || nodes[0] != 0.f
                     || nodes[1] != -1.f) {
                     return refuse("not stump-based");
                 }
-                // Read the threshold as OpenCV does: straight from the node, as float.
+                // Read the numbers as OpenCV does: straight from the node, as int or float.
                 cv::FileNodeIterator it = w["internalNodes"].begin();
                 ++it;
                 ++it;
                 Stump stump;
                 stump.feature = (int)*it;
                 ++it;
-                stump.threshold = (float)*it;
+                if (model->lbp) {
+                    Subset subset;
+                    for (int& bits : subset) {
+                        bits = (int)*it;
+                        ++it;
+                    }
+                    model->subsets.push_back(subset);
+                } else {
+                    stump.threshold = (float)*it;
+                }
                 stump.left = leaves[0];
                 stump.right = leaves[1];
                 model->stumps.push_back(stump);
@@ -216,6 +268,18 @@ bool HaarStumpCascade::load(const QString& path, QString* why)
         }
         const cv::FileNode features = root["features"];
         for (const cv::FileNode& f : features) {
+            if (model->lbp) {
+                std::vector<int> v;
+                f["rect"] >> v;
+                const cv::Rect r = v.size() == 4 ? cv::Rect(v[0], v[1], v[2], v[3]) : cv::Rect();
+                if (r.width <= 0 || r.height <= 0 || r.x < 0 || r.y < 0
+                    || r.x + 3 * r.width > model->window.width
+                    || r.y + 3 * r.height > model->window.height) {
+                    return refuse("an LBP feature missing or outside the window");
+                }
+                model->lbpRects.push_back(r);
+                continue;
+            }
             Feature feature;
             const cv::FileNode rects = f["rects"];
             for (const cv::FileNode& r : rects) {
@@ -252,8 +316,9 @@ bool HaarStumpCascade::load(const QString& path, QString* why)
     } catch (const cv::Exception&) {
         return refuse("cannot be parsed");
     }
+    const int featureCount = int(model->lbp ? model->lbpRects.size() : model->features.size());
     for (const Stump& s : model->stumps) {
-        if (s.feature < 0 || s.feature >= int(model->features.size())) {
+        if (s.feature < 0 || s.feature >= featureCount) {
             return refuse("a weak classifier names a missing feature");
         }
     }
@@ -262,7 +327,7 @@ bool HaarStumpCascade::load(const QString& path, QString* why)
     return true;
 }
 
-std::vector<OffsetFeature> HaarStumpCascade::Model::offsetsFor(int step) const
+std::vector<OffsetFeature> StumpCascade::Model::offsetsFor(int step) const
 {
     std::vector<OffsetFeature> out(features.size());
     for (size_t i = 0; i < features.size(); ++i) {
@@ -289,7 +354,61 @@ std::vector<OffsetFeature> HaarStumpCascade::Model::offsetsFor(int step) const
     return out;
 }
 
-bool HaarStumpCascade::Model::passesFrom(int from, const std::vector<OffsetFeature>& feats,
+std::vector<LbpOffsets> StumpCascade::Model::lbpOffsetsFor(int step) const
+{
+    std::vector<LbpOffsets> out(lbpRects.size());
+    for (size_t i = 0; i < lbpRects.size(); ++i) {
+        const cv::Rect& r = lbpRects[i];
+        for (int row = 0; row < 4; ++row) {
+            for (int col = 0; col < 4; ++col) {
+                out[i].ofs[4 * row + col] = r.x + col * r.width + step * (r.y + row * r.height);
+            }
+        }
+    }
+    return out;
+}
+
+int StumpCascade::Model::runLbp(const std::vector<LbpOffsets>& feats, const int* p) const
+{
+    for (int si = 0; si < int(stages.size()); ++si) {
+        const Stage& stage = stages[size_t(si)];
+        double tmp = 0;
+        for (int w = stage.first; w < stage.first + stage.count; ++w) {
+            const Stump& s = stumps[size_t(w)];
+            const int c = lbpCode(feats[size_t(s.feature)], p);
+            tmp += double(subsets[size_t(w)][size_t(c >> 5)] & (1 << (c & 31)) ? s.left : s.right);
+        }
+        if (tmp < double(stage.threshold)) {
+            return -si;
+        }
+    }
+    return 1;
+}
+
+void StumpCascade::Model::scanRowLbp(const Layer& layer, int layerIndex,
+    const std::vector<LbpOffsets>& feats, int y, std::vector<StumpCascade::RawWindow>& hits) const
+{
+    const int step = int(layer.sum.step1());
+    const int ystep = layer.ystep;
+    const int workW = std::max(layer.integralSize.width - window.width, 0);
+    const int* sumRow = layer.sum.ptr<int>() + y * step;
+    const cv::Size winSize(
+        cvRound(float(window.width) * layer.scale), cvRound(float(window.height) * layer.scale));
+    // LBPEvaluator::setWindow accepts every window of the working area; a first-stage
+    // rejection (result 0) skips the next one, as for HAAR.
+    for (int x = 0; x < workW; x += ystep) {
+        const int result = runLbp(feats, sumRow + x);
+        if (result > 0) {
+            hits.push_back({cv::Rect(cvRound(float(x) * layer.scale),
+                                cvRound(float(y) * layer.scale), winSize.width, winSize.height),
+                layerIndex, cv::Point(x, y)});
+        } else if (result == 0) {
+            x += ystep;
+        }
+    }
+}
+
+bool StumpCascade::Model::passesFrom(int from, const std::vector<OffsetFeature>& feats,
     const int* sumRow, const int* tiltRow, int x, float vnf) const
 {
     for (int si = from; si < int(stages.size()); ++si) {
@@ -308,10 +427,10 @@ bool HaarStumpCascade::Model::passesFrom(int from, const std::vector<OffsetFeatu
     return true;
 }
 
-void HaarStumpCascade::Model::scanRow(const Layer& layer, int layerIndex,
+void StumpCascade::Model::scanRow(const Layer& layer, int layerIndex,
     const std::vector<OffsetFeature>& feats, const int* nofs, int y,
-    std::vector<HaarStumpCascade::RawWindow>& hits, std::vector<float>& vnf,
-    std::vector<uint8_t>& flat, std::vector<double>& stage0) const
+    std::vector<StumpCascade::RawWindow>& hits, std::vector<float>& vnf, std::vector<uint8_t>& flat,
+    std::vector<double>& stage0) const
 {
     const int step = int(layer.sum.step1());
     const int ystep = layer.ystep;
@@ -452,19 +571,19 @@ __attribute__((target("avx2"))) inline int passMask8(__m256d lo, __m256d hi, flo
 
 } // namespace
 
-void HaarStumpCascade::setVectorised(bool enabled)
+void StumpCascade::setVectorised(bool enabled)
 {
     g_vectorised.store(enabled, std::memory_order_relaxed);
 }
 
-bool HaarStumpCascade::isVectorised()
+bool StumpCascade::isVectorised()
 {
     return useAvx2();
 }
 
-__attribute__((target("avx2"))) void HaarStumpCascade::Model::scanRowAvx2(const Layer& layer,
+__attribute__((target("avx2"))) void StumpCascade::Model::scanRowAvx2(const Layer& layer,
     int layerIndex, const std::vector<OffsetFeature>& feats, const int* nofs, int y,
-    std::vector<HaarStumpCascade::RawWindow>& hits) const
+    std::vector<StumpCascade::RawWindow>& hits) const
 {
     const int step = int(layer.sum.step1());
     const int ystep = layer.ystep;
@@ -565,7 +684,7 @@ __attribute__((target("avx2"))) void HaarStumpCascade::Model::scanRowAvx2(const 
     }
 }
 
-std::vector<cv::Rect> HaarStumpCascade::detectRaw(
+std::vector<cv::Rect> StumpCascade::detectRaw(
     const cv::Mat& grey, double scaleFactor, cv::Size minSize, cv::Size maxSize) const
 {
     std::vector<cv::Rect> rects;
@@ -575,7 +694,7 @@ std::vector<cv::Rect> HaarStumpCascade::detectRaw(
     return rects;
 }
 
-cv::Mat HaarStumpCascade::layerImage(int layer) const
+cv::Mat StumpCascade::layerImage(int layer) const
 {
     if (!m_model || layer < 0 || layer >= int(m_model->layers.size())) {
         return {};
@@ -583,7 +702,7 @@ cv::Mat HaarStumpCascade::layerImage(int layer) const
     return m_model->layers[size_t(layer)].resized;
 }
 
-std::vector<HaarStumpCascade::RawWindow> HaarStumpCascade::detectRawWindows(
+std::vector<StumpCascade::RawWindow> StumpCascade::detectRawWindows(
     const cv::Mat& grey, double scaleFactor, cv::Size minSize, cv::Size maxSize) const
 {
     std::vector<RawWindow> hits;
@@ -626,7 +745,9 @@ std::vector<HaarStumpCascade::RawWindow> HaarStumpCascade::detectRawWindows(
         layer.sum = paddedPlane(layer.sumBuf, layer.integralSize);
         layer.sqsum = paddedPlane(layer.sqsumBuf, layer.integralSize);
         const uchar* const sumData = layer.sum.data;
-        if (m.hasTilted) {
+        if (m.lbp) {
+            cv::integral(layer.resized, layer.sum, CV_32S);
+        } else if (m.hasTilted) {
             layer.tilted = paddedPlane(layer.tiltedBuf, layer.integralSize);
             cv::integral(layer.resized, layer.sum, layer.sqsum, layer.tilted, CV_32S, CV_32S);
         } else {
@@ -661,10 +782,15 @@ std::vector<HaarStumpCascade::RawWindow> HaarStumpCascade::detectRawWindows(
         }
     }
     std::vector<std::vector<OffsetFeature>> feats(layers.size());
+    std::vector<std::vector<LbpOffsets>> lbpFeats(layers.size());
     std::vector<std::array<int, 4>> nofs(layers.size());
     for (size_t li = 0; li < layers.size(); ++li) {
         const int step = int(layers[li].sum.step1());
-        feats[li] = m.offsetsFor(step);
+        if (m.lbp) {
+            lbpFeats[li] = m.lbpOffsetsFor(step);
+        } else {
+            feats[li] = m.offsetsFor(step);
+        }
         const cv::Rect& r = m.normRect;
         nofs[li] = {r.x + step * r.y, r.x + r.width + step * r.y, r.x + step * (r.y + r.height),
             r.x + r.width + step * (r.y + r.height)};
@@ -685,7 +811,10 @@ std::vector<HaarStumpCascade::RawWindow> HaarStumpCascade::detectRawWindows(
             const size_t end = std::min(rows.size(), (size_t(s) + 1) * per);
             for (size_t r = size_t(s) * per; r < end; ++r) {
                 const Row& row = rows[r];
-                if (vectorised) {
+                if (m.lbp) {
+                    m.scanRowLbp(layers[size_t(row.layer)], row.layer, lbpFeats[size_t(row.layer)],
+                        row.y, local);
+                } else if (vectorised) {
                     m.scanRowAvx2(layers[size_t(row.layer)], row.layer, feats[size_t(row.layer)],
                         nofs[size_t(row.layer)].data(), row.y, local);
                 } else {

@@ -7,7 +7,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
-#include "detection/haarstumpcascade.h"
+#include "detection/stumpcascade.h"
 #include "testsupport.h"
 
 using namespace tandem;
@@ -23,7 +23,7 @@ cv::Mat grey(const cv::Mat& bgr)
 
 } // namespace
 
-class TestHaarStumpCascade : public QObject
+class TestStumpCascade : public QObject
 {
     Q_OBJECT
 
@@ -46,6 +46,19 @@ private Q_SLOTS:
                     << QString::fromLatin1(c) << QString::fromLatin1(i) << 1.1 << true;
             }
         }
+        // LBP: categorical stumps over multi-block codes.
+        const char* lbp[] = {"lbpcascade_frontalface.xml", "lbpcascade_frontalface_improved.xml",
+            "lbpcascade_profileface.xml", "lbpcascade_frontalcatface.xml",
+            "lbpcascade_silverware.xml"};
+        for (const char* c : lbp) {
+            for (const char* i : images) {
+                QTest::addRow("%s %s 1.1", c, i)
+                    << QString::fromLatin1(c) << QString::fromLatin1(i) << 1.1 << false;
+            }
+        }
+        QTest::addRow("lbp frontalface messi5 1/0.95")
+            << QStringLiteral("lbpcascade_frontalface.xml") << QStringLiteral("messi5.jpg")
+            << 1.0 / 0.95 << false;
         QTest::addRow("fullbody vtest 1/0.95") << QStringLiteral("haarcascade_fullbody.xml")
                                                << QStringLiteral("vtest.avi") << 1.0 / 0.95 << true;
         QTest::addRow("default messi5 1/0.95")
@@ -66,20 +79,23 @@ private Q_SLOTS:
         QFETCH(QString, image);
         QFETCH(double, scaleFactor);
         QFETCH(bool, vectorised);
-        HaarStumpCascade::setVectorised(vectorised);
-        const auto restore = qScopeGuard([] { HaarStumpCascade::setVectorised(true); });
-        if (vectorised && !HaarStumpCascade::isVectorised()) {
+        StumpCascade::setVectorised(vectorised);
+        const auto restore = qScopeGuard([] { StumpCascade::setVectorised(true); });
+        if (vectorised && !StumpCascade::isVectorised()) {
             QSKIP("this CPU has no AVX2");
         }
-        QCOMPARE(HaarStumpCascade::isVectorised(), vectorised);
+        QCOMPARE(StumpCascade::isVectorised(), vectorised);
         const cv::Mat frame = image.endsWith(QLatin1String(".avi"))
             ? test::readFrames(image, 1).front()
             : test::readImage(image);
         const cv::Mat g = grey(frame);
-        HaarStumpCascade mine;
+        const QString path = cascade.startsWith(QLatin1String("lbp"))
+            ? QDir(QStringLiteral(TANDEM_STOCK_LBP_DIR)).filePath(cascade)
+            : test::stockCascade(cascade);
+        StumpCascade mine;
         QString why;
-        QVERIFY2(mine.load(test::stockCascade(cascade), &why), qPrintable(why));
-        cv::CascadeClassifier theirs(test::stockCascade(cascade).toStdString());
+        QVERIFY2(mine.load(path, &why), qPrintable(why));
+        cv::CascadeClassifier theirs(path.toStdString());
         std::vector<cv::Rect> expected;
         theirs.detectMultiScale(g, expected, scaleFactor, 0);
         const std::vector<cv::Rect> got = mine.detectRaw(g, scaleFactor, {}, {});
@@ -91,7 +107,7 @@ private Q_SLOTS:
     {
         // Buffers are kept between calls: two different images of one size (the buffers are
         // reused as they are), then another size (they are made anew), then the first again.
-        HaarStumpCascade mine;
+        StumpCascade mine;
         QVERIFY(mine.load(test::stockCascade(QStringLiteral("haarcascade_eye.xml"))));
         cv::CascadeClassifier theirs(
             test::stockCascade(QStringLiteral("haarcascade_eye.xml")).toStdString());
@@ -124,7 +140,7 @@ private Q_SLOTS:
                 "<features><_><rects><_>1 0 4 3 -1.</_><_>1 0 2 3 2.</_></rects>"
                 "<tilted>1</tilted></_></features></cascade></opencv_storage>");
         f.close();
-        HaarStumpCascade c;
+        StumpCascade c;
         QString why;
         QVERIFY(!c.load(path, &why));
         QVERIFY2(why.contains(QStringLiteral("outside the window")), qPrintable(why));
@@ -133,7 +149,7 @@ private Q_SLOTS:
     void sizeLimitsEqualOpenCv()
     {
         const cv::Mat g = grey(test::readImage(QStringLiteral("messi5.jpg")));
-        HaarStumpCascade mine;
+        StumpCascade mine;
         QVERIFY(mine.load(test::stockCascade(QStringLiteral("haarcascade_frontalface_alt.xml"))));
         cv::CascadeClassifier theirs(
             test::stockCascade(QStringLiteral("haarcascade_frontalface_alt.xml")).toStdString());
@@ -148,12 +164,8 @@ private Q_SLOTS:
 
     void refusesWhatItDoesNotCover()
     {
-        HaarStumpCascade c;
+        StumpCascade c;
         QString why;
-        QVERIFY(!c.load(QDir(QStringLiteral(TANDEM_STOCK_LBP_DIR))
-                            .filePath(QStringLiteral("lbpcascade_frontalface.xml")),
-            &why));
-        QVERIFY(why.contains(QStringLiteral("HAAR")));
         QVERIFY(!c.load(
             test::stockCascade(QStringLiteral("haarcascade_licence_plate_rus_16stages.xml")),
             &why));
@@ -164,5 +176,5 @@ private Q_SLOTS:
     }
 };
 
-QTEST_APPLESS_MAIN(TestHaarStumpCascade)
-#include "testhaarstumpcascade.moc"
+QTEST_APPLESS_MAIN(TestStumpCascade)
+#include "teststumpcascade.moc"
