@@ -28,6 +28,8 @@ add_library(tandem_core STATIC
     detection/detector.h
     detection/stumpcascade.cpp
     detection/stumpcascade.h
+    detection/orientation.cpp
+    detection/orientation.h
     detection/neighbours.cpp
     detection/neighbours.h
     detection/searchoptions.h

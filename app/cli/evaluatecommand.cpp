@@ -146,6 +146,17 @@ int runEvaluate(const QStringList& arguments)
                  .arg(orientation.sideLeaders)
                  .arg(orientation.undecided)
           << "\n";
+    out() << QStringLiteral("yaw leaders=%1 estimated=%2 median_error_deg=%3 within_30_deg=%4 "
+                            "within_30_percent=%5")
+                 .arg(orientation.yawLeaders)
+                 .arg(orientation.yawEstimated)
+                 .arg(orientation.medianYawErrorDeg, 0, 'f', 1)
+                 .arg(orientation.yawWithin30)
+                 .arg(orientation.yawEstimated
+                         ? 100.0 * orientation.yawWithin30 / orientation.yawEstimated
+                         : 0.0,
+                     0, 'f', 1)
+          << "\n";
     return ExitOk;
 }
 

@@ -150,7 +150,7 @@ int runFollow(const QStringList& arguments)
         csv = std::make_unique<QTextStream>(csvFile.get());
         *csv << "t_s,true_distance_cm,raw_distance_cm,ekf_distance_cm,true_offset_cm,"
                 "raw_offset_cm,ekf_offset_cm,median_distance_cm,median_offset_cm,left_cm_s,"
-                "right_cm_s,tracking,view_class,true_yaw_deg\n";
+                "right_cm_s,tracking,view_class,true_yaw_deg,est_yaw_deg\n";
     }
     FollowSimulationSummary s;
     const bool ran = runFollowSimulation(
@@ -169,7 +169,7 @@ int runFollow(const QStringList& arguments)
                  << QString::number(f.medianOffsetCm, 'f', 2) << ','
                  << QString::number(f.leftCmS, 'f', 2) << ',' << QString::number(f.rightCmS, 'f', 2)
                  << ',' << (f.tracking ? 1 : 0) << ',' << r.viewClass << ','
-                 << QString::number(r.trueYawDeg, 'f', 1) << '\n';
+                 << QString::number(r.trueYawDeg, 'f', 1) << ',' << cell(r.estimatedYawDeg) << '\n';
         },
         &s, &error);
     if (!ran) {
@@ -205,6 +205,9 @@ int runFollow(const QStringList& arguments)
                  .arg(s.medianOffsetRmseCm, 0, 'f', 2)
                  .arg(s.ekfOffsetRmseCm, 0, 'f', 2)
                  .arg(ratio(s.ekfOffsetRmseCm, s.rawOffsetRmseCm), 0, 'f', 3)
+          << QStringLiteral("yaw estimates=%1 median_error_deg=%2\n")
+                 .arg(s.yawEstimates)
+                 .arg(s.medianYawErrorDeg, 0, 'f', 1)
           << QStringLiteral("wall_seconds=%1\n").arg(s.seconds, 0, 'f', 1);
     return ExitOk;
 }

@@ -216,8 +216,9 @@ int runTrain(const QStringList& arguments)
     const double seconds
         = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out() << "wrote " << outFile << ": " << cascade->stages.size() << " stages, "
-          << cascade->features.size() << " features, " << QString::number(seconds, 'f', 1)
-          << " s\n";
+          << (cascade->featureType == FeatureType::Lbp ? cascade->lbpFeatures.size()
+                                                       : cascade->features.size())
+          << " features, " << QString::number(seconds, 'f', 1) << " s\n";
     return ExitOk;
 }
 

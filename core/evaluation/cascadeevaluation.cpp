@@ -9,6 +9,7 @@
 #include <QFile>
 #include <QTextStream>
 
+#include "detection/orientation.h"
 #include "detection/viewclass.h"
 
 namespace tandem {
@@ -75,9 +76,10 @@ bool loadCascadeFile(const QString& path, cv::CascadeClassifier* cascade, QStrin
 namespace {
 
 /** The grey image of a truth row; the error names truth.csv's line. */
-cv::Mat readRowImage(const QString& dirPath, const TruthRow& row, QString* error)
+cv::Mat readRowImage(const QString& dirPath, const TruthRow& row, QString* error,
+    cv::ImreadModes mode = cv::IMREAD_GRAYSCALE)
 {
-    cv::Mat grey = cv::imread(QFile::encodeName(row.imagePath).toStdString(), cv::IMREAD_GRAYSCALE);
+    cv::Mat grey = cv::imread(QFile::encodeName(row.imagePath).toStdString(), mode);
     if (grey.empty()) {
         *error = QStringLiteral("%1/truth.csv:%2: image '%3' cannot be read")
                      .arg(dirPath)
@@ -290,40 +292,66 @@ bool evaluateOrientation(const QString& cascadeDir, const QString& dirPath,
         return false;
     }
     *r = {};
+    std::vector<double> yawErrors;
     for (const TruthRow& row : rows) {
         if (o.maxFrames >= 0 && r->frames >= o.maxFrames) {
             break;
         }
         ++r->frames;
+        if (!row.visible) {
+            continue;
+        }
         const ViewClass truth = viewClassFromName(row.viewClass);
         const bool frontBack = roleCovers(CascadeRole::FrontBack, truth);
         const bool side = roleCovers(CascadeRole::Side, truth);
-        if (!frontBack && !side) {
+        const cv::Mat frame = readRowImage(dirPath, row, error, cv::IMREAD_COLOR);
+        if (frame.empty()) {
+            return false;
+        }
+        if (!counted(row, frame.size(), o)) {
             continue;
         }
+        // The same grey image as the other evaluations read (imread's own conversion).
         const cv::Mat grey = readRowImage(dirPath, row, error);
         if (grey.empty()) {
             return false;
         }
-        if (!counted(row, grey.size(), o)) {
-            continue;
-        }
-        // Each group's strength: the most neighbours any of its cascades gathers on the leader.
+        // Each group's strength: the most neighbours any of its cascades gathers on the leader;
+        // the strongest cascade's window and class go to the yaw estimate.
         int frontBackScore = 0;
         int sideScore = 0;
+        int strongest = 0;
+        ViewClass decided = ViewClass::Unknown;
+        cv::Rect decidedWindow;
         for (Oriented& c : oriented) {
             std::vector<cv::Rect> found;
             std::vector<int> neighbours;
             c.cascade.detectMultiScale(grey, found, neighbours, o.scaleFactor, o.minNeighbours);
             int best = 0;
             for (size_t i = 0; i < found.size(); ++i) {
-                if (intersectionOverUnion(found[i], row.window) >= o.minIou) {
-                    best = std::max(best, neighbours[i]);
+                if (intersectionOverUnion(found[i], row.window) >= o.minIou
+                    && neighbours[i] > best) {
+                    best = neighbours[i];
+                    if (best > strongest) {
+                        strongest = best;
+                        decided = c.viewClass;
+                        decidedWindow = found[i];
+                    }
                 }
             }
             const bool fb = roleCovers(CascadeRole::FrontBack, c.viewClass);
             int& score = fb ? frontBackScore : sideScore;
             score = std::max(score, best);
+        }
+        if (strongest > 0) {
+            ++r->yawLeaders;
+            const YawEstimate yaw = estimateYaw(frame, decidedWindow, decided);
+            if (yaw.valid) {
+                yawErrors.push_back(angleDifferenceDeg(yaw.yawDeg, row.yawDeg));
+            }
+        }
+        if (!frontBack && !side) {
+            continue; // a diagonal: no group is right
         }
         ++r->leaders;
         (frontBack ? r->frontBackLeaders : r->sideLeaders) += 1;
@@ -334,6 +362,10 @@ bool evaluateOrientation(const QString& cascadeDir, const QString& dirPath,
             (frontBack ? r->frontBackCorrect : r->sideCorrect) += 1;
         }
     }
+    r->yawEstimated = int(yawErrors.size());
+    r->medianYawErrorDeg = medianOf(yawErrors);
+    r->yawWithin30 = int(
+        std::count_if(yawErrors.begin(), yawErrors.end(), [](double e) { return e <= 30.0; }));
     return true;
 }
 

@@ -100,6 +100,10 @@ bool readTruthTable(const QString& dir, std::vector<TruthRow>* rows, QString* er
  * side_extreme (side), each group's score is the most neighbours (detectMultiScale's count)
  * that any of its two cascades gathers in a window on the leader (IoU >= minIou); the frame is
  * told right when the leader's own group scores higher. Diagonal leaders are left out.
+ *
+ * The yaw: for every counted leader an oriented cascade detects (diagonals too), the strongest
+ * cascade's class and window, with the battery colours and wheel hubs in it (estimateYaw()),
+ * against the true yaw.
  */
 struct OrientationEvaluation
 {
@@ -111,6 +115,10 @@ struct OrientationEvaluation
     int frontBackCorrect = 0;
     int sideLeaders = 0;
     int sideCorrect = 0;
+    int yawLeaders = 0;   ///< counted leaders an oriented cascade detected
+    int yawEstimated = 0; ///< of those, with a valid yaw estimate (a colour seen)
+    int yawWithin30 = 0;  ///< estimates within 30 degrees of the truth
+    double medianYawErrorDeg = 0;
 
     double correctPercent() const { return leaders ? 100.0 * correct / leaders : 0.0; }
 };

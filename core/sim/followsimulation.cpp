@@ -5,6 +5,7 @@
 
 #include "detection/cascadebank.h"
 #include "detection/detector.h"
+#include "detection/orientation.h"
 #include "robot/odometry.h"
 #include "robot/wifibotprotocol.h"
 #include "sim/simsession.h"
@@ -64,6 +65,7 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
     double nextFrameMs = 0;
     Rms truthError, rawD, medianD, ekfD, rawX, medianX, ekfX;
     int judged = 0, within10 = 0, within5 = 0;
+    std::vector<double> yawErrors;
     const int periods = int(std::lround(o.durationS / periodS));
     for (int k = 0; k < periods; ++k) {
         FollowSimulationRow row;
@@ -87,6 +89,12 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
                 measurement = FollowMeasurement{
                     double(r.width), r.x + r.width / 2.0 - frame.image.cols / 2.0, d.viewClass};
                 row.viewClass = viewClassName(d.viewClass);
+                // The yaw the picture shows, against the truth when it was taken.
+                const YawEstimate yaw = estimateYaw(frame.image, r, d.viewClass);
+                if (yaw.valid) {
+                    row.estimatedYawDeg = yaw.yawDeg;
+                    row.capturedYawDeg = frame.geometry.yawDeg;
+                }
             }
         }
         const std::optional<WheelMotion> wheels
@@ -113,6 +121,9 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
             truthError.add(e);
             within10 += std::fabs(e) <= 10.0;
             within5 += std::fabs(e) <= 5.0;
+            if (row.estimatedYawDeg) {
+                yawErrors.push_back(angleDifferenceDeg(*row.estimatedYawDeg, row.capturedYawDeg));
+            }
             if (measurement) {
                 ++summary->detections;
                 rawD.add(*row.step.rawDistanceCm - g.distanceCm);
@@ -138,6 +149,8 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
     summary->rawOffsetRmseCm = rawX.value();
     summary->medianOffsetRmseCm = medianX.value();
     summary->ekfOffsetRmseCm = ekfX.value();
+    summary->yawEstimates = int(yawErrors.size());
+    summary->medianYawErrorDeg = medianOf(yawErrors);
     summary->seconds
         = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return true;

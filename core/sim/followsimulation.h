@@ -36,6 +36,9 @@ struct FollowSimulationRow
     double trueYawDeg = 0;
     FollowStep step;
     QString viewClass; ///< decided by the cascades this period; empty without a detection
+    /** The yaw from the class, battery colours and hubs of this period's detection, if any. */
+    std::optional<double> estimatedYawDeg;
+    double capturedYawDeg = 0; ///< the true yaw when that frame was taken
 };
 
 /** @brief What a run amounted to, over the periods after judgedAfterS. */
@@ -52,7 +55,9 @@ struct FollowSimulationSummary
     double rawOffsetRmseCm = 0;
     double medianOffsetRmseCm = 0;
     double ekfOffsetRmseCm = 0;
-    double seconds = 0; ///< wall time of the run
+    int yawEstimates = 0;         ///< detections with a yaw estimate
+    double medianYawErrorDeg = 0; ///< against the yaw when each frame was taken
+    double seconds = 0;           ///< wall time of the run
 };
 
 /**

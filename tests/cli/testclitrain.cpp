@@ -74,6 +74,7 @@ private Q_SLOTS:
         QVERIFY2(r.exitCode == 0, qPrintable(r.err + r.out));
         QVERIFY2(r.out.contains(QStringLiteral("LBP features")), qPrintable(r.out));
         QVERIFY(r.out.contains(QStringLiteral("stage 2: ")));
+        QVERIFY2(!r.out.contains(QStringLiteral(" 0 features")), qPrintable(r.out));
         cv::CascadeClassifier opencv;
         QVERIFY(opencv.load(out.toStdString()));
         QCOMPARE(opencv.getFeatureType(), 1); // LBP
