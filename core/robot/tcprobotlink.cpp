@@ -18,13 +18,7 @@ TcpRobotLink::TcpRobotLink(Options options, QObject* parent)
             m_socket.connectToHost(m_options.host, m_options.port);
         }
     });
-    connect(&m_socket, &QTcpSocket::connected, this, [this] {
-        m_backoffMs = 250;
-        m_sinceReply.start();
-        m_socket.setSocketOption(QAbstractSocket::LowDelayOption, 1);
-        setState(State::Connected);
-        tick(); // the first command at once
-    });
+    connect(&m_socket, &QTcpSocket::connected, this, &TcpRobotLink::onConnected);
     connect(&m_socket, &QTcpSocket::readyRead, this, &TcpRobotLink::onReadyRead);
     connect(&m_socket, &QTcpSocket::disconnected, this, &TcpRobotLink::onDisconnected);
     connect(&m_socket, &QTcpSocket::errorOccurred, this, [this](QAbstractSocket::SocketError) {
@@ -36,6 +30,7 @@ TcpRobotLink::TcpRobotLink(Options options, QObject* parent)
             onDisconnected();
         }
     });
+    m_clock.start();
 }
 
 TcpRobotLink::~TcpRobotLink()
@@ -61,6 +56,9 @@ void TcpRobotLink::open()
     m_wanted = true;
     m_backoffMs = 250;
     m_command = {};
+    m_replies = 0;
+    m_crcErrorsBefore = 0;
+    m_parser = {};
     m_sinceCommand.start();
     m_ticker.start();
     if (m_socket.state() == QAbstractSocket::UnconnectedState) {
@@ -106,6 +104,24 @@ void TcpRobotLink::send(const wifibot::Command& command)
 {
     const auto frame = wifibot::encodeCommand(command);
     m_socket.write(reinterpret_cast<const char*>(frame.data()), qint64(frame.size()));
+    // Ten seconds of commands at 50 ms: a robot that far behind has long been declared lost.
+    constexpr std::size_t maxUnanswered = 200;
+    if (m_unanswered.size() == maxUnanswered) {
+        m_unanswered.pop_front();
+    }
+    m_unanswered.push_back(m_clock.elapsed());
+}
+
+void TcpRobotLink::onConnected()
+{
+    m_sinceReply.start();
+    // A new stream: no half reply of the previous connection in front of it, nothing unanswered.
+    m_crcErrorsBefore += m_parser.crcErrors();
+    m_parser = {};
+    m_unanswered.clear();
+    m_replyLagMs = -1;
+    m_socket.setSocketOption(QAbstractSocket::LowDelayOption, 1);
+    tick(); // the first command at once; Connected comes with the first reply
 }
 
 void TcpRobotLink::tick()
@@ -144,8 +160,22 @@ void TcpRobotLink::onReadyRead()
     const auto replies
         = m_parser.feed(reinterpret_cast<const std::uint8_t*>(bytes.constData()), bytes.size());
     for (const wifibot::Reply& reply : replies) {
+        if (!m_wanted) {
+            break; // a slot closed the link
+        }
         ++m_replies;
         m_sinceReply.start();
+        // One reply per command, in order: this one answers the oldest unanswered command.
+        if (m_unanswered.empty()) {
+            m_replyLagMs = -1; // more replies than commands: the robot's age is unknown
+        } else {
+            m_replyLagMs = m_clock.elapsed() - m_unanswered.front();
+            m_unanswered.pop_front();
+        }
+        if (m_state != State::Connected) {
+            m_backoffMs = 250;
+            setState(State::Connected);
+        }
         Q_EMIT replyReceived(reply);
     }
 }

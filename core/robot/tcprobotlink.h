@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 
 #include <QElapsedTimer>
 #include <QTcpSocket>
@@ -17,8 +18,12 @@ namespace tandem {
  * trips while the link is up. The command is a deadman's: unless setSpeeds() refreshes it within
  * deadmanMs it falls back to a stop, so a frozen caller never leaves the robot driving. Replies
  * are parsed from the byte stream with resynchronisation; frames with a bad CRC are counted and
- * dropped. Without a reply for replyTimeoutMs the link is Lost and reconnects, backing off from
- * 250 ms to 4 s. close() and the destructor send a stop frame before disconnecting.
+ * dropped. The link is Connected once the robot answers, not when TCP is up: a port that accepts
+ * and never replies, or replies later than replyTimeoutMs, is not a robot in reach. Without a
+ * reply for replyTimeoutMs the link is Lost and reconnects, backing off from 250 ms to 4 s, and
+ * stays Lost until a new connection is answered in time. The robot answers each command with one
+ * reply, in order, so the link knows how old the state each reply reports is (replyLagMs()).
+ * close() and the destructor send a stop frame before disconnecting.
  */
 class TcpRobotLink : public RobotLink
 {
@@ -46,9 +51,15 @@ public:
     QString description() const override;
 
     /** @brief Reply frames dropped for a bad CRC since open(). */
-    std::uint64_t crcErrors() const { return m_parser.crcErrors(); }
+    std::uint64_t crcErrors() const { return m_crcErrorsBefore + m_parser.crcErrors(); }
     /** @brief Replies received since open(). */
     std::uint64_t replies() const { return m_replies; }
+    /**
+     * @brief How long before the latest reply arrived the command it answers was sent, in ms:
+     *        the age of the odometry and speeds it reports. -1 before the first reply of the
+     *        current connection.
+     */
+    qint64 replyLagMs() const { return m_replyLagMs; }
     /** @brief The last socket or protocol problem, for the status bar; empty when none. */
     QString lastError() const { return m_lastError; }
 
@@ -59,6 +70,7 @@ private:
     void onReadyRead();
     void onDisconnected();
     void scheduleReconnect();
+    void onConnected();
 
     Options m_options;
     QTcpSocket m_socket;
@@ -67,12 +79,16 @@ private:
     QElapsedTimer m_sinceCommand;
     QElapsedTimer m_sinceReply;
     QElapsedTimer m_sinceConnect;
+    QElapsedTimer m_clock; ///< since construction: the send times of unanswered commands
+    std::deque<qint64> m_unanswered;
     wifibot::Command m_command;
     wifibot::ReplyParser m_parser;
     State m_state = State::Disconnected;
     bool m_wanted = false; ///< open() called and not closed
     int m_backoffMs = 250;
     std::uint64_t m_replies = 0;
+    std::uint64_t m_crcErrorsBefore = 0; ///< of the connections before the current one
+    qint64 m_replyLagMs = -1;
     QString m_lastError;
 };
 

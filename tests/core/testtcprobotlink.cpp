@@ -3,6 +3,7 @@
 #include <QTcpServer>
 #include <QTcpSocket>
 #include <QTest>
+#include <QTimer>
 
 #include "robot/tcprobotlink.h"
 
@@ -11,7 +12,10 @@ using namespace tandem::wifibot;
 
 namespace {
 
-/** A stand-in robot on loopback: records every command frame and answers each one. */
+/**
+ * A stand-in robot on loopback: records every command frame and answers each one, at once or
+ * replyDelayMs late (on the connection the command came in on).
+ */
 class FakeRobot : public QObject
 {
 public:
@@ -19,9 +23,11 @@ public:
     {
         QVERIFY(m_server.listen(QHostAddress::LocalHost));
         connect(&m_server, &QTcpServer::newConnection, this, [this] {
-            m_client = m_server.nextPendingConnection();
-            connect(m_client, &QTcpSocket::readyRead, this, [this] {
-                const QByteArray bytes = m_client->readAll();
+            QTcpSocket* client = m_server.nextPendingConnection();
+            m_client = client;
+            ++connections;
+            connect(client, &QTcpSocket::readyRead, this, [this, client] {
+                const QByteArray bytes = client->readAll();
                 for (const Command& c : m_parser.feed(
                          reinterpret_cast<const std::uint8_t*>(bytes.constData()), bytes.size())) {
                     commands.push_back({m_clock.elapsed(), c});
@@ -35,7 +41,18 @@ public:
                             frame[5] ^= 0x40; // a flipped bit: the CRC no longer matches
                             corruptNext = false;
                         }
-                        m_client->write(reinterpret_cast<const char*>(frame.data()), 21);
+                        const QByteArray reply(reinterpret_cast<const char*>(frame.data()), 21);
+                        if (replyDelayMs == 0) {
+                            client->write(reply);
+                        } else {
+                            // A precise timer never fires early: the reply is at least this late.
+                            QTimer::singleShot(
+                                replyDelayMs, Qt::PreciseTimer, client, [client, reply] {
+                                    if (client->state() == QAbstractSocket::ConnectedState) {
+                                        client->write(reply);
+                                    }
+                                });
+                        }
                     }
                 }
             });
@@ -58,6 +75,8 @@ public:
     std::vector<Received> commands;
     bool answer = true;
     bool corruptNext = false;
+    int replyDelayMs = 0;
+    int connections = 0;
 
 private:
     QTcpServer m_server;
@@ -157,6 +176,77 @@ private Q_SLOTS:
         robot.hangUp();
         QTRY_COMPARE_WITH_TIMEOUT(link.state(), RobotLink::State::Lost, 3000);
         QTRY_COMPARE_WITH_TIMEOUT(link.state(), RobotLink::State::Connected, 5000);
+    }
+
+    void slowRepliesWithinTheTimeoutKeepTheLinkUp()
+    {
+        FakeRobot robot;
+        robot.replyDelayMs = 250; // a robot on a bad radio: every reply a quarter second late
+        TcpRobotLink::Options o = optionsFor(robot);
+        o.replyTimeoutMs = 1000; // 750 ms to spare over the delay, for a loaded machine
+        TcpRobotLink link(o);
+        QSignalSpy states(&link, &RobotLink::stateChanged);
+        QSignalSpy replies(&link, &RobotLink::replyReceived);
+        link.open();
+        QTRY_COMPARE_WITH_TIMEOUT(link.state(), RobotLink::State::Connected, 3000);
+        for (int i = 0; i < 10; ++i) {
+            link.setSpeeds(100, -100);
+            QTest::qWait(100);
+        }
+        QTRY_VERIFY_WITH_TIMEOUT(
+            replies.count() > 0 && replies.last().at(0).value<Reply>().leftSpeed == 100, 3000);
+        // Up all along, and the state each reply reports is known to be at least that old.
+        QCOMPARE(link.state(), RobotLink::State::Connected);
+        QCOMPARE(states.count(), 2);
+        QCOMPARE(states.at(0).at(0).value<RobotLink::State>(), RobotLink::State::Connecting);
+        QCOMPARE(states.at(1).at(0).value<RobotLink::State>(), RobotLink::State::Connected);
+        QVERIFY2(link.replyLagMs() >= 250, qPrintable(QString::number(link.replyLagMs())));
+        QCOMPARE(link.crcErrors(), 0u);
+        QVERIFY(link.lastError().isEmpty());
+
+        // The deadman stops the robot although its replies lag behind.
+        QTRY_VERIFY_WITH_TIMEOUT(robot.commands.back().command.left == 0, 3000);
+        QCOMPARE(robot.commands.back().command.right, 0);
+        QCOMPARE(link.state(), RobotLink::State::Connected);
+        // Driving again, then close(): the last frame the robot gets is a stop.
+        link.setSpeeds(60, 60);
+        QTRY_VERIFY_WITH_TIMEOUT(robot.commands.back().command.left == 60, 3000);
+        link.setSpeeds(60, 60);
+        link.close();
+        QTRY_VERIFY_WITH_TIMEOUT(robot.commands.back().command.left == 0, 2000);
+        QCOMPARE(robot.commands.back().command.right, 0);
+        QCOMPARE(link.state(), RobotLink::State::Disconnected);
+    }
+
+    void repliesLaterThanTheTimeoutAreALostLink()
+    {
+        FakeRobot robot;
+        TcpRobotLink link(optionsFor(robot)); // reply timeout 500 ms
+        link.open();
+        QTRY_COMPARE_WITH_TIMEOUT(link.state(), RobotLink::State::Connected, 3000);
+        link.setSpeeds(80, 80);
+        robot.replyDelayMs = 1500; // three times the link's timeout
+        QTRY_COMPARE_WITH_TIMEOUT(link.state(), RobotLink::State::Lost, 3000);
+        QVERIFY2(
+            link.lastError().contains(QStringLiteral("no reply")), qPrintable(link.lastError()));
+
+        // It keeps reconnecting, and a connection answered too late is no robot in reach: the
+        // link stays Lost instead of flapping back to Connected.
+        QSignalSpy states(&link, &RobotLink::stateChanged);
+        const int connections = robot.connections;
+        QTRY_VERIFY_WITH_TIMEOUT(robot.connections >= connections + 2, 10000);
+        QCOMPARE(link.state(), RobotLink::State::Lost);
+        QCOMPARE(states.count(), 0);
+        // The command was not refreshed: what the robot got last is a stop.
+        QCOMPARE(robot.commands.back().command.left, 0);
+        QCOMPARE(robot.commands.back().command.right, 0);
+
+        // Prompt again: the next connection is answered in time and the link is back.
+        robot.replyDelayMs = 0;
+        QTRY_COMPARE_WITH_TIMEOUT(link.state(), RobotLink::State::Connected, 10000);
+        QCOMPARE(states.count(), 1);
+        QVERIFY(link.replies() > 0);
+        QCOMPARE(link.crcErrors(), 0u);
     }
 
     void nobodyThereIsReported()
