@@ -1,9 +1,14 @@
+#include <csignal>
+#include <vector>
+
 #include <QElapsedTimer>
 #include <QProcess>
 #include <QRegularExpression>
 #include <QTcpServer>
+#include <QTcpSocket>
 #include <QTest>
 
+#include "robot/wifibotprotocol.h"
 #include "testsupport.h"
 
 using namespace tandem;
@@ -57,6 +62,83 @@ private Q_SLOTS:
         QVERIFY(s.captured(1).toInt() >= 35); // one reply per 50 ms frame
         server.kill();
         server.waitForFinished();
+    }
+
+    void interruptStopsTheRobot_data()
+    {
+        QTest::addColumn<int>("signal");
+        QTest::addColumn<QString>("name");
+        QTest::newRow("Ctrl-C") << int(SIGINT) << QStringLiteral("SIGINT");
+        QTest::newRow("kill") << int(SIGTERM) << QStringLiteral("SIGTERM");
+    }
+
+    void interruptStopsTheRobot()
+    {
+        QFETCH(int, signal);
+        QFETCH(QString, name);
+        // A robot in this process that records every command and answers each. (sim-serve's
+        // motors stop 100 ms after the last frame whatever it was, so reading its wheel speeds
+        // back could not tell a stop frame from a client that just died.)
+        std::vector<wifibot::Command> commands;
+        wifibot::CommandParser parser;
+        bool hungUp = false;
+        QTcpServer robot; // after what its sockets' slots use: it and they go first
+        QVERIFY(robot.listen(QHostAddress::LocalHost));
+        connect(&robot, &QTcpServer::newConnection, this, [&] {
+            QTcpSocket* client = robot.nextPendingConnection();
+            connect(client, &QTcpSocket::disconnected, this, [&] { hungUp = true; });
+            connect(client, &QTcpSocket::readyRead, this, [&, client] {
+                const QByteArray bytes = client->readAll();
+                for (const wifibot::Command& c : parser.feed(
+                         reinterpret_cast<const std::uint8_t*>(bytes.constData()), bytes.size())) {
+                    commands.push_back(c);
+                    wifibot::Reply r;
+                    r.leftSpeed = std::int16_t(c.left);
+                    r.rightSpeed = std::int16_t(c.right);
+                    r.leftOdometry = r.rightOdometry = std::int32_t(commands.size() * 100);
+                    r.batteryDeciVolts = 121;
+                    const auto frame = wifibot::encodeReply(r);
+                    client->write(
+                        reinterpret_cast<const char*>(frame.data()), qint64(frame.size()));
+                }
+            });
+        });
+
+        QProcess drive;
+        drive.start(QStringLiteral(TANDEM_CLI),
+            {QStringLiteral("drive"), QStringLiteral("--host"), QStringLiteral("127.0.0.1"),
+                QStringLiteral("--port"), QString::number(robot.serverPort()),
+                QStringLiteral("--left"), QStringLiteral("100"), QStringLiteral("--right"),
+                QStringLiteral("100"), QStringLiteral("--duration"), QStringLiteral("30")});
+        QVERIFY(drive.waitForStarted());
+        QByteArray output;
+        QElapsedTimer waited;
+        waited.start();
+        while (!output.contains("odometry left=") && waited.elapsed() < 20000
+            && drive.state() == QProcess::Running) {
+            QTest::qWait(50);
+            output += drive.readAllStandardOutput();
+        }
+        QVERIFY2(output.contains("odometry left="), output.constData());
+        QVERIFY(!commands.empty());
+        QCOMPARE(commands.back().left, 100); // driving
+
+        QCOMPARE(::kill(pid_t(drive.processId()), signal), 0);
+        QTRY_COMPARE_WITH_TIMEOUT(drive.state(), QProcess::NotRunning, 10000);
+        output += drive.readAllStandardOutput();
+        const QString text = QString::fromUtf8(output);
+        QCOMPARE(drive.exitStatus(), QProcess::NormalExit); // it handled the signal, not died
+        QCOMPARE(drive.exitCode(), 128 + signal);
+        QVERIFY2(text.contains(QStringLiteral("interrupted by ") + name), qPrintable(text));
+        static const QRegularExpression stopped(
+            QStringLiteral("stopped: replies=(\\d+) crc_errors=0\n"));
+        const auto m = stopped.match(text);
+        QVERIFY2(m.hasMatch(), qPrintable(text));
+        QVERIFY(m.captured(1).toInt() > 0);
+        // The last frame before the hang-up is a stop.
+        QTRY_VERIFY_WITH_TIMEOUT(hungUp, 5000);
+        QCOMPARE(commands.back().left, 0);
+        QCOMPARE(commands.back().right, 0);
     }
 
     void nobodyThereIsAFailure()
