@@ -62,4 +62,40 @@ tandem_add_test(test_gui_launch SOURCES gui/testguilaunch.cpp LABELS gui LIBRARI
 target_compile_definitions(test_gui_launch PRIVATE TANDEM_GUI="$<TARGET_FILE:tandem>")
 add_dependencies(test_gui_launch tandem)
 
+# The codec's libFuzzer target, built with clang as a project of its own (tests/fuzz) and run
+# for a bounded time; any broken invariant or sanitizer report fails the test. scripts/fuzz runs
+# it longer by hand.
+option(TANDEM_FUZZ "Build the Wifibot codec's libFuzzer target with clang and test with it" ON)
+if(TANDEM_FUZZ)
+    find_program(TANDEM_CLANGXX NAMES clang++-14 clang++)
+    if(NOT TANDEM_CLANGXX)
+        message(FATAL_ERROR "The codec's fuzz test needs clang++ with libFuzzer (Debian: clang-14 "
+            "libclang-rt-14-dev, which scripts/dev installs); -DTANDEM_FUZZ=OFF leaves it out")
+    endif()
+    include(ExternalProject)
+    set(fuzzBuild ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
+    ExternalProject_Add(fuzz_wifibotprotocol
+        SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fuzz
+        BINARY_DIR ${fuzzBuild}
+        CMAKE_ARGS -DCMAKE_CXX_COMPILER=${TANDEM_CLANGXX} -DCMAKE_BUILD_TYPE=RelWithDebInfo
+        BUILD_ALWAYS ON
+        BUILD_BYPRODUCTS ${fuzzBuild}/fuzz_wifibotprotocol
+        INSTALL_COMMAND ""
+    )
+    # New inputs go to the build tree; the committed seeds are only read.
+    set(fuzzRun ${CMAKE_CURRENT_BINARY_DIR}/fuzz-run)
+    file(MAKE_DIRECTORY ${fuzzRun}/corpus ${fuzzRun}/artifacts)
+    add_test(NAME fuzz_wifibotprotocol
+        COMMAND ${fuzzBuild}/fuzz_wifibotprotocol -max_total_time=20 -runs=2000000 -timeout=10
+            -print_final_stats=1 -artifact_prefix=${fuzzRun}/artifacts/
+            ${fuzzRun}/corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+    set_tests_properties(fuzz_wifibotprotocol PROPERTIES LABELS "core;fuzz" TIMEOUT 300)
+    find_program(TANDEM_LLVM_SYMBOLIZER NAMES llvm-symbolizer llvm-symbolizer-14
+        HINTS /usr/lib/llvm-14/bin)
+    if(TANDEM_LLVM_SYMBOLIZER)
+        set_tests_properties(fuzz_wifibotprotocol PROPERTIES
+            ENVIRONMENT ASAN_SYMBOLIZER_PATH=${TANDEM_LLVM_SYMBOLIZER})
+    endif()
+endif()
+
 add_subdirectory(bench)
