@@ -8,6 +8,8 @@ add_library(tandem_core STATIC
     estimation/ekf.cpp
     estimation/ekf.h
     estimation/profilefile.cpp
+    estimation/rowprofile.cpp
+    estimation/rowprofile.h
     estimation/profilefile.h
     estimation/measurementfilters.cpp
     estimation/measurementfilters.h

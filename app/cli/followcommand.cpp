@@ -23,7 +23,7 @@ const char* const followUsage
       "                         [--cascades DIR] [--profile FILE] [--no-gate] [--no-delay]\n"
       "                         [--r PX2] [--q-position Q] [--q-velocity Q]\n"
       "                         [--distance-gain K] [--bearing-gain K] [--no-feed-forward]\n"
-      "                         [--ideal-detections]\n";
+      "                         [--ideal-detections] [--no-row] [--r-row PX2]\n";
 
 const char* const calibrateUsage
     = "Usage: tandem-cli calibrate --data DIR [--cascade FILE] [--out PROFILE.json]\n"
@@ -80,6 +80,12 @@ int runFollow(const QStringList& arguments)
         {QStringLiteral("q-velocity"), QStringLiteral("EKF process noise of the velocity (0.01)."),
             QStringLiteral("Q")},
         {QStringLiteral("no-delay"), QStringLiteral("EKFs without the delay compensation.")},
+        {QStringLiteral("no-row"),
+            QStringLiteral("Distance EKF on the window width alone (the paper), without the "
+                           "window row's ground-plane range.")},
+        {QStringLiteral("r-row"),
+            QStringLiteral("Measurement variance of the window row, px^2 (4)."),
+            QStringLiteral("PX2")},
         {QStringLiteral("help"), QStringLiteral("Show this help.")},
     });
     if (const auto done = parseCommandLine(parser, arguments, "follow", followUsage)) {
@@ -102,6 +108,9 @@ int runFollow(const QStringList& arguments)
         = read.number(QStringLiteral("bearing-gain"), o.follow.bearingGain, 0, 100);
     o.follow.feedForward = !parser.isSet(QStringLiteral("no-feed-forward"));
     o.idealDetections = parser.isSet(QStringLiteral("ideal-detections"));
+    o.follow.useRow = !parser.isSet(QStringLiteral("no-row"));
+    o.follow.rowVariancePx2
+        = read.number(QStringLiteral("r-row"), o.follow.rowVariancePx2, 1e-6, 1e9);
     EkfTuning& tuning = o.follow.tuning;
     tuning.r = read.number(QStringLiteral("r"), tuning.r, 1e-6, 1e9);
     tuning.q(0, 0) = read.number(QStringLiteral("q-position"), tuning.q(0, 0), 0, 1e9);
@@ -296,6 +305,15 @@ int runCalibrate(const QStringList& arguments)
     if (den > 0) {
         calibration.robotWidthCm = num / den;
     }
+    // Ground-plane ranging: the window centre's row against the distance.
+    std::vector<RowSample> rowSamples;
+    for (const CalibrationPair& p : pairs) {
+        rowSamples.push_back({p.centreRowPx, p.distanceCm});
+    }
+    const RowCalibrationResult rowFit = calibrateRowProfile(rowSamples);
+    if (rowFit.converged) {
+        calibration.row = rowFit.profile;
+    }
     const auto line = [](const char* name, int n, const CalibrationResult& r) {
         return QStringLiteral("%1 pairs=%2 a1=%3 b1=%4 a2=%5 b2=%6 rms_residual_cm=%7 "
                               "max_abs_residual_cm=%8 converged=%9\n")
@@ -315,6 +333,16 @@ int runCalibrate(const QStringList& arguments)
     }
     if (nSide) {
         out() << line("side", nSide, side);
+    }
+    if (rowFit.converged) {
+        out() << QStringLiteral(
+            "row pairs=%1 k=%2 y0=%3 c=%4 rms_residual_cm=%5 max_abs_residual_cm=%6\n")
+                     .arg(rowSamples.size())
+                     .arg(rowFit.profile.k, 0, 'g', 8)
+                     .arg(rowFit.profile.y0, 0, 'g', 8)
+                     .arg(rowFit.profile.c, 0, 'g', 8)
+                     .arg(rowFit.rmsResidualCm, 0, 'f', 2)
+                     .arg(rowFit.maxAbsResidualCm, 0, 'f', 2);
     }
     out() << QStringLiteral("robot_width_cm=%1\n").arg(calibration.robotWidthCm, 0, 'f', 2);
     const QString comment

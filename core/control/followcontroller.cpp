@@ -52,7 +52,11 @@ FollowController::FollowController(const FollowOptions& options)
     , m_distanceEkf(options.calibration.profile, options.tuning)
     , m_offsetEkf(options.calibration.profile, options.tuning, options.offsetRotationGain,
           options.calibration.robotWidthCm)
-{ }
+{
+    if (options.useRow && options.calibration.row.valid()) {
+        m_distanceEkf.setRowProfile(options.calibration.row, options.rowVariancePx2);
+    }
+}
 
 void FollowController::reset()
 {
@@ -87,8 +91,9 @@ FollowStep FollowController::step(
     // detection (which shows the scene tuning.delaySteps periods ago).
     const double mean = 0.5 * (leftCmS + rightCmS);
     const double difference = rightCmS - leftCmS;
-    m_distanceEkf.step(
-        mean, measurement ? std::optional<double>(measurement->widthPx) : std::optional<double>());
+    m_distanceEkf.step(mean,
+        measurement ? std::optional<double>(measurement->widthPx) : std::optional<double>(),
+        measurement ? measurement->centreRowPx : std::optional<double>());
     if (m_distanceEkf.initialised()) {
         m_offsetEkf.step(difference, m_distanceEkf.distanceCm(),
             m_distanceEkf.measurementTimeDistanceCm(),

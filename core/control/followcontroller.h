@@ -48,6 +48,10 @@ struct FollowOptions
     double maxChangeDistanceCm = 15.0;
     double maxChangeOffsetCm = 10.0;
     EkfTuning tuning = defaultTuning();
+    /** The distance EKF also observes the window centre's row when the calibration has a row
+     *  profile (ground-plane ranging, beyond the paper); false: the width alone. */
+    bool useRow = true;
+    double rowVariancePx2 = 4.0; ///< R of the row measurement
     /** The offset EKF's c: the paper's d/R² by default; 1/track for an ideal diff drive. */
     double offsetRotationGain = OffsetEkf::paperRotationGain();
 
@@ -62,6 +66,8 @@ struct FollowMeasurement
     double offsetPx = 0; ///< window centre minus image centre, positive to the right
     /** The decided view class: picks the profile of its group when the calibration has one. */
     ViewClass viewClass = ViewClass::Unknown;
+    /** The window centre's image row, for the row profile. */
+    std::optional<double> centreRowPx;
 };
 
 /** @brief What one control period computed. */

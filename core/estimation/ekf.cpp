@@ -47,8 +47,13 @@ void TwoStateEkf::advance(double inputIncrement)
 
 bool TwoStateEkf::update(double z, double predicted, double jacobian)
 {
+    return update(z, predicted, jacobian, m_tuning.r);
+}
+
+bool TwoStateEkf::update(double z, double predicted, double jacobian, double r)
+{
     const Eigen::RowVector2d h(jacobian, 0.0);
-    const double s = (h * m_p * h.transpose())(0, 0) + m_tuning.r;
+    const double s = (h * m_p * h.transpose())(0, 0) + r;
     const double innovation = z - predicted;
     m_innovation = innovation;
     m_innovationVariance = s;
@@ -90,19 +95,34 @@ DistanceEkf::DistanceEkf(const DistanceProfile& profile, const EkfTuning& tuning
     , m_gain(gain)
 { }
 
-bool DistanceEkf::step(double meanWheelSpeed, std::optional<double> widthPx)
+void DistanceEkf::setRowProfile(const RowProfile& row, double rowVariancePx2)
+{
+    m_row = row;
+    m_rowVariance = rowVariancePx2;
+}
+
+bool DistanceEkf::step(
+    double meanWheelSpeed, std::optional<double> widthPx, std::optional<double> rowPx)
 {
     const double t = m_ekf.tuning().periodS;
     m_ekf.advance(-m_gain * t * meanWheelSpeed);
     if (!widthPx || !(*widthPx > 0)) {
         return false;
     }
+    const bool withRow = m_row.valid() && rowPx && std::isfinite(m_row.distanceCm(*rowPx));
     if (!m_ekf.initialised()) {
         m_ekf.initialise(m_profile.distanceCm(*widthPx));
         return true;
     }
     const double d = m_ekf.measurementState()[0];
-    if (m_ekf.update(*widthPx, m_profile.widthPx(d), m_profile.widthSlope(d))) {
+    bool used = m_ekf.update(*widthPx, m_profile.widthPx(d), m_profile.widthSlope(d));
+    if (withRow) {
+        // The second sensor, at the state the width left, gated on its own; the rejections in
+        // a row count both sensors'.
+        const double dRow = m_ekf.measurementState()[0];
+        used = m_ekf.update(*rowPx, m_row.rowPx(dRow), m_row.rowSlope(dRow), m_rowVariance) || used;
+    }
+    if (used) {
         return true;
     }
     if (m_ekf.rejectedInARow() > m_ekf.tuning().maxRejections) {

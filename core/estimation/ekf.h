@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "estimation/distancemodel.h"
+#include "estimation/rowprofile.h"
 
 namespace tandem {
 
@@ -60,6 +61,8 @@ public:
      * @return false when the gate rejected it
      */
     bool update(double z, double predicted, double jacobian);
+    /** @brief update() with its own measurement variance @p r (a second sensor). */
+    bool update(double z, double predicted, double jacobian, double r);
 
     /** @brief The state the measurements refer to (delaySteps periods ago). */
     const Eigen::Vector2d& measurementState() const { return m_state; }
@@ -104,11 +107,19 @@ public:
         const DistanceProfile& profile = {}, const EkfTuning& tuning = {}, double gain = 1.0);
 
     /**
+     * @brief Also observes the window centre's row through @p row (ground-plane ranging, beyond
+     *        the paper), with measurement variance @p rowVariancePx2, after the width.
+     */
+    void setRowProfile(const RowProfile& row, double rowVariancePx2);
+
+    /**
      * @brief One control period. @p meanWheelSpeed is N̄enc; @p widthPx a detection's window
-     *        width, or none when this period has none (then it only predicts).
+     *        width, or none when this period has none (then it only predicts); @p rowPx the
+     *        window centre's row, used with a row profile.
      * @return whether a measurement was used
      */
-    bool step(double meanWheelSpeed, std::optional<double> widthPx);
+    bool step(double meanWheelSpeed, std::optional<double> widthPx,
+        std::optional<double> rowPx = std::nullopt);
 
     bool initialised() const { return m_ekf.initialised(); }
     double distanceCm() const { return m_ekf.estimate()[0]; }
@@ -120,6 +131,8 @@ public:
 
 private:
     DistanceProfile m_profile;
+    RowProfile m_row;
+    double m_rowVariance = 4.0;
     TwoStateEkf m_ekf;
     double m_gain;
 };

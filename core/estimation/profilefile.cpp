@@ -72,6 +72,12 @@ bool saveDistanceCalibration(
     if (c.side) {
         o.insert(QStringLiteral("side"), profileObject(*c.side));
     }
+    if (c.row.valid()) {
+        o.insert(QStringLiteral("row"),
+            QJsonObject{{QStringLiteral("k"), c.row.k}, {QStringLiteral("y0"), c.row.y0},
+                {QStringLiteral("c"), c.row.c},
+                {QStringLiteral("model"), QStringLiteral("d(y) = k / (y - y0) + c")}});
+    }
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly)
         || file.write(QJsonDocument(o).toJson(QJsonDocument::Indented)) < 0 || !file.commit()) {
@@ -110,6 +116,23 @@ std::optional<DistanceCalibration> loadDistanceCalibration(const QString& path, 
             return std::nullopt;
         }
         c.robotWidthCm = v.toDouble();
+    }
+    if (o->contains(QStringLiteral("row"))) {
+        const QJsonObject row = o->value(QStringLiteral("row")).toObject();
+        for (auto [name, value] :
+            {std::pair{"k", &c.row.k}, std::pair{"y0", &c.row.y0}, std::pair{"c", &c.row.c}}) {
+            const QJsonValue v = row.value(QLatin1String(name));
+            if (!v.isDouble()) {
+                *error = QStringLiteral("%1: field 'row.%2' must be a number")
+                             .arg(path, QLatin1String(name));
+                return std::nullopt;
+            }
+            *value = v.toDouble();
+        }
+        if (!c.row.valid()) {
+            *error = QStringLiteral("%1: field 'row.k' must be positive").arg(path);
+            return std::nullopt;
+        }
     }
     return c;
 }

@@ -6,6 +6,7 @@
 
 #include "detection/viewclass.h"
 #include "estimation/distancemodel.h"
+#include "estimation/rowprofile.h"
 
 namespace tandem {
 
@@ -21,6 +22,8 @@ struct DistanceCalibration
     std::optional<DistanceProfile> side;      ///< side and side_extreme views
     /** Δx = Δpix · robotWidthCm / w, w read by `profile` (the paper's 37 cm). */
     double robotWidthCm = 37.0;
+    /** Ground-plane ranging from the window centre's row; not valid when not calibrated. */
+    RowProfile row;
 
     /**
      * @brief The width a window of @p widthPx, seen in view class @p viewClass, has under the
@@ -33,7 +36,8 @@ struct DistanceCalibration
 /**
  * @brief Writes @p calibration as JSON through a temporary file renamed into place:
  *        `{"a1": ..., "b1": ..., "a2": ..., "b2": ..., "robot_width_cm": ...,
- *        "front_back": {"a1": ...}, "side": {...}, "comment": ...}`.
+ *        "front_back": {"a1": ...}, "side": {...}, "row": {"k": ..., "y0": ..., "c": ...},
+ *        "comment": ...}`.
  */
 bool saveDistanceCalibration(const QString& path, const DistanceCalibration& calibration,
     const QString& comment, QString* error);

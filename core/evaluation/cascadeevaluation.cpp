@@ -235,7 +235,7 @@ bool collectCalibrationPairs(const QString& cascadePath, const QString& dirPath,
         }
         const auto pair = [&](const cv::Rect& r) {
             return CalibrationPair{double(r.width), r.x + r.width / 2.0 - frame.width / 2.0,
-                row.distanceCm, row.offsetCm, row.viewClass};
+                row.distanceCm, row.offsetCm, row.viewClass, r.y + r.height / 2.0};
         };
         if (cascadePath.isEmpty()) {
             pairs->push_back(pair(row.window));

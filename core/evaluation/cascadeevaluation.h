@@ -138,6 +138,7 @@ struct CalibrationPair
     double distanceCm = 0;
     double offsetCm = 0;
     QString viewClass;
+    double centreRowPx = 0; ///< the window centre's image row
 };
 
 /**

@@ -82,12 +82,17 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
                 // what the loop does with perfect detections (still delayed, at the frame rate).
                 const double w = o.follow.calibration.profile.widthPx(frame.geometry.distanceCm);
                 measurement = FollowMeasurement{
-                    w, frame.geometry.offsetCm * w / o.follow.calibration.robotWidthCm};
+                    w, frame.geometry.offsetCm * w / o.follow.calibration.robotWidthCm, {}, {}};
+                if (o.follow.calibration.row.valid()) {
+                    measurement->centreRowPx
+                        = o.follow.calibration.row.rowPx(frame.geometry.distanceCm);
+                }
                 row.viewClass = viewClassName(frame.geometry.viewClass);
             } else if (d.hit && d.location) {
                 const cv::Rect& r = *d.location;
-                measurement = FollowMeasurement{
-                    double(r.width), r.x + r.width / 2.0 - frame.image.cols / 2.0, d.viewClass};
+                measurement = FollowMeasurement{double(r.width),
+                    r.x + r.width / 2.0 - frame.image.cols / 2.0, d.viewClass,
+                    r.y + r.height / 2.0};
                 row.viewClass = viewClassName(d.viewClass);
                 // The yaw the picture shows, against the truth when it was taken.
                 const YawEstimate yaw = estimateYaw(frame.image, r, d.viewClass);
