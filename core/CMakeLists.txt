@@ -80,6 +80,8 @@ add_library(tandem_core STATIC
     video/framesource.h
     video/imagefoldersource.cpp
     video/imagefoldersource.h
+    video/threadedcapture.cpp
+    video/threadedcapture.h
     video/videocapturesource.cpp
     video/videocapturesource.h
 )

@@ -1,9 +1,11 @@
 #include "video/framesource.h"
 
 #include <QFileInfo>
+#include <QRegularExpression>
 #include <QUrl>
 
 #include "video/imagefoldersource.h"
+#include "video/threadedcapture.h"
 #include "video/videocapturesource.h"
 
 namespace tandem {
@@ -17,6 +19,15 @@ QStringList imageFileSuffixes()
 
 std::unique_ptr<FrameSource> openFrameSource(const QString& input, QString* error)
 {
+    static const QRegularExpression camera(QStringLiteral("^(?:camera:|/dev/video)(\\d+)$"));
+    if (const auto match = camera.match(input); match.hasMatch()) {
+        auto source = std::make_unique<VideoCaptureSource>(match.captured(1).toInt());
+        if (!source->isOpen()) {
+            *error = source->errorString();
+            return nullptr;
+        }
+        return std::make_unique<ThreadedCapture>(std::move(source));
+    }
     if (input.contains(QLatin1String("://"))) {
         const QUrl url(input);
         if (!url.isValid() || url.host().isEmpty()) {
@@ -28,7 +39,8 @@ std::unique_ptr<FrameSource> openFrameSource(const QString& input, QString* erro
             *error = source->errorString();
             return nullptr;
         }
-        return source;
+        // A live stream: its own thread, newest frame wins.
+        return std::make_unique<ThreadedCapture>(std::move(source));
     }
 
     const QFileInfo file(input);

@@ -45,8 +45,10 @@ QStringList imageFileSuffixes();
 /**
  * @brief Opens INPUT as the CLI and the GUI understand it.
  *
- * A folder is read as its images sorted by name; a file with an image ending as one image;
- * `scheme://...` as a stream (MJPEG over HTTP, RTSP...); any other file as a video.
+ * A folder is read as its images sorted by name. A file with an image
+ * ending is one image; any other file a video, read in order. Live sources run on their own
+ * thread through a ThreadedCapture (newest frame wins): `camera:N` or `/dev/videoN`, a camera
+ * device, and `scheme://...`, a stream (MJPEG over HTTP, RTSP...).
  *
  * @param input path or URL
  * @param error set to a message naming @p input and the problem when the result is null

@@ -29,6 +29,21 @@ VideoCaptureSource::VideoCaptureSource(const QString& input, int timeoutMs)
     }
 }
 
+VideoCaptureSource::VideoCaptureSource(int device)
+    : m_input(QStringLiteral("camera:%1 (/dev/video%1)").arg(device))
+    , m_isStream(true)
+{
+    try {
+        m_capture.open(device, cv::CAP_V4L2);
+    } catch (const cv::Exception& e) {
+        m_error = QStringLiteral("%1: %2").arg(m_input, QString::fromStdString(e.err));
+        return;
+    }
+    if (!m_capture.isOpened()) {
+        m_error = QStringLiteral("%1: cannot be opened (no such camera, or busy)").arg(m_input);
+    }
+}
+
 bool VideoCaptureSource::read(Frame& frame)
 {
     if (!m_capture.isOpened()) {

@@ -7,7 +7,8 @@
 namespace tandem {
 
 /**
- * @brief A video file or a stream URL read through OpenCV's `VideoCapture` (FFmpeg backend).
+ * @brief A video file or a stream URL read through OpenCV's `VideoCapture` (FFmpeg backend),
+ *        or a camera device (V4L2 backend).
  */
 class VideoCaptureSource final : public FrameSource
 {
@@ -17,6 +18,12 @@ public:
      * @param timeoutMs how long opening and each read may block on a stream
      */
     explicit VideoCaptureSource(const QString& input, int timeoutMs = 5000);
+
+    /**
+     * @brief A camera device, `/dev/videoN` (Video4Linux).
+     * @param device N
+     */
+    explicit VideoCaptureSource(int device);
 
     /** @brief True when the file or stream opened; errorString() says why not. */
     bool isOpen() const { return m_capture.isOpened(); }

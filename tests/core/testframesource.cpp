@@ -72,6 +72,8 @@ private Q_SLOTS:
                                    << QStringLiteral("cannot be opened");
         QTest::newRow("closed port") << QStringLiteral("http://127.0.0.1:9/?action=stream")
                                      << QStringLiteral("cannot be opened");
+        QTest::newRow("no camera") << QStringLiteral("camera:63")
+                                   << QStringLiteral("camera:63 (/dev/video63): cannot be opened");
         QTest::newRow("bad url") << QStringLiteral("http://") << QStringLiteral("not a valid URL");
     }
     void badInputsAreNamed()
