@@ -80,6 +80,12 @@ add_library(tandem_core STATIC
     video/framesource.h
     video/imagefoldersource.cpp
     video/imagefoldersource.h
+    video/replaysource.cpp
+    video/replaysource.h
+    video/sessionformat.cpp
+    video/sessionformat.h
+    video/sessionrecorder.cpp
+    video/sessionrecorder.h
     video/threadedcapture.cpp
     video/threadedcapture.h
     video/videocapturesource.cpp

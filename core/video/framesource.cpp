@@ -5,6 +5,7 @@
 #include <QUrl>
 
 #include "video/imagefoldersource.h"
+#include "video/replaysource.h"
 #include "video/threadedcapture.h"
 #include "video/videocapturesource.h"
 
@@ -53,6 +54,9 @@ std::unique_ptr<FrameSource> openFrameSource(const QString& input, QString* erro
         return nullptr;
     }
     if (file.isDir()) {
+        if (ReplaySource::isSessionFolder(input)) {
+            return ReplaySource::open(input, error);
+        }
         auto source = ImageFolderSource::fromDirectory(input, error);
         return source;
     }

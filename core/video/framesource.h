@@ -45,7 +45,8 @@ QStringList imageFileSuffixes();
 /**
  * @brief Opens INPUT as the CLI and the GUI understand it.
  *
- * A folder is read as its images sorted by name. A file with an image
+ * A session folder (one holding telemetry.csv, see SessionRecorder) is replayed as a
+ * ReplaySource; any other folder is read as its images sorted by name. A file with an image
  * ending is one image; any other file a video, read in order. Live sources run on their own
  * thread through a ThreadedCapture (newest frame wins): `camera:N` or `/dev/videoN`, a camera
  * device, and `scheme://...`, a stream (MJPEG over HTTP, RTSP...).

@@ -1,0 +1,509 @@
+#include "video/sessionformat.h"
+
+#include <QCryptographicHash>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonParseError>
+#include <QSaveFile>
+
+#include "detection/viewclass.h"
+
+namespace tandem {
+
+namespace {
+
+// The columns of telemetry.csv, in order; README "Recording and replay" documents them.
+enum Column
+{
+    ColT,
+    ColStep,
+    ColFrame,
+    ColFrameTime,
+    ColFrameHash,
+    ColLeftCommand,
+    ColRightCommand,
+    ColLeftOdometry,
+    ColRightOdometry,
+    ColSearch,
+    ColSelected,
+    ColHit,
+    ColViewClass,
+    ColX,
+    ColY,
+    ColWidth,
+    ColHeight,
+    ColCascadeHits,
+    ColRawDistance,
+    ColRawOffset,
+    ColEkfDistance,
+    ColEkfOffset,
+    ColTrueDistance,
+    ColTrueOffset,
+    ColumnCount
+};
+
+const char* const columnNames[ColumnCount] = {"t_s", "step", "frame", "frame_time_s", "frame_hash",
+    "left_command", "right_command", "left_odometry", "right_odometry", "search", "selected", "hit",
+    "view_class", "x", "y", "width", "height", "cascade_hits", "raw_distance_cm", "raw_offset_cm",
+    "ekf_distance_cm", "ekf_offset_cm", "true_distance_cm", "true_offset_cm"};
+
+QString number(double v)
+{
+    return QString::number(v, 'f', 3);
+}
+
+QString optionalNumber(const std::optional<double>& v)
+{
+    return v ? number(*v) : QString();
+}
+
+// Reads the fields of one line; remembers the first that does not parse.
+class FieldReader
+{
+public:
+    explicit FieldReader(const QStringList& fields)
+        : m_fields(fields)
+    { }
+
+    const QString& text(Column c) const { return m_fields[c]; }
+
+    double real(Column c)
+    {
+        bool ok = false;
+        const double v = m_fields[c].toDouble(&ok);
+        if (!ok) {
+            fail(c, QStringLiteral("a number"));
+        }
+        return v;
+    }
+    std::optional<double> optionalReal(Column c)
+    {
+        if (m_fields[c].isEmpty()) {
+            return std::nullopt;
+        }
+        return real(c);
+    }
+    std::int64_t whole(Column c)
+    {
+        bool ok = false;
+        const qlonglong v = m_fields[c].toLongLong(&ok);
+        if (!ok) {
+            fail(c, QStringLiteral("a whole number"));
+        }
+        return v;
+    }
+    bool flag(Column c)
+    {
+        if (m_fields[c] != QLatin1String("0") && m_fields[c] != QLatin1String("1")) {
+            fail(c, QStringLiteral("0 or 1"));
+        }
+        return m_fields[c] == QLatin1String("1");
+    }
+    void fail(Column c, const QString& what)
+    {
+        if (m_error.isEmpty()) {
+            m_error = QStringLiteral("field '%1': '%2' is not %3")
+                          .arg(QLatin1String(columnNames[c]), m_fields[c], what);
+        }
+    }
+    const QString& error() const { return m_error; }
+
+private:
+    const QStringList& m_fields;
+    QString m_error;
+};
+
+// Reads settings.json's fields; remembers the first missing or mistyped one by its path.
+class JsonReader
+{
+public:
+    double real(const QJsonObject& o, const QString& prefix, const char* key)
+    {
+        const QJsonValue v = o.value(QLatin1String(key));
+        if (!v.isDouble()) {
+            fail(prefix, key, QStringLiteral("a number"));
+        }
+        return v.toDouble();
+    }
+    int whole(const QJsonObject& o, const QString& prefix, const char* key)
+    {
+        const double v = real(o, prefix, key);
+        if (v != double(int(v))) {
+            fail(prefix, key, QStringLiteral("a whole number"));
+        }
+        return int(v);
+    }
+    bool boolean(const QJsonObject& o, const QString& prefix, const char* key)
+    {
+        const QJsonValue v = o.value(QLatin1String(key));
+        if (!v.isBool()) {
+            fail(prefix, key, QStringLiteral("true or false"));
+        }
+        return v.toBool();
+    }
+    QString string(const QJsonObject& o, const QString& prefix, const char* key)
+    {
+        const QJsonValue v = o.value(QLatin1String(key));
+        if (!v.isString()) {
+            fail(prefix, key, QStringLiteral("a string"));
+        }
+        return v.toString();
+    }
+    QJsonObject object(const QJsonObject& o, const QString& prefix, const char* key)
+    {
+        const QJsonValue v = o.value(QLatin1String(key));
+        if (!v.isObject()) {
+            fail(prefix, key, QStringLiteral("an object"));
+        }
+        return v.toObject();
+    }
+    cv::Size size(const QJsonObject& o, const QString& prefix, const char* key)
+    {
+        const QJsonArray a = o.value(QLatin1String(key)).toArray();
+        if (a.size() != 2 || !a[0].isDouble() || !a[1].isDouble()) {
+            fail(prefix, key, QStringLiteral("[width, height]"));
+            return {};
+        }
+        return {a[0].toInt(), a[1].toInt()};
+    }
+    void fail(const QString& prefix, const char* key, const QString& what)
+    {
+        if (m_error.isEmpty()) {
+            m_error = QStringLiteral("field '%1%2': missing or not %3")
+                          .arg(prefix, QLatin1String(key), what);
+        }
+    }
+    const QString& error() const { return m_error; }
+
+private:
+    QString m_error;
+};
+
+QJsonArray sizeJson(const cv::Size& s)
+{
+    return QJsonArray{s.width, s.height};
+}
+
+} // namespace
+
+TelemetryDetection telemetryDetection(const FrameDetection& detection)
+{
+    TelemetryDetection t;
+    t.search = QLatin1String(searchModeName(detection.mode));
+    t.selected = detection.decision.selected;
+    t.hit = detection.decision.hit;
+    t.viewClass
+        = t.hit ? viewClassName(detection.decision.viewClass) : viewClassName(ViewClass::Unknown);
+    if (t.hit) {
+        t.window = detection.decision.location;
+    }
+    for (const CascadeDetection& c : detection.cascades) {
+        t.cascadeHits.emplace_back(int(c.rawHits.size()), c.neighbours);
+    }
+    return t;
+}
+
+QString telemetryHeader()
+{
+    QStringList names;
+    for (const char* name : columnNames) {
+        names << QLatin1String(name);
+    }
+    return names.join(QLatin1Char(','));
+}
+
+QString formatTelemetryRow(const TelemetryRow& row)
+{
+    QStringList f(ColumnCount);
+    f[ColT] = number(row.tS);
+    f[ColStep] = QString::number(row.step);
+    f[ColFrame] = QString::number(row.frame);
+    if (row.frame >= 0) {
+        f[ColFrameTime] = number(row.frameTimeS);
+        f[ColFrameHash] = QStringLiteral("%1").arg(row.frameHash, 16, 16, QLatin1Char('0'));
+    }
+    f[ColLeftCommand] = QString::number(row.leftCommand);
+    f[ColRightCommand] = QString::number(row.rightCommand);
+    f[ColLeftOdometry] = QString::number(row.leftOdometry);
+    f[ColRightOdometry] = QString::number(row.rightOdometry);
+    if (const auto& d = row.detection) {
+        f[ColSearch] = d->search;
+        f[ColSelected] = QString::number(d->selected);
+        f[ColHit] = d->hit ? QStringLiteral("1") : QStringLiteral("0");
+        f[ColViewClass] = d->viewClass;
+        if (d->window) {
+            f[ColX] = QString::number(d->window->x);
+            f[ColY] = QString::number(d->window->y);
+            f[ColWidth] = QString::number(d->window->width);
+            f[ColHeight] = QString::number(d->window->height);
+        }
+        QStringList hits;
+        for (const auto& [raw, neighbours] : d->cascadeHits) {
+            hits << QStringLiteral("%1:%2").arg(raw).arg(neighbours);
+        }
+        f[ColCascadeHits] = hits.join(QLatin1Char(' '));
+    }
+    f[ColRawDistance] = optionalNumber(row.rawDistanceCm);
+    f[ColRawOffset] = optionalNumber(row.rawOffsetCm);
+    f[ColEkfDistance] = optionalNumber(row.ekfDistanceCm);
+    f[ColEkfOffset] = optionalNumber(row.ekfOffsetCm);
+    f[ColTrueDistance] = optionalNumber(row.trueDistanceCm);
+    f[ColTrueOffset] = optionalNumber(row.trueOffsetCm);
+    return f.join(QLatin1Char(','));
+}
+
+std::optional<TelemetryRow> parseTelemetryRow(const QString& line, QString* error)
+{
+    const QStringList fields = line.split(QLatin1Char(','));
+    if (fields.size() != ColumnCount) {
+        *error = QStringLiteral("%1 fields, the header has %2").arg(fields.size()).arg(ColumnCount);
+        return std::nullopt;
+    }
+    FieldReader r(fields);
+    TelemetryRow row;
+    row.tS = r.real(ColT);
+    row.step = int(r.whole(ColStep));
+    row.frame = int(r.whole(ColFrame));
+    if (row.frame < -1) {
+        r.fail(ColFrame, QStringLiteral("a frame index (-1 for none)"));
+    }
+    if (row.frame >= 0) {
+        row.frameTimeS = r.real(ColFrameTime);
+        bool ok = false;
+        row.frameHash = r.text(ColFrameHash).toULongLong(&ok, 16);
+        if (!ok || r.text(ColFrameHash).size() != 16) {
+            r.fail(ColFrameHash, QStringLiteral("16 hex digits"));
+        }
+    }
+    row.leftCommand = int(r.whole(ColLeftCommand));
+    row.rightCommand = int(r.whole(ColRightCommand));
+    row.leftOdometry = r.whole(ColLeftOdometry);
+    row.rightOdometry = r.whole(ColRightOdometry);
+    if (!r.text(ColSearch).isEmpty()) {
+        TelemetryDetection d;
+        d.search = r.text(ColSearch);
+        if (d.search != QLatin1String(searchModeName(SearchMode::Full))
+            && d.search != QLatin1String(searchModeName(SearchMode::Tracking))) {
+            r.fail(ColSearch, QStringLiteral("full or tracking"));
+        }
+        d.selected = int(r.whole(ColSelected));
+        d.hit = r.flag(ColHit);
+        d.viewClass = r.text(ColViewClass);
+        if (viewClassName(viewClassFromName(d.viewClass)) != d.viewClass) {
+            r.fail(ColViewClass, QStringLiteral("a view class"));
+        }
+        if (!r.text(ColX).isEmpty()) {
+            d.window = cv::Rect(int(r.whole(ColX)), int(r.whole(ColY)), int(r.whole(ColWidth)),
+                int(r.whole(ColHeight)));
+        }
+        const QString hits = r.text(ColCascadeHits);
+        for (const QString& pair : hits.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
+            const QStringList parts = pair.split(QLatin1Char(':'));
+            bool okRaw = false;
+            bool okNeighbours = false;
+            const int raw = parts.size() == 2 ? parts[0].toInt(&okRaw) : 0;
+            const int neighbours = parts.size() == 2 ? parts[1].toInt(&okNeighbours) : 0;
+            if (!okRaw || !okNeighbours) {
+                r.fail(ColCascadeHits, QStringLiteral("'RAW:NEIGHBOURS ...' per cascade"));
+                break;
+            }
+            d.cascadeHits.emplace_back(raw, neighbours);
+        }
+        row.detection = d;
+    }
+    row.rawDistanceCm = r.optionalReal(ColRawDistance);
+    row.rawOffsetCm = r.optionalReal(ColRawOffset);
+    row.ekfDistanceCm = r.optionalReal(ColEkfDistance);
+    row.ekfOffsetCm = r.optionalReal(ColEkfOffset);
+    row.trueDistanceCm = r.optionalReal(ColTrueDistance);
+    row.trueOffsetCm = r.optionalReal(ColTrueOffset);
+    if (!r.error().isEmpty()) {
+        *error = r.error();
+        return std::nullopt;
+    }
+    return row;
+}
+
+bool readTelemetry(const QString& path, std::vector<TelemetryRow>* rows, QString* error)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) {
+        *error = QStringLiteral("%1: cannot be read: %2").arg(path, file.errorString());
+        return false;
+    }
+    rows->clear();
+    int lineNumber = 0;
+    while (!file.atEnd()) {
+        QString line = QString::fromUtf8(file.readLine());
+        ++lineNumber;
+        const bool complete = line.endsWith(QLatin1Char('\n'));
+        if (complete) {
+            line.chop(1);
+        }
+        if (lineNumber == 1) {
+            if (line != telemetryHeader()) {
+                *error = QStringLiteral("%1 line 1: not the telemetry header (expected '%2')")
+                             .arg(path, telemetryHeader());
+                return false;
+            }
+            continue;
+        }
+        if (!complete) {
+            *error = QStringLiteral("%1 line %2: cut short (no end of line): the recording did "
+                                    "not finish")
+                         .arg(path)
+                         .arg(lineNumber);
+            return false;
+        }
+        QString why;
+        const auto row = parseTelemetryRow(line, &why);
+        if (!row) {
+            *error = QStringLiteral("%1 line %2: %3").arg(path).arg(lineNumber).arg(why);
+            return false;
+        }
+        rows->push_back(*row);
+    }
+    if (lineNumber == 0) {
+        *error = QStringLiteral("%1: empty (no header)").arg(path);
+        return false;
+    }
+    return true;
+}
+
+std::uint64_t frameHash(const cv::Mat& image)
+{
+    std::uint64_t h = 14695981039346656037ull;
+    const std::size_t rowBytes = image.cols * image.elemSize();
+    for (int y = 0; y < image.rows; ++y) {
+        const uchar* p = image.ptr(y);
+        for (std::size_t i = 0; i < rowBytes; ++i) {
+            h = (h ^ p[i]) * 1099511628211ull;
+        }
+    }
+    return h ? h : 1;
+}
+
+QString fileSha256(const QString& path)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        return {};
+    }
+    QCryptographicHash hash(QCryptographicHash::Sha256);
+    hash.addData(&file);
+    return QString::fromLatin1(hash.result().toHex());
+}
+
+bool saveSessionSettings(const QString& path, const SessionSettings& s, QString* error)
+{
+    QJsonArray cascades;
+    for (qsizetype i = 0; i < s.cascadeFiles.size(); ++i) {
+        cascades.append(QJsonObject{{QStringLiteral("file"), s.cascadeFiles[i]},
+            {QStringLiteral("sha256"), s.cascadeSha256.value(i)}});
+    }
+    const SearchOptions& so = s.search;
+    const QJsonObject search{{QStringLiteral("scale_factor"), so.scaleFactor},
+        {QStringLiteral("min_size"), sizeJson(so.minSize)},
+        {QStringLiteral("max_size"), sizeJson(so.maxSize)},
+        {QStringLiteral("equalize_histogram"), so.equalizeHistogram},
+        {QStringLiteral("group_eps"), so.groupEps}, {QStringLiteral("tracking"), so.tracking},
+        {QStringLiteral("tracking_size_tolerance"), so.trackingSizeTolerance},
+        {QStringLiteral("tracking_margin"), so.trackingMargin},
+        {QStringLiteral("frames_to_reacquire"), so.framesToReacquire},
+        {QStringLiteral("concurrent"), so.concurrent},
+        {QStringLiteral("own_evaluator"), so.ownEvaluator}};
+    const QJsonObject decision{{QStringLiteral("min_neighbours"), s.decision.minNeighbours},
+        {QStringLiteral("min_percentage"), s.decision.minPercentage},
+        {QStringLiteral("history_length"), s.decision.historyLength}};
+    const QJsonObject root{{QStringLiteral("format"), s.format},
+        {QStringLiteral("source"), s.source}, {QStringLiteral("fps"), s.fps},
+        {QStringLiteral("frames_codec"), QLatin1String(session::kFramesFourcc)},
+        {QStringLiteral("cascades"), cascades}, {QStringLiteral("search"), search},
+        {QStringLiteral("decision"), decision}, {QStringLiteral("run"), s.run}};
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly)) {
+        *error = QStringLiteral("%1: cannot be written: %2").arg(path, file.errorString());
+        return false;
+    }
+    file.write(QJsonDocument(root).toJson(QJsonDocument::Indented));
+    if (!file.commit()) {
+        *error = QStringLiteral("%1: write failed: %2").arg(path, file.errorString());
+        return false;
+    }
+    return true;
+}
+
+std::optional<SessionSettings> loadSessionSettings(const QString& path, QString* error)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        *error = QStringLiteral("%1: cannot be read: %2").arg(path, file.errorString());
+        return std::nullopt;
+    }
+    const QByteArray data = file.readAll();
+    QJsonParseError parseError;
+    const QJsonDocument document = QJsonDocument::fromJson(data, &parseError);
+    if (parseError.error != QJsonParseError::NoError) {
+        const int line = 1 + int(data.left(parseError.offset).count('\n'));
+        *error = QStringLiteral("%1 line %2: not valid JSON: %3")
+                     .arg(path)
+                     .arg(line)
+                     .arg(parseError.errorString());
+        return std::nullopt;
+    }
+    if (!document.isObject()) {
+        *error = QStringLiteral("%1: not a JSON object").arg(path);
+        return std::nullopt;
+    }
+    const QJsonObject root = document.object();
+    JsonReader r;
+    SessionSettings s;
+    s.format = r.whole(root, {}, "format");
+    if (r.error().isEmpty() && s.format != session::kFormatVersion) {
+        *error = QStringLiteral("%1: field 'format': %2, this Tandem reads format %3")
+                     .arg(path)
+                     .arg(s.format)
+                     .arg(session::kFormatVersion);
+        return std::nullopt;
+    }
+    s.source = r.string(root, {}, "source");
+    s.fps = r.real(root, {}, "fps");
+    const QJsonArray cascades = root.value(QLatin1String("cascades")).toArray();
+    if (cascades.isEmpty()) {
+        r.fail({}, "cascades", QStringLiteral("a list of {file, sha256}"));
+    }
+    for (qsizetype i = 0; i < cascades.size(); ++i) {
+        const QString prefix = QStringLiteral("cascades[%1].").arg(i);
+        const QJsonObject c = cascades[i].toObject();
+        s.cascadeFiles << r.string(c, prefix, "file");
+        s.cascadeSha256 << r.string(c, prefix, "sha256");
+    }
+    const QString sp = QStringLiteral("search.");
+    const QJsonObject search = r.object(root, {}, "search");
+    SearchOptions& so = s.search;
+    so.scaleFactor = r.real(search, sp, "scale_factor");
+    so.minSize = r.size(search, sp, "min_size");
+    so.maxSize = r.size(search, sp, "max_size");
+    so.equalizeHistogram = r.boolean(search, sp, "equalize_histogram");
+    so.groupEps = r.real(search, sp, "group_eps");
+    so.tracking = r.boolean(search, sp, "tracking");
+    so.trackingSizeTolerance = r.real(search, sp, "tracking_size_tolerance");
+    so.trackingMargin = r.real(search, sp, "tracking_margin");
+    so.framesToReacquire = r.whole(search, sp, "frames_to_reacquire");
+    so.concurrent = r.boolean(search, sp, "concurrent");
+    so.ownEvaluator = r.boolean(search, sp, "own_evaluator");
+    const QString dp = QStringLiteral("decision.");
+    const QJsonObject decision = r.object(root, {}, "decision");
+    s.decision.minNeighbours = r.whole(decision, dp, "min_neighbours");
+    s.decision.minPercentage = r.real(decision, dp, "min_percentage");
+    s.decision.historyLength = r.whole(decision, dp, "history_length");
+    s.run = root.value(QLatin1String("run")).toObject();
+    if (!r.error().isEmpty()) {
+        *error = QStringLiteral("%1: %2").arg(path, r.error());
+        return std::nullopt;
+    }
+    return s;
+}
+
+} // namespace tandem
