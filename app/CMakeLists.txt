@@ -48,6 +48,8 @@ add_executable(tandem-cli
     cli/posturescommand.h
     cli/rendercommand.cpp
     cli/rendercommand.h
+    cli/replaycommand.cpp
+    cli/replaycommand.h
     cli/simservecommand.cpp
     cli/simservecommand.h
     cli/traincommand.cpp

@@ -56,6 +56,7 @@ tandem_add_test(test_cli_detect SOURCES cli/testclidetect.cpp LABELS cli CLI)
 
 tandem_add_test(test_cli_train SOURCES cli/testclitrain.cpp LABELS cli CLI)
 tandem_add_test(test_cli_follow SOURCES cli/testclifollow.cpp LABELS cli CLI)
+tandem_add_test(test_cli_replay SOURCES cli/testclireplay.cpp LABELS cli CLI)
 tandem_add_test(test_cli_drive SOURCES cli/testclidrive.cpp LABELS cli CLI)
 
 tandem_add_test(test_mainwindow SOURCES gui/testmainwindow.cpp LABELS gui

@@ -4,14 +4,17 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QJsonObject>
 #include <QSaveFile>
 #include <QTextStream>
 
 #include "cliutil.h"
+#include "detection/viewclass.h"
 #include "estimation/profilefile.h"
 #include "evaluation/cascadeevaluation.h"
 #include "sim/datasetrenderer.h"
 #include "sim/followsimulation.h"
+#include "video/sessionrecorder.h"
 
 namespace tandem::cli {
 
@@ -23,7 +26,7 @@ const char* const followUsage
       "                         [--cascades DIR] [--profile FILE] [--no-gate] [--no-delay]\n"
       "                         [--r PX2] [--q-position Q] [--q-velocity Q]\n"
       "                         [--distance-gain K] [--bearing-gain K] [--no-feed-forward]\n"
-      "                         [--ideal-detections]\n";
+      "                         [--ideal-detections] [--record DIR]\n";
 
 const char* const calibrateUsage
     = "Usage: tandem-cli calibrate --data DIR [--cascade FILE] [--out PROFILE.json]\n"
@@ -37,6 +40,57 @@ QString shippedProfile()
 QString cell(const std::optional<double>& v)
 {
     return v ? QString::number(*v, 'f', 2) : QString();
+}
+
+// A period's telemetry; the frame's own fields are filled in per frame.
+TelemetryRow telemetryOf(const FollowSimulationRow& r, int step)
+{
+    TelemetryRow t;
+    t.tS = r.tS;
+    t.step = step;
+    t.leftCommand = r.leftCommandTicks;
+    t.rightCommand = r.rightCommandTicks;
+    t.leftOdometry = r.leftOdometryTicks;
+    t.rightOdometry = r.rightOdometryTicks;
+    t.rawDistanceCm = r.step.rawDistanceCm;
+    t.rawOffsetCm = r.step.rawOffsetCm;
+    t.ekfDistanceCm = r.step.ekfDistanceCm;
+    t.ekfOffsetCm = r.step.ekfOffsetCm;
+    t.trueDistanceCm = r.trueDistanceCm;
+    t.trueOffsetCm = r.trueOffsetCm;
+    return t;
+}
+
+// settings.json of a recorded follow run: the detector's settings and the run's own.
+SessionSettings sessionSettingsOf(const FollowSimulationOptions& o, const QString& trajectory,
+    const QString& filter, const QString& profilePath)
+{
+    SessionSettings s;
+    s.source = QStringLiteral("tandem-cli follow --sim");
+    for (const QString& name : wifiCascadeNames()) {
+        const QString path
+            = QFileInfo(o.cascadeDir + QLatin1Char('/') + name + QStringLiteral(".xml"))
+                  .absoluteFilePath();
+        s.cascadeFiles << path;
+        s.cascadeSha256 << fileSha256(path);
+    }
+    s.search = o.search;
+    s.decision = o.decision;
+    s.fps = o.cameraFps;
+    s.run = QJsonObject{{QStringLiteral("trajectory"), trajectory},
+        {QStringLiteral("duration_s"), o.durationS}, {QStringLiteral("seed"), double(o.seed)},
+        {QStringLiteral("set_point_cm"), o.follow.setPointCm}, {QStringLiteral("filter"), filter},
+        {QStringLiteral("camera_delay_ms"), o.cameraDelayMs},
+        {QStringLiteral("distance_gain"), o.follow.distanceGain},
+        {QStringLiteral("bearing_gain"), o.follow.bearingGain},
+        {QStringLiteral("feed_forward"), o.follow.feedForward},
+        {QStringLiteral("ekf_r"), o.follow.tuning.r},
+        {QStringLiteral("ekf_q_position"), o.follow.tuning.q(0, 0)},
+        {QStringLiteral("ekf_q_velocity"), o.follow.tuning.q(1, 1)},
+        {QStringLiteral("ekf_gate_sigma"), o.follow.tuning.gateSigma},
+        {QStringLiteral("ekf_delay_steps"), o.follow.tuning.delaySteps},
+        {QStringLiteral("profile"), QFileInfo(profilePath).absoluteFilePath()}};
+    return s;
 }
 
 } // namespace
@@ -80,6 +134,9 @@ int runFollow(const QStringList& arguments)
         {QStringLiteral("q-velocity"), QStringLiteral("EKF process noise of the velocity (0.01)."),
             QStringLiteral("Q")},
         {QStringLiteral("no-delay"), QStringLiteral("EKFs without the delay compensation.")},
+        {QStringLiteral("record"),
+            QStringLiteral("Record the run as a session folder (frames, telemetry, settings)."),
+            QStringLiteral("DIR")},
         {QStringLiteral("help"), QStringLiteral("Show this help.")},
     });
     if (const auto done = parseCommandLine(parser, arguments, "follow", followUsage)) {
@@ -112,6 +169,11 @@ int runFollow(const QStringList& arguments)
         = read.choice(QStringLiteral("filter"), QStringLiteral("ekf"), measurementPathNames());
     if (!read.ok()) {
         err() << "tandem-cli follow: " << read.error() << "\n";
+        return ExitUsage;
+    }
+    if (parser.isSet(QStringLiteral("record")) && o.idealDetections) {
+        err() << "tandem-cli follow: --record: not with --ideal-detections (no detection to "
+                 "record)\n";
         return ExitUsage;
     }
     trajectoryFromName(trajectory, &o.trajectory);
@@ -152,10 +214,37 @@ int runFollow(const QStringList& arguments)
                 "raw_offset_cm,ekf_offset_cm,median_distance_cm,median_offset_cm,left_cm_s,"
                 "right_cm_s,tracking,view_class,true_yaw_deg\n";
     }
+    std::unique_ptr<SessionRecorder> recorder;
+    if (parser.isSet(QStringLiteral("record"))) {
+        recorder = SessionRecorder::create(parser.value(QStringLiteral("record")),
+            sessionSettingsOf(o, trajectory, filter, profilePath), &error);
+        if (!recorder) {
+            err() << "tandem-cli follow: --record: " << error << "\n";
+            return ExitFailure;
+        }
+    }
+    QString recordError;
+    int step = 0;
     FollowSimulationSummary s;
     const bool ran = runFollowSimulation(
         o,
         [&](const FollowSimulationRow& r) {
+            if (recorder && recordError.isEmpty()) {
+                TelemetryRow t = telemetryOf(r, step);
+                bool ok = true;
+                for (const FollowSimulationFrame& frame : r.frames) {
+                    t.frameTimeS = frame.captureMs / 1000.0;
+                    t.detection = telemetryDetection(frame.detection);
+                    ok = ok && recorder->addFrame(frame.image, t);
+                }
+                if (r.frames.empty()) {
+                    ok = recorder->addRow(t);
+                }
+                if (!ok) {
+                    recordError = recorder->errorString();
+                }
+            }
+            ++step;
             if (!csv) {
                 return;
             }
@@ -183,6 +272,11 @@ int runFollow(const QStringList& arguments)
                   << ": write failed: " << csvFile->errorString() << "\n";
             return ExitFailure;
         }
+    }
+    if (recorder && (!recordError.isEmpty() || !recorder->close())) {
+        err() << "tandem-cli follow: --record: "
+              << (recordError.isEmpty() ? recorder->errorString() : recordError) << "\n";
+        return ExitFailure;
     }
     const auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
     out() << QStringLiteral("filter=%1 trajectory=%2 set_point_cm=%3 judged_s=%4 detections=%5\n")

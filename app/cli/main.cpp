@@ -13,6 +13,7 @@
 #include "followcommand.h"
 #include "posturescommand.h"
 #include "rendercommand.h"
+#include "replaycommand.h"
 #include "simservecommand.h"
 #include "traincommand.h"
 
@@ -31,6 +32,7 @@ const char* const overview
       "  calibrate  fit the distance profile d(w) from rendered frames\n"
       "  follow     the closed follow loop in the simulated world (--sim)\n"
       "  drive      drive a Wifibot (or sim-serve) at given wheel speeds, then stop\n"
+      "  replay     replay a recorded session through the detector (--check compares)\n"
       "\n"
       "'tandem-cli COMMAND --help' describes a command.\n";
 
@@ -74,6 +76,9 @@ int main(int argc, char* argv[])
         }
         if (command == QLatin1String("postures")) {
             return runPostures(args);
+        }
+        if (command == QLatin1String("replay")) {
+            return runReplay(args);
         }
         if (command == QLatin1String("render")) {
             return runRender(args);

@@ -39,7 +39,7 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
             return false;
         }
     }
-    Detector detector(std::move(bank));
+    Detector detector(std::move(bank), o.search, o.decision);
     SimSession::Options sessionOptions;
     sessionOptions.robots.trajectory = o.trajectory;
     sessionOptions.robots.seed = o.seed;
@@ -71,9 +71,11 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
         std::optional<FollowMeasurement> measurement;
         while (double(session.nowMs()) >= nextFrameMs) {
             nextFrameMs += frameMs;
-            const SimFrame frame = session.cameraFrame();
+            std::int64_t captureMs = 0;
+            const SimFrame frame = session.cameraFrame(&captureMs);
             const FrameDetection detection
                 = o.idealDetections ? FrameDetection{} : detector.detect(frame.image);
+            row.frames.push_back({frame.image, captureMs, detection});
             const Decision& d = detection.decision;
             if (o.idealDetections) {
                 // The window the leader's true distance and offset give, at capture time:
@@ -89,8 +91,10 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
                 row.viewClass = viewClassName(d.viewClass);
             }
         }
-        const std::optional<WheelMotion> wheels
-            = odometry.add(session.robots().reply(), session.nowMs() / 1000.0);
+        const wifibot::Reply reply = session.robots().reply();
+        row.leftOdometryTicks = reply.leftOdometry;
+        row.rightOdometryTicks = reply.rightOdometry;
+        const std::optional<WheelMotion> wheels = odometry.add(reply, session.nowMs() / 1000.0);
         row.step = controller.step(
             wheels ? wheels->leftCmS : 0.0, wheels ? wheels->rightCmS : 0.0, measurement);
 
@@ -98,6 +102,8 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
         command.left = ticksOf(row.step.leftCmS);
         command.right = ticksOf(row.step.rightCmS);
         session.robots().command(command, session.nowMs());
+        row.leftCommandTicks = command.left;
+        row.rightCommandTicks = command.right;
 
         const LeaderGeometry g = leaderGeometry(
             camera, session.robots().followerPose(), session.robots().leaderPose());

@@ -4,9 +4,13 @@
 #include <functional>
 #include <optional>
 
+#include <opencv2/core/mat.hpp>
+
 #include <QString>
 
 #include "control/followcontroller.h"
+#include "detection/detectionresult.h"
+#include "detection/searchoptions.h"
 #include "sim/kinematics.h"
 
 namespace tandem {
@@ -25,6 +29,16 @@ struct FollowSimulationOptions
     /** Instead of the cascades' window, the one the true distance and offset give (at the
      *  capture time, at the frame rate): the loop's own limit, without detection errors. */
     bool idealDetections = false;
+    SearchOptions search;     ///< how the cascades search (the defaults: the paper's)
+    DecisionOptions decision; ///< when the selected cascade is a hit
+};
+
+/** @brief A camera frame that arrived in a control period, with what the cascades made of it. */
+struct FollowSimulationFrame
+{
+    cv::Mat image;              ///< as the detector saw it (8-bit BGR)
+    std::int64_t captureMs = 0; ///< simulated time the scene was captured
+    FrameDetection detection;   ///< empty with idealDetections
 };
 
 /** @brief One control period of the run, truth beside what the follower knew. */
@@ -36,6 +50,11 @@ struct FollowSimulationRow
     double trueYawDeg = 0;
     FollowStep step;
     QString viewClass; ///< decided by the cascades this period; empty without a detection
+    std::vector<FollowSimulationFrame> frames; ///< the frames that arrived this period, in order
+    int leftCommandTicks = 0;                  ///< the command sent, ticks per 50 ms
+    int rightCommandTicks = 0;
+    std::int32_t leftOdometryTicks = 0; ///< the reply's cumulative odometry the step read
+    std::int32_t rightOdometryTicks = 0;
 };
 
 /** @brief What a run amounted to, over the periods after judgedAfterS. */
