@@ -86,6 +86,14 @@ add_library(tandem_core STATIC
     video/framesource.h
     video/imagefoldersource.cpp
     video/imagefoldersource.h
+    video/replaysource.cpp
+    video/replaysource.h
+    video/sessionformat.cpp
+    video/sessionformat.h
+    video/sessionrecorder.cpp
+    video/sessionrecorder.h
+    video/threadedcapture.cpp
+    video/threadedcapture.h
     video/videocapturesource.cpp
     video/videocapturesource.h
 )

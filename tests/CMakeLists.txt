@@ -43,6 +43,8 @@ tandem_add_test(test_tcprobotlink SOURCES core/testtcprobotlink.cpp LABELS core)
 tandem_add_test(test_odometry SOURCES core/testodometry.cpp LABELS core)
 tandem_add_test(test_training SOURCES core/testtraining.cpp LABELS core)
 tandem_add_test(test_framesource SOURCES core/testframesource.cpp LABELS core)
+tandem_add_test(test_threadedcapture SOURCES core/testthreadedcapture.cpp LABELS core CLI)
+tandem_add_test(test_session SOURCES core/testsession.cpp LABELS core)
 
 tandem_add_test(test_kinematics SOURCES sim/testkinematics.cpp LABELS sim)
 tandem_add_test(test_renderer SOURCES sim/testrenderer.cpp LABELS sim)
@@ -55,6 +57,7 @@ tandem_add_test(test_cli_detect SOURCES cli/testclidetect.cpp LABELS cli CLI)
 
 tandem_add_test(test_cli_train SOURCES cli/testclitrain.cpp LABELS cli CLI)
 tandem_add_test(test_cli_follow SOURCES cli/testclifollow.cpp LABELS cli CLI)
+tandem_add_test(test_cli_replay SOURCES cli/testclireplay.cpp LABELS cli CLI)
 tandem_add_test(test_cli_drive SOURCES cli/testclidrive.cpp LABELS cli CLI)
 
 tandem_add_test(test_mainwindow SOURCES gui/testmainwindow.cpp LABELS gui

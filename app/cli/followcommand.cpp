@@ -4,14 +4,17 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QJsonObject>
 #include <QSaveFile>
 #include <QTextStream>
 
 #include "cliutil.h"
+#include "detection/viewclass.h"
 #include "estimation/profilefile.h"
 #include "evaluation/cascadeevaluation.h"
 #include "sim/datasetrenderer.h"
 #include "sim/followsimulation.h"
+#include "video/sessionrecorder.h"
 
 namespace tandem::cli {
 
@@ -23,7 +26,8 @@ const char* const followUsage
       "                         [--cascades DIR] [--profile FILE] [--no-gate] [--no-delay]\n"
       "                         [--r PX2] [--q-position Q] [--q-velocity Q]\n"
       "                         [--distance-gain K] [--bearing-gain K] [--no-feed-forward]\n"
-      "                         [--ideal-detections] [--no-row] [--r-row PX2]\n";
+      "                         [--ideal-detections] [--no-row] [--r-row PX2] [--record DIR]\n"
+      "                         [--offset-r PX2] [--offset-q-position Q] [--offset-q-velocity Q]\n";
 
 const char* const calibrateUsage
     = "Usage: tandem-cli calibrate --data DIR [--cascade FILE] [--out PROFILE.json]\n"
@@ -37,6 +41,64 @@ QString shippedProfile()
 QString cell(const std::optional<double>& v)
 {
     return v ? QString::number(*v, 'f', 2) : QString();
+}
+
+// A period's telemetry; the frame's own fields are filled in per frame.
+TelemetryRow telemetryOf(const FollowSimulationRow& r, int step)
+{
+    TelemetryRow t;
+    t.tS = r.tS;
+    t.step = step;
+    t.leftCommand = r.leftCommandTicks;
+    t.rightCommand = r.rightCommandTicks;
+    t.leftOdometry = r.leftOdometryTicks;
+    t.rightOdometry = r.rightOdometryTicks;
+    t.rawDistanceCm = r.step.rawDistanceCm;
+    t.rawOffsetCm = r.step.rawOffsetCm;
+    t.ekfDistanceCm = r.step.ekfDistanceCm;
+    t.ekfOffsetCm = r.step.ekfOffsetCm;
+    t.trueDistanceCm = r.trueDistanceCm;
+    t.trueOffsetCm = r.trueOffsetCm;
+    return t;
+}
+
+// settings.json of a recorded follow run: the detector's settings and the run's own.
+SessionSettings sessionSettingsOf(const FollowSimulationOptions& o, const QString& trajectory,
+    const QString& filter, const QString& profilePath)
+{
+    SessionSettings s;
+    s.source = QStringLiteral("tandem-cli follow --sim");
+    for (const QString& name : wifiCascadeNames()) {
+        const QString path
+            = QFileInfo(o.cascadeDir + QLatin1Char('/') + name + QStringLiteral(".xml"))
+                  .absoluteFilePath();
+        s.cascadeFiles << path;
+        s.cascadeSha256 << fileSha256(path);
+    }
+    s.search = o.search;
+    s.decision = o.decision;
+    s.fps = o.cameraFps;
+    s.run = QJsonObject{{QStringLiteral("trajectory"), trajectory},
+        {QStringLiteral("duration_s"), o.durationS}, {QStringLiteral("seed"), double(o.seed)},
+        {QStringLiteral("set_point_cm"), o.follow.setPointCm}, {QStringLiteral("filter"), filter},
+        {QStringLiteral("camera_delay_ms"), o.cameraDelayMs},
+        {QStringLiteral("distance_gain"), o.follow.distanceGain},
+        {QStringLiteral("bearing_gain"), o.follow.bearingGain},
+        {QStringLiteral("feed_forward"), o.follow.feedForward},
+        {QStringLiteral("ekf_r"), o.follow.tuning.r},
+        {QStringLiteral("ekf_q_position"), o.follow.tuning.q(0, 0)},
+        {QStringLiteral("ekf_q_velocity"), o.follow.tuning.q(1, 1)},
+        {QStringLiteral("ekf_gate_sigma"), o.follow.tuning.gateSigma},
+        {QStringLiteral("ekf_delay_steps"), o.follow.tuning.delaySteps},
+        {QStringLiteral("offset_ekf_r"), o.follow.offsetTuning.value_or(o.follow.tuning).r},
+        {QStringLiteral("offset_ekf_q_position"),
+            o.follow.offsetTuning.value_or(o.follow.tuning).q(0, 0)},
+        {QStringLiteral("offset_ekf_q_velocity"),
+            o.follow.offsetTuning.value_or(o.follow.tuning).q(1, 1)},
+        {QStringLiteral("use_row"), o.follow.useRow && o.follow.calibration.row.valid()},
+        {QStringLiteral("row_r"), o.follow.rowVariancePx2},
+        {QStringLiteral("profile"), QFileInfo(profilePath).absoluteFilePath()}};
+    return s;
 }
 
 } // namespace
@@ -73,19 +135,31 @@ int runFollow(const QStringList& arguments)
             QStringLiteral("Measure the true window instead of detecting: the loop's own limit.")},
         {QStringLiteral("no-feed-forward"),
             QStringLiteral("Do not add the EKFs' leader speeds to the command.")},
-        {QStringLiteral("r"), QStringLiteral("EKF measurement variance R, px^2 (the paper's 10)."),
+        {QStringLiteral("r"),
+            QStringLiteral("Distance EKF measurement variance R, px^2 (50; the paper's 10)."),
             QStringLiteral("PX2")},
-        {QStringLiteral("q-position"), QStringLiteral("EKF process noise of the position (0.01)."),
+        {QStringLiteral("q-position"),
+            QStringLiteral("Distance EKF process noise of the position (1; the paper's 0.01)."),
             QStringLiteral("Q")},
-        {QStringLiteral("q-velocity"), QStringLiteral("EKF process noise of the velocity (0.01)."),
+        {QStringLiteral("q-velocity"),
+            QStringLiteral("Distance EKF process noise of the velocity (10; the paper's 0.01)."),
             QStringLiteral("Q")},
         {QStringLiteral("no-delay"), QStringLiteral("EKFs without the delay compensation.")},
         {QStringLiteral("no-row"),
             QStringLiteral("Distance EKF on the window width alone (the paper), without the "
                            "window row's ground-plane range.")},
-        {QStringLiteral("r-row"),
-            QStringLiteral("Measurement variance of the window row, px^2 (4)."),
+        {QStringLiteral("offset-r"), QStringLiteral("The offset EKF's own R, px^2 (default: --r)."),
             QStringLiteral("PX2")},
+        {QStringLiteral("offset-q-position"), QStringLiteral("The offset EKF's position Q (1)."),
+            QStringLiteral("Q")},
+        {QStringLiteral("offset-q-velocity"), QStringLiteral("The offset EKF's velocity Q (100)."),
+            QStringLiteral("Q")},
+        {QStringLiteral("r-row"),
+            QStringLiteral("Measurement variance of the window row, px^2 (2)."),
+            QStringLiteral("PX2")},
+        {QStringLiteral("record"),
+            QStringLiteral("Record the run as a session folder (frames, telemetry, settings)."),
+            QStringLiteral("DIR")},
         {QStringLiteral("help"), QStringLiteral("Show this help.")},
     });
     if (const auto done = parseCommandLine(parser, arguments, "follow", followUsage)) {
@@ -123,6 +197,11 @@ int runFollow(const QStringList& arguments)
         err() << "tandem-cli follow: " << read.error() << "\n";
         return ExitUsage;
     }
+    if (parser.isSet(QStringLiteral("record")) && o.idealDetections) {
+        err() << "tandem-cli follow: --record: not with --ideal-detections (no detection to "
+                 "record)\n";
+        return ExitUsage;
+    }
     trajectoryFromName(trajectory, &o.trajectory);
     measurementPathFromName(filter, &o.follow.path);
     o.cascadeDir = parser.isSet(QStringLiteral("cascades"))
@@ -146,6 +225,20 @@ int runFollow(const QStringList& arguments)
     if (parser.isSet(QStringLiteral("no-delay"))) {
         o.follow.tuning.delaySteps = 0;
     }
+    {
+        // The offset EKF: its own defaults, with the shared switches applied.
+        EkfTuning offset = *o.follow.offsetTuning;
+        offset.gateSigma = o.follow.tuning.gateSigma;
+        offset.delaySteps = o.follow.tuning.delaySteps;
+        offset.r = read.number(QStringLiteral("offset-r"), offset.r, 1e-6, 1e9);
+        offset.q(0, 0) = read.number(QStringLiteral("offset-q-position"), offset.q(0, 0), 0, 1e9);
+        offset.q(1, 1) = read.number(QStringLiteral("offset-q-velocity"), offset.q(1, 1), 0, 1e9);
+        if (!read.ok()) {
+            err() << "tandem-cli follow: " << read.error() << "\n";
+            return ExitUsage;
+        }
+        o.follow.offsetTuning = offset;
+    }
 
     std::unique_ptr<QSaveFile> csvFile;
     std::unique_ptr<QTextStream> csv;
@@ -159,12 +252,39 @@ int runFollow(const QStringList& arguments)
         csv = std::make_unique<QTextStream>(csvFile.get());
         *csv << "t_s,true_distance_cm,raw_distance_cm,ekf_distance_cm,true_offset_cm,"
                 "raw_offset_cm,ekf_offset_cm,median_distance_cm,median_offset_cm,left_cm_s,"
-                "right_cm_s,tracking,view_class,true_yaw_deg,est_yaw_deg\n";
+                "right_cm_s,tracking,view_class,true_yaw_deg,est_yaw_deg,row_distance_cm\n";
     }
+    std::unique_ptr<SessionRecorder> recorder;
+    if (parser.isSet(QStringLiteral("record"))) {
+        recorder = SessionRecorder::create(parser.value(QStringLiteral("record")),
+            sessionSettingsOf(o, trajectory, filter, profilePath), &error);
+        if (!recorder) {
+            err() << "tandem-cli follow: --record: " << error << "\n";
+            return ExitFailure;
+        }
+    }
+    QString recordError;
+    int step = 0;
     FollowSimulationSummary s;
     const bool ran = runFollowSimulation(
         o,
         [&](const FollowSimulationRow& r) {
+            if (recorder && recordError.isEmpty()) {
+                TelemetryRow t = telemetryOf(r, step);
+                bool ok = true;
+                for (const FollowSimulationFrame& frame : r.frames) {
+                    t.frameTimeS = frame.captureMs / 1000.0;
+                    t.detection = telemetryDetection(frame.detection);
+                    ok = ok && recorder->addFrame(frame.image, t);
+                }
+                if (r.frames.empty()) {
+                    ok = recorder->addRow(t);
+                }
+                if (!ok) {
+                    recordError = recorder->errorString();
+                }
+            }
+            ++step;
             if (!csv) {
                 return;
             }
@@ -178,7 +298,8 @@ int runFollow(const QStringList& arguments)
                  << QString::number(f.medianOffsetCm, 'f', 2) << ','
                  << QString::number(f.leftCmS, 'f', 2) << ',' << QString::number(f.rightCmS, 'f', 2)
                  << ',' << (f.tracking ? 1 : 0) << ',' << r.viewClass << ','
-                 << QString::number(r.trueYawDeg, 'f', 1) << ',' << cell(r.estimatedYawDeg) << '\n';
+                 << QString::number(r.trueYawDeg, 'f', 1) << ',' << cell(r.estimatedYawDeg) << ','
+                 << cell(f.rowDistanceCm) << '\n';
         },
         &s, &error);
     if (!ran) {
@@ -192,6 +313,11 @@ int runFollow(const QStringList& arguments)
                   << ": write failed: " << csvFile->errorString() << "\n";
             return ExitFailure;
         }
+    }
+    if (recorder && (!recordError.isEmpty() || !recorder->close())) {
+        err() << "tandem-cli follow: --record: "
+              << (recordError.isEmpty() ? recorder->errorString() : recordError) << "\n";
+        return ExitFailure;
     }
     const auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
     out() << QStringLiteral("filter=%1 trajectory=%2 set_point_cm=%3 judged_s=%4 detections=%5\n")
@@ -305,14 +431,36 @@ int runCalibrate(const QStringList& arguments)
     if (den > 0) {
         calibration.robotWidthCm = num / den;
     }
-    // Ground-plane ranging: the window centre's row against the distance.
-    std::vector<RowSample> rowSamples;
-    for (const CalibrationPair& p : pairs) {
-        rowSamples.push_back({p.centreRowPx, p.distanceCm});
-    }
-    const RowCalibrationResult rowFit = calibrateRowProfile(rowSamples);
-    if (rowFit.converged) {
+    // Ground-plane ranging: the window centre's row against the distance, over every view and
+    // per group of views.
+    const auto fitRow = [&](const QStringList& classes, RowCalibrationResult* result) {
+        std::vector<RowSample> samples;
+        for (const CalibrationPair& p : pairs) {
+            if (classes.isEmpty() || classes.contains(p.viewClass)) {
+                samples.push_back({p.centreRowPx, p.distanceCm});
+            }
+        }
+        if (samples.size() < 8) {
+            return 0;
+        }
+        *result = calibrateRowProfile(samples);
+        return result->converged ? int(samples.size()) : 0;
+    };
+    RowCalibrationResult rowFit;
+    RowCalibrationResult rowFrontBack;
+    RowCalibrationResult rowSide;
+    const int nRow = fitRow({}, &rowFit);
+    const int nRowFrontBack
+        = nRow ? fitRow(datasetLabelsForRole(CascadeRole::FrontBack), &rowFrontBack) : 0;
+    const int nRowSide = nRow ? fitRow(datasetLabelsForRole(CascadeRole::Side), &rowSide) : 0;
+    if (nRow) {
         calibration.row = rowFit.profile;
+    }
+    if (nRowFrontBack) {
+        calibration.rowFrontBack = rowFrontBack.profile;
+    }
+    if (nRowSide) {
+        calibration.rowSide = rowSide.profile;
     }
     const auto line = [](const char* name, int n, const CalibrationResult& r) {
         return QStringLiteral("%1 pairs=%2 a1=%3 b1=%4 a2=%5 b2=%6 rms_residual_cm=%7 "
@@ -334,15 +482,25 @@ int runCalibrate(const QStringList& arguments)
     if (nSide) {
         out() << line("side", nSide, side);
     }
-    if (rowFit.converged) {
-        out() << QStringLiteral(
-            "row pairs=%1 k=%2 y0=%3 c=%4 rms_residual_cm=%5 max_abs_residual_cm=%6\n")
-                     .arg(rowSamples.size())
-                     .arg(rowFit.profile.k, 0, 'g', 8)
-                     .arg(rowFit.profile.y0, 0, 'g', 8)
-                     .arg(rowFit.profile.c, 0, 'g', 8)
-                     .arg(rowFit.rmsResidualCm, 0, 'f', 2)
-                     .arg(rowFit.maxAbsResidualCm, 0, 'f', 2);
+    const auto rowLine = [](const char* name, int n, const RowCalibrationResult& r) {
+        return QStringLiteral(
+            "%1 pairs=%2 k=%3 y0=%4 c=%5 rms_residual_cm=%6 max_abs_residual_cm=%7\n")
+            .arg(QLatin1String(name))
+            .arg(n)
+            .arg(r.profile.k, 0, 'g', 8)
+            .arg(r.profile.y0, 0, 'g', 8)
+            .arg(r.profile.c, 0, 'g', 8)
+            .arg(r.rmsResidualCm, 0, 'f', 2)
+            .arg(r.maxAbsResidualCm, 0, 'f', 2);
+    };
+    if (nRow) {
+        out() << rowLine("row", nRow, rowFit);
+    }
+    if (nRowFrontBack) {
+        out() << rowLine("row_front_back", nRowFrontBack, rowFrontBack);
+    }
+    if (nRowSide) {
+        out() << rowLine("row_side", nRowSide, rowSide);
     }
     out() << QStringLiteral("robot_width_cm=%1\n").arg(calibration.robotWidthCm, 0, 'f', 2);
     const QString comment

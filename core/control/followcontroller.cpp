@@ -38,8 +38,18 @@ bool measurementPathFromName(const QString& name, MeasurementPath* path)
 EkfTuning FollowOptions::defaultTuning()
 {
     EkfTuning t;
+    t.q = Eigen::Vector2d(1.0, 10.0).asDiagonal();
+    t.r = 50.0;
     t.gateSigma = 3.0;
     t.delaySteps = 5;
+    return t;
+}
+
+EkfTuning FollowOptions::defaultOffsetTuning()
+{
+    EkfTuning t = defaultTuning();
+    t.q = Eigen::Vector2d(1.0, 100.0).asDiagonal();
+    t.r = 10.0;
     return t;
 }
 
@@ -50,8 +60,8 @@ FollowController::FollowController(const FollowOptions& options)
     , m_maxChangeDistance(options.maxChangeDistanceCm)
     , m_maxChangeOffset(options.maxChangeOffsetCm)
     , m_distanceEkf(options.calibration.profile, options.tuning)
-    , m_offsetEkf(options.calibration.profile, options.tuning, options.offsetRotationGain,
-          options.calibration.robotWidthCm)
+    , m_offsetEkf(options.calibration.profile, options.offsetTuning.value_or(options.tuning),
+          options.offsetRotationGain, options.calibration.robotWidthCm)
 {
     if (options.useRow && options.calibration.row.valid()) {
         m_distanceEkf.setRowProfile(options.calibration.row, options.rowVariancePx2);
@@ -75,10 +85,20 @@ FollowStep FollowController::step(
         // One width scale for every view: the width under the every-view profile.
         measurement->widthPx
             = o.calibration.standardWidth(measurement->widthPx, measurement->viewClass);
+        if (measurement->centreRowPx) {
+            measurement->centreRowPx
+                = o.calibration.standardRow(*measurement->centreRowPx, measurement->viewClass);
+        }
     }
     m_periodsWithout = measurement ? 0 : m_periodsWithout + 1;
     if (measurement) {
         s.rawDistanceCm = o.calibration.profile.distanceCm(measurement->widthPx);
+        if (o.calibration.row.valid() && measurement->centreRowPx) {
+            const double d = o.calibration.row.distanceCm(*measurement->centreRowPx);
+            if (std::isfinite(d)) {
+                s.rowDistanceCm = d;
+            }
+        }
         s.rawOffsetCm
             = offsetCm(measurement->offsetPx, measurement->widthPx, o.calibration.robotWidthCm);
         m_heldDistance = s.rawDistanceCm;

@@ -48,15 +48,24 @@ struct FollowOptions
     double maxChangeDistanceCm = 15.0;
     double maxChangeOffsetCm = 10.0;
     EkfTuning tuning = defaultTuning();
+    /** The offset EKF's own tuning; none: the same as the distance EKF's. */
+    std::optional<EkfTuning> offsetTuning = defaultOffsetTuning();
     /** The distance EKF also observes the window centre's row when the calibration has a row
      *  profile (ground-plane ranging, beyond the paper); false: the width alone. */
     bool useRow = true;
-    double rowVariancePx2 = 4.0; ///< R of the row measurement
+    double rowVariancePx2 = 2.0; ///< R of the row measurement
     /** The offset EKF's c: the paper's d/R² by default; 1/track for an ideal diff drive. */
     double offsetRotationGain = OffsetEkf::paperRotationGain();
 
-    /** @brief The paper's P0, Q, R with a 3-sigma gate and the 250 ms camera delay. */
+    /**
+     * @brief The distance EKF's tuning in the follow loop: the paper's P0 with Q = diag(1, 10)
+     *        and R = 50 px² (measured on the simulated circle: the paper's Q = diag(0.01, 0.01)
+     *        cannot follow a circling leader's line-of-sight speed, and the detections' width
+     *        errs by about 7 px), a 3-sigma gate and the 250 ms camera delay.
+     */
     static EkfTuning defaultTuning();
+    /** @brief The offset EKF's: as defaultTuning() with Q = diag(1, 100) and R = 10 px². */
+    static EkfTuning defaultOffsetTuning();
 };
 
 /** @brief A detection as the follow loop needs it: its window's width and horizontal offset. */
@@ -74,6 +83,8 @@ struct FollowMeasurement
 struct FollowStep
 {
     std::optional<double> rawDistanceCm; ///< this period's measurement, if it had one
+    /** The same detection's ground-plane range from its row, with a row profile. */
+    std::optional<double> rowDistanceCm;
     std::optional<double> rawOffsetCm;
     double medianDistanceCm = 0;
     double medianOffsetCm = 0;

@@ -110,23 +110,28 @@ bool DistanceEkf::step(
         return false;
     }
     const bool withRow = m_row.valid() && rowPx && std::isfinite(m_row.distanceCm(*rowPx));
+    // A start (or restart) takes the row's range when there is one.
+    const double first = withRow ? m_row.distanceCm(*rowPx) : m_profile.distanceCm(*widthPx);
     if (!m_ekf.initialised()) {
-        m_ekf.initialise(m_profile.distanceCm(*widthPx));
+        m_ekf.initialise(first);
         return true;
     }
-    const double d = m_ekf.measurementState()[0];
-    bool used = m_ekf.update(*widthPx, m_profile.widthPx(d), m_profile.widthSlope(d));
+    // The row first when there is one: it ranges more precisely than the width and, unlike
+    // the width, does not depend on the view, so a width the view distorts is then judged
+    // (and gated) against a state the row has already corrected. Rejections in a row count
+    // both sensors'.
+    bool used = false;
     if (withRow) {
-        // The second sensor, at the state the width left, gated on its own; the rejections in
-        // a row count both sensors'.
-        const double dRow = m_ekf.measurementState()[0];
-        used = m_ekf.update(*rowPx, m_row.rowPx(dRow), m_row.rowSlope(dRow), m_rowVariance) || used;
+        const double d = m_ekf.measurementState()[0];
+        used = m_ekf.update(*rowPx, m_row.rowPx(d), m_row.rowSlope(d), m_rowVariance);
     }
+    const double d = m_ekf.measurementState()[0];
+    used = m_ekf.update(*widthPx, m_profile.widthPx(d), m_profile.widthSlope(d)) || used;
     if (used) {
         return true;
     }
     if (m_ekf.rejectedInARow() > m_ekf.tuning().maxRejections) {
-        m_ekf.initialise(m_profile.distanceCm(*widthPx));
+        m_ekf.initialise(first);
         return true;
     }
     return false;

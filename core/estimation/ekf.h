@@ -108,7 +108,7 @@ public:
 
     /**
      * @brief Also observes the window centre's row through @p row (ground-plane ranging, beyond
-     *        the paper), with measurement variance @p rowVariancePx2, after the width.
+     *        the paper), with measurement variance @p rowVariancePx2, before the width.
      */
     void setRowProfile(const RowProfile& row, double rowVariancePx2);
 

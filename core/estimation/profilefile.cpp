@@ -1,5 +1,7 @@
 #include "estimation/profilefile.h"
 
+#include <cmath>
+
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -27,6 +29,31 @@ bool readProfile(const QJsonObject& o, const QString& path, const QString& prefi
             return false;
         }
         *value = v.toDouble();
+    }
+    return true;
+}
+
+QJsonObject rowObject(const RowProfile& r)
+{
+    return {{QStringLiteral("k"), r.k}, {QStringLiteral("y0"), r.y0}, {QStringLiteral("c"), r.c}};
+}
+
+bool readRow(
+    const QJsonObject& o, const QString& path, const QString& prefix, RowProfile* r, QString* error)
+{
+    for (auto [name, value] :
+        {std::pair{"k", &r->k}, std::pair{"y0", &r->y0}, std::pair{"c", &r->c}}) {
+        const QJsonValue v = o.value(QLatin1String(name));
+        if (!v.isDouble()) {
+            *error = QStringLiteral("%1: field '%2%3' must be a number")
+                         .arg(path, prefix, QLatin1String(name));
+            return false;
+        }
+        *value = v.toDouble();
+    }
+    if (!r->valid()) {
+        *error = QStringLiteral("%1: field '%2k' must be positive").arg(path, prefix);
+        return false;
     }
     return true;
 }
@@ -59,6 +86,18 @@ double DistanceCalibration::standardWidth(double widthPx, ViewClass c) const
     return own ? profile.widthPx(own->distanceCm(widthPx)) : widthPx;
 }
 
+double DistanceCalibration::standardRow(double rowPx, ViewClass c) const
+{
+    const std::optional<RowProfile>& own = roleCovers(CascadeRole::FrontBack, c) ? rowFrontBack
+        : roleCovers(CascadeRole::Side, c)                                       ? rowSide
+                                                                                 : std::nullopt;
+    if (!own || !row.valid()) {
+        return rowPx;
+    }
+    const double d = own->distanceCm(rowPx);
+    return std::isfinite(d) ? row.rowPx(d) : rowPx;
+}
+
 bool saveDistanceCalibration(
     const QString& path, const DistanceCalibration& c, const QString& comment, QString* error)
 {
@@ -73,10 +112,15 @@ bool saveDistanceCalibration(
         o.insert(QStringLiteral("side"), profileObject(*c.side));
     }
     if (c.row.valid()) {
-        o.insert(QStringLiteral("row"),
-            QJsonObject{{QStringLiteral("k"), c.row.k}, {QStringLiteral("y0"), c.row.y0},
-                {QStringLiteral("c"), c.row.c},
-                {QStringLiteral("model"), QStringLiteral("d(y) = k / (y - y0) + c")}});
+        QJsonObject row = rowObject(c.row);
+        row.insert(QStringLiteral("model"), QStringLiteral("d(y) = k / (y - y0) + c"));
+        if (c.rowFrontBack) {
+            row.insert(QStringLiteral("front_back"), rowObject(*c.rowFrontBack));
+        }
+        if (c.rowSide) {
+            row.insert(QStringLiteral("side"), rowObject(*c.rowSide));
+        }
+        o.insert(QStringLiteral("row"), row);
     }
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly)
@@ -119,19 +163,20 @@ std::optional<DistanceCalibration> loadDistanceCalibration(const QString& path, 
     }
     if (o->contains(QStringLiteral("row"))) {
         const QJsonObject row = o->value(QStringLiteral("row")).toObject();
-        for (auto [name, value] :
-            {std::pair{"k", &c.row.k}, std::pair{"y0", &c.row.y0}, std::pair{"c", &c.row.c}}) {
-            const QJsonValue v = row.value(QLatin1String(name));
-            if (!v.isDouble()) {
-                *error = QStringLiteral("%1: field 'row.%2' must be a number")
-                             .arg(path, QLatin1String(name));
+        if (!readRow(row, path, QStringLiteral("row."), &c.row, error)) {
+            return std::nullopt;
+        }
+        for (auto [name, group] :
+            {std::pair{"front_back", &c.rowFrontBack}, std::pair{"side", &c.rowSide}}) {
+            if (!row.contains(QLatin1String(name))) {
+                continue;
+            }
+            RowProfile p;
+            if (!readRow(row.value(QLatin1String(name)).toObject(), path,
+                    QStringLiteral("row.") + QLatin1String(name) + QLatin1Char('.'), &p, error)) {
                 return std::nullopt;
             }
-            *value = v.toDouble();
-        }
-        if (!c.row.valid()) {
-            *error = QStringLiteral("%1: field 'row.k' must be positive").arg(path);
-            return std::nullopt;
+            *group = p;
         }
     }
     return c;

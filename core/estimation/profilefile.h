@@ -24,6 +24,8 @@ struct DistanceCalibration
     double robotWidthCm = 37.0;
     /** Ground-plane ranging from the window centre's row; not valid when not calibrated. */
     RowProfile row;
+    std::optional<RowProfile> rowFrontBack; ///< the row profile of front/back views
+    std::optional<RowProfile> rowSide;      ///< the row profile of side views
 
     /**
      * @brief The width a window of @p widthPx, seen in view class @p viewClass, has under the
@@ -31,13 +33,15 @@ struct DistanceCalibration
      *        that view's group).
      */
     double standardWidth(double widthPx, ViewClass viewClass) const;
+    /** @brief The same for a window centre's row under the every-view row profile. */
+    double standardRow(double rowPx, ViewClass viewClass) const;
 };
 
 /**
  * @brief Writes @p calibration as JSON through a temporary file renamed into place:
  *        `{"a1": ..., "b1": ..., "a2": ..., "b2": ..., "robot_width_cm": ...,
- *        "front_back": {"a1": ...}, "side": {...}, "row": {"k": ..., "y0": ..., "c": ...},
- *        "comment": ...}`.
+ *        "front_back": {"a1": ...}, "side": {...}, "row": {"k": ..., "y0": ..., "c": ...,
+ *        "front_back": {"k": ...}, "side": {...}}, "comment": ...}`.
  */
 bool saveDistanceCalibration(const QString& path, const DistanceCalibration& calibration,
     const QString& comment, QString* error);

@@ -22,12 +22,8 @@ private Q_SLOTS:
     {
         // The simulated follower's server on a free port, then the command against it.
         QProcess server;
-        server.start(QStringLiteral(TANDEM_CLI),
-            {QStringLiteral("sim-serve"), QStringLiteral("--port"), QStringLiteral("0"),
-                QStringLiteral("--camera-port"), QStringLiteral("0"),
-                QStringLiteral("--quit-after"), QStringLiteral("8")});
-        QVERIFY(server.waitForStarted());
-        const test::SimServePorts ports = test::waitForSimServe(server);
+        const test::SimServePorts ports
+            = test::startSimServe(server, QStringLiteral(TANDEM_CLI), 8);
         QVERIFY2(ports.protocol != 0, ports.banner.constData());
 
         const test::ProcessRun r = test::runProcess(QStringLiteral(TANDEM_CLI),

@@ -42,8 +42,11 @@ private Q_SLOTS:
         QVERIFY(rows[0].startsWith(QStringLiteral("t_s,true_distance_cm,raw_distance_cm,"
                                                   "ekf_distance_cm,true_offset_cm,raw_offset_cm,"
                                                   "ekf_offset_cm")));
+        QVERIFY2(rows[0].endsWith(QStringLiteral(",true_yaw_deg,est_yaw_deg,row_distance_cm")),
+            qPrintable(rows[0]));
         const int columns = int(rows[0].split(u',').size());
         int measured = 0;
+        int yaws = 0;
         for (int i = 1; i < rows.size(); ++i) {
             const QStringList f = rows[i].split(u',');
             QCOMPARE(int(f.size()), columns);
@@ -54,10 +57,23 @@ private Q_SLOTS:
             if (!f[2].isEmpty()) {
                 ++measured;
                 QVERIFY2(std::fabs(f[2].toDouble() - f[1].toDouble()) < 40, qPrintable(rows[i]));
+                // The row's ground-plane range comes with every detection.
+                QVERIFY2(std::fabs(f[columns - 1].toDouble() - f[1].toDouble()) < 40,
+                    qPrintable(rows[i]));
+            }
+            // A yaw estimate only with a detection; in (-180, 180].
+            if (!f[columns - 2].isEmpty()) {
+                ++yaws;
+                QVERIFY(!f[2].isEmpty());
+                QVERIFY(f[columns - 2].toDouble() > -180 && f[columns - 2].toDouble() <= 180);
             }
         }
         // 15 fps against 20 periods a second: most periods with a frame carry a detection.
         QVERIFY2(measured >= 20, qPrintable(QString::number(measured)));
+        QVERIFY2(yaws >= measured / 2, qPrintable(QString::number(yaws)));
+        QVERIFY(QRegularExpression(QStringLiteral("yaw estimates=[0-9]+ median_error_deg=[0-9.]+"))
+                    .match(r.out)
+                    .hasMatch());
         QVERIFY(r.out.contains(QStringLiteral("filter=ekf trajectory=circle set_point_cm=160")));
         QVERIFY(QRegularExpression(QStringLiteral("distance_rmse_cm raw=[0-9.]+ median=[0-9.]+ "
                                                   "ekf=[0-9.]+ ekf_over_raw=[0-9.]+"))
@@ -152,9 +168,19 @@ private Q_SLOTS:
             renders, QStringLiteral("--out"), profile});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err + r.out));
         QVERIFY(r.out.contains(QStringLiteral("converged=1")));
+        QVERIFY2(r.out.contains(QStringLiteral("\nrow pairs=")), qPrintable(r.out));
         QString error;
         const auto loaded = loadDistanceProfile(profile, &error);
         QVERIFY2(loaded, qPrintable(error));
+        // The row profile reads back and ranges like the shipped one.
+        const auto mine = loadDistanceCalibration(profile, &error);
+        const auto theirs = loadDistanceCalibration(
+            QStringLiteral(TANDEM_CASCADES_DIR "/sim-distance-profile.json"), &error);
+        QVERIFY2(mine && theirs && mine->row.valid() && theirs->row.valid(), qPrintable(error));
+        for (double d : {120.0, 160.0, 250.0}) {
+            QVERIFY2(std::fabs(mine->row.distanceCm(theirs->row.rowPx(d)) - d) < 0.1 * d,
+                qPrintable(QString::number(d)));
+        }
         const auto shipped = loadDistanceProfile(
             QStringLiteral(TANDEM_CASCADES_DIR "/sim-distance-profile.json"), &error);
         QVERIFY2(shipped, qPrintable(error));

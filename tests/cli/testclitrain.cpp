@@ -147,7 +147,7 @@ private Q_SLOTS:
             QStringLiteral("12"), QStringLiteral("--scale-factor"), QStringLiteral("1.5")});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         const QStringList lines = r.out.trimmed().split(QLatin1Char('\n'));
-        QCOMPARE(lines.size(), 6);
+        QCOMPARE(lines.size(), 7);
         for (int i = 0; i < 5; ++i) {
             QVERIFY2(lines[i].startsWith(QStringLiteral("cascade=") + names[i]
                          + QStringLiteral(" frames=12 leaders=")),
@@ -159,6 +159,14 @@ private Q_SLOTS:
         const auto m = orientation.match(lines[5]);
         QVERIFY2(m.hasMatch(), qPrintable(lines[5]));
         QCOMPARE(m.captured(2).toInt() + m.captured(3).toInt(), m.captured(1).toInt());
+        // The yaw of every leader an oriented cascade found, from colours and hubs.
+        static const QRegularExpression yaw(
+            QStringLiteral("^yaw leaders=(\\d+) estimated=(\\d+) median_error_deg=[0-9.]+ "
+                           "within_30_deg=(\\d+) within_30_percent=[0-9.]+$"));
+        const auto y = yaw.match(lines[6]);
+        QVERIFY2(y.hasMatch(), qPrintable(lines[6]));
+        QVERIFY(y.captured(2).toInt() <= y.captured(1).toInt());
+        QVERIFY(y.captured(3).toInt() <= y.captured(2).toInt());
 
         // Fig. 15a, two postures at one distance, two frames each.
         const QString csv = m_dir.filePath(QStringLiteral("postures.csv"));

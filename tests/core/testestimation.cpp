@@ -5,6 +5,7 @@
 
 #include "estimation/distancemodel.h"
 #include "estimation/ekf.h"
+#include "estimation/rowprofile.h"
 #include "estimation/measurementfilters.h"
 
 using namespace tandem;
@@ -237,6 +238,59 @@ private Q_SLOTS:
         const double before = ekf.distanceCm();
         QVERIFY(!ekf.step(20, std::nullopt));
         QVERIFY(std::fabs(ekf.distanceCm() - (before - 1.0 + 0.05 * ekf.velocityCmPerS())) < 1e-9);
+    }
+
+    void rowProfileFitRecoversItsConstants()
+    {
+        // d(y) = 8500 / (y - 240) + 14, sampled from 100 to 350 cm with 1 % noise.
+        const RowProfile truth{8500, 240, 14};
+        QVERIFY(std::fabs(truth.distanceCm(truth.rowPx(160)) - 160) < 1e-9);
+        QVERIFY(std::fabs(truth.rowSlope(160) - (-8500.0 / (146.0 * 146.0))) < 1e-12);
+        QVERIFY(std::isinf(truth.distanceCm(240)));
+        std::mt19937 rng(9);
+        std::normal_distribution<double> noise(0.0, 0.01);
+        std::vector<RowSample> samples;
+        for (int i = 0; i < 200; ++i) {
+            const double d = 100 + 250.0 * i / 199;
+            samples.push_back({truth.rowPx(d), d * (1 + noise(rng))});
+        }
+        const RowCalibrationResult fit = calibrateRowProfile(samples);
+        QVERIFY(fit.converged);
+        QVERIFY2(std::fabs(fit.profile.k - 8500) < 0.05 * 8500,
+            qPrintable(QString::number(fit.profile.k)));
+        QVERIFY2(std::fabs(fit.profile.y0 - 240) < 3, qPrintable(QString::number(fit.profile.y0)));
+        QVERIFY(fit.rmsResidualCm < 3.0);
+        // Too few samples, or all at one row: no fit.
+        QVERIFY(!calibrateRowProfile({{300, 100}, {300, 120}, {300, 140}}).converged);
+        QVERIFY(!calibrateRowProfile({{300, 100}}).converged);
+    }
+
+    void rowIsASecondSensor()
+    {
+        // With a row profile the distance filter makes two scalar updates per detection: the
+        // row's with its own R, then the width's, as two sensors in sequence.
+        const DistanceProfile paper;
+        const RowProfile row{8500, 240, 14};
+        EkfTuning t;
+        DistanceEkf fused(paper, t);
+        fused.setRowProfile(row, 4.0);
+        fused.step(0, paper.widthPx(200));
+        const double w = paper.widthPx(190);
+        const double y = row.rowPx(180);
+        QVERIFY(fused.step(0, w, y));
+        TwoStateEkf byHand(t);
+        byHand.initialise(paper.distanceCm(paper.widthPx(200))); // no row at the start
+        byHand.advance(0);
+        double d = byHand.measurementState()[0];
+        QVERIFY(byHand.update(y, row.rowPx(d), row.rowSlope(d), 4.0));
+        d = byHand.measurementState()[0];
+        QVERIFY(byHand.update(w, paper.widthPx(d), paper.widthSlope(d)));
+        QVERIFY(std::fabs(fused.distanceCm() - byHand.estimate()[0]) < 1e-9);
+        // The row pulled it below where the width alone would leave it.
+        DistanceEkf widthOnly(paper, t);
+        widthOnly.step(0, paper.widthPx(200));
+        widthOnly.step(0, w, y); // no row profile: the row is ignored
+        QVERIFY(fused.distanceCm() < widthOnly.distanceCm());
     }
 
     void offsetFilter()

@@ -12,7 +12,7 @@ namespace {
 FollowMeasurement seen(const FollowOptions& options, double distanceCm, double offsetCm)
 {
     const double w = options.calibration.profile.widthPx(distanceCm);
-    return {w, offsetCm * w / options.calibration.robotWidthCm};
+    return {w, offsetCm * w / options.calibration.robotWidthCm, ViewClass::Unknown, {}};
 }
 
 } // namespace
@@ -108,10 +108,10 @@ private Q_SLOTS:
         o.calibration.side = side;
         FollowController c(o);
         const double w = side.widthPx(200);
-        FollowStep s = c.step(0, 0, FollowMeasurement{w, 0, ViewClass::SideExtreme});
+        FollowStep s = c.step(0, 0, FollowMeasurement{w, 0, ViewClass::SideExtreme, {}});
         QVERIFY(std::fabs(*s.rawDistanceCm - 200) < 1e-6);
         // Without a profile of its group (front/back here) the width is taken as it is.
-        s = c.step(0, 0, FollowMeasurement{w, 0, ViewClass::FrontBack});
+        s = c.step(0, 0, FollowMeasurement{w, 0, ViewClass::FrontBack, {}});
         QVERIFY(std::fabs(*s.rawDistanceCm - o.calibration.profile.distanceCm(w)) < 1e-6);
         QVERIFY(*s.rawDistanceCm > 205); // narrower: farther on the every-view scale
     }

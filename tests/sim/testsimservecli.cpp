@@ -17,13 +17,9 @@ private Q_SLOTS:
     void servesThenQuits()
     {
         QProcess p;
-        p.start(QStringLiteral(TANDEM_CLI),
-            {QStringLiteral("sim-serve"), QStringLiteral("--port"), QStringLiteral("0"),
-                QStringLiteral("--camera-port"), QStringLiteral("0"),
-                QStringLiteral("--quit-after"), QStringLiteral("4"), QStringLiteral("--trajectory"),
-                QStringLiteral("figure8")});
-        QVERIFY(p.waitForStarted());
-        const tandem::test::SimServePorts ports = tandem::test::waitForSimServe(p);
+        const tandem::test::SimServePorts ports
+            = tandem::test::startSimServe(p, QStringLiteral(TANDEM_CLI), 4,
+                {QStringLiteral("--trajectory"), QStringLiteral("figure8")});
         QByteArray out = ports.banner;
         QVERIFY2(ports.protocol != 0 && ports.camera != 0, out.constData());
 

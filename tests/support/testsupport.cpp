@@ -114,4 +114,18 @@ SimServePorts waitForSimServe(QProcess& process)
     return ports;
 }
 
+SimServePorts startSimServe(
+    QProcess& process, const QString& cli, int quitAfterS, const QStringList& extra)
+{
+    process.start(cli,
+        QStringList{QStringLiteral("sim-serve"), QStringLiteral("--port"), QStringLiteral("0"),
+            QStringLiteral("--camera-port"), QStringLiteral("0"), QStringLiteral("--quit-after"),
+            QString::number(quitAfterS)}
+            + extra);
+    if (!process.waitForStarted()) {
+        return {};
+    }
+    return waitForSimServe(process);
+}
+
 } // namespace tandem::test

@@ -44,7 +44,6 @@ ProcessRun runProcess(const QString& program, const QStringList& args, int timeo
  */
 QString refusalProblem(const ProcessRun& run, const QString& mention);
 
-/** @brief Largest absolute coordinate difference between two rectangles. */
 /** @brief The ports a started `tandem-cli sim-serve` listens on, read off its banner. */
 struct SimServePorts
 {
@@ -53,7 +52,14 @@ struct SimServePorts
     QByteArray banner; ///< what it printed until then
 };
 SimServePorts waitForSimServe(QProcess& process);
+/**
+ * @brief Starts `@p cli sim-serve` on free loopback ports for @p quitAfterS seconds (with
+ *        @p extra arguments) and waits for its banner.
+ */
+SimServePorts startSimServe(
+    QProcess& process, const QString& cli, int quitAfterS, const QStringList& extra = {});
 
+/** @brief Largest absolute coordinate difference between two rectangles. */
 int maxCornerDistance(const cv::Rect& a, const cv::Rect& b);
 
 } // namespace tandem::test
