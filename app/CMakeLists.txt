@@ -8,6 +8,8 @@ set(TANDEM_PATH_DEFINITIONS
 
 # The GUI's window classes, in a library so that the GUI tests drive the very same code.
 add_library(tandem_gui STATIC
+    gui/livesimulation.cpp
+    gui/livesimulation.h
     gui/mainwindow.cpp
     gui/mainwindow.h
 )
@@ -26,6 +28,7 @@ qt_add_translations(tandem
         ${PROJECT_SOURCE_DIR}/translations/tandem_fr.ts
     SOURCES
         gui/main.cpp
+        gui/livesimulation.cpp
         gui/mainwindow.cpp
         gui/mainwindow.h
         ${PROJECT_SOURCE_DIR}/widgets/detectionview.cpp

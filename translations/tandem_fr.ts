@@ -16,7 +16,7 @@
     </message>
     <message>
         <source>Draw the windows of one cascade or of all</source>
-        <translation>Dessiner les fenêtres d'une cascade ou de toutes</translation>
+        <translation>Dessiner les fenêtres d&apos;une cascade ou de toutes</translation>
     </message>
     <message>
         <source>Cascade</source>
@@ -93,7 +93,7 @@
     <message>
         <source>Some cascades could not be loaded:
 %1</source>
-        <translation>Certaines cascades n'ont pas pu être chargées :
+        <translation>Certaines cascades n&apos;ont pas pu être chargées :
 %1</translation>
     </message>
     <message>
@@ -105,8 +105,8 @@
         <translation>Ouvrir une image</translation>
     </message>
     <message>
-        <source>'%1' is not an image Tandem can read.</source>
-        <translation>« %1 » n'est pas une image que Tandem sait lire.</translation>
+        <source>&apos;%1&apos; is not an image Tandem can read.</source>
+        <translation>« %1 » n&apos;est pas une image que Tandem sait lire.</translation>
     </message>
     <message>
         <source>%1 - Tandem</source>
@@ -146,7 +146,7 @@
     </message>
     <message>
         <source>No cascade found anything.</source>
-        <translation>Aucune cascade n'a rien trouvé.</translation>
+        <translation>Aucune cascade n&apos;a rien trouvé.</translation>
     </message>
     <message>
         <source>%1 cascades, detection %2 ms</source>
@@ -159,6 +159,34 @@
     <message>
         <source>&lt;h3&gt;Tandem %1&lt;/h3&gt;&lt;p&gt;A workbench for visual leader-follower tracking of mobile robots: five Haar cascades, distance and offset, extended Kalman filters and following.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Tandem %1&lt;/h3&gt;&lt;p&gt;Un atelier pour le suivi visuel meneur-suiveur de robots mobiles : cinq cascades de Haar, distance et décalage, filtres de Kalman étendus et suivi.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Simulation ended</source>
+        <translation>Simulation terminée</translation>
+    </message>
+    <message>
+        <source>Simulation stopped: %1</source>
+        <translation>Simulation arrêtée : %1</translation>
+    </message>
+    <message>
+        <source>Simulated world - Tandem</source>
+        <translation>Monde simulé - Tandem</translation>
+    </message>
+    <message>
+        <source>Starting the simulated world...</source>
+        <translation>Démarrage du monde simulé...</translation>
+    </message>
+    <message>
+        <source>t %1 s | distance true %2, raw %3, EKF %4 cm | offset true %5, EKF %6 cm | yaw true %7°, seen %8° | %9 fps, detection %10 ms, %11 dropped</source>
+        <translation>t %1 s | distance vraie %2, brute %3, EKF %4 cm | décalage vrai %5, EKF %6 cm | lacet vrai %7°, vu %8° | %9 i/s, détection %10 ms, %11 perdues</translation>
+    </message>
+    <message>
+        <source>&amp;Simulated World</source>
+        <translation>Monde &amp;simulé</translation>
+    </message>
+    <message>
+        <source>The leader circling, the follower following it, live</source>
+        <translation>Le meneur tourne en rond, le suiveur le suit, en direct</translation>
     </message>
 </context>
 </TS>

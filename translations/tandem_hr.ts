@@ -105,8 +105,8 @@
         <translation>Otvori sliku</translation>
     </message>
     <message>
-        <source>'%1' is not an image Tandem can read.</source>
-        <translation>'%1' nije slika koju Tandem može pročitati.</translation>
+        <source>&apos;%1&apos; is not an image Tandem can read.</source>
+        <translation>&apos;%1&apos; nije slika koju Tandem može pročitati.</translation>
     </message>
     <message>
         <source>%1 - Tandem</source>
@@ -159,6 +159,34 @@
     <message>
         <source>&lt;h3&gt;Tandem %1&lt;/h3&gt;&lt;p&gt;A workbench for visual leader-follower tracking of mobile robots: five Haar cascades, distance and offset, extended Kalman filters and following.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Tandem %1&lt;/h3&gt;&lt;p&gt;Radno okruženje za vizualno praćenje vođe i sljedbenika među mobilnim robotima: pet Haarovih kaskada, udaljenost i pomak, prošireni Kalmanovi filtri i slijeđenje.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Simulation ended</source>
+        <translation>Simulacija je završena</translation>
+    </message>
+    <message>
+        <source>Simulation stopped: %1</source>
+        <translation>Simulacija je zaustavljena: %1</translation>
+    </message>
+    <message>
+        <source>Simulated world - Tandem</source>
+        <translation>Simulirani svijet - Tandem</translation>
+    </message>
+    <message>
+        <source>Starting the simulated world...</source>
+        <translation>Pokretanje simuliranog svijeta...</translation>
+    </message>
+    <message>
+        <source>t %1 s | distance true %2, raw %3, EKF %4 cm | offset true %5, EKF %6 cm | yaw true %7°, seen %8° | %9 fps, detection %10 ms, %11 dropped</source>
+        <translation>t %1 s | udaljenost stvarna %2, izmjerena %3, EKF %4 cm | pomak stvarni %5, EKF %6 cm | zakret stvarni %7°, viđen %8° | %9 sl/s, detekcija %10 ms, %11 odbačeno</translation>
+    </message>
+    <message>
+        <source>&amp;Simulated World</source>
+        <translation>&amp;Simulirani svijet</translation>
+    </message>
+    <message>
+        <source>The leader circling, the follower following it, live</source>
+        <translation>Vođa kruži, pratitelj ga slijedi, uživo</translation>
     </message>
 </context>
 </TS>

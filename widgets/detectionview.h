@@ -41,7 +41,12 @@ protected:
     void paintEvent(QPaintEvent* event) override;
 
 private:
+    /** The frame with the raw hits drawn in (RGB32 frames; others get them from QPainter). */
+    QImage withRawHits() const;
+
     QImage m_image;
+    mutable QImage m_composed;
+    mutable bool m_composedDirty = true;
     std::optional<FrameDetection> m_detection;
     int m_onlyCascade = -1;
     bool m_showRaw = true;

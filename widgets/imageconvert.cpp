@@ -16,6 +16,12 @@ QImage toQImage(const cv::Mat& image)
             image.data, image.cols, image.rows, int(image.step), QImage::Format_Grayscale8)
             .copy();
     case 3:
+        // B, G, R, 255 in memory is Format_RGB32 on a little-endian machine (0xffRRGGBB): the
+        // raster engine's own format, drawn without a conversion at every paint.
+        if constexpr (Q_BYTE_ORDER == Q_LITTLE_ENDIAN) {
+            cv::cvtColor(image, rgb, cv::COLOR_BGR2BGRA);
+            return QImage(rgb.data, rgb.cols, rgb.rows, int(rgb.step), QImage::Format_RGB32).copy();
+        }
         cv::cvtColor(image, rgb, cv::COLOR_BGR2RGB);
         return QImage(rgb.data, rgb.cols, rgb.rows, int(rgb.step), QImage::Format_RGB888).copy();
     case 4:

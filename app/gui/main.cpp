@@ -1,4 +1,8 @@
 // tandem: the desktop workbench.
+#include <cstdio>
+#include <memory>
+#include <optional>
+
 #include <opencv2/core/utils/logger.hpp>
 
 #include <QApplication>
@@ -11,6 +15,7 @@
 #include <QTranslator>
 
 #include "detection/viewclass.h"
+#include "estimation/profilefile.h"
 #include "mainwindow.h"
 
 namespace {
@@ -40,6 +45,30 @@ QStringList defaultCascades()
     return files;
 }
 
+/** The shipped simulated world: the five cascades and the simulated camera's profile. */
+std::optional<tandem::FollowSimulationOptions> shippedWorld(QString* error)
+{
+    const QDir shipped(QStringLiteral(TANDEM_CASCADES_DIR));
+    for (const QString& name : tandem::wifiCascadeNames()) {
+        if (!shipped.exists(name + QStringLiteral(".xml"))) {
+            *error = QStringLiteral("%1: no %2.xml").arg(shipped.path(), name);
+            return std::nullopt;
+        }
+    }
+    const auto calibration = tandem::loadDistanceCalibration(
+        shipped.filePath(QStringLiteral("sim-distance-profile.json")), error);
+    if (!calibration) {
+        return std::nullopt;
+    }
+    tandem::FollowSimulationOptions o;
+    o.cascadeDir = shipped.path();
+    o.durationS = 365.0 * 24 * 3600; // until the window closes
+    o.follow.calibration = *calibration;
+    // The simulated follower is an ideal differential drive: c = 1/track.
+    o.follow.offsetRotationGain = 1.0 / o.follow.trackCm;
+    return o;
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -62,11 +91,28 @@ int main(int argc, char* argv[])
         {QStringLiteral("lang"), QStringLiteral("User interface language: en, hr or fr."),
             QStringLiteral("LANG")},
         {QStringLiteral("screenshot"),
-            QStringLiteral("Save the window to FILE once the first detection is shown, then quit."),
+            QStringLiteral("Save the window to FILE once the first detection is shown (in the "
+                           "simulated world 3 s later), then quit."),
             QStringLiteral("FILE")},
+        {QStringLiteral("quit-after"),
+            QStringLiteral("Quit after SECONDS, printing frames=N dropped=M detect_ms_p50=X "
+                           "gui_ms_p95=Y."),
+            QStringLiteral("SECONDS")},
     });
-    parser.addPositionalArgument(QStringLiteral("IMAGE"), QStringLiteral("Image to open."));
+    parser.addPositionalArgument(QStringLiteral("IMAGE"),
+        QStringLiteral("Image to open; without one (and without --cascade) Tandem opens on the "
+                       "simulated world."));
     parser.process(app);
+    std::optional<double> quitAfterS;
+    if (parser.isSet(QStringLiteral("quit-after"))) {
+        bool ok = false;
+        quitAfterS = parser.value(QStringLiteral("quit-after")).toDouble(&ok);
+        if (!ok || !(*quitAfterS >= 0)) {
+            std::fprintf(stderr, "tandem: --quit-after: '%s' is not a number of seconds\n",
+                qPrintable(parser.value(QStringLiteral("quit-after"))));
+            return 2;
+        }
+    }
 
     const QString lang = parser.isSet(QStringLiteral("lang"))
         ? parser.value(QStringLiteral("lang"))
@@ -99,21 +145,47 @@ int main(int argc, char* argv[])
     }
     window.setCascades(cascades);
     const QStringList images = parser.positionalArguments();
-    // Without an image: a render of the simulated leader for the Wifibot cascades, a photo
-    // for OpenCV's face cascades.
-    const bool wifibot
-        = QDir(QStringLiteral(TANDEM_CASCADES_DIR)).exists(QStringLiteral("wifi_all.xml"));
-    const QString fallback
-        = wifibot ? QStringLiteral(TANDEM_SIM_IMAGE) : QStringLiteral(TANDEM_DEFAULT_IMAGE);
-    window.openImage(images.isEmpty() ? fallback : images.first());
+    QString worldError;
+    const auto world = shippedWorld(&worldError);
+    if (world) {
+        window.setSimulationOptions(*world);
+    }
+    // Without an image or cascades of one's own: the simulated world, live. Otherwise (or
+    // without the shipped cascades) a still image: a render of the simulated leader for the
+    // Wifibot cascades, a photo for OpenCV's face cascades.
+    const bool live = images.isEmpty() && !parser.isSet(QStringLiteral("cascade"))
+        && !parser.isSet(QStringLiteral("cascades-dir")) && world;
+    if (live) {
+        window.startSimulation();
+    } else {
+        const bool wifibot
+            = QDir(QStringLiteral(TANDEM_CASCADES_DIR)).exists(QStringLiteral("wifi_all.xml"));
+        const QString fallback
+            = wifibot ? QStringLiteral(TANDEM_SIM_IMAGE) : QStringLiteral(TANDEM_DEFAULT_IMAGE);
+        window.openImage(images.isEmpty() ? fallback : images.first());
+    }
 
     const QString screenshot = parser.value(QStringLiteral("screenshot"));
     if (!screenshot.isEmpty()) {
-        QObject::connect(&window, &tandem::MainWindow::detectionShown, &app, [&] {
-            QTimer::singleShot(200, &app, [&] {
+        auto once = std::make_shared<QMetaObject::Connection>();
+        *once = QObject::connect(&window, &tandem::MainWindow::detectionShown, &app, [&, once] {
+            QObject::disconnect(*once);
+            QTimer::singleShot(live ? 3000 : 200, &app, [&] {
                 const bool saved = window.grab().save(screenshot);
+                window.stopSimulation();
                 QApplication::exit(saved ? 0 : 1);
             });
+        });
+    }
+    if (quitAfterS) {
+        const double seconds = *quitAfterS;
+        QTimer::singleShot(int(seconds * 1000), &app, [&] {
+            const tandem::LiveStats s = window.liveStats();
+            window.stopSimulation();
+            std::printf("frames=%d dropped=%d detect_ms_p50=%.2f gui_ms_p95=%.2f\n", s.frames,
+                s.dropped, s.detectMsP50, s.guiMsP95);
+            std::fflush(stdout);
+            QApplication::exit(0);
         });
     }
     return app.exec();

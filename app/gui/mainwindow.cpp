@@ -5,6 +5,8 @@
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
+#include <QDateTime>
+#include <QElapsedTimer>
 #include <QDockWidget>
 #include <QFile>
 #include <QFileDialog>
@@ -20,7 +22,10 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 
+#include <algorithm>
+
 #include "detection/detector.h"
+#include "livesimulation.h"
 #include "detectionview.h"
 #include "imageconvert.h"
 
@@ -32,7 +37,124 @@ MainWindow::MainWindow(QWidget* parent)
     buildUi();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    stopSimulation();
+}
+
+namespace {
+
+/** The @p q quantile of @p values (0 for none). */
+double quantile(std::vector<double> values, double q)
+{
+    if (values.empty()) {
+        return 0;
+    }
+    const auto k = size_t(std::clamp(q, 0.0, 1.0) * double(values.size() - 1) + 0.5);
+    std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(k), values.end());
+    return values[k];
+}
+
+} // namespace
+
+bool MainWindow::isLive() const
+{
+    return m_live && m_live->isRunning();
+}
+
+void MainWindow::setSimulationOptions(const FollowSimulationOptions& options)
+{
+    m_liveOptions = options;
+}
+
+bool MainWindow::startSimulation()
+{
+    if (m_liveOptions.cascadeDir.isEmpty()) {
+        return false;
+    }
+    stopSimulation();
+    const FollowSimulationOptions& options = m_liveOptions;
+    m_cascadeNames = wifiCascadeNames();
+    m_minNeighbours = options.decision.minNeighbours;
+    m_cascadeFilter->blockSignals(true);
+    m_cascadeFilter->clear();
+    m_cascadeFilter->addItem(tr("All cascades"));
+    m_cascadeFilter->addItems(m_cascadeNames);
+    m_cascadeFilter->blockSignals(false);
+    m_guiMs.clear();
+    m_framesShown = 0;
+    m_last.reset();
+    m_live = new LiveSimulation(this);
+    connect(m_live, &LiveSimulation::frameReady, this, &MainWindow::showLiveFrame);
+    connect(m_live, &LiveSimulation::finished, this, [this, live = m_live] {
+        if (live != m_live) {
+            return;
+        }
+        const QString why = live->errorString();
+        statusBar()->showMessage(
+            why.isEmpty() ? tr("Simulation ended") : tr("Simulation stopped: %1").arg(why));
+    });
+    m_liveStartedMs = QDateTime::currentMSecsSinceEpoch();
+    m_live->start(options);
+    setWindowTitle(tr("Simulated world - Tandem"));
+    statusBar()->showMessage(tr("Starting the simulated world..."));
+    return true;
+}
+
+void MainWindow::stopSimulation()
+{
+    if (m_live) {
+        m_live->stop();
+        m_live->deleteLater();
+        m_live = nullptr;
+    }
+}
+
+LiveStats MainWindow::liveStats() const
+{
+    LiveStats s;
+    s.frames = m_framesShown;
+    if (m_live) {
+        s.dropped = m_live->produced() - m_framesShown;
+        s.detectMsP50 = quantile(m_live->detectMs(), 0.5);
+    }
+    s.guiMsP95 = quantile(m_guiMs, 0.95);
+    return s;
+}
+
+void MainWindow::showLiveFrame(const LiveFrame& frame)
+{
+    QElapsedTimer timer;
+    timer.start();
+    m_image = frame.image;
+    m_view->setImage(toQImage(frame.image));
+    showDetection(frame.detection);
+    const FollowStep& f = frame.step;
+    const auto cm = [](const std::optional<double>& v) {
+        return v ? QString::number(*v, 'f', 0) : QStringLiteral("-");
+    };
+    const double seconds
+        = std::max(1e-3, (QDateTime::currentMSecsSinceEpoch() - m_liveStartedMs) / 1000.0);
+    const int dropped = m_live ? m_live->produced() - m_framesShown - 1 : 0;
+    statusBar()->showMessage(
+        tr("t %1 s | distance true %2, raw %3, EKF %4 cm | offset true %5, EKF %6 cm | yaw true "
+           "%7°, seen %8° | %9 fps, detection %10 ms, %11 dropped")
+            .arg(frame.tS, 0, 'f', 1)
+            .arg(frame.trueDistanceCm, 0, 'f', 0)
+            .arg(cm(f.rawDistanceCm))
+            .arg(f.ekfDistanceCm, 0, 'f', 0)
+            .arg(frame.trueOffsetCm, 0, 'f', 0)
+            .arg(f.ekfOffsetCm, 0, 'f', 0)
+            .arg(frame.trueYawDeg, 0, 'f', 0)
+            .arg(cm(frame.estimatedYawDeg))
+            .arg(m_framesShown / seconds, 0, 'f', 1)
+            .arg(frame.detection.detectMs, 0, 'f', 1)
+            .arg(std::max(0, dropped)));
+    // The paint is part of the GUI's cost of a frame: do it now, inside the measurement.
+    m_view->repaint();
+    ++m_framesShown;
+    m_guiMs.push_back(double(timer.nsecsElapsed()) / 1e6);
+}
 
 void MainWindow::buildUi()
 {
@@ -74,6 +196,9 @@ void MainWindow::buildUi()
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QAction* openImage = file->addAction(tr("&Open Image..."), this, &MainWindow::chooseImage);
     openImage->setShortcut(QKeySequence::Open);
+    QAction* world = file->addAction(tr("&Simulated World"), this, [this] { startSimulation(); });
+    world->setShortcut(QKeySequence(Qt::Key_F5));
+    world->setToolTip(tr("The leader circling, the follower following it, live"));
     file->addAction(tr("Open Cascade &Folder..."), this, &MainWindow::chooseCascadeFolder);
     file->addAction(tr("Open Cascade &Files..."), this, &MainWindow::chooseCascadeFiles);
     file->addSeparator();
@@ -98,6 +223,7 @@ void MainWindow::buildUi()
 
     QToolBar* tools = addToolBar(tr("Main"));
     tools->setObjectName(QStringLiteral("mainToolBar"));
+    tools->addAction(world);
     tools->addAction(openImage);
     tools->addAction(raw);
     tools->addAction(reps);
@@ -122,16 +248,19 @@ bool MainWindow::setCascades(const QStringList& files)
     m_cascadeFilter->addItem(tr("All cascades"));
     m_cascadeFilter->addItems(bank.names());
     m_cascadeFilter->blockSignals(false);
+    m_cascadeNames = bank.names();
 
     SearchOptions search;
     search.tracking = false; // still images: every run is an acquisition
     m_detector = std::make_shared<Detector>(std::move(bank), search);
+    m_minNeighbours = m_detector->decisionOptions().minNeighbours;
     runDetection();
     return !m_cascadeFiles.isEmpty();
 }
 
 bool MainWindow::openImage(const QString& path)
 {
+    stopSimulation();
     cv::Mat image = cv::imread(QFile::encodeName(path).toStdString(), cv::IMREAD_COLOR);
     if (image.empty()) {
         QMessageBox::warning(
@@ -227,7 +356,9 @@ void MainWindow::showDetection(const FrameDetection& detection)
 {
     m_last = detection;
     m_view->setDetection(detection, m_cascadeFilter->currentIndex() - 1);
-    const CascadeBank& bank = m_detector->bank();
+    const auto name = [this](int i) {
+        return i >= 0 && i < m_cascadeNames.size() ? m_cascadeNames[i] : QString::number(i);
+    };
     m_table->setRowCount(int(detection.cascades.size()));
     for (int i = 0; i < int(detection.cascades.size()); ++i) {
         const CascadeDetection& c = detection.cascades[size_t(i)];
@@ -236,38 +367,48 @@ void MainWindow::showDetection(const FrameDetection& detection)
             const cv::Rect& r = *c.representative;
             rep = tr("%1x%2 at (%3, %4)").arg(r.width).arg(r.height).arg(r.x).arg(r.y);
         }
-        const QStringList cells{bank.info(i).name, QString::number(c.rawHits.size()),
-            QString::number(c.neighbours), rep};
+        const QStringList cells{
+            name(i), QString::number(c.rawHits.size()), QString::number(c.neighbours), rep};
         for (int col = 0; col < cells.size(); ++col) {
-            auto* item = new QTableWidgetItem(cells[col]);
-            if (col == 1 || col == 2) {
-                item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            // Items are kept and refilled: the live view updates the table at camera rate.
+            QTableWidgetItem* item = m_table->item(i, col);
+            if (!item) {
+                item = new QTableWidgetItem;
+                if (col == 1 || col == 2) {
+                    item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+                }
+                m_table->setItem(i, col, item);
             }
-            if (detection.decision.selected == i) {
+            if (item->text() != cells[col]) {
+                item->setText(cells[col]);
+            }
+            const bool bold = detection.decision.selected == i;
+            if (item->font().bold() != bold) {
                 QFont font = item->font();
-                font.setBold(true);
+                font.setBold(bold);
                 item->setFont(font);
             }
-            m_table->setItem(i, col, item);
         }
     }
     const Decision& d = detection.decision;
     if (d.hit) {
         m_decisionLabel->setText(tr("Hit: %1 with %2 neighbours (class: %3)")
-                                     .arg(bank.info(d.selected).name)
+                                     .arg(name(d.selected))
                                      .arg(detection.cascades[size_t(d.selected)].neighbours)
                                      .arg(viewClassName(d.viewClass)));
     } else if (d.selected >= 0) {
         m_decisionLabel->setText(tr("No hit: best is %1 with %2 neighbours, not more than %3")
-                                     .arg(bank.info(d.selected).name)
+                                     .arg(name(d.selected))
                                      .arg(detection.cascades[size_t(d.selected)].neighbours)
-                                     .arg(m_detector->decisionOptions().minNeighbours));
+                                     .arg(m_minNeighbours));
     } else {
         m_decisionLabel->setText(tr("No cascade found anything."));
     }
-    statusBar()->showMessage(tr("%1 cascades, detection %2 ms")
-                                 .arg(detection.cascades.size())
-                                 .arg(detection.detectMs, 0, 'f', 1));
+    if (!isLive()) {
+        statusBar()->showMessage(tr("%1 cascades, detection %2 ms")
+                                     .arg(detection.cascades.size())
+                                     .arg(detection.detectMs, 0, 'f', 1));
+    }
     Q_EMIT detectionShown();
 }
 

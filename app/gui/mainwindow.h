@@ -9,6 +9,7 @@
 #include <QStringList>
 
 #include "detection/detectionresult.h"
+#include "sim/followsimulation.h"
 
 class QComboBox;
 class QLabel;
@@ -18,10 +19,23 @@ namespace tandem {
 
 class Detector;
 class DetectionView;
+class LiveSimulation;
+struct LiveFrame;
+
+/** @brief What the live view did so far, for the status bar and `tandem --quit-after`. */
+struct LiveStats
+{
+    int frames = 0;         ///< frames shown
+    int dropped = 0;        ///< frames the simulation made that the GUI never showed
+    double detectMsP50 = 0; ///< median detection time of the frames made
+    double guiMsP95 = 0;    ///< 95th percentile of the GUI thread's time per frame shown
+};
 
 /**
- * @brief Tandem's window for now: open an image, run the cascades, see raw hits (red) and
- *        representative windows (blue) with each cascade's counts (the paper's Fig. 8).
+ * @brief Tandem's window: the simulated world live (the follower's camera with the cascades'
+ *        windows, distance and offset raw / EKF / true), or a still image run through the
+ *        cascades, with raw hits (red) and representative windows (blue) and each cascade's
+ *        counts (the paper's Fig. 8).
  */
 class MainWindow : public QMainWindow
 {
@@ -33,8 +47,20 @@ public:
 
     /** @brief Replaces the cascades; errors are shown, the files that load are kept. */
     bool setCascades(const QStringList& files);
-    /** @brief Opens an image and runs the cascades on it. */
+    /** @brief Opens an image and runs the cascades on it (ending a live simulation). */
     bool openImage(const QString& path);
+    /** @brief What File > Simulated World runs (cascades, profile, trajectory...). */
+    void setSimulationOptions(const FollowSimulationOptions& options);
+    /**
+     * @brief Runs the simulated world live: the leader circling, the follower following with
+     *        the shipped cascades.
+     * @return false without simulation options
+     */
+    bool startSimulation();
+    /** @brief Ends the live simulation, if one runs. */
+    void stopSimulation();
+    bool isLive() const;
+    LiveStats liveStats() const;
 
     /** @brief The last detection shown, if any. */
     const std::optional<FrameDetection>& lastDetection() const { return m_last; }
@@ -53,6 +79,7 @@ private:
     void runDetection();
     void showDetection(const FrameDetection& detection);
     void showAbout();
+    void showLiveFrame(const LiveFrame& frame);
 
     DetectionView* m_view = nullptr;
     QTableWidget* m_table = nullptr;
@@ -66,6 +93,14 @@ private:
     std::optional<FrameDetection> m_last;
     bool m_busy = false;
     bool m_rerun = false;
+
+    QStringList m_cascadeNames; ///< of the table's rows
+    int m_minNeighbours = 0;
+    LiveSimulation* m_live = nullptr;
+    FollowSimulationOptions m_liveOptions;
+    std::vector<double> m_guiMs;
+    int m_framesShown = 0;
+    qint64 m_liveStartedMs = 0;
 };
 
 } // namespace tandem

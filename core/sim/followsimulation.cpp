@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "detection/cascadebank.h"
 #include "detection/detector.h"
@@ -68,6 +69,14 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
     std::vector<double> yawErrors;
     const int periods = int(std::lround(o.durationS / periodS));
     for (int k = 0; k < periods; ++k) {
+        if (o.stop && o.stop->load()) {
+            break;
+        }
+        if (o.realTimeFactor > 0) {
+            std::this_thread::sleep_until(started
+                + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                    std::chrono::duration<double>(k * periodS / o.realTimeFactor)));
+        }
         FollowSimulationRow row;
         row.tS = k * periodS;
         std::optional<FollowMeasurement> measurement;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -29,6 +30,11 @@ struct FollowSimulationOptions
     /** Instead of the cascades' window, the one the true distance and offset give (at the
      *  capture time, at the frame rate): the loop's own limit, without detection errors. */
     bool idealDetections = false;
+    /** Pace the run at this many simulated seconds per wall second (1: real time, for a live
+     *  view); 0: as fast as it computes. */
+    double realTimeFactor = 0.0;
+    /** Set from another thread to end the run after the current period. */
+    const std::atomic<bool>* stop = nullptr;
     SearchOptions search;     ///< how the cascades search (the defaults: the paper's)
     DecisionOptions decision; ///< when the selected cascade is a hit
 };
