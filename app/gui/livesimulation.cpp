@@ -39,6 +39,9 @@ bool LiveSimulation::start(FollowSimulationOptions options)
                 bool ask = false;
                 {
                     const std::lock_guard lock(m_mutex);
+                    if (m_detectMs.size() >= 20000) { // the last 10-20 minutes
+                        m_detectMs.erase(m_detectMs.begin(), m_detectMs.begin() + 10000);
+                    }
                     m_detectMs.push_back(f.detection.detectMs);
                     if (m_mailbox) {
                         ++m_dropped; // the GUI has not taken the last one: the newest wins

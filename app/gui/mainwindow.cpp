@@ -1,13 +1,15 @@
 #include "mainwindow.h"
 
+#include <algorithm>
+
 #include <opencv2/imgcodecs.hpp>
 
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
 #include <QDateTime>
-#include <QElapsedTimer>
 #include <QDockWidget>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -21,8 +23,6 @@
 #include <QThreadPool>
 #include <QToolBar>
 #include <QVBoxLayout>
-
-#include <algorithm>
 
 #include "detection/detector.h"
 #include "livesimulation.h"
@@ -153,6 +153,9 @@ void MainWindow::showLiveFrame(const LiveFrame& frame)
     // The paint is part of the GUI's cost of a frame: do it now, inside the measurement.
     m_view->repaint();
     ++m_framesShown;
+    if (m_guiMs.size() >= 20000) {
+        m_guiMs.erase(m_guiMs.begin(), m_guiMs.begin() + 10000); // the last 10-20 minutes
+    }
     m_guiMs.push_back(double(timer.nsecsElapsed()) / 1e6);
 }
 
