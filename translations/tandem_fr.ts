@@ -188,5 +188,33 @@
         <source>The leader circling, the follower following it, live</source>
         <translation>Le meneur tourne en rond, le suiveur le suit, en direct</translation>
     </message>
+    <message>
+        <source>Thresholds</source>
+        <translation>Seuils</translation>
+    </message>
+    <message>
+        <source>Min neighbours</source>
+        <translation>Voisins min.</translation>
+    </message>
+    <message>
+        <source>A cascade detects when its neighbours are more than this</source>
+        <translation>Une cascade détecte quand ses voisins sont plus nombreux que cela</translation>
+    </message>
+    <message>
+        <source>Min percentage</source>
+        <translation>Pourcentage min.</translation>
+    </message>
+    <message>
+        <source>Share of the recent frames in which the cascade must have been the candidate</source>
+        <translation>Part des images récentes où la cascade doit avoir été la candidate</translation>
+    </message>
+    <message>
+        <source>How many recent frames the percentage looks at</source>
+        <translation>Nombre d&apos;images récentes sur lesquelles porte le pourcentage</translation>
+    </message>
+    <message>
+        <source>History (frames)</source>
+        <translation>Historique (images)</translation>
+    </message>
 </context>
 </TS>

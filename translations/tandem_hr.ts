@@ -188,5 +188,33 @@
         <source>The leader circling, the follower following it, live</source>
         <translation>Vođa kruži, pratitelj ga slijedi, uživo</translation>
     </message>
+    <message>
+        <source>Thresholds</source>
+        <translation>Pragovi</translation>
+    </message>
+    <message>
+        <source>Min neighbours</source>
+        <translation>Min. susjeda</translation>
+    </message>
+    <message>
+        <source>A cascade detects when its neighbours are more than this</source>
+        <translation>Kaskada detektira kad ima više susjeda od ovoga</translation>
+    </message>
+    <message>
+        <source>Min percentage</source>
+        <translation>Min. postotak</translation>
+    </message>
+    <message>
+        <source>Share of the recent frames in which the cascade must have been the candidate</source>
+        <translation>Udio nedavnih slika u kojima je kaskada morala biti kandidat</translation>
+    </message>
+    <message>
+        <source>How many recent frames the percentage looks at</source>
+        <translation>Na koliko nedavnih slika se postotak odnosi</translation>
+    </message>
+    <message>
+        <source>History (frames)</source>
+        <translation>Povijest (slike)</translation>
+    </message>
 </context>
 </TS>

@@ -2,6 +2,8 @@
 
 #include <QMetaObject>
 
+#include "detection/detector.h"
+
 namespace tandem {
 
 LiveSimulation::LiveSimulation(QObject* parent)
@@ -23,6 +25,16 @@ bool LiveSimulation::start(FollowSimulationOptions options)
     m_stop = false;
     options.realTimeFactor = 1.0;
     options.stop = &m_stop;
+    options.beforeDetection = [this](Detector& detector) {
+        std::optional<DecisionOptions> pending;
+        {
+            const std::lock_guard lock(m_mutex);
+            pending.swap(m_pendingDecision);
+        }
+        if (pending) {
+            detector.setDecisionOptions(*pending);
+        }
+    };
     m_thread = std::thread([this, options] {
         FollowSimulationSummary summary;
         QString error;
@@ -78,6 +90,12 @@ std::vector<double> LiveSimulation::detectMs() const
 {
     const std::lock_guard lock(m_mutex);
     return m_detectMs;
+}
+
+void LiveSimulation::setDecisionOptions(const DecisionOptions& options)
+{
+    const std::lock_guard lock(m_mutex);
+    m_pendingDecision = options;
 }
 
 QString LiveSimulation::errorString() const

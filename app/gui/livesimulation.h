@@ -62,6 +62,8 @@ public:
     std::vector<double> detectMs() const;
     /** @brief Why the run ended early, empty if it did not. */
     QString errorString() const;
+    /** @brief Thresholds for the next frame on (any thread). */
+    void setDecisionOptions(const DecisionOptions& options);
 
 Q_SIGNALS:
     void frameReady(const tandem::LiveFrame& frame);
@@ -77,6 +79,7 @@ private:
     std::optional<LiveFrame> m_mailbox;
     bool m_deliveryPending = false;
     std::vector<double> m_detectMs;
+    std::optional<DecisionOptions> m_pendingDecision; ///< set by the GUI, taken by the run
     QString m_error;
     std::atomic<int> m_produced{0};
     std::atomic<int> m_dropped{0};

@@ -10,6 +10,8 @@
 #include <QDateTime>
 #include <QDockWidget>
 #include <QElapsedTimer>
+#include <QFormLayout>
+#include <QHBoxLayout>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -18,6 +20,8 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPointer>
+#include <QSlider>
+#include <QSpinBox>
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QThreadPool>
@@ -73,7 +77,8 @@ bool MainWindow::startSimulation()
         return false;
     }
     stopSimulation();
-    const FollowSimulationOptions& options = m_liveOptions;
+    FollowSimulationOptions options = m_liveOptions;
+    options.decision = decisionOptions();
     m_cascadeNames = wifiCascadeNames();
     m_minNeighbours = options.decision.minNeighbours;
     m_cascadeFilter->blockSignals(true);
@@ -195,6 +200,10 @@ void MainWindow::buildUi()
     dock->setObjectName(QStringLiteral("cascadesDock"));
     dock->setWidget(panel);
     addDockWidget(Qt::RightDockWidgetArea, dock);
+    auto* thresholds = new QDockWidget(tr("Thresholds"), this);
+    thresholds->setObjectName(QStringLiteral("thresholdsDock"));
+    thresholds->setWidget(buildThresholds());
+    addDockWidget(Qt::RightDockWidgetArea, thresholds);
 
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QAction* openImage = file->addAction(tr("&Open Image..."), this, &MainWindow::chooseImage);
@@ -220,6 +229,7 @@ void MainWindow::buildUi()
     reps->setShortcut(QKeySequence(Qt::Key_B));
     connect(reps, &QAction::toggled, m_view, &DetectionView::setShowRepresentatives);
     viewMenu->addAction(dock->toggleViewAction());
+    viewMenu->addAction(thresholds->toggleViewAction());
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Tandem"), this, &MainWindow::showAbout);
@@ -232,6 +242,82 @@ void MainWindow::buildUi()
     tools->addAction(reps);
 
     statusBar()->showMessage(tr("Ready"));
+}
+
+QWidget* MainWindow::buildThresholds()
+{
+    auto* panel = new QWidget(this);
+    auto* form = new QFormLayout(panel);
+    const DecisionOptions defaults;
+    // A slider and a spin box that move together.
+    const auto pair
+        = [&](int lo, int hi, int value, const QString& tip, QSlider** slider, QSpinBox** spin) {
+              auto* row = new QWidget(panel);
+              auto* layout = new QHBoxLayout(row);
+              layout->setContentsMargins(0, 0, 0, 0);
+              *slider = new QSlider(Qt::Horizontal, row);
+              *spin = new QSpinBox(row);
+              for (auto* w : {static_cast<QWidget*>(*slider), static_cast<QWidget*>(*spin)}) {
+                  w->setToolTip(tip);
+              }
+              (*slider)->setRange(lo, hi);
+              (*spin)->setRange(lo, hi);
+              (*slider)->setValue(value);
+              (*spin)->setValue(value);
+              connect(*slider, &QSlider::valueChanged, *spin, &QSpinBox::setValue);
+              connect(*spin, &QSpinBox::valueChanged, *slider, &QSlider::setValue);
+              connect(*spin, &QSpinBox::valueChanged, this, &MainWindow::applyThresholds);
+              layout->addWidget(*slider, 1);
+              layout->addWidget(*spin);
+              return row;
+          };
+    form->addRow(tr("Min neighbours"),
+        pair(0, 200, defaults.minNeighbours,
+            tr("A cascade detects when its neighbours are more than this"), &m_minNeighboursSlider,
+            &m_minNeighboursSpin));
+    form->addRow(tr("Min percentage"),
+        pair(0, 100, int(defaults.minPercentage),
+            tr("Share of the recent frames in which the cascade must have been the candidate"),
+            &m_minPercentageSlider, &m_minPercentageSpin));
+    m_historySpin = new QSpinBox(panel);
+    m_historySpin->setRange(1, 100);
+    m_historySpin->setValue(defaults.historyLength);
+    m_historySpin->setToolTip(tr("How many recent frames the percentage looks at"));
+    connect(m_historySpin, &QSpinBox::valueChanged, this, &MainWindow::applyThresholds);
+    form->addRow(tr("History (frames)"), m_historySpin);
+    return panel;
+}
+
+DecisionOptions MainWindow::decisionOptions() const
+{
+    DecisionOptions o;
+    o.minNeighbours = m_minNeighboursSpin->value();
+    o.minPercentage = m_minPercentageSpin->value();
+    o.historyLength = m_historySpin->value();
+    return o;
+}
+
+void MainWindow::applyThresholds()
+{
+    const DecisionOptions o = decisionOptions();
+    m_minNeighbours = o.minNeighbours;
+    if (m_live) {
+        m_live->setDecisionOptions(o); // from the next frame
+    }
+    if (!m_detector) {
+        return;
+    }
+    if (m_busy) {
+        m_thresholdsPending = true; // the detector is in use: applied when it is done
+        return;
+    }
+    m_detector->setDecisionOptions(o);
+    // A still image: decide again at once from the cached raw hits.
+    if (!isLive() && m_last) {
+        FrameDetection again = *m_last;
+        again.decision = m_detector->redecide(again);
+        showDetection(again);
+    }
 }
 
 bool MainWindow::setCascades(const QStringList& files)
@@ -255,7 +341,7 @@ bool MainWindow::setCascades(const QStringList& files)
 
     SearchOptions search;
     search.tracking = false; // still images: every run is an acquisition
-    m_detector = std::make_shared<Detector>(std::move(bank), search);
+    m_detector = std::make_shared<Detector>(std::move(bank), search, decisionOptions());
     m_minNeighbours = m_detector->decisionOptions().minNeighbours;
     runDetection();
     return !m_cascadeFiles.isEmpty();
@@ -337,17 +423,25 @@ void MainWindow::runDetection()
         FrameDetection result = detector->detect(image);
         QMetaObject::invokeMethod(
             qApp,
-            [self, detector, result] {
+            [self, detector, result]() mutable {
                 if (!self) {
                     return;
                 }
                 self->m_busy = false;
+                const bool moved = self->m_thresholdsPending;
+                if (moved) {
+                    self->m_thresholdsPending = false;
+                    detector->setDecisionOptions(self->decisionOptions());
+                }
                 if (self->m_rerun) {
                     self->m_rerun = false;
                     self->runDetection();
                     return;
                 }
                 if (detector == self->m_detector) {
+                    if (moved) {
+                        result.decision = detector->redecide(result);
+                    }
                     self->showDetection(result);
                 }
             },

@@ -13,6 +13,8 @@
 
 class QComboBox;
 class QLabel;
+class QSlider;
+class QSpinBox;
 class QTableWidget;
 
 namespace tandem {
@@ -62,6 +64,12 @@ public:
     bool isLive() const;
     LiveStats liveStats() const;
 
+    /** @brief The thresholds the sliders set, applied from the next frame (live) or at once to
+     *         the still image's cached raw hits. */
+    DecisionOptions decisionOptions() const;
+    QSlider* minNeighboursSlider() const { return m_minNeighboursSlider; }
+    QSlider* minPercentageSlider() const { return m_minPercentageSlider; }
+
     /** @brief The last detection shown, if any. */
     const std::optional<FrameDetection>& lastDetection() const { return m_last; }
     DetectionView* view() const { return m_view; }
@@ -80,6 +88,8 @@ private:
     void showDetection(const FrameDetection& detection);
     void showAbout();
     void showLiveFrame(const LiveFrame& frame);
+    QWidget* buildThresholds();
+    void applyThresholds();
 
     DetectionView* m_view = nullptr;
     QTableWidget* m_table = nullptr;
@@ -93,6 +103,13 @@ private:
     std::optional<FrameDetection> m_last;
     bool m_busy = false;
     bool m_rerun = false;
+    bool m_thresholdsPending = false;
+
+    QSlider* m_minNeighboursSlider = nullptr;
+    QSpinBox* m_minNeighboursSpin = nullptr;
+    QSlider* m_minPercentageSlider = nullptr;
+    QSpinBox* m_minPercentageSpin = nullptr;
+    QSpinBox* m_historySpin = nullptr;
 
     QStringList m_cascadeNames; ///< of the table's rows
     int m_minNeighbours = 0;

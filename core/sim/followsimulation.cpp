@@ -84,6 +84,9 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
             nextFrameMs += frameMs;
             std::int64_t captureMs = 0;
             const SimFrame frame = session.cameraFrame(&captureMs);
+            if (o.beforeDetection) {
+                o.beforeDetection(detector);
+            }
             const FrameDetection detection
                 = o.idealDetections ? FrameDetection{} : detector.detect(frame.image);
             row.frames.push_back({frame.image, captureMs, detection});

@@ -16,6 +16,8 @@
 
 namespace tandem {
 
+class Detector;
+
 /** @brief `tandem-cli follow --sim`: the closed loop in the simulated world. */
 struct FollowSimulationOptions
 {
@@ -35,6 +37,8 @@ struct FollowSimulationOptions
     double realTimeFactor = 0.0;
     /** Set from another thread to end the run after the current period. */
     const std::atomic<bool>* stop = nullptr;
+    /** Called before each frame's detection, e.g. to apply thresholds a user just moved. */
+    std::function<void(Detector&)> beforeDetection;
     SearchOptions search;     ///< how the cascades search (the defaults: the paper's)
     DecisionOptions decision; ///< when the selected cascade is a hit
 };

@@ -1,6 +1,7 @@
 #include <QAction>
 #include <QMenuBar>
 #include <QSignalSpy>
+#include <QSlider>
 #include <QTableWidget>
 #include <QTimer>
 #include <QApplication>
@@ -119,6 +120,38 @@ private Q_SLOTS:
         });
         QVERIFY(!window.openImage(test::testData(QStringLiteral("not_an_image.png"))));
         QCOMPARE(window.view()->image(), before);
+    }
+
+    void thresholdSliderChangesTheDecisionAtOnce()
+    {
+        // A still image: moving min_neighbours past the face's neighbours takes the hit away,
+        // moving it back brings it back, from the cached raw hits (no new detection).
+        MainWindow window;
+        window.resize(1000, 600);
+        window.show();
+        QSignalSpy shown(&window, &MainWindow::detectionShown);
+        window.setCascades(
+            {test::stockCascade(QStringLiteral("haarcascade_frontalface_alt2.xml"))});
+        QVERIFY(window.openImage(test::opencvData(QStringLiteral("messi5.jpg"))));
+        QVERIFY(shown.wait(60000));
+        QTRY_VERIFY(!window.isBusy());
+        QVERIFY(window.lastDetection() && window.lastDetection()->decision.hit);
+        const int neighbours = window.lastDetection()->cascades[0].neighbours;
+        const auto rawBefore = window.lastDetection()->cascades[0].rawHits;
+        const int before = shown.count();
+        window.minNeighboursSlider()->setValue(neighbours); // a hit needs more than this
+        QCOMPARE(shown.count(), before + 1);                // at once, not after a detection
+        QVERIFY(!window.lastDetection()->decision.hit);
+        QCOMPARE(window.lastDetection()->cascades[0].rawHits, rawBefore);
+        QCOMPARE(window.decisionOptions().minNeighbours, neighbours);
+        window.minNeighboursSlider()->setValue(neighbours - 1);
+        QVERIFY(window.lastDetection()->decision.hit);
+        // The share must exceed min_percentage: 100 % never does, 99 % does for a still image
+        // whose only frame had the face as its candidate.
+        window.minPercentageSlider()->setValue(100);
+        QVERIFY(!window.lastDetection()->decision.hit);
+        window.minPercentageSlider()->setValue(99);
+        QVERIFY(window.lastDetection()->decision.hit);
     }
 };
 
