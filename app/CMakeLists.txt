@@ -32,6 +32,7 @@ qt_add_translations(tandem
         gui/mainwindow.cpp
         gui/mainwindow.h
         ${PROJECT_SOURCE_DIR}/widgets/detectionview.cpp
+        ${PROJECT_SOURCE_DIR}/widgets/neighbourplot.cpp
     LUPDATE_OPTIONS -no-obsolete -locations none
 )
 

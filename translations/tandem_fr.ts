@@ -216,5 +216,28 @@
         <source>History (frames)</source>
         <translation>Historique (images)</translation>
     </message>
+    <message>
+        <source>&amp;Pause Plots</source>
+        <translation>&amp;Figer les courbes</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::NeighbourPlot</name>
+    <message>
+        <source>Time (s)</source>
+        <translation>Temps (s)</translation>
+    </message>
+    <message>
+        <source>Neighbours</source>
+        <translation>Voisins</translation>
+    </message>
+    <message>
+        <source>min_neighbours</source>
+        <translation>voisins min.</translation>
+    </message>
+    <message>
+        <source>hit</source>
+        <translation>détection</translation>
+    </message>
 </context>
 </TS>

@@ -216,5 +216,28 @@
         <source>History (frames)</source>
         <translation>Povijest (slike)</translation>
     </message>
+    <message>
+        <source>&amp;Pause Plots</source>
+        <translation>&amp;Zaustavi grafove</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::NeighbourPlot</name>
+    <message>
+        <source>Time (s)</source>
+        <translation>Vrijeme (s)</translation>
+    </message>
+    <message>
+        <source>Neighbours</source>
+        <translation>Susjedi</translation>
+    </message>
+    <message>
+        <source>min_neighbours</source>
+        <translation>min. susjeda</translation>
+    </message>
+    <message>
+        <source>hit</source>
+        <translation>pogodak</translation>
+    </message>
 </context>
 </TS>

@@ -4,6 +4,8 @@ add_library(tandem_widgets STATIC
     detectionview.h
     imageconvert.cpp
     imageconvert.h
+    neighbourplot.cpp
+    neighbourplot.h
 )
 target_include_directories(tandem_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tandem_widgets

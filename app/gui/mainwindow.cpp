@@ -32,6 +32,7 @@
 #include "livesimulation.h"
 #include "detectionview.h"
 #include "imageconvert.h"
+#include "neighbourplot.h"
 
 namespace tandem {
 
@@ -89,6 +90,9 @@ bool MainWindow::startSimulation()
     m_guiMs.clear();
     m_framesShown = 0;
     m_last.reset();
+    m_plot->setCascadeNames(m_cascadeNames);
+    m_plot->setMinNeighbours(options.decision.minNeighbours);
+    m_plotRedrawn.start();
     m_live = new LiveSimulation(this);
     connect(m_live, &LiveSimulation::frameReady, this, &MainWindow::showLiveFrame);
     connect(m_live, &LiveSimulation::finished, this, [this, live = m_live] {
@@ -155,8 +159,20 @@ void MainWindow::showLiveFrame(const LiveFrame& frame)
             .arg(m_framesShown / seconds, 0, 'f', 1)
             .arg(frame.detection.detectMs, 0, 'f', 1)
             .arg(std::max(0, dropped)));
-    // The paint is part of the GUI's cost of a frame: do it now, inside the measurement.
+    std::vector<int> neighbours;
+    for (const CascadeDetection& c : frame.detection.cascades) {
+        neighbours.push_back(c.neighbours);
+    }
+    m_plot->addFrame(
+        frame.tS, neighbours, frame.detection.decision.selected, frame.detection.decision.hit);
+    // The paints are part of the GUI's cost of a frame: do them now, inside the measurement;
+    // the plot in batches of about 200 ms.
     m_view->repaint();
+    if (m_plotRedrawn.elapsed() >= 200 && !m_plot->isPaused()) {
+        m_plot->redraw();
+        m_plot->repaint();
+        m_plotRedrawn.restart();
+    }
     ++m_framesShown;
     if (m_guiMs.size() >= 20000) {
         m_guiMs.erase(m_guiMs.begin(), m_guiMs.begin() + 10000); // the last 10-20 minutes
@@ -200,6 +216,11 @@ void MainWindow::buildUi()
     dock->setObjectName(QStringLiteral("cascadesDock"));
     dock->setWidget(panel);
     addDockWidget(Qt::RightDockWidgetArea, dock);
+    m_plot = new NeighbourPlot(this);
+    auto* neighbours = new QDockWidget(tr("Neighbours"), this);
+    neighbours->setObjectName(QStringLiteral("neighboursDock"));
+    neighbours->setWidget(m_plot);
+    addDockWidget(Qt::BottomDockWidgetArea, neighbours);
     auto* thresholds = new QDockWidget(tr("Thresholds"), this);
     thresholds->setObjectName(QStringLiteral("thresholdsDock"));
     thresholds->setWidget(buildThresholds());
@@ -230,6 +251,11 @@ void MainWindow::buildUi()
     connect(reps, &QAction::toggled, m_view, &DetectionView::setShowRepresentatives);
     viewMenu->addAction(dock->toggleViewAction());
     viewMenu->addAction(thresholds->toggleViewAction());
+    viewMenu->addAction(neighbours->toggleViewAction());
+    QAction* pause = viewMenu->addAction(tr("&Pause Plots"));
+    pause->setCheckable(true);
+    pause->setShortcut(QKeySequence(Qt::Key_P));
+    connect(pause, &QAction::toggled, m_plot, &NeighbourPlot::setPaused);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Tandem"), this, &MainWindow::showAbout);
@@ -301,6 +327,7 @@ void MainWindow::applyThresholds()
 {
     const DecisionOptions o = decisionOptions();
     m_minNeighbours = o.minNeighbours;
+    m_plot->setMinNeighbours(o.minNeighbours);
     if (m_live) {
         m_live->setDecisionOptions(o); // from the next frame
     }

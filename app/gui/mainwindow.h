@@ -5,6 +5,7 @@
 
 #include <opencv2/core/mat.hpp>
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 #include <QStringList>
 
@@ -21,6 +22,7 @@ namespace tandem {
 
 class Detector;
 class DetectionView;
+class NeighbourPlot;
 class LiveSimulation;
 struct LiveFrame;
 
@@ -68,6 +70,7 @@ public:
      *         the still image's cached raw hits. */
     DecisionOptions decisionOptions() const;
     QSlider* minNeighboursSlider() const { return m_minNeighboursSlider; }
+    NeighbourPlot* neighbourPlot() const { return m_plot; }
     QSlider* minPercentageSlider() const { return m_minPercentageSlider; }
 
     /** @brief The last detection shown, if any. */
@@ -105,6 +108,8 @@ private:
     bool m_rerun = false;
     bool m_thresholdsPending = false;
 
+    NeighbourPlot* m_plot = nullptr;
+    QElapsedTimer m_plotRedrawn;
     QSlider* m_minNeighboursSlider = nullptr;
     QSpinBox* m_minNeighboursSpin = nullptr;
     QSlider* m_minPercentageSlider = nullptr;

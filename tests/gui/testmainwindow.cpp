@@ -9,6 +9,7 @@
 
 #include "detectionview.h"
 #include "mainwindow.h"
+#include "neighbourplot.h"
 #include "testsupport.h"
 
 using namespace tandem;
@@ -152,6 +153,42 @@ private Q_SLOTS:
         QVERIFY(!window.lastDetection()->decision.hit);
         window.minPercentageSlider()->setValue(99);
         QVERIFY(window.lastDetection()->decision.hit);
+    }
+
+    void neighbourPlotScrollsPausesAndFollowsTheSlider()
+    {
+        NeighbourPlot plot;
+        plot.resize(600, 300);
+        plot.show();
+        plot.setCascadeNames({QStringLiteral("a"), QStringLiteral("b")});
+        plot.setWindowSeconds(10);
+        // 30 s at 15 fps; cascade a a hit every third frame.
+        for (int k = 0; k < 450; ++k) {
+            plot.addFrame(k / 15.0, {10 + k % 7, 2}, 0, k % 3 == 0);
+        }
+        plot.redraw();
+        // The last 10 s only: 150 or 151 frames, 50 or 51 hits.
+        QVERIFY2(plot.shownPoints(0) >= 150 && plot.shownPoints(0) <= 151,
+            qPrintable(QString::number(plot.shownPoints(0))));
+        QCOMPARE(plot.shownPoints(1), plot.shownPoints(0));
+        QVERIFY(plot.shownHits() >= 50 && plot.shownHits() <= 51);
+        // Paused, new frames wait; resumed, they show.
+        plot.setPaused(true);
+        for (int k = 450; k < 465; ++k) {
+            plot.addFrame(k / 15.0, {10, 2}, -1, false);
+        }
+        const int hitsPaused = plot.shownHits();
+        QTest::qWait(500); // longer than a batch
+        QCOMPARE(plot.shownHits(), hitsPaused);
+        plot.setPaused(false);
+        QVERIFY(plot.shownHits() < hitsPaused); // the window moved on past older hits
+        plot.setMinNeighbours(7);
+        QCOMPARE(plot.shownMinNeighbours(), 7.0);
+
+        // The window's slider moves the plot's line too.
+        MainWindow window;
+        window.minNeighboursSlider()->setValue(12);
+        QCOMPARE(window.neighbourPlot()->shownMinNeighbours(), 12.0);
     }
 };
 

@@ -1,0 +1,172 @@
+#include "neighbourplot.h"
+
+#include <algorithm>
+
+#include <QChart>
+#include <QChartView>
+#include <QGraphicsLayout>
+#include <QLineSeries>
+#include <QList>
+#include <QScatterSeries>
+#include <QTimer>
+#include <QValueAxis>
+#include <QVBoxLayout>
+
+namespace tandem {
+
+namespace {
+
+constexpr int kRedrawMs = 200;
+
+} // namespace
+
+NeighbourPlot::NeighbourPlot(QWidget* parent)
+    : QWidget(parent)
+{
+    m_chart = new QChart;
+    m_chart->legend()->setAlignment(Qt::AlignRight);
+    m_chart->setMargins(QMargins(4, 4, 4, 4));
+    m_chart->layout()->setContentsMargins(0, 0, 0, 0);
+    m_x = new QValueAxis(m_chart);
+    m_x->setTitleText(tr("Time (s)"));
+    m_x->setLabelFormat(QStringLiteral("%.0f"));
+    m_y = new QValueAxis(m_chart);
+    m_y->setTitleText(tr("Neighbours"));
+    m_y->setLabelFormat(QStringLiteral("%d"));
+    m_chart->addAxis(m_x, Qt::AlignBottom);
+    m_chart->addAxis(m_y, Qt::AlignLeft);
+    m_minLine = new QLineSeries(m_chart);
+    m_minLine->setName(tr("min_neighbours"));
+    QPen dashed(QColor(90, 90, 90), 1.5, Qt::DashLine);
+    m_minLine->setPen(dashed);
+    m_hits = new QScatterSeries(m_chart);
+    m_hits->setName(tr("hit"));
+    m_hits->setMarkerSize(4);
+    m_hits->setColor(QColor(40, 90, 255));
+    m_hits->setBorderColor(QColor(40, 90, 255));
+    for (auto* s : {static_cast<QXYSeries*>(m_minLine), static_cast<QXYSeries*>(m_hits)}) {
+        m_chart->addSeries(s);
+        s->attachAxis(m_x);
+        s->attachAxis(m_y);
+    }
+    m_view = new QChartView(m_chart, this);
+    m_view->setRenderHint(QPainter::Antialiasing, false);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(m_view);
+    m_timer = new QTimer(this);
+    m_timer->setInterval(kRedrawMs);
+    connect(m_timer, &QTimer::timeout, this, [this] {
+        if (m_dirty && !m_paused) {
+            redraw();
+        }
+    });
+    m_timer->start();
+    setMinimumHeight(240);
+}
+
+void NeighbourPlot::setCascadeNames(const QStringList& names)
+{
+    for (QLineSeries* s : m_series) {
+        m_chart->removeSeries(s);
+        delete s;
+    }
+    m_series.clear();
+    for (const QString& name : names) {
+        auto* s = new QLineSeries(m_chart);
+        s->setName(name);
+        m_chart->addSeries(s);
+        s->attachAxis(m_x);
+        s->attachAxis(m_y);
+        m_series.push_back(s);
+    }
+    clear();
+}
+
+void NeighbourPlot::addFrame(double tS, const std::vector<int>& neighbours, int selected, bool hit)
+{
+    m_frames.push_back({tS, neighbours, selected, hit});
+    // Keep a little more than the window, so that a longer window can be chosen later.
+    while (!m_frames.empty() && m_frames.front().tS < tS - 2 * m_windowS) {
+        m_frames.pop_front();
+    }
+    m_dirty = true;
+}
+
+void NeighbourPlot::setMinNeighbours(int minNeighbours)
+{
+    m_minNeighbours = minNeighbours;
+    m_dirty = true;
+    if (!m_paused) {
+        redraw();
+    }
+}
+
+void NeighbourPlot::setPaused(bool paused)
+{
+    m_paused = paused;
+    if (!paused && m_dirty) {
+        redraw();
+    }
+}
+
+void NeighbourPlot::setWindowSeconds(double seconds)
+{
+    m_windowS = std::max(1.0, seconds);
+    m_dirty = true;
+}
+
+void NeighbourPlot::clear()
+{
+    m_frames.clear();
+    m_dirty = true;
+    redraw();
+}
+
+void NeighbourPlot::redraw()
+{
+    const double end = m_frames.empty() ? m_windowS : std::max(m_windowS, m_frames.back().tS);
+    const double start = end - m_windowS;
+    std::vector<QList<QPointF>> points(m_series.size());
+    QList<QPointF> hits;
+    int top = m_minNeighbours + 1;
+    for (const Frame& f : m_frames) {
+        if (f.tS < start) {
+            continue;
+        }
+        for (size_t i = 0; i < points.size() && i < f.neighbours.size(); ++i) {
+            points[i].append(QPointF(f.tS, f.neighbours[i]));
+            top = std::max(top, f.neighbours[i]);
+        }
+        if (f.hit && f.selected >= 0 && size_t(f.selected) < f.neighbours.size()) {
+            hits.append(QPointF(f.tS, f.neighbours[size_t(f.selected)]));
+        }
+    }
+    // One replace() per series: the chart redraws once per batch.
+    for (size_t i = 0; i < m_series.size(); ++i) {
+        m_series[i]->replace(points[i]);
+    }
+    m_hits->replace(hits);
+    m_minLine->replace(
+        QList<QPointF>{{start, double(m_minNeighbours)}, {end, double(m_minNeighbours)}});
+    m_x->setRange(start, end);
+    m_y->setRange(0, top * 1.1);
+    m_dirty = false;
+}
+
+int NeighbourPlot::shownPoints(int i) const
+{
+    return i >= 0 && i < int(m_series.size()) ? int(m_series[size_t(i)]->count()) : 0;
+}
+
+int NeighbourPlot::shownHits() const
+{
+    return int(m_hits->count());
+}
+
+double NeighbourPlot::shownMinNeighbours() const
+{
+    return m_minLine->count() > 0 ? m_minLine->at(0).y() : 0.0;
+}
+
+} // namespace tandem
