@@ -10,14 +10,16 @@ namespace tandem {
 
 namespace {
 
-/** The window cut to the frame; empty when they do not meet. */
-cv::Mat windowPixels(const cv::Mat& frame, const cv::Rect& window)
+/** The window cut to the frame, in HSV; empty when they do not meet. */
+cv::Mat windowHsv(const cv::Mat& frame, const cv::Rect& window)
 {
     const cv::Rect inside = window & cv::Rect(0, 0, frame.cols, frame.rows);
     if (frame.empty() || frame.type() != CV_8UC3 || inside.area() <= 0) {
         return {};
     }
-    return frame(inside);
+    cv::Mat hsv;
+    cv::cvtColor(frame(inside), hsv, cv::COLOR_BGR2HSV);
+    return hsv;
 }
 
 /** The folded-angle range of a class, in degrees (viewClassForYaw's bounds). */
@@ -47,18 +49,13 @@ void classRange(ViewClass c, double* lo, double* hi)
     *hi = 50;
 }
 
-} // namespace
-
-BatteryColours findBatteryColours(
-    const cv::Mat& frame, const cv::Rect& window, const BatteryColourOptions& o)
+/** findBatteryColours() over a window already in HSV. */
+BatteryColours coloursIn(const cv::Mat& hsv, const BatteryColourOptions& o)
 {
     BatteryColours c;
-    const cv::Mat pixels = windowPixels(frame, window);
-    if (pixels.empty()) {
+    if (hsv.empty()) {
         return c;
     }
-    cv::Mat hsv;
-    cv::cvtColor(pixels, hsv, cv::COLOR_BGR2HSV);
     double redSum = 0;
     double greenSum = 0;
     for (int y = 0; y < hsv.rows; ++y) {
@@ -80,23 +77,21 @@ BatteryColours findBatteryColours(
         }
     }
     if (c.redPixels > 0) {
-        c.redCentreX = (redSum / c.redPixels + 0.5) / pixels.cols;
+        c.redCentreX = (redSum / c.redPixels + 0.5) / hsv.cols;
     }
     if (c.greenPixels > 0) {
-        c.greenCentreX = (greenSum / c.greenPixels + 0.5) / pixels.cols;
+        c.greenCentreX = (greenSum / c.greenPixels + 0.5) / hsv.cols;
     }
     return c;
 }
 
-WheelHubs findWheelHubs(const cv::Mat& frame, const cv::Rect& window)
+/** findWheelHubs() over a window already in HSV. */
+WheelHubs hubsIn(const cv::Mat& hsv)
 {
     WheelHubs hubs;
-    const cv::Mat pixels = windowPixels(frame, window);
-    if (pixels.empty()) {
+    if (hsv.empty()) {
         return hubs;
     }
-    cv::Mat hsv;
-    cv::cvtColor(pixels, hsv, cv::COLOR_BGR2HSV);
     // The hubs are the window's brightest unsaturated pixels; a side in shadow shows them
     // darker, so the bar is set from the brightest grey pixel there is.
     cv::Mat unsaturated;
@@ -112,7 +107,7 @@ WheelHubs findWheelHubs(const cv::Mat& frame, const cv::Rect& window)
     cv::Mat stats;
     cv::Mat centroids;
     const int n = cv::connectedComponentsWithStats(white, labels, stats, centroids, 8, CV_32S);
-    const double minArea = std::max(6.0, 0.003 * pixels.cols * pixels.rows);
+    const double minArea = std::max(6.0, 0.003 * hsv.cols * hsv.rows);
     struct Blob
     {
         int area;
@@ -125,8 +120,10 @@ WheelHubs findWheelHubs(const cv::Mat& frame, const cv::Rect& window)
         if (area < minArea) {
             continue;
         }
-        // Second moments of the blob: its width against its height.
-        const cv::Moments m = cv::moments(labels == i, true);
+        // Second moments of the blob (within its bounding box): its width against its height.
+        const cv::Rect box(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
+            stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
+        const cv::Moments m = cv::moments(labels(box) == i, true);
         if (m.m00 <= 0 || m.mu02 <= 0) {
             continue;
         }
@@ -142,10 +139,23 @@ WheelHubs findWheelHubs(const cv::Mat& frame, const cv::Rect& window)
     hubs.count = std::min<int>(2, int(blobs.size()));
     for (int k = 0; k < hubs.count; ++k) {
         hubs.axisRatio += blobs[size_t(k)].ratio / hubs.count;
-        const double x = (blobs[size_t(k)].centreX + 0.5) / pixels.cols - 0.5;
+        const double x = (blobs[size_t(k)].centreX + 0.5) / hsv.cols - 0.5;
         (k == 0 ? hubs.x1 : hubs.x2) = x;
     }
     return hubs;
+}
+
+} // namespace
+
+BatteryColours findBatteryColours(
+    const cv::Mat& frame, const cv::Rect& window, const BatteryColourOptions& options)
+{
+    return coloursIn(windowHsv(frame, window), options);
+}
+
+WheelHubs findWheelHubs(const cv::Mat& frame, const cv::Rect& window)
+{
+    return hubsIn(windowHsv(frame, window));
 }
 
 YawEstimate estimateYaw(

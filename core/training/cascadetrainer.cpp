@@ -76,6 +76,29 @@ struct Weighted
     int size() const { return pos.size() + neg.size(); }
 };
 
+/**
+ * The best of the candidates' splits, the features spread over the cores: @p splitOf(feature,
+ * scratch) gives one feature's best split (score -1 when it has none), @p Scratch being what a
+ * thread reuses from one feature to the next. Ties go to the lower feature index, so that the
+ * result does not depend on threads.
+ */
+template <typename Scratch, typename SplitOf>
+Split bestOf(const std::vector<int>& candidates, const SplitOf& splitOf)
+{
+    Split best;
+    std::mutex mutex;
+    cv::parallel_for_(cv::Range(0, int(candidates.size())), [&](const cv::Range& range) {
+        Split local;
+        Scratch scratch{};
+        for (int c = range.start; c < range.end; ++c) {
+            keepBetter(local, splitOf(candidates[size_t(c)], scratch));
+        }
+        const std::lock_guard lock(mutex);
+        keepBetter(best, local);
+    });
+    return best;
+}
+
 /** Gentle AdaBoost's stump over Haar values: the threshold maximising S_L^2 / W_L + S_R^2 / W_R
  *  (the least weighted squared error) over cuts between sorted values. */
 Split bestHaarSplit(
@@ -83,52 +106,46 @@ Split bestHaarSplit(
 {
     const int P = s.pos.size();
     const int M = s.size();
-    Split best;
-    std::mutex mutex;
-    cv::parallel_for_(cv::Range(0, int(candidates.size())), [&](const cv::Range& range) {
-        Split local;
-        std::vector<std::pair<float, int>> v(static_cast<size_t>(M));
-        for (int c = range.start; c < range.end; ++c) {
-            const int feature = candidates[size_t(c)];
-            const HaarFeature& f = pool[size_t(feature)];
-            for (int i = 0; i < M; ++i) {
-                v[size_t(i)] = {i < P ? s.pos.value(f, i) : s.neg.value(f, i - P), i};
+    using Sorted = std::vector<std::pair<float, int>>;
+    return bestOf<Sorted>(candidates, [&](int feature, Sorted& v) {
+        Split here;
+        v.resize(size_t(M));
+        const HaarFeature& f = pool[size_t(feature)];
+        for (int i = 0; i < M; ++i) {
+            v[size_t(i)] = {i < P ? s.pos.value(f, i) : s.neg.value(f, i - P), i};
+        }
+        std::sort(v.begin(), v.end());
+        double totalW = 0;
+        double totalS = 0;
+        for (const auto& [value, i] : v) {
+            totalW += s.w[size_t(i)];
+            totalS += s.w[size_t(i)] * s.y[size_t(i)];
+        }
+        double wl = 0;
+        double sl = 0;
+        for (int k = 0; k + 1 < M; ++k) {
+            const int i = v[size_t(k)].second;
+            wl += s.w[size_t(i)];
+            sl += s.w[size_t(i)] * s.y[size_t(i)];
+            if (!(v[size_t(k)].first < v[size_t(k + 1)].first)) {
+                continue;
             }
-            std::sort(v.begin(), v.end());
-            double totalW = 0;
-            double totalS = 0;
-            for (const auto& [value, i] : v) {
-                totalW += s.w[size_t(i)];
-                totalS += s.w[size_t(i)] * s.y[size_t(i)];
+            const double wr = totalW - wl;
+            const double sr = totalS - sl;
+            if (wl <= 0 || wr <= 0) {
+                continue;
             }
-            double wl = 0;
-            double sl = 0;
-            for (int k = 0; k + 1 < M; ++k) {
-                const int i = v[size_t(k)].second;
-                wl += s.w[size_t(i)];
-                sl += s.w[size_t(i)] * s.y[size_t(i)];
-                if (!(v[size_t(k)].first < v[size_t(k + 1)].first)) {
-                    continue;
+            const double score = sl * sl / wl + sr * sr / wr;
+            if (score > here.score) {
+                float t = 0.5f * (v[size_t(k)].first + v[size_t(k + 1)].first);
+                if (!(v[size_t(k)].first < t)) {
+                    t = v[size_t(k + 1)].first;
                 }
-                const double wr = totalW - wl;
-                const double sr = totalS - sl;
-                if (wl <= 0 || wr <= 0) {
-                    continue;
-                }
-                const double score = sl * sl / wl + sr * sr / wr;
-                if (score > local.score || (score == local.score && feature < local.feature)) {
-                    float t = 0.5f * (v[size_t(k)].first + v[size_t(k + 1)].first);
-                    if (!(v[size_t(k)].first < t)) {
-                        t = v[size_t(k + 1)].first;
-                    }
-                    local = {score, feature, t, {}, float(sl / wl), float(sr / wr)};
-                }
+                here = {score, feature, t, {}, float(sl / wl), float(sr / wr)};
             }
         }
-        const std::lock_guard lock(mutex);
-        keepBetter(best, local);
+        return here;
     });
-    return best;
 }
 
 /** Gentle AdaBoost's categorical stump over LBP codes: codes ordered by weighted mean label,
@@ -138,69 +155,63 @@ Split bestLbpSplit(
 {
     const int P = s.pos.size();
     const int M = s.size();
-    Split best;
-    std::mutex mutex;
-    cv::parallel_for_(cv::Range(0, int(candidates.size())), [&](const cv::Range& range) {
-        Split local;
-        for (int c = range.start; c < range.end; ++c) {
-            const int feature = candidates[size_t(c)];
-            const LbpFeature& f = pool[size_t(feature)];
-            std::array<double, 256> wc{};
-            std::array<double, 256> sc{};
-            for (int i = 0; i < M; ++i) {
-                const int code = i < P ? s.pos.lbpCode(f, i) : s.neg.lbpCode(f, i - P);
-                wc[size_t(code)] += s.w[size_t(i)];
-                sc[size_t(code)] += s.w[size_t(i)] * s.y[size_t(i)];
-            }
-            std::array<int, 256> seen{};
-            int n = 0;
-            double totalW = 0;
-            double totalS = 0;
-            for (int code = 0; code < 256; ++code) {
-                if (wc[size_t(code)] > 0) {
-                    seen[size_t(n++)] = code;
-                    totalW += wc[size_t(code)];
-                    totalS += sc[size_t(code)];
-                }
-            }
-            std::sort(seen.begin(), seen.begin() + n, [&](int a, int b) {
-                const double ma = sc[size_t(a)] / wc[size_t(a)];
-                const double mb = sc[size_t(b)] / wc[size_t(b)];
-                return ma < mb || (ma == mb && a < b);
-            });
-            double wl = 0;
-            double sl = 0;
-            int cut = -1;
-            Split here;
-            for (int k = 0; k + 1 < n; ++k) {
-                wl += wc[size_t(seen[size_t(k)])];
-                sl += sc[size_t(seen[size_t(k)])];
-                const double wr = totalW - wl;
-                const double sr = totalS - sl;
-                if (wl <= 0 || wr <= 0) {
-                    continue;
-                }
-                const double score = sl * sl / wl + sr * sr / wr;
-                if (score > here.score) {
-                    here = {score, feature, 0.f, {}, float(sl / wl), float(sr / wr)};
-                    cut = k;
-                }
-            }
-            if (cut < 0) {
-                continue; // one code only: nothing to split
-            }
-            // Left (bit set): the codes up to the cut and every code no sample shows.
-            here.subset.fill(-1);
-            for (int k = cut + 1; k < n; ++k) {
-                const int code = seen[size_t(k)];
-                here.subset[size_t(code >> 5)] &= ~int(1u << (code & 31));
-            }
-            keepBetter(local, here);
+    struct NoScratch
+    {
+    };
+    return bestOf<NoScratch>(candidates, [&](int feature, NoScratch&) {
+        const LbpFeature& f = pool[size_t(feature)];
+        std::array<double, 256> wc{};
+        std::array<double, 256> sc{};
+        for (int i = 0; i < M; ++i) {
+            const int code = i < P ? s.pos.lbpCode(f, i) : s.neg.lbpCode(f, i - P);
+            wc[size_t(code)] += s.w[size_t(i)];
+            sc[size_t(code)] += s.w[size_t(i)] * s.y[size_t(i)];
         }
-        const std::lock_guard lock(mutex);
-        keepBetter(best, local);
+        std::array<int, 256> seen{};
+        int n = 0;
+        double totalW = 0;
+        double totalS = 0;
+        for (int code = 0; code < 256; ++code) {
+            if (wc[size_t(code)] > 0) {
+                seen[size_t(n++)] = code;
+                totalW += wc[size_t(code)];
+                totalS += sc[size_t(code)];
+            }
+        }
+        std::sort(seen.begin(), seen.begin() + n, [&](int a, int b) {
+            const double ma = sc[size_t(a)] / wc[size_t(a)];
+            const double mb = sc[size_t(b)] / wc[size_t(b)];
+            return ma < mb || (ma == mb && a < b);
+        });
+        double wl = 0;
+        double sl = 0;
+        int cut = -1;
+        Split here;
+        for (int k = 0; k + 1 < n; ++k) {
+            wl += wc[size_t(seen[size_t(k)])];
+            sl += sc[size_t(seen[size_t(k)])];
+            const double wr = totalW - wl;
+            const double sr = totalS - sl;
+            if (wl <= 0 || wr <= 0) {
+                continue;
+            }
+            const double score = sl * sl / wl + sr * sr / wr;
+            if (score > here.score) {
+                here = {score, feature, 0.f, {}, float(sl / wl), float(sr / wr)};
+                cut = k;
+            }
+        }
+        if (cut < 0) {
+            return Split{}; // one code only: nothing to split
+        }
+        // Left (bit set): the codes up to the cut and every code no sample shows.
+        here.subset.fill(-1);
+        for (int k = cut + 1; k < n; ++k) {
+            const int code = seen[size_t(k)];
+            here.subset[size_t(code >> 5)] &= ~int(1u << (code & 31));
+        }
+        return here;
     });
-    return best;
 }
 
 } // namespace
