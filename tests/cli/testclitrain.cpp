@@ -166,6 +166,10 @@ private Q_SLOTS:
         const auto y = yaw.match(lines[6]);
         QVERIFY2(y.hasMatch(), qPrintable(lines[6]));
         QVERIFY(y.captured(2).toInt() <= y.captured(1).toInt());
+        // Every leader an oriented cascade detected has a yaw try: at least the told-apart
+        // leaders less the undetected ones.
+        QVERIFY2(y.captured(1).toInt() >= m.captured(1).toInt() - m.captured(4).toInt(),
+            qPrintable(lines[6]));
         QVERIFY(y.captured(3).toInt() <= y.captured(2).toInt());
 
         // Fig. 15a, two postures at one distance, two frames each.

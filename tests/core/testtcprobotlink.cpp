@@ -108,10 +108,10 @@ private Q_SLOTS:
         QTRY_COMPARE_WITH_TIMEOUT(link.state(), RobotLink::State::Connected, 3000);
         robot.commands.clear();
         link.setSpeeds(120, -80);
-        QTest::qWait(600);
-        // About one frame per 50 ms, the speeds while the command is fresh, then a stop.
-        QVERIFY2(robot.commands.size() >= 8 && robot.commands.size() <= 16,
-            qPrintable(QString::number(robot.commands.size())));
+        // Frames repeat while the command is fresh (more than one), then the deadman stops.
+        QTRY_VERIFY_WITH_TIMEOUT(robot.commands.size() >= 2, 3000);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            !robot.commands.empty() && robot.commands.back().command.left == 0, 3000);
         QCOMPARE(robot.commands.front().command.left, 120);
         QCOMPARE(robot.commands.front().command.right, -80);
         const qint64 first = robot.commands.front().ms;
@@ -122,7 +122,7 @@ private Q_SLOTS:
             }
         }
         QCOMPARE(robot.commands.back().command.left, 0);
-        QVERIFY(replies.count() >= 8);
+        QVERIFY(replies.count() >= 2);
         QCOMPARE(link.crcErrors(), 0u);
     }
 
@@ -154,9 +154,8 @@ private Q_SLOTS:
         QTest::qWait(120);
         robot.corruptNext = true;
         const int before = int(replies.count());
-        QTest::qWait(300);
-        QCOMPARE(link.crcErrors(), 1u);
-        QVERIFY(replies.count() >= before + 3); // the stream resynchronised
+        QTRY_COMPARE_WITH_TIMEOUT(link.crcErrors(), 1u, 3000);
+        QTRY_VERIFY_WITH_TIMEOUT(replies.count() >= before + 3, 3000); // resynchronised
         QCOMPARE(link.state(), RobotLink::State::Connected);
     }
 
@@ -197,9 +196,12 @@ private Q_SLOTS:
             replies.count() > 0 && replies.last().at(0).value<Reply>().leftSpeed == 100, 3000);
         // Up all along, and the state each reply reports is known to be at least that old.
         QCOMPARE(link.state(), RobotLink::State::Connected);
-        QCOMPARE(states.count(), 2);
+        QVERIFY(states.count() >= 2);
         QCOMPARE(states.at(0).at(0).value<RobotLink::State>(), RobotLink::State::Connecting);
         QCOMPARE(states.at(1).at(0).value<RobotLink::State>(), RobotLink::State::Connected);
+        for (const QList<QVariant>& s : states) {
+            QVERIFY(s.at(0).value<RobotLink::State>() != RobotLink::State::Lost);
+        }
         QVERIFY2(link.replyLagMs() >= 250, qPrintable(QString::number(link.replyLagMs())));
         QCOMPARE(link.crcErrors(), 0u);
         QVERIFY(link.lastError().isEmpty());

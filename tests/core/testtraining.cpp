@@ -166,6 +166,24 @@ class TestTraining : public QObject
         QCOMPARE(back->stages[1].weaks[0].subset, cascade->stages[1].weaks[0].subset);
         QCOMPARE(back->features.size(), cascade->features.size());
         QCOMPARE(back->lbpFeatures.size(), cascade->lbpFeatures.size());
+        // What it reads back decides as the cascade did, window by window, stage by stage.
+        cv::RNG again(7);
+        for (int i = 0; i < 40; ++i) {
+            SampleSet one(kWindow);
+            if (i % 2) {
+                one.add(pattern(kWindow, again));
+            } else {
+                const cv::Mat& bg = scenes[size_t(i / 2) % scenes.size()];
+                one.add(
+                    bg(cv::Rect((41 * i) % (bg.cols - kWindow.width),
+                           (29 * i) % (bg.rows - kWindow.height), kWindow.width, kWindow.height))
+                        .clone());
+            }
+            QCOMPARE(back->accepts(one, 0), cascade->accepts(one, 0));
+            for (int st = 0; st < int(cascade->stages.size()); ++st) {
+                QCOMPARE(back->stageSum(one, 0, st), cascade->stageSum(one, 0, st));
+            }
+        }
     }
 
 private Q_SLOTS:
