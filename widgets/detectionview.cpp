@@ -9,8 +9,6 @@
 
 namespace tandem {
 
-namespace { } // namespace
-
 DetectionView::DetectionView(QWidget* parent)
     : QWidget(parent)
 {

@@ -41,7 +41,8 @@ protected:
     void paintEvent(QPaintEvent* event) override;
 
 private:
-    /** The frame with the raw hits drawn in (RGB32 frames; others get them from QPainter). */
+    /** The frame, as RGB32, with the raw hits drawn in; kept until the frame, the hits or
+     *  the toggles change. */
     QImage withRawHits() const;
 
     QImage m_image;

@@ -116,6 +116,15 @@ void NeighbourPlot::setWindowSeconds(double seconds)
     m_dirty = true;
 }
 
+void NeighbourPlot::setAutoRedraw(bool enabled)
+{
+    if (enabled) {
+        m_timer->start();
+    } else {
+        m_timer->stop();
+    }
+}
+
 void NeighbourPlot::clear()
 {
     m_frames.clear();

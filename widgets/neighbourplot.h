@@ -42,6 +42,8 @@ public:
     void setPaused(bool paused);
     bool isPaused() const { return m_paused; }
     void setWindowSeconds(double seconds);
+    /** @brief Off: only redraw() (or a new min_neighbours) redraws, for an owner that batches. */
+    void setAutoRedraw(bool enabled);
     void clear();
 
     /** @brief The points series @p i shows now (after the last redraw). */

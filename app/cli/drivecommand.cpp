@@ -217,8 +217,7 @@ int runDrive(const QStringList& arguments)
     QCoreApplication::exec();
 
     const bool connectedAtEnd = link.state() == RobotLink::State::Connected;
-    link.stop();
-    link.close();
+    link.close(); // sends the stop frame
     out() << QStringLiteral("stopped: replies=%1 crc_errors=%2\n")
                  .arg(link.replies())
                  .arg(link.crcErrors());

@@ -90,11 +90,9 @@ SessionSettings sessionSettingsOf(const FollowSimulationOptions& o, const QStrin
         {QStringLiteral("ekf_q_velocity"), o.follow.tuning.q(1, 1)},
         {QStringLiteral("ekf_gate_sigma"), o.follow.tuning.gateSigma},
         {QStringLiteral("ekf_delay_steps"), o.follow.tuning.delaySteps},
-        {QStringLiteral("offset_ekf_r"), o.follow.offsetTuning.value_or(o.follow.tuning).r},
-        {QStringLiteral("offset_ekf_q_position"),
-            o.follow.offsetTuning.value_or(o.follow.tuning).q(0, 0)},
-        {QStringLiteral("offset_ekf_q_velocity"),
-            o.follow.offsetTuning.value_or(o.follow.tuning).q(1, 1)},
+        {QStringLiteral("offset_ekf_r"), o.follow.offsetTuning.r},
+        {QStringLiteral("offset_ekf_q_position"), o.follow.offsetTuning.q(0, 0)},
+        {QStringLiteral("offset_ekf_q_velocity"), o.follow.offsetTuning.q(1, 1)},
         {QStringLiteral("use_row"), o.follow.useRow && o.follow.calibration.row.valid()},
         {QStringLiteral("row_r"), o.follow.rowVariancePx2},
         {QStringLiteral("profile"), QFileInfo(profilePath).absoluteFilePath()}};
@@ -227,7 +225,7 @@ int runFollow(const QStringList& arguments)
     }
     {
         // The offset EKF: its own defaults, with the shared switches applied.
-        EkfTuning offset = *o.follow.offsetTuning;
+        EkfTuning offset = o.follow.offsetTuning;
         offset.gateSigma = o.follow.tuning.gateSigma;
         offset.delaySteps = o.follow.tuning.delaySteps;
         offset.r = read.number(QStringLiteral("offset-r"), offset.r, 1e-6, 1e9);

@@ -80,17 +80,10 @@ bool MainWindow::startSimulation()
     stopSimulation();
     FollowSimulationOptions options = m_liveOptions;
     options.decision = decisionOptions();
-    m_cascadeNames = wifiCascadeNames();
-    m_minNeighbours = options.decision.minNeighbours;
-    m_cascadeFilter->blockSignals(true);
-    m_cascadeFilter->clear();
-    m_cascadeFilter->addItem(tr("All cascades"));
-    m_cascadeFilter->addItems(m_cascadeNames);
-    m_cascadeFilter->blockSignals(false);
+    setCascadeNames(wifiCascadeNames());
     m_guiMs.clear();
     m_framesShown = 0;
     m_last.reset();
-    m_plot->setCascadeNames(m_cascadeNames);
     m_plot->setMinNeighbours(options.decision.minNeighbours);
     m_plotRedrawn.start();
     m_live = new LiveSimulation(this);
@@ -112,11 +105,28 @@ bool MainWindow::startSimulation()
 
 void MainWindow::stopSimulation()
 {
-    if (m_live) {
-        m_live->stop();
-        m_live->deleteLater();
-        m_live = nullptr;
+    if (!m_live) {
+        return;
     }
+    m_live->stop();
+    // A frame it queued before stopping must not reach the window any more.
+    disconnect(m_live, nullptr, this, nullptr);
+    m_live->deleteLater();
+    m_live = nullptr;
+    if (m_detector) {
+        setCascadeNames(m_detector->bank().names()); // the still view's cascades again
+    }
+}
+
+void MainWindow::setCascadeNames(const QStringList& names)
+{
+    m_cascadeNames = names;
+    m_cascadeFilter->blockSignals(true);
+    m_cascadeFilter->clear();
+    m_cascadeFilter->addItem(tr("All cascades"));
+    m_cascadeFilter->addItems(names);
+    m_cascadeFilter->blockSignals(false);
+    m_plot->setCascadeNames(names);
 }
 
 LiveStats MainWindow::liveStats() const
@@ -124,7 +134,7 @@ LiveStats MainWindow::liveStats() const
     LiveStats s;
     s.frames = m_framesShown;
     if (m_live) {
-        s.dropped = m_live->produced() - m_framesShown;
+        s.dropped = m_live->dropped();
         s.detectMsP50 = quantile(m_live->detectMs(), 0.5);
     }
     s.guiMsP95 = quantile(m_guiMs, 0.95);
@@ -144,7 +154,6 @@ void MainWindow::showLiveFrame(const LiveFrame& frame)
     };
     const double seconds
         = std::max(1e-3, (QDateTime::currentMSecsSinceEpoch() - m_liveStartedMs) / 1000.0);
-    const int dropped = m_live ? m_live->produced() - m_framesShown - 1 : 0;
     statusBar()->showMessage(
         tr("t %1 s | distance true %2, raw %3, EKF %4 cm | offset true %5, EKF %6 cm | yaw true "
            "%7°, seen %8° | %9 fps, detection %10 ms, %11 dropped")
@@ -158,7 +167,7 @@ void MainWindow::showLiveFrame(const LiveFrame& frame)
             .arg(cm(frame.estimatedYawDeg))
             .arg(m_framesShown / seconds, 0, 'f', 1)
             .arg(frame.detection.detectMs, 0, 'f', 1)
-            .arg(std::max(0, dropped)));
+            .arg(m_live ? m_live->dropped() : 0));
     std::vector<int> neighbours;
     for (const CascadeDetection& c : frame.detection.cascades) {
         neighbours.push_back(c.neighbours);
@@ -217,6 +226,7 @@ void MainWindow::buildUi()
     dock->setWidget(panel);
     addDockWidget(Qt::RightDockWidgetArea, dock);
     m_plot = new NeighbourPlot(this);
+    m_plot->setAutoRedraw(false); // the live view redraws it, inside a frame's measured time
     auto* neighbours = new QDockWidget(tr("Neighbours"), this);
     neighbours->setObjectName(QStringLiteral("neighboursDock"));
     neighbours->setWidget(m_plot);
@@ -326,7 +336,6 @@ DecisionOptions MainWindow::decisionOptions() const
 void MainWindow::applyThresholds()
 {
     const DecisionOptions o = decisionOptions();
-    m_minNeighbours = o.minNeighbours;
     m_plot->setMinNeighbours(o.minNeighbours);
     if (m_live) {
         m_live->setDecisionOptions(o); // from the next frame
@@ -359,17 +368,11 @@ bool MainWindow::setCascades(const QStringList& files)
     for (int i = 0; i < bank.size(); ++i) {
         m_cascadeFiles << bank.info(i).path;
     }
-    m_cascadeFilter->blockSignals(true);
-    m_cascadeFilter->clear();
-    m_cascadeFilter->addItem(tr("All cascades"));
-    m_cascadeFilter->addItems(bank.names());
-    m_cascadeFilter->blockSignals(false);
-    m_cascadeNames = bank.names();
+    setCascadeNames(bank.names());
 
     SearchOptions search;
     search.tracking = false; // still images: every run is an acquisition
     m_detector = std::make_shared<Detector>(std::move(bank), search, decisionOptions());
-    m_minNeighbours = m_detector->decisionOptions().minNeighbours;
     runDetection();
     return !m_cascadeFiles.isEmpty();
 }
@@ -524,7 +527,7 @@ void MainWindow::showDetection(const FrameDetection& detection)
         m_decisionLabel->setText(tr("No hit: best is %1 with %2 neighbours, not more than %3")
                                      .arg(name(d.selected))
                                      .arg(detection.cascades[size_t(d.selected)].neighbours)
-                                     .arg(m_minNeighbours));
+                                     .arg(m_minNeighboursSpin->value()));
     } else {
         m_decisionLabel->setText(tr("No cascade found anything."));
     }

@@ -93,6 +93,8 @@ private:
     void showLiveFrame(const LiveFrame& frame);
     QWidget* buildThresholds();
     void applyThresholds();
+    /** Fills the cascade filter, the table's row names and the plot's series. */
+    void setCascadeNames(const QStringList& names);
 
     DetectionView* m_view = nullptr;
     QTableWidget* m_table = nullptr;
@@ -117,7 +119,6 @@ private:
     QSpinBox* m_historySpin = nullptr;
 
     QStringList m_cascadeNames; ///< of the table's rows
-    int m_minNeighbours = 0;
     LiveSimulation* m_live = nullptr;
     FollowSimulationOptions m_liveOptions;
     std::vector<double> m_guiMs;

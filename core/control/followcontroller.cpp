@@ -60,8 +60,8 @@ FollowController::FollowController(const FollowOptions& options)
     , m_maxChangeDistance(options.maxChangeDistanceCm)
     , m_maxChangeOffset(options.maxChangeOffsetCm)
     , m_distanceEkf(options.calibration.profile, options.tuning)
-    , m_offsetEkf(options.calibration.profile, options.offsetTuning.value_or(options.tuning),
-          options.offsetRotationGain, options.calibration.robotWidthCm)
+    , m_offsetEkf(options.calibration.profile, options.offsetTuning, options.offsetRotationGain,
+          options.calibration.robotWidthCm)
 {
     if (options.useRow && options.calibration.row.valid()) {
         m_distanceEkf.setRowProfile(options.calibration.row, options.rowVariancePx2);

@@ -48,8 +48,8 @@ struct FollowOptions
     double maxChangeDistanceCm = 15.0;
     double maxChangeOffsetCm = 10.0;
     EkfTuning tuning = defaultTuning();
-    /** The offset EKF's own tuning; none: the same as the distance EKF's. */
-    std::optional<EkfTuning> offsetTuning = defaultOffsetTuning();
+    /** The offset EKF's own tuning. */
+    EkfTuning offsetTuning = defaultOffsetTuning();
     /** The distance EKF also observes the window centre's row when the calibration has a row
      *  profile (ground-plane ranging, beyond the paper); false: the width alone. */
     bool useRow = true;

@@ -139,8 +139,6 @@ WheelHubs hubsIn(const cv::Mat& hsv)
     hubs.count = std::min<int>(2, int(blobs.size()));
     for (int k = 0; k < hubs.count; ++k) {
         hubs.axisRatio += blobs[size_t(k)].ratio / hubs.count;
-        const double x = (blobs[size_t(k)].centreX + 0.5) / hsv.cols - 0.5;
-        (k == 0 ? hubs.x1 : hubs.x2) = x;
     }
     return hubs;
 }

@@ -42,15 +42,12 @@ BatteryColours findBatteryColours(
  *
  * A hub is a disc on a wheel's outer face; seen at an angle a from the robot's long axis it
  * shows as an ellipse of axis ratio f = width / height = sin a, so the hubs fix the angle of
- * view more finely than the cascade class. x1 and x2 are the hubs' centres from the window's
- * centre, as fractions of the window's width.
+ * view more finely than the cascade class.
  */
 struct WheelHubs
 {
     int count = 0;        ///< hubs found (the largest two blobs that look like hubs)
     double axisRatio = 0; ///< mean f of the hubs found, 0-1
-    double x1 = 0;
-    double x2 = 0;
 };
 
 /** @brief Finds bright, unsaturated, hub-shaped blobs inside @p window of the BGR @p frame. */

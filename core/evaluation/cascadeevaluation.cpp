@@ -304,17 +304,14 @@ bool evaluateOrientation(const QString& cascadeDir, const QString& dirPath,
         const ViewClass truth = viewClassFromName(row.viewClass);
         const bool frontBack = roleCovers(CascadeRole::FrontBack, truth);
         const bool side = roleCovers(CascadeRole::Side, truth);
-        const cv::Mat frame = readRowImage(dirPath, row, error, cv::IMREAD_COLOR);
-        if (frame.empty()) {
-            return false;
-        }
-        if (!counted(row, frame.size(), o)) {
-            continue;
-        }
-        // The same grey image as the other evaluations read (imread's own conversion).
+        // The same grey image as the other evaluations read (imread's own conversion); the
+        // colour one only for a leader to estimate the yaw of.
         const cv::Mat grey = readRowImage(dirPath, row, error);
         if (grey.empty()) {
             return false;
+        }
+        if (!counted(row, grey.size(), o)) {
+            continue;
         }
         // Each group's strength: the most neighbours any of its cascades gathers on the leader;
         // the strongest cascade's window and class go to the yaw estimate.
@@ -345,6 +342,10 @@ bool evaluateOrientation(const QString& cascadeDir, const QString& dirPath,
         }
         if (strongest > 0) {
             ++r->yawLeaders;
+            const cv::Mat frame = readRowImage(dirPath, row, error, cv::IMREAD_COLOR);
+            if (frame.empty()) {
+                return false;
+            }
             const YawEstimate yaw = estimateYaw(frame, decidedWindow, decided);
             if (yaw.valid) {
                 yawErrors.push_back(angleDifferenceDeg(yaw.yawDeg, row.yawDeg));

@@ -57,7 +57,7 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
     const double frameMs = 1000.0 / o.cameraFps;
     // Command ticks per 50 ms of a wheel speed in cm/s.
     const auto ticksOf
-        = [&](double cmS) { return int(std::lround(cmS / 100.0 * model.ticksPerMetre * periodS)); };
+        = [&](double cmS) { return int(std::lround(model.ticksOfSpeed(cmS / 100.0))); };
 
     *summary = {};
     const auto started = std::chrono::steady_clock::now();

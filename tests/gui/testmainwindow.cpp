@@ -8,6 +8,7 @@
 #include <QTest>
 
 #include "detectionview.h"
+#include "estimation/profilefile.h"
 #include "mainwindow.h"
 #include "neighbourplot.h"
 #include "testsupport.h"
@@ -189,6 +190,38 @@ private Q_SLOTS:
         MainWindow window;
         window.minNeighboursSlider()->setValue(12);
         QCOMPARE(window.neighbourPlot()->shownMinNeighbours(), 12.0);
+    }
+
+    void openingAnImageEndsTheLiveViewForGood()
+    {
+        // Live frames queued before the simulation stopped must not land on the still image,
+        // and the table goes back to the still image's cascades.
+        QString error;
+        const auto calibration = loadDistanceCalibration(
+            QStringLiteral(TANDEM_CASCADES_DIR "/sim-distance-profile.json"), &error);
+        QVERIFY2(calibration, qPrintable(error));
+        FollowSimulationOptions o;
+        o.cascadeDir = QStringLiteral(TANDEM_CASCADES_DIR);
+        o.durationS = 60;
+        o.follow.calibration = *calibration;
+        MainWindow window;
+        window.resize(1000, 600);
+        window.show();
+        const QString face = test::stockCascade(QStringLiteral("haarcascade_frontalface_alt2.xml"));
+        window.setCascades({face});
+        window.setSimulationOptions(o);
+        QVERIFY(window.startSimulation());
+        QTRY_VERIFY_WITH_TIMEOUT(window.liveStats().frames >= 3, 60000);
+        QSignalSpy shown(&window, &MainWindow::detectionShown);
+        const QImage photo(test::opencvData(QStringLiteral("messi5.jpg")));
+        QVERIFY(window.openImage(test::opencvData(QStringLiteral("messi5.jpg"))));
+        QVERIFY(!window.isLive());
+        QTRY_VERIFY_WITH_TIMEOUT(!window.isBusy() && shown.count() >= 1, 60000);
+        QTest::qWait(300); // time for anything the simulation had queued
+        QCOMPARE(window.view()->image().size(), photo.size());
+        auto* table = window.findChild<QTableWidget*>();
+        QVERIFY(table && table->rowCount() == 1);
+        QCOMPARE(table->item(0, 0)->text(), QStringLiteral("haarcascade_frontalface_alt2"));
     }
 };
 
