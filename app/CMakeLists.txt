@@ -8,8 +8,14 @@ set(TANDEM_PATH_DEFINITIONS
 
 # The GUI's window classes, in a library so that the GUI tests drive the very same code.
 add_library(tandem_gui STATIC
+    gui/appsettings.cpp
+    gui/appsettings.h
+    gui/liverun.cpp
+    gui/liverun.h
     gui/livesimulation.cpp
     gui/livesimulation.h
+    gui/livesource.cpp
+    gui/livesource.h
     gui/mainwindow.cpp
     gui/mainwindow.h
 )
@@ -28,10 +34,14 @@ qt_add_translations(tandem
         ${PROJECT_SOURCE_DIR}/translations/tandem_fr.ts
     SOURCES
         gui/main.cpp
+        gui/appsettings.cpp
+        gui/liverun.cpp
         gui/livesimulation.cpp
+        gui/livesource.cpp
         gui/mainwindow.cpp
         gui/mainwindow.h
         ${PROJECT_SOURCE_DIR}/widgets/detectionview.cpp
+        ${PROJECT_SOURCE_DIR}/widgets/followpanel.cpp
         ${PROJECT_SOURCE_DIR}/widgets/neighbourplot.cpp
     LUPDATE_OPTIONS -no-obsolete -locations none
 )

@@ -46,6 +46,8 @@ add_library(tandem_core STATIC
     robot/wifibotprotocol.h
     sim/datasetrenderer.cpp
     sim/datasetrenderer.h
+    sim/followrecording.cpp
+    sim/followrecording.h
     sim/followsimulation.cpp
     sim/followsimulation.h
     sim/kinematics.cpp

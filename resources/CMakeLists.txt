@@ -5,5 +5,6 @@ target_link_libraries(tandem_resources PRIVATE Qt6::Core)
 qt_add_resources(tandem_resources tandem_resources
     PREFIX /
     FILES
+        icons/record.png
         icons/tandem.png
 )

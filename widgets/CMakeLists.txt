@@ -2,6 +2,8 @@
 add_library(tandem_widgets STATIC
     detectionview.cpp
     detectionview.h
+    followpanel.cpp
+    followpanel.h
     imageconvert.cpp
     imageconvert.h
     neighbourplot.cpp

@@ -14,6 +14,7 @@
 #include "evaluation/cascadeevaluation.h"
 #include "sim/datasetrenderer.h"
 #include "sim/followsimulation.h"
+#include "sim/followrecording.h"
 #include "video/sessionrecorder.h"
 
 namespace tandem::cli {
@@ -41,62 +42,6 @@ QString shippedProfile()
 QString cell(const std::optional<double>& v)
 {
     return v ? QString::number(*v, 'f', 2) : QString();
-}
-
-// A period's telemetry; the frame's own fields are filled in per frame.
-TelemetryRow telemetryOf(const FollowSimulationRow& r, int step)
-{
-    TelemetryRow t;
-    t.tS = r.tS;
-    t.step = step;
-    t.leftCommand = r.leftCommandTicks;
-    t.rightCommand = r.rightCommandTicks;
-    t.leftOdometry = r.leftOdometryTicks;
-    t.rightOdometry = r.rightOdometryTicks;
-    t.rawDistanceCm = r.step.rawDistanceCm;
-    t.rawOffsetCm = r.step.rawOffsetCm;
-    t.ekfDistanceCm = r.step.ekfDistanceCm;
-    t.ekfOffsetCm = r.step.ekfOffsetCm;
-    t.trueDistanceCm = r.trueDistanceCm;
-    t.trueOffsetCm = r.trueOffsetCm;
-    return t;
-}
-
-// settings.json of a recorded follow run: the detector's settings and the run's own.
-SessionSettings sessionSettingsOf(const FollowSimulationOptions& o, const QString& trajectory,
-    const QString& filter, const QString& profilePath)
-{
-    SessionSettings s;
-    s.source = QStringLiteral("tandem-cli follow --sim");
-    for (const QString& name : wifiCascadeNames()) {
-        const QString path
-            = QFileInfo(o.cascadeDir + QLatin1Char('/') + name + QStringLiteral(".xml"))
-                  .absoluteFilePath();
-        s.cascadeFiles << path;
-        s.cascadeSha256 << fileSha256(path);
-    }
-    s.search = o.search;
-    s.decision = o.decision;
-    s.fps = o.cameraFps;
-    s.run = QJsonObject{{QStringLiteral("trajectory"), trajectory},
-        {QStringLiteral("duration_s"), o.durationS}, {QStringLiteral("seed"), double(o.seed)},
-        {QStringLiteral("set_point_cm"), o.follow.setPointCm}, {QStringLiteral("filter"), filter},
-        {QStringLiteral("camera_delay_ms"), o.cameraDelayMs},
-        {QStringLiteral("distance_gain"), o.follow.distanceGain},
-        {QStringLiteral("bearing_gain"), o.follow.bearingGain},
-        {QStringLiteral("feed_forward"), o.follow.feedForward},
-        {QStringLiteral("ekf_r"), o.follow.tuning.r},
-        {QStringLiteral("ekf_q_position"), o.follow.tuning.q(0, 0)},
-        {QStringLiteral("ekf_q_velocity"), o.follow.tuning.q(1, 1)},
-        {QStringLiteral("ekf_gate_sigma"), o.follow.tuning.gateSigma},
-        {QStringLiteral("ekf_delay_steps"), o.follow.tuning.delaySteps},
-        {QStringLiteral("offset_ekf_r"), o.follow.offsetTuning.r},
-        {QStringLiteral("offset_ekf_q_position"), o.follow.offsetTuning.q(0, 0)},
-        {QStringLiteral("offset_ekf_q_velocity"), o.follow.offsetTuning.q(1, 1)},
-        {QStringLiteral("use_row"), o.follow.useRow && o.follow.calibration.row.valid()},
-        {QStringLiteral("row_r"), o.follow.rowVariancePx2},
-        {QStringLiteral("profile"), QFileInfo(profilePath).absoluteFilePath()}};
-    return s;
 }
 
 } // namespace
@@ -255,7 +200,9 @@ int runFollow(const QStringList& arguments)
     std::unique_ptr<SessionRecorder> recorder;
     if (parser.isSet(QStringLiteral("record"))) {
         recorder = SessionRecorder::create(parser.value(QStringLiteral("record")),
-            sessionSettingsOf(o, trajectory, filter, profilePath), &error);
+            followSessionSettings(o, QStringLiteral("tandem-cli follow --sim"),
+                {{QStringLiteral("profile"), QFileInfo(profilePath).absoluteFilePath()}}),
+            &error);
         if (!recorder) {
             err() << "tandem-cli follow: --record: " << error << "\n";
             return ExitFailure;
@@ -267,20 +214,8 @@ int runFollow(const QStringList& arguments)
     const bool ran = runFollowSimulation(
         o,
         [&](const FollowSimulationRow& r) {
-            if (recorder && recordError.isEmpty()) {
-                TelemetryRow t = telemetryOf(r, step);
-                bool ok = true;
-                for (const FollowSimulationFrame& frame : r.frames) {
-                    t.frameTimeS = frame.captureMs / 1000.0;
-                    t.detection = telemetryDetection(frame.detection);
-                    ok = ok && recorder->addFrame(frame.image, t);
-                }
-                if (r.frames.empty()) {
-                    ok = recorder->addRow(t);
-                }
-                if (!ok) {
-                    recordError = recorder->errorString();
-                }
+            if (recorder && recordError.isEmpty() && !recordFollowRow(*recorder, r, step)) {
+                recordError = recorder->errorString();
             }
             ++step;
             if (!csv) {

@@ -1,16 +1,13 @@
 #include "livesimulation.h"
 
-#include <QMetaObject>
-
 #include "detection/detector.h"
+#include "sim/followrecording.h"
 
 namespace tandem {
 
 LiveSimulation::LiveSimulation(QObject* parent)
-    : QObject(parent)
-{
-    qRegisterMetaType<tandem::LiveFrame>();
-}
+    : LiveRun(parent)
+{ }
 
 LiveSimulation::~LiveSimulation()
 {
@@ -19,102 +16,71 @@ LiveSimulation::~LiveSimulation()
 
 bool LiveSimulation::start(FollowSimulationOptions options)
 {
-    if (m_thread.joinable()) {
+    if (isRunning()) {
         return false;
     }
-    m_stop = false;
     options.realTimeFactor = 1.0;
-    options.stop = &m_stop;
-    options.beforeDetection = [this](Detector& detector) {
-        std::optional<DecisionOptions> pending;
+    options.stop = stopFlag();
+    options.beforeDetection = [this](Detector& detector) { applyPendingDecision(detector); };
+    options.beforeStep = [this](FollowController& controller) {
+        std::optional<FollowOptions> pending;
         {
             const std::lock_guard lock(m_mutex);
-            pending.swap(m_pendingDecision);
+            pending.swap(m_pendingFollow);
         }
         if (pending) {
-            detector.setDecisionOptions(*pending);
+            controller.setOptions(*pending);
         }
     };
-    m_thread = std::thread([this, options] {
+    {
+        const std::lock_guard lock(m_mutex);
+        m_options = options;
+    }
+    return launch([this, options] {
         FollowSimulationSummary summary;
         QString error;
         const bool ok = runFollowSimulation(
             options,
             [this](const FollowSimulationRow& row) {
+                record([&row](SessionRecorder& recorder, int step) {
+                    return recordFollowRow(recorder, row, step);
+                });
                 if (row.frames.empty()) {
                     return;
                 }
                 const FollowSimulationFrame& f = row.frames.back();
-                LiveFrame frame{f.image, f.detection, row.step, row.tS, row.trueDistanceCm,
-                    row.trueOffsetCm, row.trueYawDeg, row.estimatedYawDeg};
-                ++m_produced;
-                bool ask = false;
-                {
-                    const std::lock_guard lock(m_mutex);
-                    if (m_detectMs.size() >= 20000) { // the last 10-20 minutes
-                        m_detectMs.erase(m_detectMs.begin(), m_detectMs.begin() + 10000);
-                    }
-                    m_detectMs.push_back(f.detection.detectMs);
-                    if (m_mailbox) {
-                        ++m_dropped; // the GUI has not taken the last one: the newest wins
-                    }
-                    m_mailbox = std::move(frame);
-                    ask = !m_deliveryPending;
-                    m_deliveryPending = true;
-                }
-                if (ask) {
-                    QMetaObject::invokeMethod(this, &LiveSimulation::deliver, Qt::QueuedConnection);
-                }
+                post(LiveFrame{f.image, f.detection, row.step, row.tS, true, row.trueDistanceCm,
+                    row.trueOffsetCm, row.trueYawDeg, row.estimatedYawDeg});
             },
             &summary, &error);
-        {
-            const std::lock_guard lock(m_mutex);
-            if (!ok) {
-                m_error = error;
-            }
-        }
-        QMetaObject::invokeMethod(this, &LiveSimulation::finished, Qt::QueuedConnection);
+        return ok ? QString() : error;
     });
-    return true;
 }
 
-void LiveSimulation::stop()
-{
-    m_stop = true;
-    if (m_thread.joinable()) {
-        m_thread.join();
-    }
-}
-
-std::vector<double> LiveSimulation::detectMs() const
+void LiveSimulation::setFollowOptions(const FollowOptions& options)
 {
     const std::lock_guard lock(m_mutex);
-    return m_detectMs;
+    m_pendingFollow = options;
+    m_options.follow = options;
 }
 
 void LiveSimulation::setDecisionOptions(const DecisionOptions& options)
 {
+    LiveRun::setDecisionOptions(options);
     const std::lock_guard lock(m_mutex);
-    m_pendingDecision = options;
+    m_options.decision = options; // what a recording started from now on says in settings.json
 }
 
-QString LiveSimulation::errorString() const
+QString LiveSimulation::description() const
 {
     const std::lock_guard lock(m_mutex);
-    return m_error;
+    return tr("Simulated world (%1)").arg(trajectoryName(m_options.trajectory));
 }
 
-void LiveSimulation::deliver()
+SessionSettings LiveSimulation::recordingSettings() const
 {
-    std::optional<LiveFrame> frame;
-    {
-        const std::lock_guard lock(m_mutex);
-        frame.swap(m_mailbox);
-        m_deliveryPending = false;
-    }
-    if (frame) {
-        Q_EMIT frameReady(*frame);
-    }
+    const std::lock_guard lock(m_mutex);
+    return followSessionSettings(m_options, QStringLiteral("tandem (simulated world)"), {});
 }
 
 } // namespace tandem

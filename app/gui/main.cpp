@@ -10,10 +10,11 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QLibraryInfo>
-#include <QLocale>
+#include <QSettings>
 #include <QTimer>
 #include <QTranslator>
 
+#include "appsettings.h"
 #include "detection/viewclass.h"
 #include "estimation/profilefile.h"
 #include "mainwindow.h"
@@ -114,9 +115,9 @@ int main(int argc, char* argv[])
         }
     }
 
-    const QString lang = parser.isSet(QStringLiteral("lang"))
-        ? parser.value(QStringLiteral("lang"))
-        : QLocale::system().name().section(QLatin1Char('_'), 0, 0);
+    // --lang, else Settings > Language, else the system's.
+    const QString lang
+        = tandem::appsettings::chooseLanguage(QSettings(), parser.value(QStringLiteral("lang")));
     QTranslator translator;
     QTranslator qtTranslator;
     if (lang != QLatin1String("en")
@@ -129,7 +130,9 @@ int main(int argc, char* argv[])
     }
 
     tandem::MainWindow window;
-    window.resize(1200, 700);
+    if (!QSettings().contains(QString::fromLatin1(tandem::appsettings::kGeometry))) {
+        window.resize(1200, 700); // the first start; later ones restore the last geometry
+    }
     window.show();
 
     QStringList cascades = parser.values(QStringLiteral("cascade"));

@@ -5,9 +5,12 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
+#include <QCloseEvent>
 #include <QComboBox>
 #include <QDateTime>
+#include <QDir>
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFormLayout>
@@ -16,10 +19,14 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHeaderView>
+#include <QInputDialog>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPointer>
+#include <QSettings>
+#include <QSignalBlocker>
 #include <QSlider>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -28,8 +35,12 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 
+#include "appsettings.h"
 #include "detection/detector.h"
+#include "followpanel.h"
 #include "livesimulation.h"
+#include "livesource.h"
+#include "video/replaysource.h"
 #include "detectionview.h"
 #include "imageconvert.h"
 #include "neighbourplot.h"
@@ -40,6 +51,7 @@ MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent)
 {
     buildUi();
+    restoreSettings();
 }
 
 MainWindow::~MainWindow()
@@ -70,6 +82,43 @@ bool MainWindow::isLive() const
 void MainWindow::setSimulationOptions(const FollowSimulationOptions& options)
 {
     m_liveOptions = options;
+    // The calibration and tuning come with the world; set point, gains and filter are the
+    // user's (saved).
+    m_followPanel->setOptions(m_followPanel->applyTo(options.follow));
+}
+
+void MainWindow::startLive(LiveRun* run, const QStringList& cascadeNames)
+{
+    stopSimulation();
+    setCascadeNames(cascadeNames);
+    m_guiMs.clear();
+    m_framesShown = 0;
+    m_last.reset();
+    m_plot->setMinNeighbours(decisionOptions().minNeighbours);
+    m_plotRedrawn.start();
+    m_live = run;
+    connect(run, &LiveRun::frameReady, this, &MainWindow::showLiveFrame);
+    connect(run, &LiveRun::finished, this, [this, run] {
+        if (run != m_live) {
+            return;
+        }
+        if (m_recordAction->isChecked()) {
+            m_recordAction->setChecked(false); // closes the recording and says where it is
+        }
+        const QString why = run->errorString();
+        if (why.isEmpty()) {
+            statusBar()->showMessage(tr("%1 ended").arg(run->description()));
+        } else {
+            statusBar()->showMessage(tr("%1 stopped: %2").arg(run->description(), why));
+            // Not modal: the window goes on (and a test or a long run is not held up).
+            auto* box = new QMessageBox(QMessageBox::Warning, tr("Live"),
+                tr("%1 stopped:\n%2").arg(run->description(), why), QMessageBox::Ok, this);
+            box->setAttribute(Qt::WA_DeleteOnClose);
+            box->open();
+        }
+    });
+    m_liveStartedMs = QDateTime::currentMSecsSinceEpoch();
+    m_recordAction->setEnabled(true);
 }
 
 bool MainWindow::startSimulation()
@@ -77,29 +126,34 @@ bool MainWindow::startSimulation()
     if (m_liveOptions.cascadeDir.isEmpty()) {
         return false;
     }
-    stopSimulation();
     FollowSimulationOptions options = m_liveOptions;
     options.decision = decisionOptions();
-    setCascadeNames(wifiCascadeNames());
-    m_guiMs.clear();
-    m_framesShown = 0;
-    m_last.reset();
-    m_plot->setMinNeighbours(options.decision.minNeighbours);
-    m_plotRedrawn.start();
-    m_live = new LiveSimulation(this);
-    connect(m_live, &LiveSimulation::frameReady, this, &MainWindow::showLiveFrame);
-    connect(m_live, &LiveSimulation::finished, this, [this, live = m_live] {
-        if (live != m_live) {
-            return;
-        }
-        const QString why = live->errorString();
-        statusBar()->showMessage(
-            why.isEmpty() ? tr("Simulation ended") : tr("Simulation stopped: %1").arg(why));
-    });
-    m_liveStartedMs = QDateTime::currentMSecsSinceEpoch();
-    m_live->start(options);
+    options.follow = m_followPanel->options();
+    auto* sim = new LiveSimulation(this);
+    startLive(sim, wifiCascadeNames());
+    sim->start(options);
     setWindowTitle(tr("Simulated world - Tandem"));
     statusBar()->showMessage(tr("Starting the simulated world..."));
+    return true;
+}
+
+bool MainWindow::openSource(const QString& input)
+{
+    if (m_cascadeFiles.isEmpty() || !m_detector) {
+        QMessageBox::warning(this, tr("Open Source"), tr("Load cascades first."));
+        return false;
+    }
+    LiveSourceOptions options;
+    options.input = input;
+    options.cascadeFiles = m_cascadeFiles;
+    options.decision = decisionOptions();
+    options.follow = m_followPanel->applyTo(m_liveOptions.follow);
+    auto* source = new LiveSource(this);
+    startLive(source, m_detector->bank().names());
+    source->start(options);
+    QSettings().setValue(QString::fromLatin1(appsettings::kLastSource), input);
+    setWindowTitle(tr("%1 - Tandem").arg(input));
+    statusBar()->showMessage(tr("Opening %1...").arg(input));
     return true;
 }
 
@@ -108,6 +162,11 @@ void MainWindow::stopSimulation()
     if (!m_live) {
         return;
     }
+    if (m_recordAction->isChecked()) {
+        m_recordAction->setChecked(false);
+    }
+    m_recordAction->setEnabled(false);
+    m_followPanel->clearStep();
     m_live->stop();
     // A frame it queued before stopping must not reach the window any more.
     disconnect(m_live, nullptr, this, nullptr);
@@ -152,22 +211,27 @@ void MainWindow::showLiveFrame(const LiveFrame& frame)
     const auto cm = [](const std::optional<double>& v) {
         return v ? QString::number(*v, 'f', 0) : QStringLiteral("-");
     };
+    const auto truth = [&frame](double v) {
+        return frame.hasTruth ? QString::number(v, 'f', 0) : QStringLiteral("-");
+    };
     const double seconds
         = std::max(1e-3, (QDateTime::currentMSecsSinceEpoch() - m_liveStartedMs) / 1000.0);
     statusBar()->showMessage(
         tr("t %1 s | distance true %2, raw %3, EKF %4 cm | offset true %5, EKF %6 cm | yaw true "
-           "%7°, seen %8° | %9 fps, detection %10 ms, %11 dropped")
+           "%7°, seen %8° | %9 fps, detection %10 ms, %11 dropped%12")
             .arg(frame.tS, 0, 'f', 1)
-            .arg(frame.trueDistanceCm, 0, 'f', 0)
+            .arg(truth(frame.trueDistanceCm))
             .arg(cm(f.rawDistanceCm))
             .arg(f.ekfDistanceCm, 0, 'f', 0)
-            .arg(frame.trueOffsetCm, 0, 'f', 0)
+            .arg(truth(frame.trueOffsetCm))
             .arg(f.ekfOffsetCm, 0, 'f', 0)
-            .arg(frame.trueYawDeg, 0, 'f', 0)
+            .arg(truth(frame.trueYawDeg))
             .arg(cm(frame.estimatedYawDeg))
             .arg(m_framesShown / seconds, 0, 'f', 1)
             .arg(frame.detection.detectMs, 0, 'f', 1)
-            .arg(m_live ? m_live->dropped() : 0));
+            .arg(m_live ? m_live->dropped() : 0)
+            .arg(m_live && m_live->isRecording() ? tr(" | recording") : QString()));
+    m_followPanel->showStep(f);
     std::vector<int> neighbours;
     for (const CascadeDetection& c : frame.detection.cascades) {
         neighbours.push_back(c.neighbours);
@@ -236,17 +300,46 @@ void MainWindow::buildUi()
     thresholds->setWidget(buildThresholds());
     addDockWidget(Qt::RightDockWidgetArea, thresholds);
 
+    m_followPanel = new FollowPanel(this);
+    connect(m_followPanel, &FollowPanel::optionsChanged, this, &MainWindow::applyFollow);
+    auto* follow = new QDockWidget(tr("Follow"), this);
+    follow->setObjectName(QStringLiteral("followDock"));
+    follow->setWidget(m_followPanel);
+    addDockWidget(Qt::RightDockWidgetArea, follow);
+
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QAction* openImage = file->addAction(tr("&Open Image..."), this, &MainWindow::chooseImage);
     openImage->setShortcut(QKeySequence::Open);
-    QAction* world = file->addAction(tr("&Simulated World"), this, [this] { startSimulation(); });
-    world->setShortcut(QKeySequence(Qt::Key_F5));
-    world->setToolTip(tr("The leader circling, the follower following it, live"));
     file->addAction(tr("Open Cascade &Folder..."), this, &MainWindow::chooseCascadeFolder);
     file->addAction(tr("Open Cascade &Files..."), this, &MainWindow::chooseCascadeFiles);
     file->addSeparator();
+    m_recordAction = file->addAction(tr("&Record"));
+    m_recordAction->setCheckable(true);
+    m_recordAction->setEnabled(false);
+    m_recordAction->setShortcut(QKeySequence(Qt::Key_F9));
+    m_recordAction->setIcon(QIcon(QStringLiteral(":/icons/record.png")));
+    m_recordAction->setToolTip(
+        tr("Record the live run as a session folder (frames, telemetry, settings) to replay"));
+    connect(m_recordAction, &QAction::toggled, this, &MainWindow::toggleRecording);
+    file->addAction(tr("Recordings &Folder..."), this, [this] {
+        QSettings settings;
+        const QString dir = QFileDialog::getExistingDirectory(
+            this, tr("Recordings Folder"), appsettings::recordingsDir(settings));
+        if (!dir.isEmpty()) {
+            settings.setValue(QString::fromLatin1(appsettings::kRecordingsDir), dir);
+        }
+    });
+    file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
+
+    QMenu* sources = menuBar()->addMenu(tr("&Sources"));
+    QAction* world
+        = sources->addAction(tr("&Simulated World"), this, [this] { startSimulation(); });
+    world->setShortcut(QKeySequence(Qt::Key_F5));
+    world->setToolTip(tr("The leader circling, the follower following it, live"));
+    sources->addAction(openImage);
+    buildSourcesMenu(sources);
 
     QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
     QAction* raw = viewMenu->addAction(tr("&Raw Hits"));
@@ -262,10 +355,25 @@ void MainWindow::buildUi()
     viewMenu->addAction(dock->toggleViewAction());
     viewMenu->addAction(thresholds->toggleViewAction());
     viewMenu->addAction(neighbours->toggleViewAction());
+    viewMenu->addAction(follow->toggleViewAction());
     QAction* pause = viewMenu->addAction(tr("&Pause Plots"));
     pause->setCheckable(true);
     pause->setShortcut(QKeySequence(Qt::Key_P));
     connect(pause, &QAction::toggled, m_plot, &NeighbourPlot::setPaused);
+
+    QMenu* settingsMenu = menuBar()->addMenu(tr("Se&ttings"));
+    QMenu* language = settingsMenu->addMenu(tr("&Language"));
+    auto* languages = new QActionGroup(this);
+    const QString current
+        = QSettings().value(QString::fromLatin1(appsettings::kLanguage)).toString();
+    for (const QString& code : appsettings::languages()) {
+        QAction* a = language->addAction(appsettings::languageName(code));
+        a->setCheckable(true);
+        a->setChecked(code == current);
+        a->setData(code);
+        languages->addAction(a);
+        connect(a, &QAction::triggered, this, [this, code] { chooseLanguage(code); });
+    }
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Tandem"), this, &MainWindow::showAbout);
@@ -276,6 +384,7 @@ void MainWindow::buildUi()
     tools->addAction(openImage);
     tools->addAction(raw);
     tools->addAction(reps);
+    tools->addAction(m_recordAction);
 
     statusBar()->showMessage(tr("Ready"));
 }
@@ -537,6 +646,157 @@ void MainWindow::showDetection(const FrameDetection& detection)
                                      .arg(detection.detectMs, 0, 'f', 1));
     }
     Q_EMIT detectionShown();
+}
+
+void MainWindow::buildSourcesMenu(QMenu* menu)
+{
+    const auto add = [this, menu](const QString& text, const QString& kind, const QString& tip) {
+        QAction* a = menu->addAction(text, this, [this, kind] { chooseSource(kind); });
+        a->setToolTip(tip);
+        return a;
+    };
+    add(tr("Image &Folder..."), QStringLiteral("folder"),
+        tr("The images of a folder, in name order, a few a second"));
+    add(tr("&Video File..."), QStringLiteral("video"), tr("A video file, at its own pace"));
+    add(tr("&Camera..."), QStringLiteral("camera"), tr("A camera device (Video4Linux)"));
+    add(tr("&MJPEG Stream..."), QStringLiteral("stream"),
+        tr("An MJPEG stream over HTTP, e.g. a Wifibot's camera"));
+    add(tr("&Replay Recording..."), QStringLiteral("replay"),
+        tr("A session folder recorded with Record or tandem-cli follow --record"));
+    menu->addSeparator();
+    QAction* stop = menu->addAction(tr("S&top"), this, [this] {
+        stopSimulation();
+        statusBar()->showMessage(tr("Stopped"));
+    });
+    stop->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F5));
+}
+
+void MainWindow::chooseSource(const QString& kind)
+{
+    QSettings settings;
+    const QString last = settings.value(QString::fromLatin1(appsettings::kLastSource)).toString();
+    QString input;
+    if (kind == QLatin1String("folder") || kind == QLatin1String("replay")) {
+        const QString start = kind == QLatin1String("replay") ? appsettings::recordingsDir(settings)
+                                                              : QFileInfo(last).absolutePath();
+        input = QFileDialog::getExistingDirectory(this,
+            kind == QLatin1String("replay") ? tr("Replay Recording") : tr("Image Folder"), start);
+        if (!input.isEmpty() && kind == QLatin1String("replay")
+            && !ReplaySource::isSessionFolder(input)) {
+            QMessageBox::warning(this, tr("Replay Recording"),
+                tr("'%1' holds no recording (no telemetry.csv).").arg(input));
+            return;
+        }
+    } else if (kind == QLatin1String("video")) {
+        input = QFileDialog::getOpenFileName(this, tr("Video File"), QFileInfo(last).absolutePath(),
+            tr("Videos (*.avi *.mp4 *.mkv *.mov *.mjpeg *.webm);;All files (*)"));
+    } else if (kind == QLatin1String("camera")) {
+        bool ok = false;
+        const int device = QInputDialog::getInt(
+            this, tr("Camera"), tr("Camera device number (/dev/videoN):"), 0, 0, 63, 1, &ok);
+        if (ok) {
+            input = QStringLiteral("camera:%1").arg(device);
+        }
+    } else if (kind == QLatin1String("stream")) {
+        const QString fallback = last.contains(QLatin1String("://"))
+            ? last
+            : QStringLiteral("http://192.168.1.106:8080/?action=stream");
+        input = QInputDialog::getText(this, tr("MJPEG Stream"),
+            tr("Stream URL (a Wifibot's camera: http://ROBOT:8080/?action=stream):"),
+            QLineEdit::Normal, fallback)
+                    .trimmed();
+    }
+    if (!input.isEmpty()) {
+        openSource(input);
+    }
+}
+
+void MainWindow::applyFollow()
+{
+    m_liveOptions.follow = m_followPanel->applyTo(m_liveOptions.follow);
+    if (auto* sim = qobject_cast<LiveSimulation*>(m_live)) {
+        sim->setFollowOptions(m_liveOptions.follow); // from the next control period
+    }
+}
+
+QString MainWindow::startRecording(const QString& parentDir)
+{
+    if (!m_live) {
+        return {};
+    }
+    const QString parent
+        = parentDir.isEmpty() ? appsettings::recordingsDir(QSettings()) : parentDir;
+    const QString dir = QDir(parent).filePath(
+        QStringLiteral("session-%1")
+            .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz"))));
+    QString error;
+    if (!m_live->startRecording(dir, &error)) {
+        QMessageBox::warning(this, tr("Record"), tr("Cannot record:\n%1").arg(error));
+        return {};
+    }
+    m_recordingDir = dir;
+    return dir;
+}
+
+bool MainWindow::stopRecording()
+{
+    if (!m_live || !m_live->isRecording()) {
+        return true;
+    }
+    QString error;
+    if (!m_live->stopRecording(&error)) {
+        QMessageBox::warning(this, tr("Record"), tr("The recording failed:\n%1").arg(error));
+        return false;
+    }
+    statusBar()->showMessage(tr("Recorded to %1").arg(m_recordingDir));
+    return true;
+}
+
+void MainWindow::toggleRecording(bool on)
+{
+    if (on) {
+        if (startRecording().isEmpty()) {
+            const QSignalBlocker block(m_recordAction);
+            m_recordAction->setChecked(false);
+        }
+    } else {
+        stopRecording();
+    }
+}
+
+void MainWindow::restoreSettings()
+{
+    const QSettings s;
+    const DecisionOptions d = appsettings::loadDecision(s);
+    m_minNeighboursSpin->setValue(d.minNeighbours);
+    m_minPercentageSpin->setValue(int(d.minPercentage));
+    m_historySpin->setValue(d.historyLength);
+    m_followPanel->setOptions(appsettings::loadFollow(s, m_followPanel->options()));
+    restoreGeometry(s.value(QString::fromLatin1(appsettings::kGeometry)).toByteArray());
+    restoreState(s.value(QString::fromLatin1(appsettings::kState)).toByteArray());
+}
+
+void MainWindow::saveSettings() const
+{
+    QSettings s;
+    s.setValue(QString::fromLatin1(appsettings::kGeometry), saveGeometry());
+    s.setValue(QString::fromLatin1(appsettings::kState), saveState());
+    appsettings::saveDecision(s, decisionOptions());
+    appsettings::saveFollow(s, m_followPanel->options());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    stopSimulation(); // the recording is closed, nothing left running
+    saveSettings();
+    QMainWindow::closeEvent(event);
+}
+
+void MainWindow::chooseLanguage(const QString& code)
+{
+    QSettings().setValue(QString::fromLatin1(appsettings::kLanguage), code);
+    QMessageBox::information(this, tr("Language"),
+        tr("Tandem will speak %1 from its next start.").arg(appsettings::languageName(code)));
 }
 
 void MainWindow::showAbout()

@@ -12,7 +12,9 @@
 #include "detection/detectionresult.h"
 #include "sim/followsimulation.h"
 
+class QAction;
 class QComboBox;
+class QMenu;
 class QLabel;
 class QSlider;
 class QSpinBox;
@@ -23,7 +25,8 @@ namespace tandem {
 class Detector;
 class DetectionView;
 class NeighbourPlot;
-class LiveSimulation;
+class FollowPanel;
+class LiveRun;
 struct LiveFrame;
 
 /** @brief What the live view did so far, for the status bar and `tandem --quit-after`. */
@@ -61,9 +64,27 @@ public:
      * @return false without simulation options
      */
     bool startSimulation();
-    /** @brief Ends the live simulation, if one runs. */
+    /** @brief Ends the live run (simulation or source), if one runs; a recording is closed. */
     void stopSimulation();
+    /**
+     * @brief Runs a source live through the cascades: an image folder, a video, a recorded
+     *        session (replayed), `camera:N`, `/dev/videoN` or an MJPEG URL.
+     * @return false without cascades; a source that cannot be opened ends the run with a
+     *         message naming it
+     */
+    bool openSource(const QString& input);
     bool isLive() const;
+    /** @brief The live run, if any (a LiveSimulation or a LiveSource). */
+    LiveRun* liveRun() const { return m_live; }
+    /**
+     * @brief Records the live run into a new session folder under @p parentDir (the saved
+     *        recordings folder when empty).
+     * @return the folder, empty (with a message) when nothing runs or it cannot be written
+     */
+    QString startRecording(const QString& parentDir = {});
+    /** @brief Ends the recording; false (with a message) when a write failed. */
+    bool stopRecording();
+    FollowPanel* followPanel() const { return m_followPanel; }
     LiveStats liveStats() const;
 
     /** @brief The thresholds the sliders set, applied from the next frame (live) or at once to
@@ -82,6 +103,10 @@ Q_SIGNALS:
     /** Emitted when a detection has been shown. */
     void detectionShown();
 
+protected:
+    /** Saves the layout and settings (QSettings). */
+    void closeEvent(QCloseEvent* event) override;
+
 private:
     void buildUi();
     void chooseImage();
@@ -91,6 +116,15 @@ private:
     void showDetection(const FrameDetection& detection);
     void showAbout();
     void showLiveFrame(const LiveFrame& frame);
+    /** Starts @p run's frames flowing into the window (after stopping the last run). */
+    void startLive(LiveRun* run, const QStringList& cascadeNames);
+    void buildSourcesMenu(QMenu* menu);
+    void chooseSource(const QString& kind);
+    void applyFollow();
+    void toggleRecording(bool on);
+    void restoreSettings();
+    void saveSettings() const;
+    void chooseLanguage(const QString& code);
     QWidget* buildThresholds();
     void applyThresholds();
     /** Fills the cascade filter, the table's row names and the plot's series. */
@@ -119,7 +153,10 @@ private:
     QSpinBox* m_historySpin = nullptr;
 
     QStringList m_cascadeNames; ///< of the table's rows
-    LiveSimulation* m_live = nullptr;
+    LiveRun* m_live = nullptr;
+    FollowPanel* m_followPanel = nullptr;
+    QAction* m_recordAction = nullptr;
+    QString m_recordingDir;
     FollowSimulationOptions m_liveOptions;
     std::vector<double> m_guiMs;
     int m_framesShown = 0;

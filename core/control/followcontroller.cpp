@@ -160,8 +160,10 @@ FollowStep FollowController::step(
     const double turn = std::clamp(o.trackCm * (o.bearingGain * offset + leaderSideways) / bearing,
         -o.maxTurnCmS, o.maxTurnCmS);
     // A leader to the right (positive offset) needs a right turn: the left wheel faster.
-    s.leftCmS = forward + 0.5 * turn;
-    s.rightCmS = forward - 0.5 * turn;
+    if (o.driving) {
+        s.leftCmS = forward + 0.5 * turn;
+        s.rightCmS = forward - 0.5 * turn;
+    }
     return s;
 }
 

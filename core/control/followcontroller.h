@@ -39,6 +39,8 @@ struct FollowOptions
     /** With the EKF path: add the leader's own speed estimates to the command. */
     bool feedForward = true;
     MeasurementPath path = MeasurementPath::Ekf;
+    /** False: estimate only and command zero speeds (following paused, e.g. from the GUI). */
+    bool driving = true;
     /** Stop after this many periods without a detection. */
     int lostAfterPeriods = 20;
 
@@ -115,6 +117,11 @@ public:
     FollowStep step(double leftCmS, double rightCmS, std::optional<FollowMeasurement> measurement);
 
     void reset();
+    /**
+     * @brief New settings from the next period on. The filters keep their state and the
+     *        tuning they were made with: set point, gains, limits, path and driving change.
+     */
+    void setOptions(const FollowOptions& options) { m_options = options; }
     const FollowOptions& options() const { return m_options; }
 
 private:

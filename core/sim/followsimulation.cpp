@@ -120,6 +120,9 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
         row.leftOdometryTicks = reply.leftOdometry;
         row.rightOdometryTicks = reply.rightOdometry;
         const std::optional<WheelMotion> wheels = odometry.add(reply, session.nowMs() / 1000.0);
+        if (o.beforeStep) {
+            o.beforeStep(controller);
+        }
         row.step = controller.step(
             wheels ? wheels->leftCmS : 0.0, wheels ? wheels->rightCmS : 0.0, measurement);
 

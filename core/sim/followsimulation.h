@@ -39,6 +39,8 @@ struct FollowSimulationOptions
     const std::atomic<bool>* stop = nullptr;
     /** Called before each frame's detection, e.g. to apply thresholds a user just moved. */
     std::function<void(Detector&)> beforeDetection;
+    /** Called before each control period's step, e.g. to apply a set point just changed. */
+    std::function<void(FollowController&)> beforeStep;
     SearchOptions search;     ///< how the cascades search (the defaults: the paper's)
     DecisionOptions decision; ///< when the selected cascade is a hit
 };

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <QString>
+#include <QStringList>
+
+#include "control/followcontroller.h"
+#include "detection/searchoptions.h"
+
+class QSettings;
+
+namespace tandem::appsettings {
+
+/** @name The QSettings keys of the GUI, all of them (QSettings in the organisation "Tandem"). */
+///@{
+inline constexpr const char* kGeometry = "window/geometry";
+inline constexpr const char* kState = "window/state"; ///< docks and tool bars
+inline constexpr const char* kMinNeighbours = "thresholds/min_neighbours";
+inline constexpr const char* kMinPercentage = "thresholds/min_percentage";
+inline constexpr const char* kHistoryLength = "thresholds/history_length";
+inline constexpr const char* kSetPoint = "follow/set_point_cm";
+inline constexpr const char* kDistanceGain = "follow/distance_gain";
+inline constexpr const char* kBearingGain = "follow/bearing_gain";
+inline constexpr const char* kFilter = "follow/filter";
+inline constexpr const char* kLanguage = "ui/language";           ///< en, hr or fr; empty: system's
+inline constexpr const char* kRecordingsDir = "recording/folder"; ///< where Record puts sessions
+inline constexpr const char* kLastSource = "sources/last";        ///< the last path or URL opened
+///@}
+
+/** @brief The interface languages: codes (`en`, `hr`, `fr`), in menu order. */
+QStringList languages();
+/** @brief A language's name in that language (`Hrvatski`). */
+QString languageName(const QString& code);
+/** @brief The language to load: @p commandLine if given, else the saved one, else the system's. */
+QString chooseLanguage(const QSettings& settings, const QString& commandLine);
+
+/** @brief Saved thresholds over @p defaults (out-of-range values are ignored). */
+DecisionOptions loadDecision(const QSettings& settings, DecisionOptions defaults = {});
+void saveDecision(QSettings& settings, const DecisionOptions& options);
+
+/** @brief Saved set point, gains and filter over @p defaults. */
+FollowOptions loadFollow(const QSettings& settings, FollowOptions defaults);
+void saveFollow(QSettings& settings, const FollowOptions& options);
+
+/** @brief Where recordings go: the saved folder, else Videos/Tandem (or ~/Tandem). */
+QString recordingsDir(const QSettings& settings);
+
+} // namespace tandem::appsettings

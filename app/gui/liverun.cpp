@@ -1,0 +1,155 @@
+#include "liverun.h"
+
+#include <QMetaObject>
+
+#include "detection/detector.h"
+#include "video/sessionrecorder.h"
+
+namespace tandem {
+
+LiveRun::LiveRun(QObject* parent)
+    : QObject(parent)
+{
+    qRegisterMetaType<tandem::LiveFrame>();
+}
+
+LiveRun::~LiveRun()
+{
+    // Subclasses stop in their own destructors, before their members go; this is a backstop.
+    stop();
+}
+
+bool LiveRun::launch(std::function<QString()> body)
+{
+    if (m_thread.joinable()) {
+        return false;
+    }
+    m_stop = false;
+    m_thread = std::thread([this, body = std::move(body)] {
+        const QString error = body();
+        {
+            const std::lock_guard lock(m_mutex);
+            m_error = error;
+        }
+        QMetaObject::invokeMethod(this, &LiveRun::finished, Qt::QueuedConnection);
+    });
+    return true;
+}
+
+void LiveRun::stop()
+{
+    m_stop = true;
+    if (m_thread.joinable()) {
+        m_thread.join();
+    }
+    stopRecording(nullptr);
+}
+
+bool LiveRun::startRecording(const QString& dir, QString* error)
+{
+    const SessionSettings settings = recordingSettings();
+    const std::lock_guard lock(m_recordingMutex);
+    if (m_recording) {
+        *error = tr("%1: a recording is running already").arg(dir);
+        return false;
+    }
+    m_recording = SessionRecorder::create(dir, settings, error);
+    m_recordingError.clear();
+    m_recordedSteps = 0;
+    return m_recording != nullptr;
+}
+
+bool LiveRun::stopRecording(QString* error)
+{
+    const std::lock_guard lock(m_recordingMutex);
+    if (!m_recording) {
+        return true;
+    }
+    const bool ok = m_recordingError.isEmpty() && m_recording->close();
+    if (!ok && error) {
+        *error = m_recordingError.isEmpty() ? m_recording->errorString() : m_recordingError;
+    }
+    m_recording.reset();
+    return ok;
+}
+
+bool LiveRun::isRecording() const
+{
+    const std::lock_guard lock(m_recordingMutex);
+    return m_recording != nullptr;
+}
+
+void LiveRun::record(const std::function<bool(SessionRecorder&, int step)>& write)
+{
+    const std::lock_guard lock(m_recordingMutex);
+    if (m_recording && m_recordingError.isEmpty() && !write(*m_recording, m_recordedSteps++)) {
+        m_recordingError = m_recording->errorString();
+    }
+}
+
+void LiveRun::post(LiveFrame frame)
+{
+    ++m_produced;
+    bool ask = false;
+    {
+        const std::lock_guard lock(m_mutex);
+        if (m_detectMs.size() >= 20000) { // the last 10-20 minutes
+            m_detectMs.erase(m_detectMs.begin(), m_detectMs.begin() + 10000);
+        }
+        m_detectMs.push_back(frame.detection.detectMs);
+        if (m_mailbox) {
+            ++m_dropped; // the GUI has not taken the last one: the newest wins
+        }
+        m_mailbox = std::move(frame);
+        ask = !m_deliveryPending;
+        m_deliveryPending = true;
+    }
+    if (ask) {
+        QMetaObject::invokeMethod(this, &LiveRun::deliver, Qt::QueuedConnection);
+    }
+}
+
+void LiveRun::applyPendingDecision(Detector& detector)
+{
+    std::optional<DecisionOptions> pending;
+    {
+        const std::lock_guard lock(m_mutex);
+        pending.swap(m_pendingDecision);
+    }
+    if (pending) {
+        detector.setDecisionOptions(*pending);
+    }
+}
+
+std::vector<double> LiveRun::detectMs() const
+{
+    const std::lock_guard lock(m_mutex);
+    return m_detectMs;
+}
+
+void LiveRun::setDecisionOptions(const DecisionOptions& options)
+{
+    const std::lock_guard lock(m_mutex);
+    m_pendingDecision = options;
+}
+
+QString LiveRun::errorString() const
+{
+    const std::lock_guard lock(m_mutex);
+    return m_error;
+}
+
+void LiveRun::deliver()
+{
+    std::optional<LiveFrame> frame;
+    {
+        const std::lock_guard lock(m_mutex);
+        frame.swap(m_mailbox);
+        m_deliveryPending = false;
+    }
+    if (frame) {
+        Q_EMIT frameReady(*frame);
+    }
+}
+
+} // namespace tandem

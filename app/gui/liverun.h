@@ -1,0 +1,136 @@
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include <QObject>
+#include <QString>
+
+#include "control/followcontroller.h"
+#include "detection/detectionresult.h"
+#include "video/sessionformat.h"
+
+namespace tandem {
+
+class Detector;
+class SessionRecorder;
+
+/** @brief One frame of a live run with what the follower made of it. */
+struct LiveFrame
+{
+    cv::Mat image; ///< 8-bit BGR, as the detector saw it
+    FrameDetection detection;
+    FollowStep step;       ///< the control period the frame arrived in (estimates, command)
+    double tS = 0;         ///< time of that period: simulated, or the source's
+    bool hasTruth = false; ///< the simulation knows where the leader is
+    double trueDistanceCm = 0;
+    double trueOffsetCm = 0;
+    double trueYawDeg = 0;
+    std::optional<double> estimatedYawDeg;
+};
+
+/**
+ * @brief A live run on a thread of its own: frames in, detections and estimates out, to the
+ *        GUI thread.
+ *
+ * The newest frame wins: the thread leaves it in a one-frame mailbox and asks the GUI thread
+ * to take it; a frame replaced before the GUI took it is counted as dropped, so nothing queues
+ * up. frameReady() is emitted on the thread the object lives in (the GUI's). Subclasses say
+ * what the thread does (launch()) and how a recording is written.
+ */
+class LiveRun : public QObject
+{
+    Q_OBJECT
+
+public:
+    explicit LiveRun(QObject* parent = nullptr);
+    /** @brief stop(). */
+    ~LiveRun() override;
+
+    /** @brief Ends the run and waits for its thread; a recording is closed. */
+    void stop();
+    bool isRunning() const { return m_thread.joinable(); }
+
+    /** @brief Frames the thread produced, frames replaced before the GUI took them. */
+    int produced() const { return m_produced.load(); }
+    int dropped() const { return m_dropped.load(); }
+    /** @brief The detection times of the frames so far (the last 10 000 or more), ms. */
+    std::vector<double> detectMs() const;
+    /** @brief Why the run ended early, empty if it did not. */
+    QString errorString() const;
+    /** @brief Thresholds for the next frame on (any thread). */
+    virtual void setDecisionOptions(const DecisionOptions& options);
+    /** @brief What the run shows, for titles. */
+    virtual QString description() const = 0;
+
+    /**
+     * @brief Records from the next frame on into the session folder @p dir (frames.avi,
+     *        telemetry.csv, settings.json; see SessionRecorder).
+     * @return false with @p error naming the folder when it cannot be written
+     */
+    bool startRecording(const QString& dir, QString* error);
+    /**
+     * @brief Finishes the recording under its final names; stop() does it too.
+     * @return false with @p error naming the file when a write failed
+     */
+    bool stopRecording(QString* error);
+    bool isRecording() const;
+
+Q_SIGNALS:
+    void frameReady(const tandem::LiveFrame& frame);
+    /** Emitted when the run ends (the source's end, stop(), or an error). */
+    void finished();
+
+protected:
+    /**
+     * @brief Runs @p body on the run's thread; what it returns is errorString() (empty for a
+     *        clean end), then finished() is emitted.
+     * @return false when a run is going already
+     */
+    bool launch(std::function<QString()> body);
+    /** @brief True once stop() was asked for: the body must return soon. */
+    bool stopRequested() const { return m_stop.load(); }
+    const std::atomic<bool>* stopFlag() const { return &m_stop; }
+    /** @brief Hands a frame to the GUI (from the run's thread). */
+    void post(LiveFrame frame);
+    /** @brief Applies thresholds the GUI set since the last call (from the run's thread). */
+    void applyPendingDecision(Detector& detector);
+    /** @brief settings.json of a recording started now. */
+    virtual SessionSettings recordingSettings() const = 0;
+    /**
+     * @brief Writes to the recording, if one runs (from the run's thread); @p write gets the
+     *        recorder and the next step number and returns false on a write error, which ends
+     *        the writing (stopRecording() reports it).
+     */
+    void record(const std::function<bool(SessionRecorder&, int step)>& write);
+
+private:
+    void deliver();
+
+    std::thread m_thread;
+    std::atomic<bool> m_stop{false};
+    mutable std::mutex m_mutex;
+    std::optional<LiveFrame> m_mailbox;
+    bool m_deliveryPending = false;
+    std::vector<double> m_detectMs;
+    std::optional<DecisionOptions> m_pendingDecision; ///< set by the GUI, taken by the run
+    QString m_error;
+    std::atomic<int> m_produced{0};
+    std::atomic<int> m_dropped{0};
+
+    mutable std::mutex m_recordingMutex;
+    std::unique_ptr<SessionRecorder> m_recording;
+    QString m_recordingError;
+    int m_recordedSteps = 0;
+};
+
+} // namespace tandem
+
+Q_DECLARE_METATYPE(tandem::LiveFrame)

@@ -1,0 +1,154 @@
+#include "livesource.h"
+
+#include <chrono>
+#include <thread>
+
+#include <opencv2/imgproc.hpp>
+
+#include <QElapsedTimer>
+
+#include "detection/cascadebank.h"
+#include "detection/detector.h"
+#include "detection/orientation.h"
+#include "video/framesource.h"
+#include "video/replaysource.h"
+#include "video/sessionrecorder.h"
+#include "video/threadedcapture.h"
+
+namespace tandem {
+
+LiveSource::LiveSource(QObject* parent)
+    : LiveRun(parent)
+{ }
+
+LiveSource::~LiveSource()
+{
+    stop();
+}
+
+bool LiveSource::start(LiveSourceOptions options)
+{
+    if (isRunning()) {
+        return false;
+    }
+    {
+        const std::lock_guard lock(m_mutex);
+        m_options = options;
+    }
+    return launch([this, options] { return run(options); });
+}
+
+QString LiveSource::run(const LiveSourceOptions& o)
+{
+    QString error;
+    const std::unique_ptr<FrameSource> source = openFrameSource(o.input, &error);
+    if (!source) {
+        return error;
+    }
+    CascadeBank bank;
+    bank.load(o.cascadeFiles);
+    if (bank.size() == 0) {
+        return bank.errorString().isEmpty() ? tr("no cascades") : bank.errorString();
+    }
+    Detector detector(std::move(bank), o.search, o.decision);
+    FollowController controller(o.follow);
+    const bool live = dynamic_cast<ThreadedCapture*>(source.get()) != nullptr;
+    const auto* replay = dynamic_cast<ReplaySource*>(source.get());
+    QElapsedTimer clock;
+    clock.start();
+    Frame frame;
+    for (int index = 0; !stopRequested(); ++index) {
+        if (!source->read(frame)) {
+            return source->errorString();
+        }
+        // Files are shown at their own pace: a video's time stamps, stills a few a second.
+        const double dueS = live   ? clock.elapsed() / 1000.0
+            : frame.timestampS > 0 ? frame.timestampS
+                                   : index / std::max(0.1, o.stillsPerSecond);
+        while (!live && !stopRequested() && clock.elapsed() < dueS * 1000.0) {
+            const double leftMs = dueS * 1000.0 - double(clock.elapsed());
+            std::this_thread::sleep_for(std::chrono::milliseconds(int(std::min(50.0, leftMs)) + 1));
+        }
+        if (stopRequested()) {
+            break;
+        }
+        cv::Mat image = frame.image;
+        if (image.channels() == 1) {
+            cv::cvtColor(image, image, cv::COLOR_GRAY2BGR);
+        }
+        applyPendingDecision(detector);
+        LiveFrame out;
+        out.detection = detector.detect(image);
+        out.tS = dueS;
+        const Decision& d = out.detection.decision;
+        std::optional<FollowMeasurement> measurement;
+        if (d.hit && d.location) {
+            const cv::Rect& r = *d.location;
+            measurement = FollowMeasurement{double(r.width), r.x + r.width / 2.0 - image.cols / 2.0,
+                d.viewClass, r.y + r.height / 2.0};
+            const YawEstimate yaw = estimateYaw(image, r, d.viewClass);
+            if (yaw.valid) {
+                out.estimatedYawDeg = yaw.yawDeg;
+            }
+        }
+        out.step = controller.step(0.0, 0.0, measurement);
+        if (replay && replay->row() && replay->row()->trueDistanceCm) {
+            out.hasTruth = true;
+            out.trueDistanceCm = *replay->row()->trueDistanceCm;
+            out.trueOffsetCm = replay->row()->trueOffsetCm.value_or(0.0);
+        }
+        out.image = image;
+        recordFrame(out);
+        post(std::move(out));
+    }
+    return {};
+}
+
+void LiveSource::recordFrame(const LiveFrame& frame)
+{
+    record([&frame](SessionRecorder& recorder, int step) {
+        TelemetryRow t;
+        t.tS = frame.tS;
+        t.step = step;
+        t.frameTimeS = frame.tS;
+        t.detection = telemetryDetection(frame.detection);
+        t.rawDistanceCm = frame.step.rawDistanceCm;
+        t.rawOffsetCm = frame.step.rawOffsetCm;
+        t.ekfDistanceCm = frame.step.ekfDistanceCm;
+        t.ekfOffsetCm = frame.step.ekfOffsetCm;
+        if (frame.hasTruth) {
+            t.trueDistanceCm = frame.trueDistanceCm;
+            t.trueOffsetCm = frame.trueOffsetCm;
+        }
+        return recorder.addFrame(frame.image, t);
+    });
+}
+
+void LiveSource::setDecisionOptions(const DecisionOptions& options)
+{
+    LiveRun::setDecisionOptions(options);
+    const std::lock_guard lock(m_mutex);
+    m_options.decision = options; // what a recording started from now on says in settings.json
+}
+
+QString LiveSource::description() const
+{
+    const std::lock_guard lock(m_mutex);
+    return m_options.input;
+}
+
+SessionSettings LiveSource::recordingSettings() const
+{
+    const std::lock_guard lock(m_mutex);
+    SessionSettings s;
+    s.source = m_options.input;
+    for (const QString& path : m_options.cascadeFiles) {
+        s.cascadeFiles << path;
+        s.cascadeSha256 << fileSha256(path);
+    }
+    s.search = m_options.search;
+    s.decision = m_options.decision;
+    return s;
+}
+
+} // namespace tandem
