@@ -60,9 +60,15 @@ tandem_add_test(test_cli_follow SOURCES cli/testclifollow.cpp LABELS cli CLI)
 tandem_add_test(test_cli_replay SOURCES cli/testclireplay.cpp LABELS cli CLI)
 tandem_add_test(test_cli_drive SOURCES cli/testclidrive.cpp LABELS cli CLI)
 
+# The GUI tests keep their settings apart from the user's (XDG_CONFIG_HOME).
+set(TANDEM_GUI_TEST_ENVIRONMENT QT_QPA_PLATFORM=offscreen
+    XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-test-config)
 tandem_add_test(test_mainwindow SOURCES gui/testmainwindow.cpp LABELS gui
-    LIBRARIES tandem_gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
-tandem_add_test(test_gui_launch SOURCES gui/testguilaunch.cpp LABELS gui LIBRARIES Qt6::Gui)
+    LIBRARIES tandem_gui ENVIRONMENT ${TANDEM_GUI_TEST_ENVIRONMENT})
+tandem_add_test(test_livesources SOURCES gui/testlivesources.cpp LABELS gui
+    LIBRARIES tandem_gui ENVIRONMENT ${TANDEM_GUI_TEST_ENVIRONMENT})
+tandem_add_test(test_gui_launch SOURCES gui/testguilaunch.cpp LABELS gui LIBRARIES Qt6::Gui
+    ENVIRONMENT XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-test-config)
 target_compile_definitions(test_gui_launch PRIVATE TANDEM_GUI="$<TARGET_FILE:tandem>")
 add_dependencies(test_gui_launch tandem)
 

@@ -1,0 +1,233 @@
+#include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "detectionview.h"
+#include "estimation/profilefile.h"
+#include "followpanel.h"
+#include "liverun.h"
+#include "mainwindow.h"
+#include "testsupport.h"
+#include "video/replaysource.h"
+
+using namespace tandem;
+
+namespace {
+
+FollowSimulationOptions simulatedWorld()
+{
+    QString error;
+    const auto calibration = loadDistanceCalibration(
+        QStringLiteral(TANDEM_CASCADES_DIR "/sim-distance-profile.json"), &error);
+    if (!calibration) {
+        qFatal("%s", qPrintable(error));
+    }
+    FollowSimulationOptions o;
+    o.cascadeDir = QStringLiteral(TANDEM_CASCADES_DIR);
+    o.durationS = 600;
+    o.follow.calibration = *calibration;
+    o.follow.offsetRotationGain = 1.0 / o.follow.trackCm;
+    return o;
+}
+
+QStringList shippedCascades()
+{
+    QStringList files;
+    for (const QString& name : wifiCascadeNames()) {
+        files << QStringLiteral(TANDEM_CASCADES_DIR "/%1.xml").arg(name);
+    }
+    return files;
+}
+
+/** The frames @p window shows from now on. */
+struct FrameLog
+{
+    explicit FrameLog(MainWindow& window)
+    {
+        QObject::connect(window.liveRun(), &LiveRun::frameReady, window.liveRun(),
+            [this](const LiveFrame& f) { frames.push_back(f); });
+    }
+    std::vector<LiveFrame> frames;
+};
+
+} // namespace
+
+class TestLiveSources : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        // Settings of our own, not the user's.
+        QVERIFY(m_config.isValid());
+        QSettings::setDefaultFormat(QSettings::IniFormat);
+        QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, m_config.path());
+        QCoreApplication::setOrganizationName(QStringLiteral("TandemTest"));
+        QCoreApplication::setApplicationName(QStringLiteral("TestLiveSources"));
+    }
+
+    void init() { QSettings().clear(); }
+
+    void layoutAndSettingsAreRestored()
+    {
+        {
+            MainWindow window;
+            window.resize(1300, 950);
+            window.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&window));
+            auto* neighbours = window.findChild<QDockWidget*>(QStringLiteral("neighboursDock"));
+            auto* follow = window.findChild<QDockWidget*>(QStringLiteral("followDock"));
+            QVERIFY(neighbours && follow);
+            neighbours->hide();
+            window.addDockWidget(Qt::LeftDockWidgetArea, follow);
+            window.minNeighboursSlider()->setValue(9);
+            window.followPanel()->setPointSpin()->setValue(135);
+            window.followPanel()->pathCombo()->setCurrentIndex(1); // median
+            window.close();
+        }
+        MainWindow again;
+        again.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&again));
+        auto* neighbours = again.findChild<QDockWidget*>(QStringLiteral("neighboursDock"));
+        auto* follow = again.findChild<QDockWidget*>(QStringLiteral("followDock"));
+        QVERIFY(!neighbours->isVisible());
+        QVERIFY(follow->isVisible());
+        QCOMPARE(again.dockWidgetArea(follow), Qt::LeftDockWidgetArea);
+        QCOMPARE(again.size(), QSize(1300, 950));
+        QCOMPARE(again.minNeighboursSlider()->value(), 9);
+        QCOMPARE(again.decisionOptions().minNeighbours, 9);
+        QCOMPARE(again.followPanel()->options().setPointCm, 135.0);
+        QCOMPARE(again.followPanel()->options().path, MeasurementPath::Median);
+    }
+
+    void followDockActsFromTheNextPeriod()
+    {
+        MainWindow window;
+        window.show();
+        window.setSimulationOptions(simulatedWorld());
+        QVERIFY(window.startSimulation());
+        FrameLog log(window);
+        QTRY_VERIFY_WITH_TIMEOUT(log.frames.size() >= 5, 60000);
+        const FollowStep& before = log.frames.back().step;
+        QVERIFY(before.tracking);
+        QCOMPARE(before.distanceErrorCm, before.ekfDistanceCm - 160.0);
+
+        window.followPanel()->setPointSpin()->setValue(120);
+        log.frames.clear();
+        QTRY_VERIFY_WITH_TIMEOUT(log.frames.size() >= 3, 60000);
+        const FollowStep& after = log.frames.back().step;
+        QCOMPARE(after.distanceErrorCm, after.ekfDistanceCm - 120.0);
+
+        // Stop following: estimates go on, the command is zero.
+        window.followPanel()->followButton()->click();
+        QVERIFY(!window.followPanel()->options().driving);
+        log.frames.clear();
+        QTRY_VERIFY_WITH_TIMEOUT(log.frames.size() >= 3, 60000);
+        QCOMPARE(log.frames.back().step.leftCmS, 0.0);
+        QCOMPARE(log.frames.back().step.rightCmS, 0.0);
+        QVERIFY(log.frames.back().step.ekfDistanceCm > 0);
+    }
+
+    void imageFolderRunsThroughTheCascades()
+    {
+        QTemporaryDir dir;
+        const QString face = test::stockCascade(QStringLiteral("haarcascade_frontalface_alt2.xml"));
+        for (int i = 0; i < 3; ++i) {
+            QVERIFY(QFile::copy(test::opencvData(QStringLiteral("messi5.jpg")),
+                dir.filePath(QStringLiteral("frame%1.jpg").arg(i))));
+        }
+        MainWindow window;
+        window.show();
+        window.setCascades({face});
+        QVERIFY(window.openSource(dir.path()));
+        FrameLog log(window);
+        QSignalSpy finished(window.liveRun(), &LiveRun::finished);
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 60000);
+        QCOMPARE(window.liveRun()->errorString(), QString());
+        QCOMPARE(window.liveRun()->produced(), 3);
+        QVERIFY(!log.frames.empty());
+        // Messi's face, each frame (tracking keeps it).
+        for (const LiveFrame& f : log.frames) {
+            QVERIFY(!f.hasTruth);
+            QCOMPARE(f.detection.cascades.size(), size_t(1));
+            QVERIFY(!f.detection.cascades[0].rawHits.empty());
+        }
+        QCOMPARE(window.view()->image().size(),
+            QImage(test::opencvData(QStringLiteral("messi5.jpg"))).size());
+    }
+
+    void aSourceThatCannotBeOpenedIsNamed()
+    {
+        MainWindow window;
+        window.show();
+        window.setCascades(
+            {test::stockCascade(QStringLiteral("haarcascade_frontalface_alt2.xml"))});
+        const QString missing = QStringLiteral("/nonexistent/tandem/video.avi");
+        QVERIFY(window.openSource(missing));
+        QSignalSpy finished(window.liveRun(), &LiveRun::finished);
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 30000);
+        QVERIFY2(window.liveRun()->errorString().contains(missing),
+            qPrintable(window.liveRun()->errorString()));
+        // Told in a box that does not hold the window up.
+        QMessageBox* box = nullptr;
+        QTRY_VERIFY((box = window.findChild<QMessageBox*>()) != nullptr);
+        QVERIFY(box->text().contains(missing));
+        QVERIFY(!box->isModal() || box->windowModality() != Qt::ApplicationModal);
+        box->close();
+    }
+
+    void recordThenReplay()
+    {
+        QTemporaryDir parent;
+        MainWindow window;
+        window.show();
+        window.setCascades(shippedCascades());
+        window.setSimulationOptions(simulatedWorld());
+        QVERIFY(window.startSimulation());
+        QTRY_VERIFY_WITH_TIMEOUT(window.liveStats().frames >= 2, 60000);
+        const QString dir = window.startRecording(parent.path());
+        QVERIFY(!dir.isEmpty());
+        QVERIFY(window.liveRun()->isRecording());
+        const int produced = window.liveRun()->produced();
+        QTRY_VERIFY_WITH_TIMEOUT(window.liveRun()->produced() >= produced + 10, 60000);
+        QVERIFY(window.stopRecording());
+        QVERIFY(!window.liveRun()->isRecording());
+        for (const char* name : {"frames.avi", "telemetry.csv", "settings.json"}) {
+            QVERIFY2(QFile::exists(QDir(dir).filePath(QString::fromLatin1(name))), name);
+        }
+        QString error;
+        const auto replay = ReplaySource::open(dir, &error);
+        QVERIFY2(replay, qPrintable(error));
+        const int recorded = int(replay->rows().size());
+        QVERIFY(recorded >= 10);
+        QVERIFY(replay->frameCount() >= 10);
+
+        // The recording plays back in the window, with the simulation's truth.
+        QVERIFY(window.openSource(dir));
+        FrameLog log(window);
+        QSignalSpy finished(window.liveRun(), &LiveRun::finished);
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 120000);
+        QCOMPARE(window.liveRun()->errorString(), QString());
+        QVERIFY(!log.frames.empty());
+        QVERIFY(log.frames.back().hasTruth);
+        QVERIFY(log.frames.back().trueDistanceCm > 50);
+    }
+
+private:
+    QTemporaryDir m_config;
+};
+
+QTEST_MAIN(TestLiveSources)
+#include "testlivesources.moc"
