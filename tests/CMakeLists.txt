@@ -72,6 +72,19 @@ tandem_add_test(test_gui_launch SOURCES gui/testguilaunch.cpp LABELS gui LIBRARI
 target_compile_definitions(test_gui_launch PRIVATE TANDEM_GUI="$<TARGET_FILE:tandem>")
 add_dependencies(test_gui_launch tandem)
 
+# Croatian and French complete: every tr() string of the GUI's sources (all of them, so a
+# file left out of qt_add_translations shows up too) has a translation in both .ts files.
+file(GLOB TANDEM_GUI_SOURCES CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/app/gui/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/*.h
+    ${PROJECT_SOURCE_DIR}/widgets/*.cpp ${PROJECT_SOURCE_DIR}/widgets/*.h)
+add_test(NAME test_translations
+    COMMAND ${CMAKE_COMMAND} -DLUPDATE=$<TARGET_FILE:Qt6::lupdate>
+        "-DSOURCES=${TANDEM_GUI_SOURCES}"
+        "-DTS_FILES=${PROJECT_SOURCE_DIR}/translations/tandem_hr.ts;${PROJECT_SOURCE_DIR}/translations/tandem_fr.ts"
+        -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/translations-check
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/translations/checktranslations.cmake)
+set_tests_properties(test_translations PROPERTIES LABELS gui)
+
 # The codec's libFuzzer target, built with clang as a project of its own (tests/fuzz) and run
 # for a bounded time; any broken invariant or sanitizer report fails the test. scripts/fuzz runs
 # it longer by hand.

@@ -9,6 +9,108 @@
     </message>
 </context>
 <context>
+    <name>tandem::FollowPanel</name>
+    <message>
+        <source> cm</source>
+        <translation> cm</translation>
+    </message>
+    <message>
+        <source>The distance the follower keeps</source>
+        <translation>La distance que garde le suiveur</translation>
+    </message>
+    <message>
+        <source> /s</source>
+        <translation> /s</translation>
+    </message>
+    <message>
+        <source>Forward speed per cm of distance error (cm/s per cm)</source>
+        <translation>Vitesse d&apos;avance par cm d&apos;erreur de distance (cm/s par cm)</translation>
+    </message>
+    <message>
+        <source>Turn rate per radian of bearing</source>
+        <translation>Vitesse de rotation par radian de relèvement</translation>
+    </message>
+    <message>
+        <source>Raw</source>
+        <translation>Brute</translation>
+    </message>
+    <message>
+        <source>Median + MaxChange</source>
+        <translation>Médiane + MaxChange</translation>
+    </message>
+    <message>
+        <source>EKF</source>
+        <translation>EKF</translation>
+    </message>
+    <message>
+        <source>The measurement the controller acts on</source>
+        <translation>La mesure sur laquelle agit le régulateur</translation>
+    </message>
+    <message>
+        <source>Off: the follower only estimates and stands still</source>
+        <translation>Désactivé : le suiveur ne fait qu&apos;estimer et reste immobile</translation>
+    </message>
+    <message>
+        <source>Set point</source>
+        <translation>Consigne</translation>
+    </message>
+    <message>
+        <source>Distance gain</source>
+        <translation>Gain de distance</translation>
+    </message>
+    <message>
+        <source>Bearing gain</source>
+        <translation>Gain de relèvement</translation>
+    </message>
+    <message>
+        <source>Filter</source>
+        <translation>Filtre</translation>
+    </message>
+    <message>
+        <source>Following: click to stop</source>
+        <translation>Suivi en cours : cliquer pour arrêter</translation>
+    </message>
+    <message>
+        <source>Stopped: click to follow</source>
+        <translation>Arrêté : cliquer pour suivre</translation>
+    </message>
+    <message>
+        <source>Distance error %1 cm, offset %2 cm
+Command left %3, right %4 cm/s</source>
+        <translation>Erreur de distance %1 cm, décalage %2 cm
+Commande gauche %3, droite %4 cm/s</translation>
+    </message>
+    <message>
+        <source>No leader in sight: standing still</source>
+        <translation>Aucun meneur en vue : à l&apos;arrêt</translation>
+    </message>
+    <message>
+        <source>Not running</source>
+        <translation>À l&apos;arrêt</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::LiveRun</name>
+    <message>
+        <source>%1: a recording is running already</source>
+        <translation>%1 : un enregistrement est déjà en cours</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::LiveSimulation</name>
+    <message>
+        <source>Simulated world (%1)</source>
+        <translation>Monde simulé (%1)</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::LiveSource</name>
+    <message>
+        <source>no cascades</source>
+        <translation>aucune cascade</translation>
+    </message>
+</context>
+<context>
     <name>tandem::MainWindow</name>
     <message>
         <source>Tandem</source>
@@ -161,24 +263,12 @@
         <translation>&lt;h3&gt;Tandem %1&lt;/h3&gt;&lt;p&gt;Un atelier pour le suivi visuel meneur-suiveur de robots mobiles : cinq cascades de Haar, distance et décalage, filtres de Kalman étendus et suivi.&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>Simulation ended</source>
-        <translation>Simulation terminée</translation>
-    </message>
-    <message>
-        <source>Simulation stopped: %1</source>
-        <translation>Simulation arrêtée : %1</translation>
-    </message>
-    <message>
         <source>Simulated world - Tandem</source>
         <translation>Monde simulé - Tandem</translation>
     </message>
     <message>
         <source>Starting the simulated world...</source>
         <translation>Démarrage du monde simulé...</translation>
-    </message>
-    <message>
-        <source>t %1 s | distance true %2, raw %3, EKF %4 cm | offset true %5, EKF %6 cm | yaw true %7°, seen %8° | %9 fps, detection %10 ms, %11 dropped</source>
-        <translation>t %1 s | distance vraie %2, brute %3, EKF %4 cm | décalage vrai %5, EKF %6 cm | lacet vrai %7°, vu %8° | %9 i/s, détection %10 ms, %11 perdues</translation>
     </message>
     <message>
         <source>&amp;Simulated World</source>
@@ -219,6 +309,188 @@
     <message>
         <source>&amp;Pause Plots</source>
         <translation>&amp;Figer les courbes</translation>
+    </message>
+    <message>
+        <source>%1 ended</source>
+        <translation>%1 terminé</translation>
+    </message>
+    <message>
+        <source>%1 stopped: %2</source>
+        <translation>%1 arrêté : %2</translation>
+    </message>
+    <message>
+        <source>Live</source>
+        <translation>Direct</translation>
+    </message>
+    <message>
+        <source>%1 stopped:
+%2</source>
+        <translation>%1 arrêté :
+%2</translation>
+    </message>
+    <message>
+        <source>Open Source</source>
+        <translation>Ouvrir une source</translation>
+    </message>
+    <message>
+        <source>Load cascades first.</source>
+        <translation>Chargez d&apos;abord des cascades.</translation>
+    </message>
+    <message>
+        <source>Opening %1...</source>
+        <translation>Ouverture de %1...</translation>
+    </message>
+    <message>
+        <source>t %1 s | distance true %2, raw %3, EKF %4 cm | offset true %5, EKF %6 cm | yaw true %7°, seen %8° | %9 fps, detection %10 ms, %11 dropped%12</source>
+        <translation>t %1 s | distance vraie %2, brute %3, EKF %4 cm | décalage vrai %5, EKF %6 cm | lacet vrai %7°, vu %8° | %9 i/s, détection %10 ms, %11 perdues%12</translation>
+    </message>
+    <message>
+        <source> | recording</source>
+        <translation> | enregistrement</translation>
+    </message>
+    <message>
+        <source>Follow</source>
+        <translation>Suivi</translation>
+    </message>
+    <message>
+        <source>&amp;Record</source>
+        <translation>&amp;Enregistrer</translation>
+    </message>
+    <message>
+        <source>Record the live run as a session folder (frames, telemetry, settings) to replay</source>
+        <translation>Enregistrer la session en direct dans un dossier (images, télémesure, réglages) à rejouer</translation>
+    </message>
+    <message>
+        <source>Recordings &amp;Folder...</source>
+        <translation>&amp;Dossier des enregistrements...</translation>
+    </message>
+    <message>
+        <source>Recordings Folder</source>
+        <translation>Dossier des enregistrements</translation>
+    </message>
+    <message>
+        <source>&amp;Sources</source>
+        <translation>&amp;Sources</translation>
+    </message>
+    <message>
+        <source>Se&amp;ttings</source>
+        <translation>&amp;Paramètres</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Langue</translation>
+    </message>
+    <message>
+        <source>Image &amp;Folder...</source>
+        <translation>&amp;Dossier d&apos;images...</translation>
+    </message>
+    <message>
+        <source>The images of a folder, in name order, a few a second</source>
+        <translation>Les images d&apos;un dossier, par ordre de nom, quelques-unes par seconde</translation>
+    </message>
+    <message>
+        <source>&amp;Video File...</source>
+        <translation>Fichier &amp;vidéo...</translation>
+    </message>
+    <message>
+        <source>A video file, at its own pace</source>
+        <translation>Un fichier vidéo, à son propre rythme</translation>
+    </message>
+    <message>
+        <source>&amp;Camera...</source>
+        <translation>&amp;Caméra...</translation>
+    </message>
+    <message>
+        <source>A camera device (Video4Linux)</source>
+        <translation>Un périphérique caméra (Video4Linux)</translation>
+    </message>
+    <message>
+        <source>&amp;MJPEG Stream...</source>
+        <translation>Flux &amp;MJPEG...</translation>
+    </message>
+    <message>
+        <source>An MJPEG stream over HTTP, e.g. a Wifibot&apos;s camera</source>
+        <translation>Un flux MJPEG sur HTTP, par ex. la caméra d&apos;un Wifibot</translation>
+    </message>
+    <message>
+        <source>&amp;Replay Recording...</source>
+        <translation>&amp;Rejouer un enregistrement...</translation>
+    </message>
+    <message>
+        <source>A session folder recorded with Record or tandem-cli follow --record</source>
+        <translation>Un dossier de session enregistré avec Enregistrer ou tandem-cli follow --record</translation>
+    </message>
+    <message>
+        <source>S&amp;top</source>
+        <translation>A&amp;rrêter</translation>
+    </message>
+    <message>
+        <source>Stopped</source>
+        <translation>Arrêté</translation>
+    </message>
+    <message>
+        <source>Replay Recording</source>
+        <translation>Rejouer un enregistrement</translation>
+    </message>
+    <message>
+        <source>Image Folder</source>
+        <translation>Dossier d&apos;images</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; holds no recording (no telemetry.csv).</source>
+        <translation>« %1 » ne contient aucun enregistrement (pas de telemetry.csv).</translation>
+    </message>
+    <message>
+        <source>Video File</source>
+        <translation>Fichier vidéo</translation>
+    </message>
+    <message>
+        <source>Videos (*.avi *.mp4 *.mkv *.mov *.mjpeg *.webm);;All files (*)</source>
+        <translation>Vidéos (*.avi *.mp4 *.mkv *.mov *.mjpeg *.webm);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation>Caméra</translation>
+    </message>
+    <message>
+        <source>Camera device number (/dev/videoN):</source>
+        <translation>Numéro du périphérique caméra (/dev/videoN) :</translation>
+    </message>
+    <message>
+        <source>MJPEG Stream</source>
+        <translation>Flux MJPEG</translation>
+    </message>
+    <message>
+        <source>Stream URL (a Wifibot&apos;s camera: http://ROBOT:8080/?action=stream):</source>
+        <translation>URL du flux (caméra d&apos;un Wifibot : http://ROBOT:8080/?action=stream) :</translation>
+    </message>
+    <message>
+        <source>Record</source>
+        <translation>Enregistrer</translation>
+    </message>
+    <message>
+        <source>Cannot record:
+%1</source>
+        <translation>Impossible d&apos;enregistrer :
+%1</translation>
+    </message>
+    <message>
+        <source>The recording failed:
+%1</source>
+        <translation>L&apos;enregistrement a échoué :
+%1</translation>
+    </message>
+    <message>
+        <source>Recorded to %1</source>
+        <translation>Enregistré dans %1</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>Langue</translation>
+    </message>
+    <message>
+        <source>Tandem will speak %1 from its next start.</source>
+        <translation>Tandem parlera %1 dès son prochain démarrage.</translation>
     </message>
 </context>
 <context>

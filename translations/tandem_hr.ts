@@ -9,6 +9,108 @@
     </message>
 </context>
 <context>
+    <name>tandem::FollowPanel</name>
+    <message>
+        <source> cm</source>
+        <translation> cm</translation>
+    </message>
+    <message>
+        <source>The distance the follower keeps</source>
+        <translation>Udaljenost koju pratitelj drži</translation>
+    </message>
+    <message>
+        <source> /s</source>
+        <translation> /s</translation>
+    </message>
+    <message>
+        <source>Forward speed per cm of distance error (cm/s per cm)</source>
+        <translation>Brzina naprijed po cm pogreške udaljenosti (cm/s po cm)</translation>
+    </message>
+    <message>
+        <source>Turn rate per radian of bearing</source>
+        <translation>Brzina okretanja po radijanu smjera</translation>
+    </message>
+    <message>
+        <source>Raw</source>
+        <translation>Izmjereno</translation>
+    </message>
+    <message>
+        <source>Median + MaxChange</source>
+        <translation>Medijan + MaxChange</translation>
+    </message>
+    <message>
+        <source>EKF</source>
+        <translation>EKF</translation>
+    </message>
+    <message>
+        <source>The measurement the controller acts on</source>
+        <translation>Mjerenje prema kojem regulator upravlja</translation>
+    </message>
+    <message>
+        <source>Off: the follower only estimates and stands still</source>
+        <translation>Isključeno: pratitelj samo procjenjuje i stoji</translation>
+    </message>
+    <message>
+        <source>Set point</source>
+        <translation>Zadana udaljenost</translation>
+    </message>
+    <message>
+        <source>Distance gain</source>
+        <translation>Pojačanje udaljenosti</translation>
+    </message>
+    <message>
+        <source>Bearing gain</source>
+        <translation>Pojačanje smjera</translation>
+    </message>
+    <message>
+        <source>Filter</source>
+        <translation>Filtar</translation>
+    </message>
+    <message>
+        <source>Following: click to stop</source>
+        <translation>Praćenje: kliknite za zaustavljanje</translation>
+    </message>
+    <message>
+        <source>Stopped: click to follow</source>
+        <translation>Zaustavljeno: kliknite za praćenje</translation>
+    </message>
+    <message>
+        <source>Distance error %1 cm, offset %2 cm
+Command left %3, right %4 cm/s</source>
+        <translation>Pogreška udaljenosti %1 cm, pomak %2 cm
+Naredba lijevo %3, desno %4 cm/s</translation>
+    </message>
+    <message>
+        <source>No leader in sight: standing still</source>
+        <translation>Vođa nije na vidiku: stoji</translation>
+    </message>
+    <message>
+        <source>Not running</source>
+        <translation>Ne radi</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::LiveRun</name>
+    <message>
+        <source>%1: a recording is running already</source>
+        <translation>%1: snimanje je već u tijeku</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::LiveSimulation</name>
+    <message>
+        <source>Simulated world (%1)</source>
+        <translation>Simulirani svijet (%1)</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::LiveSource</name>
+    <message>
+        <source>no cascades</source>
+        <translation>nema kaskada</translation>
+    </message>
+</context>
+<context>
     <name>tandem::MainWindow</name>
     <message>
         <source>Tandem</source>
@@ -161,24 +263,12 @@
         <translation>&lt;h3&gt;Tandem %1&lt;/h3&gt;&lt;p&gt;Radno okruženje za vizualno praćenje vođe i sljedbenika među mobilnim robotima: pet Haarovih kaskada, udaljenost i pomak, prošireni Kalmanovi filtri i slijeđenje.&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>Simulation ended</source>
-        <translation>Simulacija je završena</translation>
-    </message>
-    <message>
-        <source>Simulation stopped: %1</source>
-        <translation>Simulacija je zaustavljena: %1</translation>
-    </message>
-    <message>
         <source>Simulated world - Tandem</source>
         <translation>Simulirani svijet - Tandem</translation>
     </message>
     <message>
         <source>Starting the simulated world...</source>
         <translation>Pokretanje simuliranog svijeta...</translation>
-    </message>
-    <message>
-        <source>t %1 s | distance true %2, raw %3, EKF %4 cm | offset true %5, EKF %6 cm | yaw true %7°, seen %8° | %9 fps, detection %10 ms, %11 dropped</source>
-        <translation>t %1 s | udaljenost stvarna %2, izmjerena %3, EKF %4 cm | pomak stvarni %5, EKF %6 cm | zakret stvarni %7°, viđen %8° | %9 sl/s, detekcija %10 ms, %11 odbačeno</translation>
     </message>
     <message>
         <source>&amp;Simulated World</source>
@@ -219,6 +309,188 @@
     <message>
         <source>&amp;Pause Plots</source>
         <translation>&amp;Zaustavi grafove</translation>
+    </message>
+    <message>
+        <source>%1 ended</source>
+        <translation>%1 je završeno</translation>
+    </message>
+    <message>
+        <source>%1 stopped: %2</source>
+        <translation>%1 je zaustavljeno: %2</translation>
+    </message>
+    <message>
+        <source>Live</source>
+        <translation>Uživo</translation>
+    </message>
+    <message>
+        <source>%1 stopped:
+%2</source>
+        <translation>%1 je zaustavljeno:
+%2</translation>
+    </message>
+    <message>
+        <source>Open Source</source>
+        <translation>Otvori izvor</translation>
+    </message>
+    <message>
+        <source>Load cascades first.</source>
+        <translation>Najprije učitajte kaskade.</translation>
+    </message>
+    <message>
+        <source>Opening %1...</source>
+        <translation>Otvaram %1...</translation>
+    </message>
+    <message>
+        <source>t %1 s | distance true %2, raw %3, EKF %4 cm | offset true %5, EKF %6 cm | yaw true %7°, seen %8° | %9 fps, detection %10 ms, %11 dropped%12</source>
+        <translation>t %1 s | udaljenost stvarna %2, izmjerena %3, EKF %4 cm | pomak stvarni %5, EKF %6 cm | zakret stvarni %7°, viđen %8° | %9 sl/s, detekcija %10 ms, %11 odbačeno%12</translation>
+    </message>
+    <message>
+        <source> | recording</source>
+        <translation> | snimanje</translation>
+    </message>
+    <message>
+        <source>Follow</source>
+        <translation>Praćenje</translation>
+    </message>
+    <message>
+        <source>&amp;Record</source>
+        <translation>&amp;Snimaj</translation>
+    </message>
+    <message>
+        <source>Record the live run as a session folder (frames, telemetry, settings) to replay</source>
+        <translation>Snimi rad uživo u mapu sesije (slike, telemetrija, postavke) za ponovno reproduciranje</translation>
+    </message>
+    <message>
+        <source>Recordings &amp;Folder...</source>
+        <translation>&amp;Mapa snimaka...</translation>
+    </message>
+    <message>
+        <source>Recordings Folder</source>
+        <translation>Mapa snimaka</translation>
+    </message>
+    <message>
+        <source>&amp;Sources</source>
+        <translation>&amp;Izvori</translation>
+    </message>
+    <message>
+        <source>Se&amp;ttings</source>
+        <translation>&amp;Postavke</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Jezik</translation>
+    </message>
+    <message>
+        <source>Image &amp;Folder...</source>
+        <translation>&amp;Mapa slika...</translation>
+    </message>
+    <message>
+        <source>The images of a folder, in name order, a few a second</source>
+        <translation>Slike iz mape, po redu imena, nekoliko u sekundi</translation>
+    </message>
+    <message>
+        <source>&amp;Video File...</source>
+        <translation>&amp;Video datoteka...</translation>
+    </message>
+    <message>
+        <source>A video file, at its own pace</source>
+        <translation>Video datoteka, vlastitim tempom</translation>
+    </message>
+    <message>
+        <source>&amp;Camera...</source>
+        <translation>&amp;Kamera...</translation>
+    </message>
+    <message>
+        <source>A camera device (Video4Linux)</source>
+        <translation>Uređaj kamere (Video4Linux)</translation>
+    </message>
+    <message>
+        <source>&amp;MJPEG Stream...</source>
+        <translation>&amp;MJPEG tok...</translation>
+    </message>
+    <message>
+        <source>An MJPEG stream over HTTP, e.g. a Wifibot&apos;s camera</source>
+        <translation>MJPEG tok preko HTTP-a, npr. kamera Wifibota</translation>
+    </message>
+    <message>
+        <source>&amp;Replay Recording...</source>
+        <translation>&amp;Reproduciraj snimku...</translation>
+    </message>
+    <message>
+        <source>A session folder recorded with Record or tandem-cli follow --record</source>
+        <translation>Mapa sesije snimljena sa Snimaj ili tandem-cli follow --record</translation>
+    </message>
+    <message>
+        <source>S&amp;top</source>
+        <translation>&amp;Zaustavi</translation>
+    </message>
+    <message>
+        <source>Stopped</source>
+        <translation>Zaustavljeno</translation>
+    </message>
+    <message>
+        <source>Replay Recording</source>
+        <translation>Reproduciraj snimku</translation>
+    </message>
+    <message>
+        <source>Image Folder</source>
+        <translation>Mapa slika</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; holds no recording (no telemetry.csv).</source>
+        <translation>„%1” ne sadrži snimku (nema telemetry.csv).</translation>
+    </message>
+    <message>
+        <source>Video File</source>
+        <translation>Video datoteka</translation>
+    </message>
+    <message>
+        <source>Videos (*.avi *.mp4 *.mkv *.mov *.mjpeg *.webm);;All files (*)</source>
+        <translation>Video zapisi (*.avi *.mp4 *.mkv *.mov *.mjpeg *.webm);;Sve datoteke (*)</translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation>Kamera</translation>
+    </message>
+    <message>
+        <source>Camera device number (/dev/videoN):</source>
+        <translation>Broj uređaja kamere (/dev/videoN):</translation>
+    </message>
+    <message>
+        <source>MJPEG Stream</source>
+        <translation>MJPEG tok</translation>
+    </message>
+    <message>
+        <source>Stream URL (a Wifibot&apos;s camera: http://ROBOT:8080/?action=stream):</source>
+        <translation>URL toka (kamera Wifibota: http://ROBOT:8080/?action=stream):</translation>
+    </message>
+    <message>
+        <source>Record</source>
+        <translation>Snimanje</translation>
+    </message>
+    <message>
+        <source>Cannot record:
+%1</source>
+        <translation>Snimanje nije moguće:
+%1</translation>
+    </message>
+    <message>
+        <source>The recording failed:
+%1</source>
+        <translation>Snimanje nije uspjelo:
+%1</translation>
+    </message>
+    <message>
+        <source>Recorded to %1</source>
+        <translation>Snimljeno u %1</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>Jezik</translation>
+    </message>
+    <message>
+        <source>Tandem will speak %1 from its next start.</source>
+        <translation>Tandem će govoriti %1 od sljedećeg pokretanja.</translation>
     </message>
 </context>
 <context>
