@@ -492,6 +492,38 @@ Commande gauche %3, droite %4 cm/s</translation>
         <source>Tandem will speak %1 from its next start.</source>
         <translation>Tandem parlera %1 dès son prochain démarrage.</translation>
     </message>
+    <message>
+        <source>Scale factor</source>
+        <translation>Facteur d&apos;échelle</translation>
+    </message>
+    <message>
+        <source>Window growth per scale step (the paper&apos;s 1/0.95 = 1.053)</source>
+        <translation>Croissance de la fenêtre par pas d&apos;échelle (celui de l&apos;article : 1/0,95 = 1,053)</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source>cascade&apos;s window</source>
+        <translation>fenêtre de la cascade</translation>
+    </message>
+    <message>
+        <source>Smallest window width searched</source>
+        <translation>Plus petite largeur de fenêtre cherchée</translation>
+    </message>
+    <message>
+        <source>Min width</source>
+        <translation>Largeur min.</translation>
+    </message>
+    <message>
+        <source>Tracking margin</source>
+        <translation>Marge de suivi</translation>
+    </message>
+    <message>
+        <source>Tracking searches the last window grown on each side by this many of its sizes</source>
+        <translation>Le suivi cherche dans la dernière fenêtre agrandie de chaque côté de ce nombre de ses tailles</translation>
+    </message>
 </context>
 <context>
     <name>tandem::NeighbourPlot</name>

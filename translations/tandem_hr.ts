@@ -492,6 +492,38 @@ Naredba lijevo %3, desno %4 cm/s</translation>
         <source>Tandem will speak %1 from its next start.</source>
         <translation>Tandem će govoriti %1 od sljedećeg pokretanja.</translation>
     </message>
+    <message>
+        <source>Scale factor</source>
+        <translation>Faktor skale</translation>
+    </message>
+    <message>
+        <source>Window growth per scale step (the paper&apos;s 1/0.95 = 1.053)</source>
+        <translation>Rast prozora po koraku skale (iz članka: 1/0,95 = 1,053)</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source>cascade&apos;s window</source>
+        <translation>prozor kaskade</translation>
+    </message>
+    <message>
+        <source>Smallest window width searched</source>
+        <translation>Najmanja pretraživana širina prozora</translation>
+    </message>
+    <message>
+        <source>Min width</source>
+        <translation>Min. širina</translation>
+    </message>
+    <message>
+        <source>Tracking margin</source>
+        <translation>Rub praćenja</translation>
+    </message>
+    <message>
+        <source>Tracking searches the last window grown on each side by this many of its sizes</source>
+        <translation>Praćenje pretražuje zadnji prozor proširen sa svake strane za ovoliko njegovih veličina</translation>
+    </message>
 </context>
 <context>
     <name>tandem::NeighbourPlot</name>

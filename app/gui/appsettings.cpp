@@ -67,6 +67,21 @@ void saveDecision(QSettings& s, const DecisionOptions& o)
     s.setValue(key(kHistoryLength), o.historyLength);
 }
 
+SearchOptions loadSearch(const QSettings& s, SearchOptions o)
+{
+    o.scaleFactor = number(s, kScaleFactor, 1.01, 1.5, o.scaleFactor);
+    o.minSize.width = int(number(s, kMinWidth, 0, 640, o.minSize.width));
+    o.trackingMargin = number(s, kTrackingMargin, 0, 3, o.trackingMargin);
+    return o;
+}
+
+void saveSearch(QSettings& s, const SearchOptions& o)
+{
+    s.setValue(key(kScaleFactor), o.scaleFactor);
+    s.setValue(key(kMinWidth), o.minSize.width);
+    s.setValue(key(kTrackingMargin), o.trackingMargin);
+}
+
 FollowOptions loadFollow(const QSettings& s, FollowOptions o)
 {
     o.setPointCm = number(s, kSetPoint, 40, 400, o.setPointCm);

@@ -17,6 +17,9 @@ inline constexpr const char* kState = "window/state"; ///< docks and tool bars
 inline constexpr const char* kMinNeighbours = "thresholds/min_neighbours";
 inline constexpr const char* kMinPercentage = "thresholds/min_percentage";
 inline constexpr const char* kHistoryLength = "thresholds/history_length";
+inline constexpr const char* kScaleFactor = "search/scale_factor";
+inline constexpr const char* kMinWidth = "search/min_width_px";
+inline constexpr const char* kTrackingMargin = "search/tracking_margin";
 inline constexpr const char* kSetPoint = "follow/set_point_cm";
 inline constexpr const char* kDistanceGain = "follow/distance_gain";
 inline constexpr const char* kBearingGain = "follow/bearing_gain";
@@ -36,6 +39,10 @@ QString chooseLanguage(const QSettings& settings, const QString& commandLine);
 /** @brief Saved thresholds over @p defaults (out-of-range values are ignored). */
 DecisionOptions loadDecision(const QSettings& settings, DecisionOptions defaults = {});
 void saveDecision(QSettings& settings, const DecisionOptions& options);
+
+/** @brief Saved scale factor, minimum width and tracking margin over @p defaults. */
+SearchOptions loadSearch(const QSettings& settings, SearchOptions defaults = {});
+void saveSearch(QSettings& settings, const SearchOptions& options);
 
 /** @brief Saved set point, gains and filter over @p defaults. */
 FollowOptions loadFollow(const QSettings& settings, FollowOptions defaults);

@@ -109,15 +109,29 @@ void LiveRun::post(LiveFrame frame)
     }
 }
 
-void LiveRun::applyPendingDecision(Detector& detector)
+void LiveRun::setInitialOptions(const SearchOptions& search, const DecisionOptions& decision)
 {
-    std::optional<DecisionOptions> pending;
+    const std::lock_guard lock(m_mutex);
+    m_search = search;
+    m_decision = decision;
+    m_pendingSearch.reset();
+    m_pendingDecision.reset();
+}
+
+void LiveRun::applyPendingOptions(Detector& detector)
+{
+    std::optional<DecisionOptions> decision;
+    std::optional<SearchOptions> search;
     {
         const std::lock_guard lock(m_mutex);
-        pending.swap(m_pendingDecision);
+        decision.swap(m_pendingDecision);
+        search.swap(m_pendingSearch);
     }
-    if (pending) {
-        detector.setDecisionOptions(*pending);
+    if (decision) {
+        detector.setDecisionOptions(*decision);
+    }
+    if (search) {
+        detector.setSearchOptions(*search);
     }
 }
 
@@ -131,6 +145,26 @@ void LiveRun::setDecisionOptions(const DecisionOptions& options)
 {
     const std::lock_guard lock(m_mutex);
     m_pendingDecision = options;
+    m_decision = options;
+}
+
+void LiveRun::setSearchOptions(const SearchOptions& options)
+{
+    const std::lock_guard lock(m_mutex);
+    m_pendingSearch = options;
+    m_search = options;
+}
+
+DecisionOptions LiveRun::decisionOptions() const
+{
+    const std::lock_guard lock(m_mutex);
+    return m_decision;
+}
+
+SearchOptions LiveRun::searchOptions() const
+{
+    const std::lock_guard lock(m_mutex);
+    return m_search;
 }
 
 QString LiveRun::errorString() const

@@ -15,6 +15,7 @@
 
 #include "control/followcontroller.h"
 #include "detection/detectionresult.h"
+#include "detection/searchoptions.h"
 #include "video/sessionformat.h"
 
 namespace tandem {
@@ -66,7 +67,12 @@ public:
     /** @brief Why the run ended early, empty if it did not. */
     QString errorString() const;
     /** @brief Thresholds for the next frame on (any thread). */
-    virtual void setDecisionOptions(const DecisionOptions& options);
+    void setDecisionOptions(const DecisionOptions& options);
+    /** @brief Search settings (scale factor, sizes, tracking) for the next frame on. */
+    void setSearchOptions(const SearchOptions& options);
+    /** @brief The settings in force from the next frame on (what a recording says it used). */
+    DecisionOptions decisionOptions() const;
+    SearchOptions searchOptions() const;
     /** @brief What the run shows, for titles. */
     virtual QString description() const = 0;
 
@@ -100,8 +106,10 @@ protected:
     const std::atomic<bool>* stopFlag() const { return &m_stop; }
     /** @brief Hands a frame to the GUI (from the run's thread). */
     void post(LiveFrame frame);
-    /** @brief Applies thresholds the GUI set since the last call (from the run's thread). */
-    void applyPendingDecision(Detector& detector);
+    /** @brief The settings the run starts with (before launch()). */
+    void setInitialOptions(const SearchOptions& search, const DecisionOptions& decision);
+    /** @brief Applies settings the GUI changed since the last call (from the run's thread). */
+    void applyPendingOptions(Detector& detector);
     /** @brief settings.json of a recording started now. */
     virtual SessionSettings recordingSettings() const = 0;
     /**
@@ -121,6 +129,9 @@ private:
     bool m_deliveryPending = false;
     std::vector<double> m_detectMs;
     std::optional<DecisionOptions> m_pendingDecision; ///< set by the GUI, taken by the run
+    std::optional<SearchOptions> m_pendingSearch;
+    DecisionOptions m_decision; ///< in force from the next frame
+    SearchOptions m_search;
     QString m_error;
     std::atomic<int> m_produced{0};
     std::atomic<int> m_dropped{0};

@@ -21,7 +21,7 @@ bool LiveSimulation::start(FollowSimulationOptions options)
     }
     options.realTimeFactor = 1.0;
     options.stop = stopFlag();
-    options.beforeDetection = [this](Detector& detector) { applyPendingDecision(detector); };
+    options.beforeDetection = [this](Detector& detector) { applyPendingOptions(detector); };
     options.beforeStep = [this](FollowController& controller) {
         std::optional<FollowOptions> pending;
         {
@@ -36,6 +36,7 @@ bool LiveSimulation::start(FollowSimulationOptions options)
         const std::lock_guard lock(m_mutex);
         m_options = options;
     }
+    setInitialOptions(options.search, options.decision);
     return launch([this, options] {
         FollowSimulationSummary summary;
         QString error;
@@ -64,13 +65,6 @@ void LiveSimulation::setFollowOptions(const FollowOptions& options)
     m_options.follow = options;
 }
 
-void LiveSimulation::setDecisionOptions(const DecisionOptions& options)
-{
-    LiveRun::setDecisionOptions(options);
-    const std::lock_guard lock(m_mutex);
-    m_options.decision = options; // what a recording started from now on says in settings.json
-}
-
 QString LiveSimulation::description() const
 {
     const std::lock_guard lock(m_mutex);
@@ -79,8 +73,14 @@ QString LiveSimulation::description() const
 
 SessionSettings LiveSimulation::recordingSettings() const
 {
-    const std::lock_guard lock(m_mutex);
-    return followSessionSettings(m_options, QStringLiteral("tandem (simulated world)"), {});
+    FollowSimulationOptions o;
+    {
+        const std::lock_guard lock(m_mutex);
+        o = m_options;
+    }
+    o.search = searchOptions();
+    o.decision = decisionOptions();
+    return followSessionSettings(o, QStringLiteral("tandem (simulated world)"), {});
 }
 
 } // namespace tandem

@@ -28,7 +28,6 @@ public:
     /** @brief Follow settings (set point, gains, filter, on/off) for the next period on. */
     void setFollowOptions(const FollowOptions& options);
 
-    void setDecisionOptions(const DecisionOptions& options) override;
     QString description() const override;
 
 protected:

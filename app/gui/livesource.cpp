@@ -35,6 +35,7 @@ bool LiveSource::start(LiveSourceOptions options)
         const std::lock_guard lock(m_mutex);
         m_options = options;
     }
+    setInitialOptions(options.search, options.decision);
     return launch([this, options] { return run(options); });
 }
 
@@ -76,7 +77,7 @@ QString LiveSource::run(const LiveSourceOptions& o)
         if (image.channels() == 1) {
             cv::cvtColor(image, image, cv::COLOR_GRAY2BGR);
         }
-        applyPendingDecision(detector);
+        applyPendingOptions(detector);
         LiveFrame out;
         out.detection = detector.detect(image);
         out.tS = dueS;
@@ -124,13 +125,6 @@ void LiveSource::recordFrame(const LiveFrame& frame)
     });
 }
 
-void LiveSource::setDecisionOptions(const DecisionOptions& options)
-{
-    LiveRun::setDecisionOptions(options);
-    const std::lock_guard lock(m_mutex);
-    m_options.decision = options; // what a recording started from now on says in settings.json
-}
-
 QString LiveSource::description() const
 {
     const std::lock_guard lock(m_mutex);
@@ -146,8 +140,8 @@ SessionSettings LiveSource::recordingSettings() const
         s.cascadeFiles << path;
         s.cascadeSha256 << fileSha256(path);
     }
-    s.search = m_options.search;
-    s.decision = m_options.decision;
+    s.search = searchOptions();
+    s.decision = decisionOptions();
     return s;
 }
 

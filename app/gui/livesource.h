@@ -48,7 +48,6 @@ public:
     bool start(LiveSourceOptions options);
 
     QString description() const override;
-    void setDecisionOptions(const DecisionOptions& options) override;
 
 protected:
     SessionSettings recordingSettings() const override;

@@ -1,6 +1,7 @@
 #include "mainwindow.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -12,6 +13,7 @@
 #include <QDateTime>
 #include <QDir>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -127,6 +129,7 @@ bool MainWindow::startSimulation()
         return false;
     }
     FollowSimulationOptions options = m_liveOptions;
+    options.search = searchOptions();
     options.decision = decisionOptions();
     options.follow = m_followPanel->options();
     auto* sim = new LiveSimulation(this);
@@ -146,6 +149,7 @@ bool MainWindow::openSource(const QString& input)
     LiveSourceOptions options;
     options.input = input;
     options.cascadeFiles = m_cascadeFiles;
+    options.search = searchOptions();
     options.decision = decisionOptions();
     options.follow = m_followPanel->applyTo(m_liveOptions.follow);
     auto* source = new LiveSource(this);
@@ -430,7 +434,83 @@ QWidget* MainWindow::buildThresholds()
     m_historySpin->setToolTip(tr("How many recent frames the percentage looks at"));
     connect(m_historySpin, &QSpinBox::valueChanged, this, &MainWindow::applyThresholds);
     form->addRow(tr("History (frames)"), m_historySpin);
+
+    // How the cascades search: a new detection (live from the next frame, a still image at once).
+    const SearchOptions search;
+    const auto doublePair = [&](double lo, double hi, int decimals, double value,
+                                const QString& tip, QDoubleSpinBox** spin) {
+        auto* row = new QWidget(panel);
+        auto* layout = new QHBoxLayout(row);
+        layout->setContentsMargins(0, 0, 0, 0);
+        auto* slider = new QSlider(Qt::Horizontal, row);
+        *spin = new QDoubleSpinBox(row);
+        const double unit = std::pow(10.0, decimals);
+        slider->setRange(int(std::lround(lo * unit)), int(std::lround(hi * unit)));
+        (*spin)->setRange(lo, hi);
+        (*spin)->setDecimals(decimals);
+        (*spin)->setSingleStep(1.0 / unit);
+        (*spin)->setValue(value);
+        slider->setValue(int(std::lround(value * unit)));
+        slider->setToolTip(tip);
+        (*spin)->setToolTip(tip);
+        QDoubleSpinBox* s = *spin;
+        connect(slider, &QSlider::valueChanged, s, [s, unit](int v) {
+            if (std::lround(s->value() * unit) != v) {
+                s->setValue(v / unit);
+            }
+        });
+        connect(s, &QDoubleSpinBox::valueChanged, slider,
+            [slider, unit](double v) { slider->setValue(int(std::lround(v * unit))); });
+        connect(s, &QDoubleSpinBox::valueChanged, this, &MainWindow::applySearch);
+        layout->addWidget(slider, 1);
+        layout->addWidget(s);
+        return row;
+    };
+    form->addRow(tr("Scale factor"),
+        doublePair(1.01, 1.5, 3, search.scaleFactor,
+            tr("Window growth per scale step (the paper's 1/0.95 = 1.053)"), &m_scaleFactorSpin));
+    m_minWidthSpin = new QSpinBox(panel);
+    m_minWidthSpin->setRange(0, 640);
+    m_minWidthSpin->setSuffix(tr(" px"));
+    m_minWidthSpin->setSpecialValueText(tr("cascade's window"));
+    m_minWidthSpin->setToolTip(tr("Smallest window width searched"));
+    connect(m_minWidthSpin, &QSpinBox::valueChanged, this, &MainWindow::applySearch);
+    form->addRow(tr("Min width"), m_minWidthSpin);
+    form->addRow(tr("Tracking margin"),
+        doublePair(0.0, 3.0, 2, search.trackingMargin,
+            tr("Tracking searches the last window grown on each side by this many of its sizes"),
+            &m_trackingMarginSpin));
     return panel;
+}
+
+SearchOptions MainWindow::searchOptions() const
+{
+    SearchOptions o;
+    o.scaleFactor = m_scaleFactorSpin->value();
+    o.minSize = cv::Size(m_minWidthSpin->value(), 0);
+    o.trackingMargin = m_trackingMarginSpin->value();
+    return o;
+}
+
+void MainWindow::applySearch()
+{
+    const SearchOptions o = searchOptions();
+    if (m_live) {
+        m_live->setSearchOptions(o); // from the next frame
+    }
+    if (!m_detector) {
+        return;
+    }
+    if (m_busy) {
+        m_searchPending = true; // the detector is in use: applied (and run) when it is done
+        return;
+    }
+    SearchOptions still = o;
+    still.tracking = false; // still images: every run is an acquisition
+    m_detector->setSearchOptions(still);
+    if (!isLive()) {
+        runDetection();
+    }
 }
 
 DecisionOptions MainWindow::decisionOptions() const
@@ -479,7 +559,7 @@ bool MainWindow::setCascades(const QStringList& files)
     }
     setCascadeNames(bank.names());
 
-    SearchOptions search;
+    SearchOptions search = searchOptions();
     search.tracking = false; // still images: every run is an acquisition
     m_detector = std::make_shared<Detector>(std::move(bank), search, decisionOptions());
     runDetection();
@@ -571,6 +651,12 @@ void MainWindow::runDetection()
                 if (moved) {
                     self->m_thresholdsPending = false;
                     detector->setDecisionOptions(self->decisionOptions());
+                }
+                if (self->m_searchPending) {
+                    self->m_searchPending = false;
+                    self->m_rerun = false;
+                    self->applySearch(); // a new detection with the new search settings
+                    return;
                 }
                 if (self->m_rerun) {
                     self->m_rerun = false;
@@ -771,6 +857,10 @@ void MainWindow::restoreSettings()
     m_minNeighboursSpin->setValue(d.minNeighbours);
     m_minPercentageSpin->setValue(int(d.minPercentage));
     m_historySpin->setValue(d.historyLength);
+    const SearchOptions search = appsettings::loadSearch(s);
+    m_scaleFactorSpin->setValue(search.scaleFactor);
+    m_minWidthSpin->setValue(search.minSize.width);
+    m_trackingMarginSpin->setValue(search.trackingMargin);
     m_followPanel->setOptions(appsettings::loadFollow(s, m_followPanel->options()));
     restoreGeometry(s.value(QString::fromLatin1(appsettings::kGeometry)).toByteArray());
     restoreState(s.value(QString::fromLatin1(appsettings::kState)).toByteArray());
@@ -782,6 +872,7 @@ void MainWindow::saveSettings() const
     s.setValue(QString::fromLatin1(appsettings::kGeometry), saveGeometry());
     s.setValue(QString::fromLatin1(appsettings::kState), saveState());
     appsettings::saveDecision(s, decisionOptions());
+    appsettings::saveSearch(s, searchOptions());
     appsettings::saveFollow(s, m_followPanel->options());
 }
 

@@ -14,6 +14,7 @@
 
 class QAction;
 class QComboBox;
+class QDoubleSpinBox;
 class QMenu;
 class QLabel;
 class QSlider;
@@ -90,6 +91,12 @@ public:
     /** @brief The thresholds the sliders set, applied from the next frame (live) or at once to
      *         the still image's cached raw hits. */
     DecisionOptions decisionOptions() const;
+    /** @brief The search settings of the Thresholds dock (scale factor, min width, tracking
+     *         margin; the rest the defaults), applied from the next frame or, on a still
+     *         image, with a new detection at once. */
+    SearchOptions searchOptions() const;
+    QSpinBox* minWidthSpin() const { return m_minWidthSpin; }
+    QDoubleSpinBox* scaleFactorSpin() const { return m_scaleFactorSpin; }
     QSlider* minNeighboursSlider() const { return m_minNeighboursSlider; }
     NeighbourPlot* neighbourPlot() const { return m_plot; }
     QSlider* minPercentageSlider() const { return m_minPercentageSlider; }
@@ -127,6 +134,7 @@ private:
     void chooseLanguage(const QString& code);
     QWidget* buildThresholds();
     void applyThresholds();
+    void applySearch();
     /** Fills the cascade filter, the table's row names and the plot's series. */
     void setCascadeNames(const QStringList& names);
 
@@ -143,6 +151,7 @@ private:
     bool m_busy = false;
     bool m_rerun = false;
     bool m_thresholdsPending = false;
+    bool m_searchPending = false;
 
     NeighbourPlot* m_plot = nullptr;
     QElapsedTimer m_plotRedrawn;
@@ -151,6 +160,9 @@ private:
     QSlider* m_minPercentageSlider = nullptr;
     QSpinBox* m_minPercentageSpin = nullptr;
     QSpinBox* m_historySpin = nullptr;
+    QDoubleSpinBox* m_scaleFactorSpin = nullptr;
+    QSpinBox* m_minWidthSpin = nullptr;
+    QDoubleSpinBox* m_trackingMarginSpin = nullptr;
 
     QStringList m_cascadeNames; ///< of the table's rows
     LiveRun* m_live = nullptr;

@@ -4,6 +4,7 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QSpinBox>
 #include <QFile>
 #include <QMessageBox>
 #include <QPushButton>
@@ -138,6 +139,53 @@ private Q_SLOTS:
         QCOMPARE(log.frames.back().step.leftCmS, 0.0);
         QCOMPARE(log.frames.back().step.rightCmS, 0.0);
         QVERIFY(log.frames.back().step.ekfDistanceCm > 0);
+    }
+
+    void searchSettingsRunAStillImageAgain()
+    {
+        MainWindow window;
+        window.show();
+        QSignalSpy shown(&window, &MainWindow::detectionShown);
+        window.setCascades(
+            {test::stockCascade(QStringLiteral("haarcascade_frontalface_alt2.xml"))});
+        QVERIFY(window.openImage(test::opencvData(QStringLiteral("messi5.jpg"))));
+        QTRY_VERIFY_WITH_TIMEOUT(!window.isBusy() && window.lastDetection(), 60000);
+        int widest = 0;
+        for (const cv::Rect& r : window.lastDetection()->cascades[0].rawHits) {
+            widest = std::max(widest, r.width);
+        }
+        QVERIFY(widest > 0);
+        // Windows wider than any raw hit: none left, with a new detection.
+        shown.clear();
+        window.minWidthSpin()->setValue(widest + 1);
+        QTRY_VERIFY_WITH_TIMEOUT(shown.count() >= 1 && !window.isBusy(), 60000);
+        QCOMPARE(window.lastDetection()->minSize.width, widest + 1);
+        QVERIFY(window.lastDetection()->cascades[0].rawHits.empty());
+        shown.clear();
+        window.minWidthSpin()->setValue(0);
+        QTRY_VERIFY_WITH_TIMEOUT(shown.count() >= 1 && !window.isBusy(), 60000);
+        QVERIFY(!window.lastDetection()->cascades[0].rawHits.empty());
+        // A coarser scale step finds fewer raw hits.
+        const size_t fine = window.lastDetection()->cascades[0].rawHits.size();
+        shown.clear();
+        window.scaleFactorSpin()->setValue(1.3);
+        QTRY_VERIFY_WITH_TIMEOUT(shown.count() >= 1 && !window.isBusy(), 60000);
+        QVERIFY(window.lastDetection()->cascades[0].rawHits.size() < fine);
+    }
+
+    void searchSettingsApplyLiveFromTheNextFrame()
+    {
+        MainWindow window;
+        window.show();
+        window.setSimulationOptions(simulatedWorld());
+        QVERIFY(window.startSimulation());
+        FrameLog log(window);
+        QTRY_VERIFY_WITH_TIMEOUT(log.frames.size() >= 3, 60000);
+        window.minWidthSpin()->setValue(150);
+        QCOMPARE(window.liveRun()->searchOptions().minSize.width, 150);
+        log.frames.clear();
+        QTRY_VERIFY_WITH_TIMEOUT(log.frames.size() >= 3, 60000);
+        QVERIFY(log.frames.back().detection.minSize.width >= 150);
     }
 
     void imageFolderRunsThroughTheCascades()
