@@ -8,10 +8,14 @@ set(TANDEM_PATH_DEFINITIONS
 
 # The GUI's window classes, in a library so that the GUI tests drive the very same code.
 add_library(tandem_gui STATIC
+    gui/connectdialog.cpp
+    gui/connectdialog.h
     gui/livesimulation.cpp
     gui/livesimulation.h
     gui/mainwindow.cpp
     gui/mainwindow.h
+    gui/robotconnection.cpp
+    gui/robotconnection.h
 )
 target_include_directories(tandem_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
 target_link_libraries(tandem_gui PUBLIC tandem_widgets tandem_resources)
@@ -28,11 +32,14 @@ qt_add_translations(tandem
         ${PROJECT_SOURCE_DIR}/translations/tandem_fr.ts
     SOURCES
         gui/main.cpp
+        gui/connectdialog.cpp
         gui/livesimulation.cpp
         gui/mainwindow.cpp
         gui/mainwindow.h
+        gui/robotconnection.cpp
         ${PROJECT_SOURCE_DIR}/widgets/detectionview.cpp
         ${PROJECT_SOURCE_DIR}/widgets/neighbourplot.cpp
+        ${PROJECT_SOURCE_DIR}/widgets/teleoppanel.cpp
     LUPDATE_OPTIONS -no-obsolete -locations none
 )
 

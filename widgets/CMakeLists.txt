@@ -6,6 +6,8 @@ add_library(tandem_widgets STATIC
     imageconvert.h
     neighbourplot.cpp
     neighbourplot.h
+    teleoppanel.cpp
+    teleoppanel.h
 )
 target_include_directories(tandem_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tandem_widgets

@@ -33,6 +33,7 @@
 #include "detectionview.h"
 #include "imageconvert.h"
 #include "neighbourplot.h"
+#include "robotconnection.h"
 
 namespace tandem {
 
@@ -266,6 +267,9 @@ void MainWindow::buildUi()
     pause->setCheckable(true);
     pause->setShortcut(QKeySequence(Qt::Key_P));
     connect(pause, &QAction::toggled, m_plot, &NeighbourPlot::setPaused);
+
+    m_robot = new RobotConnection(this); // the Robot menu, the Teleoperation dock
+    viewMenu->addAction(m_robot->dock()->toggleViewAction());
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Tandem"), this, &MainWindow::showAbout);

@@ -24,6 +24,7 @@ class Detector;
 class DetectionView;
 class NeighbourPlot;
 class LiveSimulation;
+class RobotConnection;
 struct LiveFrame;
 
 /** @brief What the live view did so far, for the status bar and `tandem --quit-after`. */
@@ -77,6 +78,8 @@ public:
     const std::optional<FrameDetection>& lastDetection() const { return m_last; }
     DetectionView* view() const { return m_view; }
     bool isBusy() const { return m_busy; }
+    /** @brief The Robot menu, the Teleoperation dock and the link's status label. */
+    RobotConnection* robot() const { return m_robot; }
 
 Q_SIGNALS:
     /** Emitted when a detection has been shown. */
@@ -124,6 +127,7 @@ private:
     std::vector<double> m_guiMs;
     int m_framesShown = 0;
     qint64 m_liveStartedMs = 0;
+    RobotConnection* m_robot = nullptr;
 };
 
 } // namespace tandem
