@@ -53,9 +53,15 @@ TeleopPanel::TeleopPanel(QWidget* parent)
         }
     });
 
-    auto* form = new QFormLayout(this);
+    // Driving on the left, what the robot reports on the right.
+    auto* columns = new QHBoxLayout(this);
+    auto* form = new QFormLayout;
+    auto* report = new QFormLayout;
+    columns->addLayout(form, 1);
+    columns->addSpacing(12);
+    columns->addLayout(report, 1);
     // The keyboard stays on the panel: no child takes the focus (or the arrow keys) from it.
-    m_enable = new QCheckBox(tr("Teleoperation on"), this);
+    m_enable = new QCheckBox(tr("&Teleoperation on"), this);
     m_enable->setFocusPolicy(Qt::NoFocus);
     m_enable->setToolTip(tr("Off, keys do nothing; on, they drive the robot while the panel "
                             "has the keyboard"));
@@ -83,6 +89,7 @@ TeleopPanel::TeleopPanel(QWidget* parent)
         (*slider)->setPageStep(20);
         (*slider)->setValue(value);
         (*slider)->setFocusPolicy(Qt::NoFocus);
+        (*slider)->setMinimumWidth(100);
         (*slider)->setToolTip(tip);
         *label = new QLabel(QString::number(value), row);
         (*label)->setMinimumWidth(
@@ -112,18 +119,17 @@ TeleopPanel::TeleopPanel(QWidget* parent)
         return label;
     };
     m_state = value();
-    m_state->setWordWrap(true);
     m_command = value();
     m_wheels = value();
     m_odometry = value();
     m_battery = value();
     m_ir = value();
-    form->addRow(tr("Link"), m_state);
-    form->addRow(tr("Command"), m_command);
-    form->addRow(tr("Wheel speeds"), m_wheels);
-    form->addRow(tr("Odometry"), m_odometry);
-    form->addRow(tr("Battery"), m_battery);
-    form->addRow(tr("IR"), m_ir);
+    report->addRow(tr("Link"), m_state);
+    report->addRow(tr("Command"), m_command);
+    report->addRow(tr("Wheel speeds"), m_wheels);
+    report->addRow(tr("Odometry"), m_odometry);
+    report->addRow(tr("Battery"), m_battery);
+    report->addRow(tr("IR"), m_ir);
 
     showState();
     showHint();
@@ -239,22 +245,13 @@ bool TeleopPanel::isTeleopKey(int key)
 
 bool TeleopPanel::event(QEvent* event)
 {
-    switch (event->type()) {
-    case QEvent::ShortcutOverride: {
-        // With teleoperation on, the drive keys are the panel's, not some action's shortcut.
+    // With teleoperation on, the drive keys are the panel's, not some action's shortcut.
+    if (event->type() == QEvent::ShortcutOverride) {
         auto* key = static_cast<QKeyEvent*>(event);
         if (isTeleopEnabled() && isTeleopKey(key->key()) && !hasCommandModifier(key)) {
             event->accept();
             return true;
         }
-        break;
-    }
-    case QEvent::WindowDeactivate:
-        releaseAll();
-        showHint();
-        break;
-    default:
-        break;
     }
     return QWidget::event(event);
 }
@@ -317,15 +314,11 @@ void TeleopPanel::focusInEvent(QFocusEvent* event)
 
 void TeleopPanel::focusOutEvent(QFocusEvent* event)
 {
+    // Only the panel has the keys, so this is every way they go: another widget, another window
+    // (ActiveWindowFocusReason), a menu, the panel or its dock hidden.
     releaseAll();
     QWidget::focusOutEvent(event);
     showHint();
-}
-
-void TeleopPanel::hideEvent(QHideEvent* event)
-{
-    releaseAll();
-    QWidget::hideEvent(event);
 }
 
 void TeleopPanel::mousePressEvent(QMouseEvent* event)
@@ -391,8 +384,7 @@ void TeleopPanel::showHint()
         text = tr("Click here to give the keyboard to the robot.");
         style = QStringLiteral("QLabel { background: #fff3cd; color: #664d03; }");
     } else {
-        text = tr("Hold W/Up to drive forward, S/Down back, A/Left and D/Right to turn; "
-                  "release to stop, Space stops at once.");
+        text = tr("Hold W/↑ S/↓ to drive, A/← D/→ to turn; release or Space stops.");
         style = QStringLiteral("QLabel { background: #d1e7dd; color: #0f5132; }");
     }
     m_hint->setText(text);

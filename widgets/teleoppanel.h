@@ -20,12 +20,12 @@ namespace tandem {
  * speed (in place, or in a curve together with forward or back): left wheel v − w, right wheel
  * v + w, scaled down together when one would exceed 360. The panel is a deadman's switch: the
  * robot moves only while a drive key is held, with teleoperation switched on and the keyboard on
- * the panel. Releasing the last drive key, Space, losing the keyboard, the window going inactive
- * or hidden, a change of the link's state, switching teleoperation off, a new link and the
- * panel's destruction all stop the robot. Auto-repeated key events change nothing; while keys
- * are held the command is refreshed every refreshMs so that the link's own deadman (250 ms for
- * TcpRobotLink) does not stop it. The panel also shows the link's state and what its replies
- * report: wheel speeds, odometry, battery, IR.
+ * the panel. Releasing the last drive key, Space, the keyboard going elsewhere (another widget,
+ * the window inactive, the panel hidden), a change of the link's state, switching teleoperation
+ * off, a new link and the panel's destruction all stop the robot. Auto-repeated key events change
+ * nothing; while keys are held the command is refreshed every refreshMs so that the link's own
+ * deadman (250 ms for TcpRobotLink) does not stop it. The panel also shows the link's state and
+ * what its replies report: wheel speeds, odometry, battery, IR.
  */
 class TeleopPanel : public QWidget
 {
@@ -77,7 +77,6 @@ protected:
     void keyReleaseEvent(QKeyEvent* event) override;
     void focusInEvent(QFocusEvent* event) override;
     void focusOutEvent(QFocusEvent* event) override;
-    void hideEvent(QHideEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
 
 private:

@@ -13,6 +13,7 @@ ConnectDialog::ConnectDialog(QWidget* parent)
     : QDialog(parent)
 {
     setWindowTitle(tr("Connect to Wifibot"));
+    setMinimumWidth(360);
     auto* form = new QFormLayout(this);
     auto* note = new QLabel(tr("A Wifibot on its network, or <tt>tandem-cli sim-serve</tt> "
                                "(127.0.0.1, port 15020)."),

@@ -1,5 +1,7 @@
 #include "robotconnection.h"
 
+#include <algorithm>
+
 #include <QAction>
 #include <QDockWidget>
 #include <QLabel>
@@ -7,6 +9,7 @@
 #include <QMenuBar>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTimer>
 
 #include "connectdialog.h"
 
@@ -27,7 +30,24 @@ RobotConnection::RobotConnection(QMainWindow* window)
     m_dock = new QDockWidget(tr("Teleoperation"), window);
     m_dock->setObjectName(QStringLiteral("teleopDock"));
     m_dock->setWidget(m_panel);
-    window->addDockWidget(Qt::RightDockWidgetArea, m_dock);
+    // Beside the Neighbours plot, leaving it most of the width.
+    window->addDockWidget(Qt::BottomDockWidgetArea, m_dock);
+    // (once the window is laid out: before, resizeDocks() does not hold)
+    QTimer::singleShot(0, this, [this] {
+        QList<QDockWidget*> docks;
+        QList<int> widths;
+        const int mine = std::max(
+            m_panel->minimumSizeHint().width(), m_panel->fontMetrics().averageCharWidth() * 85);
+        for (QDockWidget* dock : m_window->findChildren<QDockWidget*>()) {
+            if (dock != m_dock && m_window->dockWidgetArea(dock) == Qt::BottomDockWidgetArea) {
+                docks << dock;
+                widths << std::max(0, m_window->width() - mine);
+            }
+        }
+        docks << m_dock;
+        widths << mine;
+        m_window->resizeDocks(docks, widths, Qt::Horizontal);
+    });
 
     m_menu = window->menuBar()->addMenu(tr("&Robot"));
     QAction* connectAction

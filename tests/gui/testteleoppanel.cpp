@@ -446,6 +446,7 @@ private Q_SLOTS:
             [&applied](const wifibot::Command& c) { applied.push_back(c); });
         TcpRobotLink::Options options;
         options.port = server.port();
+        options.replyTimeoutMs = 3000; // a loaded machine is no lost robot
         TcpRobotLink link(options);
 
         QWidget window;
@@ -517,6 +518,7 @@ private Q_SLOTS:
 
         TcpRobotLink::Options options;
         options.port = server.port();
+        options.replyTimeoutMs = 3000; // a loaded machine is no lost robot
         robot->connectTo(options);
         QVERIFY(disconnectAction->isEnabled());
         const QString connected
