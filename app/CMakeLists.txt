@@ -10,6 +10,8 @@ set(TANDEM_PATH_DEFINITIONS
 add_library(tandem_gui STATIC
     gui/appsettings.cpp
     gui/appsettings.h
+    gui/connectdialog.cpp
+    gui/connectdialog.h
     gui/liverun.cpp
     gui/liverun.h
     gui/livesimulation.cpp
@@ -18,6 +20,8 @@ add_library(tandem_gui STATIC
     gui/livesource.h
     gui/mainwindow.cpp
     gui/mainwindow.h
+    gui/robotconnection.cpp
+    gui/robotconnection.h
 )
 target_include_directories(tandem_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
 target_link_libraries(tandem_gui PUBLIC tandem_widgets tandem_resources)
@@ -35,14 +39,17 @@ qt_add_translations(tandem
     SOURCES
         gui/main.cpp
         gui/appsettings.cpp
+        gui/connectdialog.cpp
         gui/liverun.cpp
         gui/livesimulation.cpp
         gui/livesource.cpp
         gui/mainwindow.cpp
         gui/mainwindow.h
+        gui/robotconnection.cpp
         ${PROJECT_SOURCE_DIR}/widgets/detectionview.cpp
         ${PROJECT_SOURCE_DIR}/widgets/followpanel.cpp
         ${PROJECT_SOURCE_DIR}/widgets/neighbourplot.cpp
+        ${PROJECT_SOURCE_DIR}/widgets/teleoppanel.cpp
     LUPDATE_OPTIONS -no-obsolete -locations none
 )
 
