@@ -2,6 +2,33 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="fr_FR">
 <context>
+    <name>tandem::ConnectDialog</name>
+    <message>
+        <source>Connect to Wifibot</source>
+        <translation>Se connecter à un Wifibot</translation>
+    </message>
+    <message>
+        <source>A Wifibot on its network, or &lt;tt&gt;tandem-cli sim-serve&lt;/tt&gt; (127.0.0.1, port 15020).</source>
+        <translation>Un Wifibot sur son réseau, ou &lt;tt&gt;tandem-cli sim-serve&lt;/tt&gt; (127.0.0.1, port 15020).</translation>
+    </message>
+    <message>
+        <source>host name or IP address</source>
+        <translation>nom d&apos;hôte ou adresse IP</translation>
+    </message>
+    <message>
+        <source>Host</source>
+        <translation>Hôte</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>Port</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>Se connecter</translation>
+    </message>
+</context>
+<context>
     <name>tandem::DetectionView</name>
     <message>
         <source>Open an image to run the cascades on it.</source>
@@ -542,6 +569,152 @@ Commande gauche %3, droite %4 cm/s</translation>
     <message>
         <source>hit</source>
         <translation>détection</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::RobotConnection</name>
+    <message>
+        <source>Teleoperation</source>
+        <translation>Téléopération</translation>
+    </message>
+    <message>
+        <source>&amp;Robot</source>
+        <translation>&amp;Robot</translation>
+    </message>
+    <message>
+        <source>&amp;Connect to Wifibot...</source>
+        <translation>Se &amp;connecter à un Wifibot...</translation>
+    </message>
+    <message>
+        <source>Connect to a Wifibot or to tandem-cli sim-serve over TCP</source>
+        <translation>Se connecter à un Wifibot ou à tandem-cli sim-serve par TCP</translation>
+    </message>
+    <message>
+        <source>&amp;Disconnect</source>
+        <translation>Se &amp;déconnecter</translation>
+    </message>
+    <message>
+        <source>No robot</source>
+        <translation>Aucun robot</translation>
+    </message>
+    <message>
+        <source>Robot &gt; Connect to Wifibot...</source>
+        <translation>Robot &gt; Se connecter à un Wifibot...</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1 : %2</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::TeleopPanel</name>
+    <message>
+        <source>&amp;Teleoperation on</source>
+        <translation>&amp;Téléopération active</translation>
+    </message>
+    <message>
+        <source>Off, keys do nothing; on, they drive the robot while the panel has the keyboard</source>
+        <translation>Désactivée, les touches ne font rien ; activée, elles pilotent le robot tant que le panneau a le clavier</translation>
+    </message>
+    <message>
+        <source>Forward speed</source>
+        <translation>Vitesse d&apos;avance</translation>
+    </message>
+    <message>
+        <source>Wheel speed forward and back, ticks per 50 ms (at most 360)</source>
+        <translation>Vitesse des roues en avant et en arrière, impulsions par 50 ms (360 au plus)</translation>
+    </message>
+    <message>
+        <source>Turn speed</source>
+        <translation>Vitesse de virage</translation>
+    </message>
+    <message>
+        <source>How much faster the outer wheel turns than the middle, ticks per 50 ms</source>
+        <translation>De combien la roue extérieure tourne plus vite que le milieu, impulsions par 50 ms</translation>
+    </message>
+    <message>
+        <source>Link</source>
+        <translation>Liaison</translation>
+    </message>
+    <message>
+        <source>Command</source>
+        <translation>Commande</translation>
+    </message>
+    <message>
+        <source>Wheel speeds</source>
+        <translation>Vitesses des roues</translation>
+    </message>
+    <message>
+        <source>Odometry</source>
+        <translation>Odométrie</translation>
+    </message>
+    <message>
+        <source>Battery</source>
+        <translation>Batterie</translation>
+    </message>
+    <message>
+        <source>IR</source>
+        <translation>IR</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>arrêté</translation>
+    </message>
+    <message>
+        <source>Disconnected</source>
+        <translation>Déconnecté</translation>
+    </message>
+    <message>
+        <source>Connecting</source>
+        <translation>Connexion en cours</translation>
+    </message>
+    <message>
+        <source>Connected</source>
+        <translation>Connecté</translation>
+    </message>
+    <message>
+        <source>Lost</source>
+        <translation>Perdu</translation>
+    </message>
+    <message>
+        <source>left %1, right %2</source>
+        <translation>gauche %1, droite %2</translation>
+    </message>
+    <message>
+        <source>no robot</source>
+        <translation>aucun robot</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>left %1, right %2 ticks/50 ms</source>
+        <translation>gauche %1, droite %2 impulsions/50 ms</translation>
+    </message>
+    <message>
+        <source>left %1, right %2 ticks</source>
+        <translation>gauche %1, droite %2 impulsions</translation>
+    </message>
+    <message>
+        <source>%1 V</source>
+        <translation>%1 V</translation>
+    </message>
+    <message>
+        <source>front %1 / %2, rear %3 / %4 (left / right)</source>
+        <translation>avant %1 / %2, arrière %3 / %4 (gauche / droite)</translation>
+    </message>
+    <message>
+        <source>Teleoperation is off: keys do nothing.</source>
+        <translation>La téléopération est désactivée : les touches ne font rien.</translation>
+    </message>
+    <message>
+        <source>Click here to give the keyboard to the robot.</source>
+        <translation>Cliquez ici pour donner le clavier au robot.</translation>
+    </message>
+    <message>
+        <source>Hold W/↑ S/↓ to drive, A/← D/→ to turn; release or Space stops.</source>
+        <translation>Maintenez W/↑ S/↓ pour rouler, A/← D/→ pour tourner ; relâcher ou Espace arrête.</translation>
     </message>
 </context>
 </TS>

@@ -2,6 +2,33 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="hr_HR">
 <context>
+    <name>tandem::ConnectDialog</name>
+    <message>
+        <source>Connect to Wifibot</source>
+        <translation>Spajanje na Wifibot</translation>
+    </message>
+    <message>
+        <source>A Wifibot on its network, or &lt;tt&gt;tandem-cli sim-serve&lt;/tt&gt; (127.0.0.1, port 15020).</source>
+        <translation>Wifibot na svojoj mreži ili &lt;tt&gt;tandem-cli sim-serve&lt;/tt&gt; (127.0.0.1, port 15020).</translation>
+    </message>
+    <message>
+        <source>host name or IP address</source>
+        <translation>ime računala ili IP adresa</translation>
+    </message>
+    <message>
+        <source>Host</source>
+        <translation>Računalo</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>Port</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>Spoji</translation>
+    </message>
+</context>
+<context>
     <name>tandem::DetectionView</name>
     <message>
         <source>Open an image to run the cascades on it.</source>
@@ -542,6 +569,152 @@ Naredba lijevo %3, desno %4 cm/s</translation>
     <message>
         <source>hit</source>
         <translation>pogodak</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::RobotConnection</name>
+    <message>
+        <source>Teleoperation</source>
+        <translation>Daljinsko upravljanje</translation>
+    </message>
+    <message>
+        <source>&amp;Robot</source>
+        <translation>&amp;Robot</translation>
+    </message>
+    <message>
+        <source>&amp;Connect to Wifibot...</source>
+        <translation>&amp;Spoji se na Wifibot...</translation>
+    </message>
+    <message>
+        <source>Connect to a Wifibot or to tandem-cli sim-serve over TCP</source>
+        <translation>Spoji se na Wifibot ili na tandem-cli sim-serve preko TCP-a</translation>
+    </message>
+    <message>
+        <source>&amp;Disconnect</source>
+        <translation>&amp;Odspoji</translation>
+    </message>
+    <message>
+        <source>No robot</source>
+        <translation>Nema robota</translation>
+    </message>
+    <message>
+        <source>Robot &gt; Connect to Wifibot...</source>
+        <translation>Robot &gt; Spoji se na Wifibot...</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::TeleopPanel</name>
+    <message>
+        <source>&amp;Teleoperation on</source>
+        <translation>&amp;Daljinsko upravljanje uključeno</translation>
+    </message>
+    <message>
+        <source>Off, keys do nothing; on, they drive the robot while the panel has the keyboard</source>
+        <translation>Isključeno, tipke ne rade ništa; uključeno, upravljaju robotom dok ploča ima tipkovnicu</translation>
+    </message>
+    <message>
+        <source>Forward speed</source>
+        <translation>Brzina naprijed</translation>
+    </message>
+    <message>
+        <source>Wheel speed forward and back, ticks per 50 ms (at most 360)</source>
+        <translation>Brzina kotača naprijed i natrag, impulsi po 50 ms (najviše 360)</translation>
+    </message>
+    <message>
+        <source>Turn speed</source>
+        <translation>Brzina skretanja</translation>
+    </message>
+    <message>
+        <source>How much faster the outer wheel turns than the middle, ticks per 50 ms</source>
+        <translation>Koliko se vanjski kotač okreće brže od sredine, impulsi po 50 ms</translation>
+    </message>
+    <message>
+        <source>Link</source>
+        <translation>Veza</translation>
+    </message>
+    <message>
+        <source>Command</source>
+        <translation>Naredba</translation>
+    </message>
+    <message>
+        <source>Wheel speeds</source>
+        <translation>Brzine kotača</translation>
+    </message>
+    <message>
+        <source>Odometry</source>
+        <translation>Odometrija</translation>
+    </message>
+    <message>
+        <source>Battery</source>
+        <translation>Baterija</translation>
+    </message>
+    <message>
+        <source>IR</source>
+        <translation>IR</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>zaustavljeno</translation>
+    </message>
+    <message>
+        <source>Disconnected</source>
+        <translation>Odspojeno</translation>
+    </message>
+    <message>
+        <source>Connecting</source>
+        <translation>Spajanje</translation>
+    </message>
+    <message>
+        <source>Connected</source>
+        <translation>Spojeno</translation>
+    </message>
+    <message>
+        <source>Lost</source>
+        <translation>Izgubljeno</translation>
+    </message>
+    <message>
+        <source>left %1, right %2</source>
+        <translation>lijevo %1, desno %2</translation>
+    </message>
+    <message>
+        <source>no robot</source>
+        <translation>nema robota</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>left %1, right %2 ticks/50 ms</source>
+        <translation>lijevo %1, desno %2 impulsa/50 ms</translation>
+    </message>
+    <message>
+        <source>left %1, right %2 ticks</source>
+        <translation>lijevo %1, desno %2 impulsa</translation>
+    </message>
+    <message>
+        <source>%1 V</source>
+        <translation>%1 V</translation>
+    </message>
+    <message>
+        <source>front %1 / %2, rear %3 / %4 (left / right)</source>
+        <translation>naprijed %1 / %2, straga %3 / %4 (lijevo / desno)</translation>
+    </message>
+    <message>
+        <source>Teleoperation is off: keys do nothing.</source>
+        <translation>Daljinsko upravljanje je isključeno: tipke ne rade ništa.</translation>
+    </message>
+    <message>
+        <source>Click here to give the keyboard to the robot.</source>
+        <translation>Kliknite ovdje da robotu date tipkovnicu.</translation>
+    </message>
+    <message>
+        <source>Hold W/↑ S/↓ to drive, A/← D/→ to turn; release or Space stops.</source>
+        <translation>Držite W/↑ S/↓ za vožnju, A/← D/→ za skretanje; otpuštanje ili razmaknica zaustavlja.</translation>
     </message>
 </context>
 </TS>
