@@ -65,7 +65,7 @@ set(TANDEM_GUI_TEST_ENVIRONMENT QT_QPA_PLATFORM=offscreen
     XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-test-config)
 tandem_add_test(test_mainwindow SOURCES gui/testmainwindow.cpp LABELS gui
     LIBRARIES tandem_gui ENVIRONMENT ${TANDEM_GUI_TEST_ENVIRONMENT})
-tandem_add_test(test_livesources SOURCES gui/testlivesources.cpp LABELS gui
+tandem_add_test(test_livesources SOURCES gui/testlivesources.cpp LABELS gui CLI
     LIBRARIES tandem_gui ENVIRONMENT ${TANDEM_GUI_TEST_ENVIRONMENT})
 tandem_add_test(test_teleoppanel SOURCES gui/testteleoppanel.cpp LABELS gui
     LIBRARIES tandem_gui ENVIRONMENT ${TANDEM_GUI_TEST_ENVIRONMENT})

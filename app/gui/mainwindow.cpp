@@ -311,6 +311,8 @@ void MainWindow::buildUi()
     follow->setObjectName(QStringLiteral("followDock"));
     follow->setWidget(m_followPanel);
     addDockWidget(Qt::RightDockWidgetArea, follow);
+    tabifyDockWidget(thresholds, follow); // the cascade table keeps its room
+    thresholds->raise();
 
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QAction* openImage = file->addAction(tr("&Open Image..."), this, &MainWindow::chooseImage);

@@ -7,6 +7,7 @@
 #include <QSpinBox>
 #include <QFile>
 #include <QMessageBox>
+#include <QProcess>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
@@ -214,6 +215,35 @@ private Q_SLOTS:
         }
         QCOMPARE(window.view()->image().size(),
             QImage(test::opencvData(QStringLiteral("messi5.jpg"))).size());
+    }
+
+    void mjpegStreamOfTheSimulatedRobot()
+    {
+        // The Wifibot's camera path: MJPEG over HTTP from sim-serve, on loopback.
+        QProcess server;
+        const test::SimServePorts ports
+            = test::startSimServe(server, QStringLiteral(TANDEM_CLI), 60);
+        QVERIFY2(ports.camera != 0, ports.banner.constData());
+        MainWindow window;
+        window.show();
+        window.setCascades(shippedCascades());
+        const QString url = QStringLiteral("http://127.0.0.1:%1/?action=stream").arg(ports.camera);
+        QVERIFY(window.openSource(url));
+        FrameLog log(window);
+        QTRY_VERIFY_WITH_TIMEOUT(log.frames.size() >= 10, 60000);
+        QCOMPARE(window.liveRun()->description(), url);
+        QCOMPARE(log.frames.back().image.cols, 640);
+        QCOMPARE(log.frames.back().image.rows, 480);
+        // The leader is in sight of the parked follower: the cascades find it.
+        int hits = 0;
+        for (const LiveFrame& f : log.frames) {
+            hits += f.detection.decision.hit ? 1 : 0;
+        }
+        QVERIFY2(hits >= 5, qPrintable(QString::number(hits)));
+        window.stopSimulation();
+        QVERIFY(!window.isLive());
+        server.kill();
+        server.waitForFinished();
     }
 
     void aSourceThatCannotBeOpenedIsNamed()
