@@ -49,6 +49,22 @@ void classRange(ViewClass c, double* lo, double* hi)
     *hi = 50;
 }
 
+/** What one HSV pixel is in the battery paints' bands. */
+BatteryPixel batteryPixel(const cv::Vec3b& hsv, const BatteryColourOptions& o)
+{
+    const int h = hsv[0];
+    if (hsv[1] < o.minSaturation || hsv[2] < o.minValue) {
+        return BatteryPixel::None;
+    }
+    if (h <= o.redHueMax || h >= 180 - o.redHueMax) {
+        return BatteryPixel::Red;
+    }
+    if (h >= o.greenHueMin && h <= o.greenHueMax) {
+        return BatteryPixel::Green;
+    }
+    return BatteryPixel::None;
+}
+
 /** findBatteryColours() over a window already in HSV. */
 BatteryColours coloursIn(const cv::Mat& hsv, const BatteryColourOptions& o)
 {
@@ -61,16 +77,11 @@ BatteryColours coloursIn(const cv::Mat& hsv, const BatteryColourOptions& o)
     for (int y = 0; y < hsv.rows; ++y) {
         const cv::Vec3b* row = hsv.ptr<cv::Vec3b>(y);
         for (int x = 0; x < hsv.cols; ++x) {
-            const int h = row[x][0];
-            const int s = row[x][1];
-            const int v = row[x][2];
-            if (s < o.minSaturation || v < o.minValue) {
-                continue;
-            }
-            if (h <= o.redHueMax || h >= 180 - o.redHueMax) {
+            const BatteryPixel p = batteryPixel(row[x], o);
+            if (p == BatteryPixel::Red) {
                 ++c.redPixels;
                 redSum += x;
-            } else if (h >= o.greenHueMin && h <= o.greenHueMax) {
+            } else if (p == BatteryPixel::Green) {
                 ++c.greenPixels;
                 greenSum += x;
             }
@@ -149,6 +160,21 @@ BatteryColours findBatteryColours(
     const cv::Mat& frame, const cv::Rect& window, const BatteryColourOptions& options)
 {
     return coloursIn(windowHsv(frame, window), options);
+}
+
+cv::Mat findBatteryPixels(
+    const cv::Mat& frame, const cv::Rect& window, const BatteryColourOptions& options)
+{
+    const cv::Mat hsv = windowHsv(frame, window);
+    cv::Mat pixels(hsv.size(), CV_8U);
+    for (int y = 0; y < hsv.rows; ++y) {
+        const cv::Vec3b* row = hsv.ptr<cv::Vec3b>(y);
+        uchar* out = pixels.ptr<uchar>(y);
+        for (int x = 0; x < hsv.cols; ++x) {
+            out[x] = uchar(batteryPixel(row[x], options));
+        }
+    }
+    return pixels;
 }
 
 WheelHubs findWheelHubs(const cv::Mat& frame, const cv::Rect& window)

@@ -37,6 +37,21 @@ struct BatteryColourOptions
 BatteryColours findBatteryColours(
     const cv::Mat& frame, const cv::Rect& window, const BatteryColourOptions& options = {});
 
+/** @brief What findBatteryPixels() makes of a pixel. */
+enum class BatteryPixel : unsigned char
+{
+    None = 0,
+    Red = 1,
+    Green = 2
+};
+
+/**
+ * @brief The pixels findBatteryColours() counts, one BatteryPixel value each (CV_8U), over
+ *        @p window cut to the frame; empty when they do not meet.
+ */
+cv::Mat findBatteryPixels(
+    const cv::Mat& frame, const cv::Rect& window, const BatteryColourOptions& options = {});
+
 /**
  * @brief The white elliptic wheel hubs in a detection window.
  *

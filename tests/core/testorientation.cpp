@@ -74,6 +74,24 @@ private Q_SLOTS:
             qPrintable(QStringLiteral("%1 %2").arg(l.greenPixels).arg(l.redPixels)));
     }
 
+    void batteryPixelsAreTheOnesCounted()
+    {
+        // The map the frame view marks holds exactly the pixels findBatteryColours() counts,
+        // the red ones left of the green ones seen from the front.
+        const Posed front = render(1.8, 180);
+        const BatteryColours c = findBatteryColours(front.image, front.window);
+        const cv::Mat pixels = findBatteryPixels(front.image, front.window);
+        const cv::Rect inside = front.window & cv::Rect(0, 0, front.image.cols, front.image.rows);
+        QCOMPARE(pixels.size(), inside.size());
+        QCOMPARE(pixels.type(), CV_8U);
+        QCOMPARE(cv::countNonZero(pixels == int(BatteryPixel::Red)), c.redPixels);
+        QCOMPARE(cv::countNonZero(pixels == int(BatteryPixel::Green)), c.greenPixels);
+        const cv::Moments red = cv::moments(pixels == int(BatteryPixel::Red), true);
+        const cv::Moments green = cv::moments(pixels == int(BatteryPixel::Green), true);
+        QVERIFY(red.m10 / red.m00 < green.m10 / green.m00);
+        QVERIFY(findBatteryPixels(front.image, cv::Rect(-50, -50, 10, 10)).empty());
+    }
+
     void hubsGiveTheAngleOfASide()
     {
         // Axis ratio f = sin(a), a the angle from the long axis.
