@@ -46,7 +46,7 @@ bool LiveSimulation::start(FollowSimulationOptions options)
                 }
                 const FollowSimulationFrame& f = row.frames.back();
                 LiveFrame frame{f.image, f.detection, row.step, row.tS, row.trueDistanceCm,
-                    row.trueOffsetCm, row.trueYawDeg, row.estimatedYawDeg};
+                    row.trueOffsetCm, row.trueYawDeg, row.estimatedYawDeg, f.trueBox};
                 ++m_produced;
                 bool ask = false;
                 {

@@ -28,6 +28,7 @@ struct LiveFrame
     double trueOffsetCm = 0;
     double trueYawDeg = 0;
     std::optional<double> estimatedYawDeg;
+    std::optional<cv::Rect> trueBox; ///< the leader's true box in the image, when visible
 };
 
 /**

@@ -89,7 +89,11 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
             }
             const FrameDetection detection
                 = o.idealDetections ? FrameDetection{} : detector.detect(frame.image);
-            row.frames.push_back({frame.image, captureMs, detection});
+            std::optional<cv::Rect> trueBox;
+            if (frame.leaderInScene && frame.truth.visible) {
+                trueBox = frame.truth.windowBox;
+            }
+            row.frames.push_back({frame.image, captureMs, detection, trueBox});
             const Decision& d = detection.decision;
             if (o.idealDetections) {
                 // The window the leader's true distance and offset give, at capture time:

@@ -49,6 +49,9 @@ struct FollowSimulationFrame
     cv::Mat image;              ///< as the detector saw it (8-bit BGR)
     std::int64_t captureMs = 0; ///< simulated time the scene was captured
     FrameDetection detection;   ///< empty with idealDetections
+    /** The box a cascade should find (the renderer's LeaderTruth::windowBox, the box the data
+     *  sets label) when the leader is visible in the frame. */
+    std::optional<cv::Rect> trueBox;
 };
 
 /** @brief One control period of the run, truth beside what the follower knew. */
