@@ -5,22 +5,117 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <QAction>
+#include <QKeyEvent>
+#include <QMouseEvent>
 #include <QPainter>
+#include <QWheelEvent>
+
+#include "detection/orientation.h"
+#include "detection/viewclass.h"
 
 namespace tandem {
+
+namespace {
+
+constexpr double kZoomStep = 1.25;
+constexpr double kMinScale = 0.02;
+constexpr double kMaxScale = 64.0;
+/** From this scale on, image pixels are drawn as blocks (readable under the readout). */
+constexpr double kBlockScale = 2.0;
+
+const QColor kSearchColour(255, 200, 0);
+const QColor kRepresentativeColour(40, 90, 255);
+const QColor kTruthColour(40, 230, 70);
+const QColor kRedBatteryColour(255, 40, 40);
+const QColor kGreenBatteryColour(40, 255, 40);
+
+/** The bounding box of the pixels of @p mask equal to @p value, offset by @p at. */
+cv::Rect boxOf(const cv::Mat& mask, BatteryPixel value, const cv::Point& at)
+{
+    if (mask.empty()) {
+        return {};
+    }
+    cv::Mat hits = mask == int(value);
+    std::vector<cv::Point> points;
+    cv::findNonZero(hits, points);
+    if (points.empty()) {
+        return {};
+    }
+    return cv::boundingRect(points) + at;
+}
+
+} // namespace
 
 DetectionView::DetectionView(QWidget* parent)
     : QWidget(parent)
 {
+    qRegisterMetaType<tandem::PixelReadout>();
     setMinimumSize(320, 240);
     setAutoFillBackground(false);
+    setMouseTracking(true);
+    setFocusPolicy(Qt::StrongFocus);
+
+    addToggle(tr("&Search Region"), QKeySequence(Qt::Key_S), m_showSearch,
+        &DetectionView::setShowSearchRegion, &m_overlayActions)
+        ->setToolTip(tr("The part of the frame searched around the last hit (tracking)"));
+    addToggle(tr("Decided &Class and Yaw"), QKeySequence(Qt::Key_L), m_showLabel,
+        &DetectionView::setShowDecisionLabel, &m_overlayActions)
+        ->setToolTip(tr("The decided view class and the estimated yaw at the decided window"));
+    addToggle(tr("Battery &Colours"), QKeySequence(Qt::Key_C), m_showBatteries,
+        &DetectionView::setShowBatteryColours, &m_overlayActions)
+        ->setToolTip(tr("The red and green battery pixels found in the decided window"));
+    addToggle(tr("&Ground Truth"), QKeySequence(Qt::Key_T), m_showTruth,
+        &DetectionView::setShowTruth, &m_overlayActions)
+        ->setToolTip(tr("The leader's true box in the simulated world"));
+
+    auto* in = new QAction(tr("Zoom &In"), this);
+    in->setShortcuts({QKeySequence::ZoomIn, QKeySequence(Qt::CTRL | Qt::Key_Equal)});
+    connect(in, &QAction::triggered, this, &DetectionView::zoomIn);
+    auto* out = new QAction(tr("Zoom &Out"), this);
+    out->setShortcuts(QKeySequence::ZoomOut);
+    connect(out, &QAction::triggered, this, &DetectionView::zoomOut);
+    auto* fit = new QAction(tr("&Fit to Window"), this);
+    fit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
+    connect(fit, &QAction::triggered, this, &DetectionView::fitToWindow);
+    m_zoomActions = {in, out, fit};
+}
+
+QAction* DetectionView::addToggle(const QString& text, const QKeySequence& key, bool on,
+    void (DetectionView::*set)(bool), QList<QAction*>* list)
+{
+    auto* action = new QAction(text, this);
+    action->setCheckable(true);
+    action->setChecked(on);
+    action->setShortcut(key);
+    connect(action, &QAction::toggled, this, set);
+    list->append(action);
+    return action;
+}
+
+QList<QAction*> DetectionView::overlayActions() const
+{
+    return m_overlayActions;
+}
+
+QList<QAction*> DetectionView::zoomActions() const
+{
+    return m_zoomActions;
 }
 
 void DetectionView::setImage(const QImage& image)
 {
+    if (image.size() != m_image.size()) {
+        m_fit = true; // a zoom is only kept for frames of the same size
+    }
     m_image = image;
     m_composedDirty = true;
+    m_batteriesFound = false;
+    m_yawFound = false;
     m_detection.reset();
+    m_trueBox.reset();
+    m_givenYaw.reset();
+    m_yawGiven = false;
     update();
 }
 
@@ -29,14 +124,46 @@ void DetectionView::setDetection(const FrameDetection& detection, int onlyCascad
     m_detection = detection;
     m_onlyCascade = onlyCascade;
     m_composedDirty = true;
+    m_batteriesFound = false;
+    m_yawFound = false;
     update();
+    emitReadout();
 }
 
 void DetectionView::clearDetection()
 {
     m_detection.reset();
+    m_composedDirty = true;
+    m_batteriesFound = false;
+    m_yawFound = false;
     update();
 }
+
+void DetectionView::setTrueBox(const std::optional<cv::Rect>& box)
+{
+    m_trueBox = box;
+    update();
+}
+
+void DetectionView::setEstimatedYaw(const std::optional<double>& yawDeg)
+{
+    m_givenYaw = yawDeg;
+    m_yawGiven = true;
+    update();
+}
+
+namespace {
+
+/** Sets @p member to @p show and keeps @p action's check mark with it. */
+void setToggle(bool* member, bool show, const QList<QAction*>& actions, int index)
+{
+    *member = show;
+    if (index >= 0 && index < actions.size() && actions[index]->isChecked() != show) {
+        actions[index]->setChecked(show);
+    }
+}
+
+} // namespace
 
 void DetectionView::setShowRawHits(bool show)
 {
@@ -51,39 +178,418 @@ void DetectionView::setShowRepresentatives(bool show)
     update();
 }
 
-QImage DetectionView::withRawHits() const
+void DetectionView::setShowSearchRegion(bool show)
 {
-    if (!m_detection || !m_showRaw) {
+    setToggle(&m_showSearch, show, m_overlayActions, 0);
+    update();
+}
+
+void DetectionView::setShowDecisionLabel(bool show)
+{
+    setToggle(&m_showLabel, show, m_overlayActions, 1);
+    update();
+}
+
+void DetectionView::setShowBatteryColours(bool show)
+{
+    setToggle(&m_showBatteries, show, m_overlayActions, 2);
+    m_composedDirty = true;
+    update();
+}
+
+void DetectionView::setShowTruth(bool show)
+{
+    setToggle(&m_showTruth, show, m_overlayActions, 3);
+    update();
+}
+
+// --- zoom and pan ---------------------------------------------------------------------------
+
+double DetectionView::fitScale() const
+{
+    if (m_image.isNull()) {
+        return 1.0;
+    }
+    return std::min(double(width()) / m_image.width(), double(height()) / m_image.height());
+}
+
+QPointF DetectionView::fitOrigin() const
+{
+    const double s = fitScale();
+    return {(width() - m_image.width() * s) / 2.0, (height() - m_image.height() * s) / 2.0};
+}
+
+double DetectionView::scale() const
+{
+    return m_fit ? fitScale() : m_scale;
+}
+
+QPointF DetectionView::origin() const
+{
+    return m_fit ? fitOrigin() : m_origin;
+}
+
+QPointF DetectionView::imageToWidget(const QPointF& image) const
+{
+    return origin() + image * scale();
+}
+
+QPointF DetectionView::widgetToImage(const QPointF& widget) const
+{
+    return (widget - origin()) / scale();
+}
+
+void DetectionView::unfit()
+{
+    if (m_fit) {
+        m_scale = fitScale();
+        m_origin = fitOrigin();
+        m_fit = false;
+    }
+}
+
+void DetectionView::clampOrigin()
+{
+    // At least this much of the frame stays in the widget, however far it is dragged.
+    const double w = m_image.width() * m_scale;
+    const double h = m_image.height() * m_scale;
+    const double mx = std::min(48.0, w);
+    const double my = std::min(48.0, h);
+    m_origin.setX(std::clamp(m_origin.x(), mx - w, width() - mx));
+    m_origin.setY(std::clamp(m_origin.y(), my - h, height() - my));
+}
+
+void DetectionView::zoomAt(const QPointF& widget, double factor)
+{
+    if (m_image.isNull() || !(factor > 0)) {
+        return;
+    }
+    const QPointF at = widgetToImage(widget);
+    unfit();
+    m_scale = std::clamp(m_scale * factor, kMinScale, kMaxScale);
+    m_origin = widget - at * m_scale;
+    clampOrigin();
+    update();
+    emitReadout();
+}
+
+void DetectionView::zoomIn()
+{
+    zoomAt(m_hover.value_or(QPointF(width() / 2.0, height() / 2.0)), kZoomStep);
+}
+
+void DetectionView::zoomOut()
+{
+    zoomAt(m_hover.value_or(QPointF(width() / 2.0, height() / 2.0)), 1.0 / kZoomStep);
+}
+
+void DetectionView::fitToWindow()
+{
+    m_fit = true;
+    update();
+    emitReadout();
+}
+
+void DetectionView::panBy(const QPointF& delta)
+{
+    if (m_image.isNull()) {
+        return;
+    }
+    unfit();
+    m_origin += delta;
+    clampOrigin();
+    update();
+    emitReadout();
+}
+
+void DetectionView::wheelEvent(QWheelEvent* event)
+{
+    const double steps = event->angleDelta().y() / 120.0;
+    if (steps == 0 || m_image.isNull()) {
+        event->ignore();
+        return;
+    }
+    zoomAt(event->position(), std::pow(kZoomStep, steps));
+    event->accept();
+}
+
+void DetectionView::mousePressEvent(QMouseEvent* event)
+{
+    if (event->button() == Qt::LeftButton && !m_image.isNull()) {
+        m_dragging = true;
+        m_dragFrom = event->position();
+        setCursor(Qt::ClosedHandCursor);
+        event->accept();
+        return;
+    }
+    QWidget::mousePressEvent(event);
+}
+
+void DetectionView::mouseMoveEvent(QMouseEvent* event)
+{
+    m_hover = event->position();
+    if (m_dragging) {
+        const QPointF delta = event->position() - m_dragFrom;
+        m_dragFrom = event->position();
+        panBy(delta); // emits the readout
+        return;
+    }
+    emitReadout();
+}
+
+void DetectionView::mouseReleaseEvent(QMouseEvent* event)
+{
+    if (m_dragging && event->button() == Qt::LeftButton) {
+        m_dragging = false;
+        unsetCursor();
+        event->accept();
+        return;
+    }
+    QWidget::mouseReleaseEvent(event);
+}
+
+void DetectionView::leaveEvent(QEvent* event)
+{
+    m_hover.reset();
+    Q_EMIT pixelHovered(PixelReadout{});
+    QWidget::leaveEvent(event);
+}
+
+void DetectionView::keyPressEvent(QKeyEvent* event)
+{
+    switch (event->key()) {
+    case Qt::Key_Plus:
+    case Qt::Key_Equal:
+        zoomIn();
+        return;
+    case Qt::Key_Minus:
+        zoomOut();
+        return;
+    case Qt::Key_0:
+        fitToWindow();
+        return;
+    default:
+        QWidget::keyPressEvent(event);
+    }
+}
+
+// --- readout --------------------------------------------------------------------------------
+
+PixelReadout DetectionView::readoutAt(const QPointF& widget) const
+{
+    PixelReadout r;
+    if (m_image.isNull()) {
+        return r;
+    }
+    const QPointF p = widgetToImage(widget);
+    const int x = int(std::floor(p.x()));
+    const int y = int(std::floor(p.y()));
+    if (x < 0 || y < 0 || x >= m_image.width() || y >= m_image.height()) {
+        return r;
+    }
+    r.inside = true;
+    r.pixel = {x, y};
+    r.colour = m_image.pixelColor(x, y);
+    if (!m_detection) {
+        return r;
+    }
+    // A shown representative first (the decided one before the others), else the smallest
+    // shown raw hit.
+    const cv::Point at(x, y);
+    const auto& cascades = m_detection->cascades;
+    const auto shown = [&](int i) { return m_onlyCascade < 0 || i == m_onlyCascade; };
+    if (m_showRepresentatives) {
+        const int decided = m_detection->decision.hit ? m_detection->decision.selected : -1;
+        std::optional<cv::Rect> best;
+        for (int i = 0; i < int(cascades.size()); ++i) {
+            const auto& rep = cascades[size_t(i)].representative;
+            if (!shown(i) || !rep || !rep->contains(at)) {
+                continue;
+            }
+            if (i == decided) {
+                best = *rep;
+                break;
+            }
+            if (!best || rep->area() < best->area()) {
+                best = *rep;
+            }
+        }
+        if (best) {
+            r.box = best;
+            r.representative = true;
+            return r;
+        }
+    }
+    if (m_showRaw) {
+        for (int i = 0; i < int(cascades.size()); ++i) {
+            if (!shown(i)) {
+                continue;
+            }
+            for (const cv::Rect& hit : cascades[size_t(i)].rawHits) {
+                if (hit.contains(at) && (!r.box || hit.area() < r.box->area())) {
+                    r.box = hit;
+                }
+            }
+        }
+    }
+    return r;
+}
+
+QString DetectionView::describe(const PixelReadout& r)
+{
+    if (!r.inside) {
+        return {};
+    }
+    QString text = tr("x %1, y %2: RGB %3, %4, %5")
+                       .arg(r.pixel.x())
+                       .arg(r.pixel.y())
+                       .arg(r.colour.red())
+                       .arg(r.colour.green())
+                       .arg(r.colour.blue());
+    if (r.box) {
+        text += r.representative
+            ? tr(" | representative %1x%2").arg(r.box->width).arg(r.box->height)
+            : tr(" | raw hit %1x%2").arg(r.box->width).arg(r.box->height);
+    }
+    return text;
+}
+
+void DetectionView::emitReadout()
+{
+    if (m_hover) {
+        Q_EMIT pixelHovered(readoutAt(*m_hover));
+    }
+}
+
+// --- analysis of the decided window ---------------------------------------------------------
+
+std::optional<cv::Rect> DetectionView::decidedWindow() const
+{
+    if (!m_detection || !m_detection->decision.hit || !m_detection->decision.location) {
+        return std::nullopt;
+    }
+    return m_detection->decision.location;
+}
+
+cv::Mat DetectionView::bgrWindow(const cv::Rect& window, cv::Rect* cut) const
+{
+    *cut = window & cv::Rect(0, 0, m_image.width(), m_image.height());
+    if (cut->area() <= 0) {
+        return {};
+    }
+    const QImage part = m_image.copy(cut->x, cut->y, cut->width, cut->height)
+                            .convertToFormat(QImage::Format_RGB888);
+    const cv::Mat rgb(part.height(), part.width(), CV_8UC3, const_cast<uchar*>(part.constBits()),
+        size_t(part.bytesPerLine()));
+    cv::Mat bgr;
+    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+    return bgr;
+}
+
+void DetectionView::analyseBatteries() const
+{
+    if (m_batteriesFound) {
+        return;
+    }
+    m_batteriesFound = true;
+    m_batteryPixels.release();
+    m_batteryCut = {};
+    m_redBox = {};
+    m_greenBox = {};
+    const std::optional<cv::Rect> window = decidedWindow();
+    cv::Rect cut;
+    const cv::Mat bgr = window ? bgrWindow(*window, &cut) : cv::Mat();
+    if (bgr.empty()) {
+        return;
+    }
+    m_batteryCut = cut;
+    m_batteryPixels = findBatteryPixels(bgr, cv::Rect(0, 0, bgr.cols, bgr.rows));
+    m_redBox = boxOf(m_batteryPixels, BatteryPixel::Red, cut.tl());
+    m_greenBox = boxOf(m_batteryPixels, BatteryPixel::Green, cut.tl());
+}
+
+std::optional<double> DetectionView::shownYaw() const
+{
+    if (m_yawGiven) {
+        return m_givenYaw;
+    }
+    if (!m_yawFound) {
+        m_yawFound = true;
+        m_estimatedYaw.reset();
+        const std::optional<cv::Rect> window = decidedWindow();
+        cv::Rect cut;
+        const cv::Mat bgr = window ? bgrWindow(*window, &cut) : cv::Mat();
+        if (!bgr.empty()) {
+            const YawEstimate yaw = estimateYaw(
+                bgr, cv::Rect(0, 0, bgr.cols, bgr.rows), m_detection->decision.viewClass);
+            if (yaw.valid) {
+                m_estimatedYaw = yaw.yawDeg;
+            }
+        }
+    }
+    return m_estimatedYaw;
+}
+
+// --- painting -------------------------------------------------------------------------------
+
+QImage DetectionView::composed() const
+{
+    const bool batteries = m_showBatteries && decidedWindow();
+    // Zoomed in, the raw hits are drawn as lines over the frame instead (paintEvent()).
+    const bool raw = m_showRaw && scale() < kBlockScale;
+    if (!m_detection || (!raw && !batteries)) {
         return m_image;
     }
-    if (!m_composedDirty) {
+    if (!m_composedDirty && m_composedWithRaw == raw) {
         return m_composed;
     }
+    m_composedWithRaw = raw;
     // The raw hits' outlines blended into a copy of the frame, in image pixels: a few hundred
     // windows a frame cost a fraction of a millisecond here, tens through QPainter's
     // translucent line stroker.
     m_composed = m_image.convertToFormat(QImage::Format_RGB32); // a copy either way
     cv::Mat frame(m_composed.height(), m_composed.width(), CV_8UC4, m_composed.bits(),
         size_t(m_composed.bytesPerLine()));
-    cv::Mat outline = cv::Mat::zeros(frame.size(), CV_8U);
-    const auto& cascades = m_detection->cascades;
-    for (int i = 0; i < int(cascades.size()); ++i) {
-        if (m_onlyCascade >= 0 && i != m_onlyCascade) {
-            continue;
+    if (raw) {
+        cv::Mat outline = cv::Mat::zeros(frame.size(), CV_8U);
+        const auto& cascades = m_detection->cascades;
+        for (int i = 0; i < int(cascades.size()); ++i) {
+            if (m_onlyCascade >= 0 && i != m_onlyCascade) {
+                continue;
+            }
+            for (const cv::Rect& r : cascades[size_t(i)].rawHits) {
+                cv::rectangle(outline, r, cv::Scalar(255), 1);
+            }
         }
-        for (const cv::Rect& r : cascades[size_t(i)].rawHits) {
-            cv::rectangle(outline, r, cv::Scalar(255), 1);
+        // 2/3 red (BGRA 30, 30, 230) over the frame where an outline runs.
+        for (int y = 0; y < frame.rows; ++y) {
+            const uchar* o = outline.ptr<uchar>(y);
+            cv::Vec4b* p = frame.ptr<cv::Vec4b>(y);
+            for (int x = 0; x < frame.cols; ++x) {
+                if (o[x]) {
+                    p[x][0] = uchar((p[x][0] + 2 * 30) / 3);
+                    p[x][1] = uchar((p[x][1] + 2 * 30) / 3);
+                    p[x][2] = uchar((p[x][2] + 2 * 230) / 3);
+                }
+            }
         }
     }
-    // 2/3 red (BGRA 30, 30, 230) over the frame where an outline runs.
-    for (int y = 0; y < frame.rows; ++y) {
-        const uchar* o = outline.ptr<uchar>(y);
-        cv::Vec4b* p = frame.ptr<cv::Vec4b>(y);
-        for (int x = 0; x < frame.cols; ++x) {
-            if (o[x]) {
-                p[x][0] = uchar((p[x][0] + 2 * 30) / 3);
-                p[x][1] = uchar((p[x][1] + 2 * 30) / 3);
-                p[x][2] = uchar((p[x][2] + 2 * 230) / 3);
+    if (batteries) {
+        // The battery pixels found, in full marker colours.
+        analyseBatteries();
+        const cv::Vec4b red(
+            kRedBatteryColour.blue(), kRedBatteryColour.green(), kRedBatteryColour.red(), 255);
+        const cv::Vec4b green(kGreenBatteryColour.blue(), kGreenBatteryColour.green(),
+            kGreenBatteryColour.red(), 255);
+        for (int y = 0; y < m_batteryPixels.rows; ++y) {
+            const uchar* b = m_batteryPixels.ptr<uchar>(y);
+            cv::Vec4b* p = frame.ptr<cv::Vec4b>(m_batteryCut.y + y) + m_batteryCut.x;
+            for (int x = 0; x < m_batteryPixels.cols; ++x) {
+                if (b[x] == uchar(BatteryPixel::Red)) {
+                    p[x] = red;
+                } else if (b[x] == uchar(BatteryPixel::Green)) {
+                    p[x] = green;
+                }
             }
         }
     }
@@ -100,26 +606,55 @@ void DetectionView::paintEvent(QPaintEvent*)
         painter.drawText(rect(), Qt::AlignCenter, tr("Open an image to run the cascades on it."));
         return;
     }
-    const double scale
-        = std::min(double(width()) / m_image.width(), double(height()) / m_image.height());
-    const QSizeF shown(m_image.width() * scale, m_image.height() * scale);
-    const QPointF origin((width() - shown.width()) / 2.0, (height() - shown.height()) / 2.0);
-    painter.setRenderHint(QPainter::SmoothPixmapTransform);
-    painter.drawImage(QRectF(origin, shown), withRawHits());
-    if (!m_detection) {
+    const double scale = this->scale();
+    const QPointF origin = this->origin();
+    // Only the part of the frame in sight, in whole image pixels, so that a deep zoom draws
+    // no more than the widget and pixel edges fall where imageToWidget() says.
+    const QPointF topLeft = widgetToImage(QPointF(0, 0));
+    const QPointF bottomRight = widgetToImage(QPointF(width(), height()));
+    const int x0 = std::max(0, int(std::floor(topLeft.x())));
+    const int y0 = std::max(0, int(std::floor(topLeft.y())));
+    const int x1 = std::min(m_image.width(), int(std::ceil(bottomRight.x())));
+    const int y1 = std::min(m_image.height(), int(std::ceil(bottomRight.y())));
+    if (x1 > x0 && y1 > y0) {
+        const QRectF source(x0, y0, x1 - x0, y1 - y0);
+        const QRectF target(imageToWidget(source.topLeft()), imageToWidget(source.bottomRight()));
+        painter.setRenderHint(QPainter::SmoothPixmapTransform, scale < kBlockScale);
+        painter.drawImage(target, composed(), source);
+    }
+    if (!m_detection && !m_trueBox) {
         return;
     }
     // The overlays in whole screen pixels: thin pens on integer rectangles take the raster
     // engine's fast path (a few hundred raw hits per frame in the live view).
     const auto onScreen = [&](const cv::Rect& r) {
-        const QPointF topLeft = origin + QPointF(r.x, r.y) * scale;
-        return QRect(QPoint(int(std::lround(topLeft.x())), int(std::lround(topLeft.y()))),
+        const QPointF tl = origin + QPointF(r.x, r.y) * scale;
+        return QRect(QPoint(int(std::lround(tl.x())), int(std::lround(tl.y()))),
             QSize(std::max(1, int(std::lround(r.width * scale))),
                 std::max(1, int(std::lround(r.height * scale)))));
     };
+    if (m_showTruth && m_trueBox) {
+        painter.setPen(QPen(kTruthColour, 2, Qt::DashLine));
+        painter.drawRect(onScreen(*m_trueBox));
+    }
+    if (!m_detection) {
+        return;
+    }
     const auto& cascades = m_detection->cascades;
-    if (m_detection->mode == SearchMode::Tracking) {
-        painter.setPen(QPen(QColor(255, 200, 0), 2, Qt::DashLine));
+    if (m_showRaw && scale >= kBlockScale) {
+        // Blended in, each raw hit's outline would be a band of whole image pixels.
+        painter.setPen(QPen(QColor(230, 30, 30), 1));
+        for (int i = 0; i < int(cascades.size()); ++i) {
+            if (m_onlyCascade >= 0 && i != m_onlyCascade) {
+                continue;
+            }
+            for (const cv::Rect& r : cascades[size_t(i)].rawHits) {
+                painter.drawRect(onScreen(r));
+            }
+        }
+    }
+    if (m_showSearch && m_detection->mode == SearchMode::Tracking) {
+        painter.setPen(QPen(kSearchColour, 2, Qt::DashLine));
         painter.drawRect(onScreen(m_detection->searchRegion));
     }
     if (m_showRepresentatives) {
@@ -128,9 +663,47 @@ void DetectionView::paintEvent(QPaintEvent*)
                 continue;
             }
             const bool decided = m_detection->decision.hit && m_detection->decision.selected == i;
-            painter.setPen(QPen(QColor(40, 90, 255), decided ? 4 : 2));
+            painter.setPen(QPen(kRepresentativeColour, decided ? 4 : 2));
             painter.drawRect(onScreen(*cascades[size_t(i)].representative));
         }
+    }
+    const std::optional<cv::Rect> decided = decidedWindow();
+    if (!decided) {
+        return;
+    }
+    if (m_showBatteries) {
+        analyseBatteries();
+        for (const auto& [box, colour] :
+            {std::pair{m_redBox, kRedBatteryColour}, std::pair{m_greenBox, kGreenBatteryColour}}) {
+            if (box.area() > 0) {
+                painter.setPen(QPen(colour, 1, Qt::DotLine));
+                painter.drawRect(onScreen(box).adjusted(-2, -2, 1, 1));
+            }
+        }
+    }
+    if (m_showLabel) {
+        const std::optional<double> yaw = shownYaw();
+        const QString text = yaw
+            ? tr("%1, yaw %2°")
+                  .arg(viewClassName(m_detection->decision.viewClass))
+                  .arg(*yaw, 0, 'f', 0)
+            : tr("%1, yaw unknown").arg(viewClassName(m_detection->decision.viewClass));
+        QFont font = painter.font();
+        font.setBold(true);
+        painter.setFont(font);
+        const QFontMetrics metrics(font);
+        const QRect window = onScreen(*decided);
+        QRect box = metrics.boundingRect(text).adjusted(-5, -3, 5, 3);
+        // Above the window, or below it when there is no room; kept inside the widget.
+        box.moveBottomLeft(QPoint(window.left() - 2, window.top() - 4));
+        if (box.top() < 0) {
+            box.moveTopLeft(QPoint(window.left() - 2, window.bottom() + 5));
+        }
+        box.moveLeft(std::clamp(box.left(), 0, std::max(0, width() - box.width())));
+        box.moveTop(std::clamp(box.top(), 0, std::max(0, height() - box.height())));
+        painter.fillRect(box, QColor(0, 0, 0, 190));
+        painter.setPen(Qt::white);
+        painter.drawText(box, Qt::AlignCenter, text);
     }
 }
 

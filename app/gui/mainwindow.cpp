@@ -147,6 +147,8 @@ void MainWindow::showLiveFrame(const LiveFrame& frame)
     timer.start();
     m_image = frame.image;
     m_view->setImage(toQImage(frame.image));
+    m_view->setTrueBox(frame.trueBox);
+    m_view->setEstimatedYaw(frame.estimatedYawDeg);
     showDetection(frame.detection);
     const FollowStep& f = frame.step;
     const auto cm = [](const std::optional<double>& v) {
@@ -259,6 +261,10 @@ void MainWindow::buildUi()
     reps->setChecked(true);
     reps->setShortcut(QKeySequence(Qt::Key_B));
     connect(reps, &QAction::toggled, m_view, &DetectionView::setShowRepresentatives);
+    viewMenu->addActions(m_view->overlayActions());
+    viewMenu->addSeparator();
+    viewMenu->addActions(m_view->zoomActions());
+    viewMenu->addSeparator();
     viewMenu->addAction(dock->toggleViewAction());
     viewMenu->addAction(thresholds->toggleViewAction());
     viewMenu->addAction(neighbours->toggleViewAction());
@@ -277,6 +283,12 @@ void MainWindow::buildUi()
     tools->addAction(raw);
     tools->addAction(reps);
 
+    auto* readout = new QLabel(this);
+    readout->setObjectName(QStringLiteral("pixelReadout"));
+    readout->setToolTip(tr("The image pixel under the mouse, its colour and the window there"));
+    statusBar()->addPermanentWidget(readout);
+    connect(m_view, &DetectionView::pixelHovered, readout,
+        [readout](const PixelReadout& r) { readout->setText(DetectionView::describe(r)); });
     statusBar()->showMessage(tr("Ready"));
 }
 
@@ -390,6 +402,7 @@ bool MainWindow::openImage(const QString& path)
     m_imagePath = path;
     m_last.reset();
     m_view->setImage(toQImage(m_image));
+    m_view->fitToWindow(); // a new picture is shown whole
     setWindowTitle(tr("%1 - Tandem").arg(QFileInfo(path).fileName()));
     runDetection();
     return true;
