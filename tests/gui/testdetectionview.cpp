@@ -89,10 +89,14 @@ FrameDetection testDetection()
 {
     FrameDetection d;
     CascadeDetection c;
-    c.rawHits = {kWindow, cv::Rect(102, 62, 96, 40), kRawHit};
-    c.neighbours = 3;
+    c.rawHits = {kWindow, cv::Rect(102, 62, 96, 40), cv::Rect(90, 50, 130, 60), kRawHit};
+    c.neighbours = 4;
     c.representative = kWindow;
-    d.cascades = {c};
+    // A second cascade, not selected, with a smaller window over the same place.
+    CascadeDetection other;
+    other.neighbours = 1;
+    other.representative = cv::Rect(110, 70, 30, 30);
+    d.cascades = {c, other};
     d.decision.selected = 0;
     d.decision.hit = true;
     d.decision.location = kWindow;
@@ -284,7 +288,8 @@ private Q_SLOTS:
         view.setDetection(testDetection());
         view.zoomAt(QPointF(0, 0), 1.5); // 3x
 
-        // In the battery patch: the frame's colour, the representative's size.
+        // In the battery patch: the frame's colour, the decided representative's size (not
+        // the smaller one of the other cascade).
         const QPointF red = view.imageToWidget(QPointF(115.5, 80.5));
         PixelReadout r = view.readoutAt(red);
         QVERIFY(r.inside);
