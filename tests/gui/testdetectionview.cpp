@@ -1,6 +1,8 @@
 #include <QAction>
 #include <QApplication>
 #include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
 #include <QMouseEvent>
 #include <QSignalSpy>
 #include <QTest>
@@ -386,6 +388,17 @@ private Q_SLOTS:
         QVERIFY2(
             readout->text().startsWith(QStringLiteral("x 10, y 20")), qPrintable(readout->text()));
         window.stopSimulation();
+
+        // The View menu holds the view's toggles and zoom actions.
+        QList<QAction*> menu;
+        for (QAction* a : window.menuBar()->actions()) {
+            if (a->menu()) {
+                menu += a->menu()->actions();
+            }
+        }
+        for (QAction* a : view->overlayActions() + view->zoomActions()) {
+            QVERIFY2(menu.contains(a), qPrintable(a->text()));
+        }
     }
 };
 
