@@ -34,6 +34,70 @@
         <source>Open an image to run the cascades on it.</source>
         <translation>Ouvrez une image pour y exécuter les cascades.</translation>
     </message>
+    <message>
+        <source>&amp;Search Region</source>
+        <translation>Zone de &amp;recherche</translation>
+    </message>
+    <message>
+        <source>The part of the frame searched around the last hit (tracking)</source>
+        <translation>La partie de l&apos;image cherchée autour de la dernière détection (suivi)</translation>
+    </message>
+    <message>
+        <source>Decided &amp;Class and Yaw</source>
+        <translation>&amp;Classe décidée et lacet</translation>
+    </message>
+    <message>
+        <source>The decided view class and the estimated yaw at the decided window</source>
+        <translation>La classe de vue décidée et le lacet estimé à la fenêtre décidée</translation>
+    </message>
+    <message>
+        <source>Battery &amp;Colours</source>
+        <translation>&amp;Couleurs des batteries</translation>
+    </message>
+    <message>
+        <source>The red and green battery pixels found in the decided window</source>
+        <translation>Les pixels rouges et verts des batteries trouvés dans la fenêtre décidée</translation>
+    </message>
+    <message>
+        <source>&amp;Ground Truth</source>
+        <translation>&amp;Vérité terrain</translation>
+    </message>
+    <message>
+        <source>The leader&apos;s true box in the simulated world</source>
+        <translation>La vraie boîte du meneur dans le monde simulé</translation>
+    </message>
+    <message>
+        <source>Zoom &amp;In</source>
+        <translation>Zoom &amp;avant</translation>
+    </message>
+    <message>
+        <source>Zoom &amp;Out</source>
+        <translation>Zoom a&amp;rrière</translation>
+    </message>
+    <message>
+        <source>&amp;Fit to Window</source>
+        <translation>&amp;Ajuster à la fenêtre</translation>
+    </message>
+    <message>
+        <source>x %1, y %2: RGB %3, %4, %5</source>
+        <translation>x %1, y %2 : RVB %3, %4, %5</translation>
+    </message>
+    <message>
+        <source> | representative %1x%2</source>
+        <translation> | représentative %1x%2</translation>
+    </message>
+    <message>
+        <source> | raw hit %1x%2</source>
+        <translation> | détection brute %1x%2</translation>
+    </message>
+    <message>
+        <source>%1, yaw %2°</source>
+        <translation>%1, lacet %2°</translation>
+    </message>
+    <message>
+        <source>%1, yaw unknown</source>
+        <translation>%1, lacet inconnu</translation>
+    </message>
 </context>
 <context>
     <name>tandem::FollowPanel</name>
@@ -550,6 +614,10 @@ Commande gauche %3, droite %4 cm/s</translation>
     <message>
         <source>Tracking searches the last window grown on each side by this many of its sizes</source>
         <translation>Le suivi cherche dans la dernière fenêtre agrandie de chaque côté de ce nombre de ses tailles</translation>
+    </message>
+    <message>
+        <source>The image pixel under the mouse, its colour and the window there</source>
+        <translation>Le pixel de l&apos;image sous la souris, sa couleur et la fenêtre à cet endroit</translation>
     </message>
 </context>
 <context>

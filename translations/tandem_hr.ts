@@ -34,6 +34,70 @@
         <source>Open an image to run the cascades on it.</source>
         <translation>Otvorite sliku da biste na njoj pokrenuli kaskade.</translation>
     </message>
+    <message>
+        <source>&amp;Search Region</source>
+        <translation>Područje &amp;pretrage</translation>
+    </message>
+    <message>
+        <source>The part of the frame searched around the last hit (tracking)</source>
+        <translation>Dio slike koji se pretražuje oko zadnjeg pogotka (praćenje)</translation>
+    </message>
+    <message>
+        <source>Decided &amp;Class and Yaw</source>
+        <translation>Odlučena &amp;klasa i zakret</translation>
+    </message>
+    <message>
+        <source>The decided view class and the estimated yaw at the decided window</source>
+        <translation>Odlučena klasa pogleda i procijenjeni zakret kod odlučenog prozora</translation>
+    </message>
+    <message>
+        <source>Battery &amp;Colours</source>
+        <translation>&amp;Boje baterija</translation>
+    </message>
+    <message>
+        <source>The red and green battery pixels found in the decided window</source>
+        <translation>Crveni i zeleni pikseli baterija pronađeni u odlučenom prozoru</translation>
+    </message>
+    <message>
+        <source>&amp;Ground Truth</source>
+        <translation>&amp;Stvarno stanje</translation>
+    </message>
+    <message>
+        <source>The leader&apos;s true box in the simulated world</source>
+        <translation>Stvarni okvir vođe u simuliranom svijetu</translation>
+    </message>
+    <message>
+        <source>Zoom &amp;In</source>
+        <translation>&amp;Povećaj</translation>
+    </message>
+    <message>
+        <source>Zoom &amp;Out</source>
+        <translation>&amp;Smanji</translation>
+    </message>
+    <message>
+        <source>&amp;Fit to Window</source>
+        <translation>&amp;Prilagodi prozoru</translation>
+    </message>
+    <message>
+        <source>x %1, y %2: RGB %3, %4, %5</source>
+        <translation>x %1, y %2: RGB %3, %4, %5</translation>
+    </message>
+    <message>
+        <source> | representative %1x%2</source>
+        <translation> | reprezentativni %1x%2</translation>
+    </message>
+    <message>
+        <source> | raw hit %1x%2</source>
+        <translation> | sirovi pogodak %1x%2</translation>
+    </message>
+    <message>
+        <source>%1, yaw %2°</source>
+        <translation>%1, zakret %2°</translation>
+    </message>
+    <message>
+        <source>%1, yaw unknown</source>
+        <translation>%1, zakret nepoznat</translation>
+    </message>
 </context>
 <context>
     <name>tandem::FollowPanel</name>
@@ -550,6 +614,10 @@ Naredba lijevo %3, desno %4 cm/s</translation>
     <message>
         <source>Tracking searches the last window grown on each side by this many of its sizes</source>
         <translation>Praćenje pretražuje zadnji prozor proširen sa svake strane za ovoliko njegovih veličina</translation>
+    </message>
+    <message>
+        <source>The image pixel under the mouse, its colour and the window there</source>
+        <translation>Piksel slike ispod miša, njegova boja i prozor na tom mjestu</translation>
     </message>
 </context>
 <context>
