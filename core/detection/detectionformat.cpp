@@ -11,7 +11,8 @@ QJsonArray rectToJson(const cv::Rect& r)
     return QJsonArray{r.x, r.y, r.width, r.height};
 }
 
-/** CSV fields of the file name: quoted when it holds a comma or a quote. */
+} // namespace
+
 QString csvField(const QString& text)
 {
     if (!text.contains(QLatin1Char(',')) && !text.contains(QLatin1Char('"'))
@@ -22,8 +23,6 @@ QString csvField(const QString& text)
     quoted.replace(QLatin1String("\""), QLatin1String("\"\""));
     return QLatin1Char('"') + quoted + QLatin1Char('"');
 }
-
-} // namespace
 
 QString detectionCsvHeader()
 {

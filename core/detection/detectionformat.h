@@ -9,6 +9,12 @@
 namespace tandem {
 
 /**
+ * @brief @p text as one CSV field (RFC 4180): quoted, with its quotes doubled, when it holds a
+ *        comma, a quote or a newline; as it is otherwise.
+ */
+QString csvField(const QString& text);
+
+/**
  * @brief The CSV header of `tandem-cli detect`. Its first eight columns are a stable interface:
  *        `frame,cascade,raw_hits,neighbours,x,y,width,height`.
  */
