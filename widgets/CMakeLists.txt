@@ -2,6 +2,8 @@
 add_library(tandem_widgets STATIC
     detectionview.cpp
     detectionview.h
+    estimateplot.cpp
+    estimateplot.h
     imageconvert.cpp
     imageconvert.h
     neighbourplot.cpp

@@ -1,0 +1,241 @@
+#include "estimateplot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <QChart>
+#include <QChartView>
+#include <QGraphicsLayout>
+#include <QImage>
+#include <QLabel>
+#include <QLineSeries>
+#include <QList>
+#include <QPainter>
+#include <QScatterSeries>
+#include <QTimer>
+#include <QValueAxis>
+#include <QVBoxLayout>
+
+namespace tandem {
+
+namespace {
+
+constexpr int kRedrawMs = 200;
+
+/** The smallest span of the y axis, in the quantity's unit: noise-free runs stay readable. */
+constexpr double kMinSpan = 20.0;
+
+} // namespace
+
+EstimatePlot::EstimatePlot(QWidget* parent)
+    : QWidget(parent)
+{
+    m_chart = new QChart;
+    m_chart->legend()->setAlignment(Qt::AlignRight);
+    m_chart->setMargins(QMargins(4, 4, 4, 4));
+    m_chart->layout()->setContentsMargins(0, 0, 0, 0);
+    m_x = new QValueAxis(m_chart);
+    m_x->setTitleText(tr("Time (s)"));
+    m_x->setLabelFormat(QStringLiteral("%.0f"));
+    m_y = new QValueAxis(m_chart);
+    m_y->setLabelFormat(QStringLiteral("%.0f"));
+    m_chart->addAxis(m_x, Qt::AlignBottom);
+    m_chart->addAxis(m_y, Qt::AlignLeft);
+
+    auto* raw = new QScatterSeries(m_chart);
+    raw->setName(tr("raw"));
+    const QColor red(220, 30, 30);
+    raw->setMarkerSize(5);
+    raw->setColor(red);
+    raw->setBorderColor(red);
+    // A light marker is painted per point; without it every point is a graphics item of its
+    // own, made and destroyed at each replace().
+    QImage dot(5, 5, QImage::Format_ARGB32_Premultiplied);
+    dot.fill(Qt::transparent);
+    {
+        QPainter painter(&dot);
+        painter.setRenderHint(QPainter::Antialiasing);
+        painter.setPen(Qt::NoPen);
+        painter.setBrush(red);
+        painter.drawEllipse(QRectF(0, 0, 5, 5));
+    }
+    raw->setLightMarker(dot);
+    auto* median = new QLineSeries(m_chart);
+    median->setName(tr("median + MaxChange"));
+    median->setPen(QPen(QColor(245, 140, 0), 1.5));
+    auto* ekf = new QLineSeries(m_chart);
+    ekf->setName(tr("EKF"));
+    ekf->setPen(QPen(QColor(30, 80, 230), 2.0));
+    auto* truth = new QLineSeries(m_chart);
+    truth->setName(tr("true"));
+    truth->setPen(QPen(QColor(20, 20, 20), 1.5)); // a dashed pen costs a lot more to paint
+    m_series = {raw, median, ekf, truth};
+    // Drawn in this order: the truth at the bottom, the filters' lines over the measurements.
+    for (QXYSeries* s : {static_cast<QXYSeries*>(truth), static_cast<QXYSeries*>(raw),
+             static_cast<QXYSeries*>(median), static_cast<QXYSeries*>(ekf)}) {
+        m_chart->addSeries(s);
+        s->attachAxis(m_x);
+        s->attachAxis(m_y);
+    }
+
+    m_view = new QChartView(m_chart, this);
+    m_view->setRenderHint(QPainter::Antialiasing, false);
+    m_readout = new QLabel(this);
+    m_readout->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(2);
+    layout->addWidget(m_view, 1);
+    layout->addWidget(m_readout);
+    m_timer = new QTimer(this);
+    m_timer->setInterval(kRedrawMs);
+    connect(m_timer, &QTimer::timeout, this, [this] {
+        if (m_dirty && !m_paused) {
+            redraw();
+        }
+    });
+    m_timer->start();
+    setQuantity(tr("Value"), QString());
+    setMinimumHeight(180);
+}
+
+void EstimatePlot::setQuantity(const QString& name, const QString& unit)
+{
+    m_name = name;
+    m_unit = unit;
+    m_y->setTitleText(unit.isEmpty() ? name : tr("%1 (%2)").arg(name, unit));
+    m_readout->setText(rmseText());
+}
+
+void EstimatePlot::addFrame(
+    double tS, std::optional<double> raw, double median, double ekf, std::optional<double> truth)
+{
+    m_frames.push_back({tS, raw, median, ekf, truth});
+    // Keep a little more than the window, so that a longer window can be chosen later.
+    while (!m_frames.empty() && m_frames.front().tS < tS - 2 * m_windowS) {
+        m_frames.pop_front();
+    }
+    m_dirty = true;
+}
+
+void EstimatePlot::setPaused(bool paused)
+{
+    m_paused = paused;
+    if (!paused && m_dirty) {
+        redraw();
+    }
+}
+
+void EstimatePlot::setWindowSeconds(double seconds)
+{
+    m_windowS = std::max(1.0, seconds);
+    m_dirty = true;
+}
+
+void EstimatePlot::setAutoRedraw(bool enabled)
+{
+    if (enabled) {
+        m_timer->start();
+    } else {
+        m_timer->stop();
+    }
+}
+
+void EstimatePlot::clear()
+{
+    m_frames.clear();
+    m_dirty = true;
+    redraw();
+}
+
+void EstimatePlot::redraw()
+{
+    const double end = m_frames.empty() ? m_windowS : std::max(m_windowS, m_frames.back().tS);
+    const double start = end - m_windowS;
+    std::array<QList<QPointF>, kPaths> points;
+    std::array<double, kPaths> squares{};
+    std::array<int, kPaths> counts{};
+    double lo = std::numeric_limits<double>::infinity();
+    double hi = -lo;
+    const auto add = [&](Path path, double tS, double value, const std::optional<double>& truth) {
+        points[size_t(path)].append(QPointF(tS, value));
+        lo = std::min(lo, value);
+        hi = std::max(hi, value);
+        if (truth && path != Path::Truth) {
+            const double e = value - *truth;
+            squares[size_t(path)] += e * e;
+            ++counts[size_t(path)];
+        }
+    };
+    for (const Frame& f : m_frames) {
+        if (f.tS < start) {
+            continue;
+        }
+        if (f.raw) {
+            add(Path::Raw, f.tS, *f.raw, f.truth);
+        }
+        add(Path::Median, f.tS, f.median, f.truth);
+        add(Path::Ekf, f.tS, f.ekf, f.truth);
+        if (f.truth) {
+            add(Path::Truth, f.tS, *f.truth, f.truth);
+        }
+    }
+    // One replace() per series: the chart redraws once per batch.
+    for (int i = 0; i < kPaths; ++i) {
+        m_series[size_t(i)]->replace(points[size_t(i)]);
+        m_rmse[size_t(i)] = counts[size_t(i)] > 0
+            ? std::optional<double>(std::sqrt(squares[size_t(i)] / counts[size_t(i)]))
+            : std::nullopt;
+    }
+    const bool truthKnown = !points[size_t(Path::Truth)].isEmpty();
+    if (series(Path::Truth)->isVisible() != truthKnown) {
+        series(Path::Truth)->setVisible(truthKnown);
+    }
+    if (lo > hi) {
+        lo = 0;
+        hi = kMinSpan;
+    }
+    const double margin = std::max(0.08 * (hi - lo), 0.5 * std::max(0.0, kMinSpan - (hi - lo)));
+    m_x->setRange(start, end);
+    m_y->setRange(lo - margin, hi + margin);
+    m_y->applyNiceNumbers();
+    m_readout->setText(rmseText());
+    m_dirty = false;
+}
+
+int EstimatePlot::shownPoints(Path path) const
+{
+    return int(series(path)->count());
+}
+
+QList<QPointF> EstimatePlot::shownValues(Path path) const
+{
+    return series(path)->points();
+}
+
+QPointF EstimatePlot::shownRange() const
+{
+    return QPointF(m_x->min(), m_x->max());
+}
+
+std::optional<double> EstimatePlot::rmse(Path path) const
+{
+    return m_rmse[size_t(path)];
+}
+
+QString EstimatePlot::rmseText() const
+{
+    const auto value = [this](Path path) {
+        const std::optional<double> r = rmse(path);
+        return r ? tr("%1 %2").arg(*r, 0, 'f', 1).arg(m_unit).trimmed() : tr("-");
+    };
+    if (!rmse(Path::Median) && !rmse(Path::Ekf)) {
+        return tr("RMSE against the truth (last %1 s): no truth known").arg(m_windowS, 0, 'f', 0);
+    }
+    return tr("RMSE against the truth (last %1 s): raw %2, median %3, EKF %4")
+        .arg(m_windowS, 0, 'f', 0)
+        .arg(value(Path::Raw), value(Path::Median), value(Path::Ekf));
+}
+
+} // namespace tandem

@@ -1,0 +1,115 @@
+#pragma once
+
+#include <array>
+#include <deque>
+#include <optional>
+
+#include <QList>
+#include <QPointF>
+#include <QString>
+#include <QWidget>
+
+class QChart;
+class QChartView;
+class QLabel;
+class QLineSeries;
+class QScatterSeries;
+class QTimer;
+class QValueAxis;
+class QXYSeries;
+
+namespace tandem {
+
+/**
+ * @brief The paper's Figs. 16-17 live for one quantity (distance or offset): the raw
+ *        measurement, the median + MaxChange filter, the EKF and, when known, the truth, over
+ *        time, with each estimate's RMSE against the truth over the frames in the window.
+ *
+ * Frames are buffered and the chart is redrawn in batches (every 200 ms, or by the owner with
+ * redraw() after setAutoRedraw(false)) with one QXYSeries::replace() per series, over a
+ * scrolling window of the last @c windowS seconds. Paused, frames are still buffered but the
+ * chart and the RMSE read-out stand still.
+ */
+class EstimatePlot : public QWidget
+{
+    Q_OBJECT
+
+public:
+    /** @brief The plot's series. */
+    enum class Path
+    {
+        Raw,    ///< the period's measurement, points, only in periods that had one
+        Median, ///< median + MaxChange
+        Ekf,
+        Truth ///< only where known
+    };
+
+    explicit EstimatePlot(QWidget* parent = nullptr);
+
+    /** @brief The quantity's name and unit, e.g. "Distance" and "cm"; for the axis title and
+     *         the read-out. */
+    void setQuantity(const QString& name, const QString& unit);
+    /**
+     * @brief One frame at time @p tS (seconds, increasing).
+     * @param raw the period's measurement, if it had one
+     * @param truth the true value, if known
+     */
+    void addFrame(double tS, std::optional<double> raw, double median, double ekf,
+        std::optional<double> truth);
+    void setPaused(bool paused);
+    bool isPaused() const { return m_paused; }
+    void setWindowSeconds(double seconds);
+    double windowSeconds() const { return m_windowS; }
+    /** @brief Off: only redraw() redraws, for an owner that batches. */
+    void setAutoRedraw(bool enabled);
+    void clear();
+
+    /** @brief Redraws now instead of at the next batch. */
+    void redraw();
+
+    /** @brief The points @p path shows now (after the last redraw). */
+    int shownPoints(Path path) const;
+    /** @brief The points @p path shows now, (time s, value). */
+    QList<QPointF> shownValues(Path path) const;
+    /** @brief The time range the x axis shows now, seconds. */
+    QPointF shownRange() const;
+    /**
+     * @brief Root mean square error of @p path against the truth over the frames of the window
+     *        shown now that have both (Raw: only frames with a measurement); none without such
+     *        frames or for Path::Truth.
+     */
+    std::optional<double> rmse(Path path) const;
+    /** @brief The read-out under the chart. */
+    QString rmseText() const;
+
+private:
+    struct Frame
+    {
+        double tS;
+        std::optional<double> raw;
+        double median;
+        double ekf;
+        std::optional<double> truth;
+    };
+
+    static constexpr int kPaths = 4;
+
+    QXYSeries* series(Path path) const { return m_series[size_t(path)]; }
+
+    QChart* m_chart = nullptr;
+    QChartView* m_view = nullptr;
+    QValueAxis* m_x = nullptr;
+    QValueAxis* m_y = nullptr;
+    std::array<QXYSeries*, kPaths> m_series{};
+    QLabel* m_readout = nullptr;
+    QTimer* m_timer = nullptr;
+    std::deque<Frame> m_frames;
+    std::array<std::optional<double>, kPaths> m_rmse{};
+    QString m_name;
+    QString m_unit;
+    double m_windowS = 20.0;
+    bool m_paused = false;
+    bool m_dirty = false;
+};
+
+} // namespace tandem
