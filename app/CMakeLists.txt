@@ -8,6 +8,8 @@ set(TANDEM_PATH_DEFINITIONS
 
 # The GUI's window classes, in a library so that the GUI tests drive the very same code.
 add_library(tandem_gui STATIC
+    gui/imagetablepanel.cpp
+    gui/imagetablepanel.h
     gui/livesimulation.cpp
     gui/livesimulation.h
     gui/mainwindow.cpp
@@ -28,10 +30,12 @@ qt_add_translations(tandem
         ${PROJECT_SOURCE_DIR}/translations/tandem_fr.ts
     SOURCES
         gui/main.cpp
+        gui/imagetablepanel.cpp
         gui/livesimulation.cpp
         gui/mainwindow.cpp
         gui/mainwindow.h
         ${PROJECT_SOURCE_DIR}/widgets/detectionview.cpp
+        ${PROJECT_SOURCE_DIR}/widgets/estimateplot.cpp
         ${PROJECT_SOURCE_DIR}/widgets/neighbourplot.cpp
     LUPDATE_OPTIONS -no-obsolete -locations none
 )

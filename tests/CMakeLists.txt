@@ -62,6 +62,10 @@ tandem_add_test(test_cli_drive SOURCES cli/testclidrive.cpp LABELS cli CLI)
 
 tandem_add_test(test_mainwindow SOURCES gui/testmainwindow.cpp LABELS gui
     LIBRARIES tandem_gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+tandem_add_test(test_estimateplot SOURCES gui/testestimateplot.cpp LABELS gui
+    LIBRARIES tandem_gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+tandem_add_test(test_imagetable SOURCES gui/testimagetable.cpp LABELS gui
+    LIBRARIES tandem_gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 tandem_add_test(test_gui_launch SOURCES gui/testguilaunch.cpp LABELS gui LIBRARIES Qt6::Gui)
 target_compile_definitions(test_gui_launch PRIVATE TANDEM_GUI="$<TARGET_FILE:tandem>")
 add_dependencies(test_gui_launch tandem)

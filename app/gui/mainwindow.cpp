@@ -29,8 +29,11 @@
 #include <QVBoxLayout>
 
 #include "detection/detector.h"
+#include "video/imagefoldersource.h"
 #include "livesimulation.h"
 #include "detectionview.h"
+#include "estimateplot.h"
+#include "imagetablepanel.h"
 #include "imageconvert.h"
 #include "neighbourplot.h"
 
@@ -85,6 +88,8 @@ bool MainWindow::startSimulation()
     m_framesShown = 0;
     m_last.reset();
     m_plot->setMinNeighbours(options.decision.minNeighbours);
+    m_distancePlot->clear();
+    m_offsetPlot->clear();
     m_plotRedrawn.start();
     m_live = new LiveSimulation(this);
     connect(m_live, &LiveSimulation::frameReady, this, &MainWindow::showLiveFrame);
@@ -174,12 +179,22 @@ void MainWindow::showLiveFrame(const LiveFrame& frame)
     }
     m_plot->addFrame(
         frame.tS, neighbours, frame.detection.decision.selected, frame.detection.decision.hit);
+    m_distancePlot->addFrame(
+        frame.tS, f.rawDistanceCm, f.medianDistanceCm, f.ekfDistanceCm, frame.trueDistanceCm);
+    m_offsetPlot->addFrame(
+        frame.tS, f.rawOffsetCm, f.medianOffsetCm, f.ekfOffsetCm, frame.trueOffsetCm);
     // The paints are part of the GUI's cost of a frame: do them now, inside the measurement;
     // the plot in batches of about 200 ms.
     m_view->repaint();
     if (m_plotRedrawn.elapsed() >= 200 && !m_plot->isPaused()) {
         m_plot->redraw();
         m_plot->repaint();
+        if (m_distancePlot->isVisible()) { // the Estimates dock, in the same batch
+            for (EstimatePlot* p : {m_distancePlot, m_offsetPlot}) {
+                p->redraw();
+                p->repaint();
+            }
+        }
         m_plotRedrawn.restart();
     }
     ++m_framesShown;
@@ -235,10 +250,30 @@ void MainWindow::buildUi()
     thresholds->setObjectName(QStringLiteral("thresholdsDock"));
     thresholds->setWidget(buildThresholds());
     addDockWidget(Qt::RightDockWidgetArea, thresholds);
+    auto* estimates = new QDockWidget(tr("Estimates"), this);
+    estimates->setObjectName(QStringLiteral("estimatesDock"));
+    estimates->setWidget(buildEstimates());
+    addDockWidget(Qt::BottomDockWidgetArea, estimates);
+    splitDockWidget(neighbours, estimates, Qt::Horizontal);
+    m_imageTable = new ImageTablePanel(this);
+    connect(m_imageTable, &ImageTablePanel::imageActivated, this, &MainWindow::openImage);
+    auto* imageTable = new QDockWidget(tr("Image Table"), this);
+    imageTable->setObjectName(QStringLiteral("imageTableDock"));
+    imageTable->setWidget(m_imageTable);
+    addDockWidget(Qt::BottomDockWidgetArea, imageTable);
+    tabifyDockWidget(neighbours, imageTable);
+    neighbours->raise();
 
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QAction* openImage = file->addAction(tr("&Open Image..."), this, &MainWindow::chooseImage);
     openImage->setShortcut(QKeySequence::Open);
+    file->addAction(tr("Open &Images..."), this, &MainWindow::chooseImages)
+        ->setToolTip(tr("Several images into the Image Table: every cascade on each"));
+    file->addAction(tr("Open Image F&older..."), this, &MainWindow::chooseImageFolder);
+    QAction* exportTable = file->addAction(
+        tr("&Export Table as CSV..."), m_imageTable, &ImageTablePanel::chooseExportFile);
+    exportTable->setEnabled(false);
+    connect(m_imageTable, &ImageTablePanel::exportAvailable, exportTable, &QAction::setEnabled);
     QAction* world = file->addAction(tr("&Simulated World"), this, [this] { startSimulation(); });
     world->setShortcut(QKeySequence(Qt::Key_F5));
     world->setToolTip(tr("The leader circling, the follower following it, live"));
@@ -262,10 +297,14 @@ void MainWindow::buildUi()
     viewMenu->addAction(dock->toggleViewAction());
     viewMenu->addAction(thresholds->toggleViewAction());
     viewMenu->addAction(neighbours->toggleViewAction());
+    viewMenu->addAction(estimates->toggleViewAction());
+    viewMenu->addAction(imageTable->toggleViewAction());
     QAction* pause = viewMenu->addAction(tr("&Pause Plots"));
     pause->setCheckable(true);
     pause->setShortcut(QKeySequence(Qt::Key_P));
     connect(pause, &QAction::toggled, m_plot, &NeighbourPlot::setPaused);
+    connect(pause, &QAction::toggled, m_distancePlot, &EstimatePlot::setPaused);
+    connect(pause, &QAction::toggled, m_offsetPlot, &EstimatePlot::setPaused);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Tandem"), this, &MainWindow::showAbout);
@@ -402,6 +441,63 @@ void MainWindow::chooseImage()
         tr("Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.pgm *.ppm *.webp)"));
     if (!path.isEmpty()) {
         openImage(path);
+    }
+}
+
+QWidget* MainWindow::buildEstimates()
+{
+    auto* panel = new QWidget(this);
+    auto* layout = new QVBoxLayout(panel);
+    layout->setContentsMargins(0, 0, 0, 0);
+    m_distancePlot = new EstimatePlot(panel);
+    m_distancePlot->setQuantity(tr("Distance"), tr("cm"));
+    m_offsetPlot = new EstimatePlot(panel);
+    m_offsetPlot->setQuantity(tr("Offset"), tr("cm"));
+    for (EstimatePlot* p : {m_distancePlot, m_offsetPlot}) {
+        p->setAutoRedraw(false); // the live view redraws them with the neighbour plot
+        layout->addWidget(p, 1);
+    }
+    return panel;
+}
+
+bool MainWindow::openImages(const QStringList& paths)
+{
+    if (m_cascadeFiles.isEmpty() || paths.isEmpty()) {
+        return false;
+    }
+    SearchOptions search;
+    search.tracking = false;
+    m_imageTable->run(m_cascadeFiles, paths, search, decisionOptions());
+    if (auto* dock = qobject_cast<QDockWidget*>(m_imageTable->parentWidget())) {
+        dock->show();
+        dock->raise();
+    }
+    return true;
+}
+
+void MainWindow::chooseImages()
+{
+    const QStringList paths = QFileDialog::getOpenFileNames(this, tr("Open Images"),
+        QFileInfo(m_imagePath).absolutePath(),
+        tr("Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.pgm *.ppm *.webp)"));
+    if (!paths.isEmpty() && !openImages(paths)) {
+        QMessageBox::warning(this, tr("Open Images"), tr("Open the cascades first."));
+    }
+}
+
+void MainWindow::chooseImageFolder()
+{
+    const QString dir = QFileDialog::getExistingDirectory(
+        this, tr("Open Image Folder"), QFileInfo(m_imagePath).absolutePath());
+    if (dir.isEmpty()) {
+        return;
+    }
+    QString error;
+    const auto source = ImageFolderSource::fromDirectory(dir, &error);
+    if (!source) {
+        QMessageBox::warning(this, tr("Open Image Folder"), error);
+    } else if (!openImages(source->files())) {
+        QMessageBox::warning(this, tr("Open Image Folder"), tr("Open the cascades first."));
     }
 }
 

@@ -22,6 +22,8 @@ namespace tandem {
 
 class Detector;
 class DetectionView;
+class EstimatePlot;
+class ImageTablePanel;
 class NeighbourPlot;
 class LiveSimulation;
 struct LiveFrame;
@@ -53,6 +55,11 @@ public:
     bool setCascades(const QStringList& files);
     /** @brief Opens an image and runs the cascades on it (ending a live simulation). */
     bool openImage(const QString& path);
+    /**
+     * @brief Runs the cascades on each of @p paths off the GUI thread, into the Image Table
+     *        dock (the paper's Fig. 15a); false without cascades or images.
+     */
+    bool openImages(const QStringList& paths);
     /** @brief What File > Simulated World runs (cascades, profile, trajectory...). */
     void setSimulationOptions(const FollowSimulationOptions& options);
     /**
@@ -71,6 +78,10 @@ public:
     DecisionOptions decisionOptions() const;
     QSlider* minNeighboursSlider() const { return m_minNeighboursSlider; }
     NeighbourPlot* neighbourPlot() const { return m_plot; }
+    /** @brief The Estimates dock's plots (the paper's Figs. 16-17), cm. */
+    EstimatePlot* distancePlot() const { return m_distancePlot; }
+    EstimatePlot* offsetPlot() const { return m_offsetPlot; }
+    ImageTablePanel* imageTable() const { return m_imageTable; }
     QSlider* minPercentageSlider() const { return m_minPercentageSlider; }
 
     /** @brief The last detection shown, if any. */
@@ -85,6 +96,9 @@ Q_SIGNALS:
 private:
     void buildUi();
     void chooseImage();
+    void chooseImages();
+    void chooseImageFolder();
+    QWidget* buildEstimates();
     void chooseCascadeFolder();
     void chooseCascadeFiles();
     void runDetection();
@@ -112,6 +126,9 @@ private:
 
     NeighbourPlot* m_plot = nullptr;
     QElapsedTimer m_plotRedrawn;
+    EstimatePlot* m_distancePlot = nullptr;
+    EstimatePlot* m_offsetPlot = nullptr;
+    ImageTablePanel* m_imageTable = nullptr;
     QSlider* m_minNeighboursSlider = nullptr;
     QSpinBox* m_minNeighboursSpin = nullptr;
     QSlider* m_minPercentageSlider = nullptr;
