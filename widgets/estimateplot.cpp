@@ -98,6 +98,7 @@ EstimatePlot::EstimatePlot(QWidget* parent)
     m_timer->start();
     setQuantity(tr("Value"), QString());
     setMinimumHeight(180);
+    redraw(); // the empty window's axes, not Qt's 0 to 1
 }
 
 void EstimatePlot::setQuantity(const QString& name, const QString& unit)

@@ -27,7 +27,7 @@ ImageTablePanel::ImageTablePanel(QWidget* parent)
     m_view->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_view->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_view->setSelectionMode(QAbstractItemView::SingleSelection);
-    m_view->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+
     m_view->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_view->setToolTip(tr("Neighbours of each cascade on each image; click an image to show it"));
     connect(m_view, &QTableWidget::cellClicked, this, [this](int row, int) {
@@ -116,10 +116,18 @@ void ImageTablePanel::showTable()
     const ImageTable& t = m_table;
     const int cascades = int(t.cascades.size());
     QStringList headers{tr("Image")};
-    headers << t.cascades << tr("Selected") << tr("Hit") << tr("Class");
+    // Long cascade names would push the other columns out of sight: elided in the header, in
+    // full in its tooltip.
+    for (const QString& name : t.cascades) {
+        headers << m_view->fontMetrics().elidedText(name, Qt::ElideMiddle, 150);
+    }
+    headers << tr("Selected") << tr("Hit") << tr("Class");
     m_view->clear();
     m_view->setColumnCount(int(headers.size()));
     m_view->setHorizontalHeaderLabels(headers);
+    for (int k = 0; k < cascades; ++k) {
+        m_view->horizontalHeaderItem(1 + k)->setToolTip(t.cascades.value(k));
+    }
     m_view->setRowCount(int(t.rows.size()));
     int hits = 0;
     for (int row = 0; row < int(t.rows.size()); ++row) {
@@ -158,6 +166,7 @@ void ImageTablePanel::showTable()
         m_view->setItem(row, 2 + cascades, new QTableWidgetItem(d.hit ? tr("yes") : tr("no")));
         m_view->setItem(row, 3 + cascades, new QTableWidgetItem(viewClassName(d.viewClass)));
     }
+    m_view->resizeColumnsToContents();
     m_status->setText(tr("%1 images, %2 with a hit; the selected cascade in bold, green when "
                          "it was a hit.")
                           .arg(t.rows.size())
