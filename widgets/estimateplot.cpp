@@ -40,6 +40,8 @@ EstimatePlot::EstimatePlot(QWidget* parent)
     m_x->setLabelFormat(QStringLiteral("%.0f"));
     m_y = new QValueAxis(m_chart);
     m_y->setLabelFormat(QStringLiteral("%.0f"));
+    m_y->setTickType(QValueAxis::TicksDynamic);
+    m_y->setTickAnchor(0);
     m_chart->addAxis(m_x, Qt::AlignBottom);
     m_chart->addAxis(m_y, Qt::AlignLeft);
 
@@ -199,8 +201,19 @@ void EstimatePlot::redraw()
     }
     const double margin = std::max(0.08 * (hi - lo), 0.5 * std::max(0.0, kMinSpan - (hi - lo)));
     m_x->setRange(start, end);
-    m_y->setRange(lo - margin, hi + margin);
-    m_y->applyNiceNumbers();
+    // Ticks at round values (1, 2 or 5 times a power of ten), about five of them;
+    // QValueAxis::applyNiceNumbers() does the same at twice the cost of the whole redraw.
+    const double raw = (hi - lo + 2 * margin) / 5;
+    const double power = std::pow(10.0, std::floor(std::log10(raw)));
+    const double step = power
+        * (raw <= power            ? 1
+                : raw <= 2 * power ? 2
+                : raw <= 5 * power ? 5
+                                   : 10);
+    if (m_y->tickInterval() != step) {
+        m_y->setTickInterval(step);
+    }
+    m_y->setRange(std::floor((lo - margin) / step) * step, std::ceil((hi + margin) / step) * step);
     m_readout->setText(rmseText());
     m_dirty = false;
 }
