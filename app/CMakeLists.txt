@@ -12,6 +12,8 @@ add_library(tandem_gui STATIC
     gui/appsettings.h
     gui/connectdialog.cpp
     gui/connectdialog.h
+    gui/imagetablepanel.cpp
+    gui/imagetablepanel.h
     gui/liverun.cpp
     gui/liverun.h
     gui/livesimulation.cpp
@@ -40,6 +42,7 @@ qt_add_translations(tandem
         gui/main.cpp
         gui/appsettings.cpp
         gui/connectdialog.cpp
+        gui/imagetablepanel.cpp
         gui/liverun.cpp
         gui/livesimulation.cpp
         gui/livesource.cpp
@@ -47,6 +50,7 @@ qt_add_translations(tandem
         gui/mainwindow.h
         gui/robotconnection.cpp
         ${PROJECT_SOURCE_DIR}/widgets/detectionview.cpp
+        ${PROJECT_SOURCE_DIR}/widgets/estimateplot.cpp
         ${PROJECT_SOURCE_DIR}/widgets/followpanel.cpp
         ${PROJECT_SOURCE_DIR}/widgets/neighbourplot.cpp
         ${PROJECT_SOURCE_DIR}/widgets/teleoppanel.cpp

@@ -2,6 +2,8 @@
 add_library(tandem_widgets STATIC
     detectionview.cpp
     detectionview.h
+    estimateplot.cpp
+    estimateplot.h
     followpanel.cpp
     followpanel.h
     imageconvert.cpp

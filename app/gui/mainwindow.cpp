@@ -40,10 +40,13 @@
 #include "appsettings.h"
 #include "detection/detector.h"
 #include "followpanel.h"
+#include "video/imagefoldersource.h"
 #include "livesimulation.h"
 #include "livesource.h"
 #include "video/replaysource.h"
 #include "detectionview.h"
+#include "estimateplot.h"
+#include "imagetablepanel.h"
 #include "imageconvert.h"
 #include "neighbourplot.h"
 #include "robotconnection.h"
@@ -98,6 +101,8 @@ void MainWindow::startLive(LiveRun* run, const QStringList& cascadeNames)
     m_framesShown = 0;
     m_last.reset();
     m_plot->setMinNeighbours(decisionOptions().minNeighbours);
+    m_distancePlot->clear();
+    m_offsetPlot->clear();
     m_plotRedrawn.start();
     m_live = run;
     connect(run, &LiveRun::frameReady, this, &MainWindow::showLiveFrame);
@@ -245,12 +250,24 @@ void MainWindow::showLiveFrame(const LiveFrame& frame)
     }
     m_plot->addFrame(
         frame.tS, neighbours, frame.detection.decision.selected, frame.detection.decision.hit);
+    const auto known
+        = [&frame](double v) { return frame.hasTruth ? std::optional<double>(v) : std::nullopt; };
+    m_distancePlot->addFrame(frame.tS, f.rawDistanceCm, f.medianDistanceCm, f.ekfDistanceCm,
+        known(frame.trueDistanceCm));
+    m_offsetPlot->addFrame(
+        frame.tS, f.rawOffsetCm, f.medianOffsetCm, f.ekfOffsetCm, known(frame.trueOffsetCm));
     // The paints are part of the GUI's cost of a frame: do them now, inside the measurement;
     // the plot in batches of about 200 ms.
     m_view->repaint();
     if (m_plotRedrawn.elapsed() >= 200 && !m_plot->isPaused()) {
         m_plot->redraw();
         m_plot->repaint();
+        if (m_distancePlot->isVisible()) { // the Estimates dock, in the same batch
+            for (EstimatePlot* p : {m_distancePlot, m_offsetPlot}) {
+                p->redraw();
+                p->repaint();
+            }
+        }
         m_plotRedrawn.restart();
     }
     ++m_framesShown;
@@ -306,6 +323,19 @@ void MainWindow::buildUi()
     thresholds->setObjectName(QStringLiteral("thresholdsDock"));
     thresholds->setWidget(buildThresholds());
     addDockWidget(Qt::RightDockWidgetArea, thresholds);
+    auto* estimates = new QDockWidget(tr("Estimates"), this);
+    estimates->setObjectName(QStringLiteral("estimatesDock"));
+    estimates->setWidget(buildEstimates());
+    addDockWidget(Qt::BottomDockWidgetArea, estimates);
+    splitDockWidget(neighbours, estimates, Qt::Horizontal);
+    m_imageTable = new ImageTablePanel(this);
+    connect(m_imageTable, &ImageTablePanel::imageActivated, this, &MainWindow::openImage);
+    auto* imageTable = new QDockWidget(tr("Image Table"), this);
+    imageTable->setObjectName(QStringLiteral("imageTableDock"));
+    imageTable->setWidget(m_imageTable);
+    addDockWidget(Qt::BottomDockWidgetArea, imageTable);
+    tabifyDockWidget(neighbours, imageTable);
+    neighbours->raise();
 
     m_followPanel = new FollowPanel(this);
     connect(m_followPanel, &FollowPanel::optionsChanged, this, &MainWindow::applyFollow);
@@ -319,6 +349,13 @@ void MainWindow::buildUi()
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QAction* openImage = file->addAction(tr("&Open Image..."), this, &MainWindow::chooseImage);
     openImage->setShortcut(QKeySequence::Open);
+    file->addAction(tr("Open &Images into Table..."), this, &MainWindow::chooseImages)
+        ->setToolTip(tr("Several images into the Image Table: every cascade on each"));
+    file->addAction(tr("Open Image F&older into Table..."), this, &MainWindow::chooseImageFolder);
+    QAction* exportTable = file->addAction(
+        tr("&Export Table as CSV..."), m_imageTable, &ImageTablePanel::chooseExportFile);
+    exportTable->setEnabled(false);
+    connect(m_imageTable, &ImageTablePanel::exportAvailable, exportTable, &QAction::setEnabled);
     file->addAction(tr("Open Cascade &Folder..."), this, &MainWindow::chooseCascadeFolder);
     file->addAction(tr("Open Cascade &Files..."), this, &MainWindow::chooseCascadeFiles);
     file->addSeparator();
@@ -369,10 +406,14 @@ void MainWindow::buildUi()
     viewMenu->addAction(thresholds->toggleViewAction());
     viewMenu->addAction(neighbours->toggleViewAction());
     viewMenu->addAction(follow->toggleViewAction());
+    viewMenu->addAction(estimates->toggleViewAction());
+    viewMenu->addAction(imageTable->toggleViewAction());
     QAction* pause = viewMenu->addAction(tr("&Pause Plots"));
     pause->setCheckable(true);
     pause->setShortcut(QKeySequence(Qt::Key_P));
     connect(pause, &QAction::toggled, m_plot, &NeighbourPlot::setPaused);
+    connect(pause, &QAction::toggled, m_distancePlot, &EstimatePlot::setPaused);
+    connect(pause, &QAction::toggled, m_offsetPlot, &EstimatePlot::setPaused);
 
     m_robot = new RobotConnection(this); // the Robot menu, the Teleoperation dock
     viewMenu->addAction(m_robot->dock()->toggleViewAction());
@@ -484,9 +525,13 @@ QWidget* MainWindow::buildThresholds()
         layout->addWidget(s);
         return row;
     };
-    form->addRow(tr("Scale factor"),
-        doublePair(1.01, 1.5, 3, search.scaleFactor,
-            tr("Window growth per scale step (the paper's 1/0.95 = 1.053)"), &m_scaleFactorSpin));
+    // As the paper gives it, the image shrinking by 0.95 per step: 1/0.95 is then the exact
+    // default scale factor (a spin box of scale factors would round it).
+    form->addRow(tr("Scale step"),
+        doublePair(0.67, 0.99, 3, 1.0 / search.scaleFactor,
+            tr("The image shrinks by this per scale step (the paper's 0.95; the scale factor is "
+               "its inverse)"),
+            &m_scaleStepSpin));
     m_minWidthSpin = new QSpinBox(panel);
     m_minWidthSpin->setRange(0, 640);
     m_minWidthSpin->setSuffix(tr(" px"));
@@ -504,7 +549,7 @@ QWidget* MainWindow::buildThresholds()
 SearchOptions MainWindow::searchOptions() const
 {
     SearchOptions o;
-    o.scaleFactor = m_scaleFactorSpin->value();
+    o.scaleFactor = 1.0 / m_scaleStepSpin->value();
     o.minSize = cv::Size(m_minWidthSpin->value(), 0);
     o.trackingMargin = m_trackingMarginSpin->value();
     return o;
@@ -610,6 +655,63 @@ void MainWindow::chooseImage()
         tr("Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.pgm *.ppm *.webp)"));
     if (!path.isEmpty()) {
         openImage(path);
+    }
+}
+
+QWidget* MainWindow::buildEstimates()
+{
+    auto* panel = new QWidget(this);
+    auto* layout = new QVBoxLayout(panel);
+    layout->setContentsMargins(0, 0, 0, 0);
+    m_distancePlot = new EstimatePlot(panel);
+    m_distancePlot->setQuantity(tr("Distance"), tr("cm"));
+    m_offsetPlot = new EstimatePlot(panel);
+    m_offsetPlot->setQuantity(tr("Offset"), tr("cm"));
+    for (EstimatePlot* p : {m_distancePlot, m_offsetPlot}) {
+        p->setAutoRedraw(false); // the live view redraws them with the neighbour plot
+        layout->addWidget(p, 1);
+    }
+    return panel;
+}
+
+bool MainWindow::openImages(const QStringList& paths)
+{
+    if (m_cascadeFiles.isEmpty() || paths.isEmpty()) {
+        return false;
+    }
+    SearchOptions search;
+    search.tracking = false;
+    m_imageTable->run(m_cascadeFiles, paths, search, decisionOptions());
+    if (auto* dock = qobject_cast<QDockWidget*>(m_imageTable->parentWidget())) {
+        dock->show();
+        dock->raise();
+    }
+    return true;
+}
+
+void MainWindow::chooseImages()
+{
+    const QStringList paths = QFileDialog::getOpenFileNames(this, tr("Open Images"),
+        QFileInfo(m_imagePath).absolutePath(),
+        tr("Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.pgm *.ppm *.webp)"));
+    if (!paths.isEmpty() && !openImages(paths)) {
+        QMessageBox::warning(this, tr("Open Images"), tr("Open the cascades first."));
+    }
+}
+
+void MainWindow::chooseImageFolder()
+{
+    const QString dir = QFileDialog::getExistingDirectory(
+        this, tr("Open Image Folder"), QFileInfo(m_imagePath).absolutePath());
+    if (dir.isEmpty()) {
+        return;
+    }
+    QString error;
+    const auto source = ImageFolderSource::fromDirectory(dir, &error);
+    if (!source) {
+        QMessageBox::warning(this, tr("Open Image Folder"), error);
+    } else if (!openImages(source->files())) {
+        QMessageBox::warning(this, tr("Open Image Folder"), tr("Open the cascades first."));
     }
 }
 
@@ -877,7 +979,7 @@ void MainWindow::restoreSettings()
     m_minPercentageSpin->setValue(int(d.minPercentage));
     m_historySpin->setValue(d.historyLength);
     const SearchOptions search = appsettings::loadSearch(s);
-    m_scaleFactorSpin->setValue(search.scaleFactor);
+    m_scaleStepSpin->setValue(1.0 / search.scaleFactor);
     m_minWidthSpin->setValue(search.minSize.width);
     m_trackingMarginSpin->setValue(search.trackingMargin);
     m_followPanel->setOptions(appsettings::loadFollow(s, m_followPanel->options()));

@@ -25,6 +25,8 @@ namespace tandem {
 
 class Detector;
 class DetectionView;
+class EstimatePlot;
+class ImageTablePanel;
 class NeighbourPlot;
 class FollowPanel;
 class LiveRun;
@@ -58,6 +60,11 @@ public:
     bool setCascades(const QStringList& files);
     /** @brief Opens an image and runs the cascades on it (ending a live simulation). */
     bool openImage(const QString& path);
+    /**
+     * @brief Runs the cascades on each of @p paths off the GUI thread, into the Image Table
+     *        dock (the paper's Fig. 15a); false without cascades or images.
+     */
+    bool openImages(const QStringList& paths);
     /** @brief What File > Simulated World runs (cascades, profile, trajectory...). */
     void setSimulationOptions(const FollowSimulationOptions& options);
     /**
@@ -97,9 +104,14 @@ public:
      *         image, with a new detection at once. */
     SearchOptions searchOptions() const;
     QSpinBox* minWidthSpin() const { return m_minWidthSpin; }
-    QDoubleSpinBox* scaleFactorSpin() const { return m_scaleFactorSpin; }
+    /** @brief The scale step: the image's shrink per step, 1 / SearchOptions::scaleFactor. */
+    QDoubleSpinBox* scaleStepSpin() const { return m_scaleStepSpin; }
     QSlider* minNeighboursSlider() const { return m_minNeighboursSlider; }
     NeighbourPlot* neighbourPlot() const { return m_plot; }
+    /** @brief The Estimates dock's plots (the paper's Figs. 16-17), cm. */
+    EstimatePlot* distancePlot() const { return m_distancePlot; }
+    EstimatePlot* offsetPlot() const { return m_offsetPlot; }
+    ImageTablePanel* imageTable() const { return m_imageTable; }
     QSlider* minPercentageSlider() const { return m_minPercentageSlider; }
 
     /** @brief The last detection shown, if any. */
@@ -120,6 +132,9 @@ protected:
 private:
     void buildUi();
     void chooseImage();
+    void chooseImages();
+    void chooseImageFolder();
+    QWidget* buildEstimates();
     void chooseCascadeFolder();
     void chooseCascadeFiles();
     void runDetection();
@@ -158,12 +173,15 @@ private:
 
     NeighbourPlot* m_plot = nullptr;
     QElapsedTimer m_plotRedrawn;
+    EstimatePlot* m_distancePlot = nullptr;
+    EstimatePlot* m_offsetPlot = nullptr;
+    ImageTablePanel* m_imageTable = nullptr;
     QSlider* m_minNeighboursSlider = nullptr;
     QSpinBox* m_minNeighboursSpin = nullptr;
     QSlider* m_minPercentageSlider = nullptr;
     QSpinBox* m_minPercentageSpin = nullptr;
     QSpinBox* m_historySpin = nullptr;
-    QDoubleSpinBox* m_scaleFactorSpin = nullptr;
+    QDoubleSpinBox* m_scaleStepSpin = nullptr;
     QSpinBox* m_minWidthSpin = nullptr;
     QDoubleSpinBox* m_trackingMarginSpin = nullptr;
 

@@ -151,6 +151,8 @@ private Q_SLOTS:
             {test::stockCascade(QStringLiteral("haarcascade_frontalface_alt2.xml"))});
         QVERIFY(window.openImage(test::opencvData(QStringLiteral("messi5.jpg"))));
         QTRY_VERIFY_WITH_TIMEOUT(!window.isBusy() && window.lastDetection(), 60000);
+        // The paper's step, exactly (a rounded spin box once made it 1.053).
+        QCOMPARE(window.searchOptions().scaleFactor, SearchOptions().scaleFactor);
         int widest = 0;
         for (const cv::Rect& r : window.lastDetection()->cascades[0].rawHits) {
             widest = std::max(widest, r.width);
@@ -169,7 +171,7 @@ private Q_SLOTS:
         // A coarser scale step finds fewer raw hits.
         const size_t fine = window.lastDetection()->cascades[0].rawHits.size();
         shown.clear();
-        window.scaleFactorSpin()->setValue(1.3);
+        window.scaleStepSpin()->setValue(0.77); // a scale factor of 1.3
         QTRY_VERIFY_WITH_TIMEOUT(shown.count() >= 1 && !window.isBusy(), 60000);
         QVERIFY(window.lastDetection()->cascades[0].rawHits.size() < fine);
     }
