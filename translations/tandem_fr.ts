@@ -100,6 +100,53 @@
     </message>
 </context>
 <context>
+    <name>tandem::EstimatePlot</name>
+    <message>
+        <source>Time (s)</source>
+        <translation>Temps (s)</translation>
+    </message>
+    <message>
+        <source>raw</source>
+        <translation>brute</translation>
+    </message>
+    <message>
+        <source>median + MaxChange</source>
+        <translation>médiane + MaxChange</translation>
+    </message>
+    <message>
+        <source>EKF</source>
+        <translation>EKF</translation>
+    </message>
+    <message>
+        <source>true</source>
+        <translation>vraie</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Valeur</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source>-</source>
+        <translation>-</translation>
+    </message>
+    <message>
+        <source>RMSE against the truth (last %1 s): no truth known</source>
+        <translation>REQM par rapport à la vérité (dernières %1 s) : vérité inconnue</translation>
+    </message>
+    <message>
+        <source>RMSE against the truth (last %1 s): raw %2, median %3, EKF %4</source>
+        <translation>REQM par rapport à la vérité (dernières %1 s) : brute %2, médiane %3, EKF %4</translation>
+    </message>
+</context>
+<context>
     <name>tandem::FollowPanel</name>
     <message>
         <source> cm</source>
@@ -178,6 +225,92 @@ Commande gauche %3, droite %4 cm/s</translation>
     <message>
         <source>Not running</source>
         <translation>À l&apos;arrêt</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::ImageTablePanel</name>
+    <message>
+        <source>Neighbours of each cascade on each image; click an image to show it</source>
+        <translation>Voisins de chaque cascade sur chaque image ; cliquez sur une image pour l&apos;afficher</translation>
+    </message>
+    <message>
+        <source>Export Table as CSV...</source>
+        <translation>Exporter le tableau en CSV...</translation>
+    </message>
+    <message numerus="yes">
+        <source>Detecting on %n image(s)...</source>
+        <translation>
+            <numerusform>Détection sur %n image...</numerusform>
+            <numerusform>Détection sur %n images...</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Detecting: %1 of %2 images done...</source>
+        <translation>Détection : %1 images sur %2 traitées...</translation>
+    </message>
+    <message>
+        <source>No table: %1</source>
+        <translation>Pas de tableau : %1</translation>
+    </message>
+    <message>
+        <source>Image</source>
+        <translation>Image</translation>
+    </message>
+    <message>
+        <source>Selected</source>
+        <translation>Choisie</translation>
+    </message>
+    <message>
+        <source>Hit</source>
+        <translation>Détection</translation>
+    </message>
+    <message>
+        <source>Class</source>
+        <translation>Classe</translation>
+    </message>
+    <message>
+        <source>cannot be read</source>
+        <translation>illisible</translation>
+    </message>
+    <message>
+        <source>%1: %2 neighbours, %3 raw hits</source>
+        <translation>%1 : %2 voisins, %3 détections brutes</translation>
+    </message>
+    <message>
+        <source>-</source>
+        <translation>-</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>oui</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>non</translation>
+    </message>
+    <message>
+        <source>%1 images, %2 with a hit; the selected cascade in bold, green when it was a hit.</source>
+        <translation>%1 images, %2 avec détection ; la cascade choisie en gras, en vert quand elle a détecté.</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; cannot be written: %2</source>
+        <translation>Impossible d&apos;écrire « %1 » : %2</translation>
+    </message>
+    <message>
+        <source>Export Table as CSV</source>
+        <translation>Exporter le tableau en CSV</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>Fichiers CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Exported to %1</source>
+        <translation>Exporté vers %1</translation>
+    </message>
+    <message>
+        <source>Open several images (File &gt; Open Images into Table...) to compare the cascades on them.</source>
+        <translation>Ouvrez plusieurs images (Fichier &gt; Ouvrir des images dans le tableau...) pour y comparer les cascades.</translation>
     </message>
 </context>
 <context>
@@ -584,14 +717,6 @@ Commande gauche %3, droite %4 cm/s</translation>
         <translation>Tandem parlera %1 dès son prochain démarrage.</translation>
     </message>
     <message>
-        <source>Scale factor</source>
-        <translation>Facteur d&apos;échelle</translation>
-    </message>
-    <message>
-        <source>Window growth per scale step (the paper&apos;s 1/0.95 = 1.053)</source>
-        <translation>Croissance de la fenêtre par pas d&apos;échelle (celui de l&apos;article : 1/0,95 = 1,053)</translation>
-    </message>
-    <message>
         <source> px</source>
         <translation> px</translation>
     </message>
@@ -618,6 +743,62 @@ Commande gauche %3, droite %4 cm/s</translation>
     <message>
         <source>The image pixel under the mouse, its colour and the window there</source>
         <translation>Le pixel de l&apos;image sous la souris, sa couleur et la fenêtre à cet endroit</translation>
+    </message>
+    <message>
+        <source>Estimates</source>
+        <translation>Estimations</translation>
+    </message>
+    <message>
+        <source>Image Table</source>
+        <translation>Tableau d&apos;images</translation>
+    </message>
+    <message>
+        <source>Open &amp;Images into Table...</source>
+        <translation>Ouvrir des &amp;images dans le tableau...</translation>
+    </message>
+    <message>
+        <source>Several images into the Image Table: every cascade on each</source>
+        <translation>Plusieurs images dans le tableau d&apos;images : chaque cascade sur chacune</translation>
+    </message>
+    <message>
+        <source>Open Image F&amp;older into Table...</source>
+        <translation>Ouvrir un d&amp;ossier d&apos;images dans le tableau...</translation>
+    </message>
+    <message>
+        <source>&amp;Export Table as CSV...</source>
+        <translation>&amp;Exporter le tableau en CSV...</translation>
+    </message>
+    <message>
+        <source>Scale step</source>
+        <translation>Pas d&apos;échelle</translation>
+    </message>
+    <message>
+        <source>The image shrinks by this per scale step (the paper&apos;s 0.95; the scale factor is its inverse)</source>
+        <translation>L&apos;image est réduite de ce facteur à chaque pas d&apos;échelle (0,95 dans l&apos;article ; le facteur d&apos;échelle est son inverse)</translation>
+    </message>
+    <message>
+        <source>Distance</source>
+        <translation>Distance</translation>
+    </message>
+    <message>
+        <source>cm</source>
+        <translation>cm</translation>
+    </message>
+    <message>
+        <source>Offset</source>
+        <translation>Décalage</translation>
+    </message>
+    <message>
+        <source>Open Images</source>
+        <translation>Ouvrir des images</translation>
+    </message>
+    <message>
+        <source>Open the cascades first.</source>
+        <translation>Ouvrez d&apos;abord les cascades.</translation>
+    </message>
+    <message>
+        <source>Open Image Folder</source>
+        <translation>Ouvrir un dossier d&apos;images</translation>
     </message>
 </context>
 <context>

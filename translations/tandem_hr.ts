@@ -100,6 +100,53 @@
     </message>
 </context>
 <context>
+    <name>tandem::EstimatePlot</name>
+    <message>
+        <source>Time (s)</source>
+        <translation>Vrijeme (s)</translation>
+    </message>
+    <message>
+        <source>raw</source>
+        <translation>izmjereno</translation>
+    </message>
+    <message>
+        <source>median + MaxChange</source>
+        <translation>medijan + MaxChange</translation>
+    </message>
+    <message>
+        <source>EKF</source>
+        <translation>EKF</translation>
+    </message>
+    <message>
+        <source>true</source>
+        <translation>stvarno</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Vrijednost</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source>-</source>
+        <translation>-</translation>
+    </message>
+    <message>
+        <source>RMSE against the truth (last %1 s): no truth known</source>
+        <translation>RMSE prema stvarnom stanju (zadnjih %1 s): stvarno stanje nepoznato</translation>
+    </message>
+    <message>
+        <source>RMSE against the truth (last %1 s): raw %2, median %3, EKF %4</source>
+        <translation>RMSE prema stvarnom stanju (zadnjih %1 s): izmjereno %2, medijan %3, EKF %4</translation>
+    </message>
+</context>
+<context>
     <name>tandem::FollowPanel</name>
     <message>
         <source> cm</source>
@@ -178,6 +225,93 @@ Naredba lijevo %3, desno %4 cm/s</translation>
     <message>
         <source>Not running</source>
         <translation>Ne radi</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::ImageTablePanel</name>
+    <message>
+        <source>Neighbours of each cascade on each image; click an image to show it</source>
+        <translation>Susjedi svake kaskade na svakoj slici; kliknite sliku da je prikažete</translation>
+    </message>
+    <message>
+        <source>Export Table as CSV...</source>
+        <translation>Izvezi tablicu kao CSV...</translation>
+    </message>
+    <message numerus="yes">
+        <source>Detecting on %n image(s)...</source>
+        <translation>
+            <numerusform>Detekcija na %n slici...</numerusform>
+            <numerusform>Detekcija na %n slike...</numerusform>
+            <numerusform>Detekcija na %n slika...</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Detecting: %1 of %2 images done...</source>
+        <translation>Detekcija: gotovo %1 od %2 slika...</translation>
+    </message>
+    <message>
+        <source>No table: %1</source>
+        <translation>Nema tablice: %1</translation>
+    </message>
+    <message>
+        <source>Image</source>
+        <translation>Slika</translation>
+    </message>
+    <message>
+        <source>Selected</source>
+        <translation>Odabrana</translation>
+    </message>
+    <message>
+        <source>Hit</source>
+        <translation>Pogodak</translation>
+    </message>
+    <message>
+        <source>Class</source>
+        <translation>Klasa</translation>
+    </message>
+    <message>
+        <source>cannot be read</source>
+        <translation>nije čitljiva</translation>
+    </message>
+    <message>
+        <source>%1: %2 neighbours, %3 raw hits</source>
+        <translation>%1: %2 susjeda, %3 sirovih pogodaka</translation>
+    </message>
+    <message>
+        <source>-</source>
+        <translation>-</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>da</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>ne</translation>
+    </message>
+    <message>
+        <source>%1 images, %2 with a hit; the selected cascade in bold, green when it was a hit.</source>
+        <translation>%1 slika, %2 s pogotkom; odabrana kaskada podebljano, zeleno kad je pogodila.</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; cannot be written: %2</source>
+        <translation>„%1” nije moguće zapisati: %2</translation>
+    </message>
+    <message>
+        <source>Export Table as CSV</source>
+        <translation>Izvezi tablicu kao CSV</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV datoteke (*.csv)</translation>
+    </message>
+    <message>
+        <source>Exported to %1</source>
+        <translation>Izvezeno u %1</translation>
+    </message>
+    <message>
+        <source>Open several images (File &gt; Open Images into Table...) to compare the cascades on them.</source>
+        <translation>Otvorite nekoliko slika (Datoteka &gt; Otvori slike u tablicu...) da na njima usporedite kaskade.</translation>
     </message>
 </context>
 <context>
@@ -584,14 +718,6 @@ Naredba lijevo %3, desno %4 cm/s</translation>
         <translation>Tandem će govoriti %1 od sljedećeg pokretanja.</translation>
     </message>
     <message>
-        <source>Scale factor</source>
-        <translation>Faktor skale</translation>
-    </message>
-    <message>
-        <source>Window growth per scale step (the paper&apos;s 1/0.95 = 1.053)</source>
-        <translation>Rast prozora po koraku skale (iz članka: 1/0,95 = 1,053)</translation>
-    </message>
-    <message>
         <source> px</source>
         <translation> px</translation>
     </message>
@@ -618,6 +744,62 @@ Naredba lijevo %3, desno %4 cm/s</translation>
     <message>
         <source>The image pixel under the mouse, its colour and the window there</source>
         <translation>Piksel slike ispod miša, njegova boja i prozor na tom mjestu</translation>
+    </message>
+    <message>
+        <source>Estimates</source>
+        <translation>Procjene</translation>
+    </message>
+    <message>
+        <source>Image Table</source>
+        <translation>Tablica slika</translation>
+    </message>
+    <message>
+        <source>Open &amp;Images into Table...</source>
+        <translation>Otvori &amp;slike u tablicu...</translation>
+    </message>
+    <message>
+        <source>Several images into the Image Table: every cascade on each</source>
+        <translation>Nekoliko slika u tablicu slika: svaka kaskada na svakoj</translation>
+    </message>
+    <message>
+        <source>Open Image F&amp;older into Table...</source>
+        <translation>Otvori m&amp;apu slika u tablicu...</translation>
+    </message>
+    <message>
+        <source>&amp;Export Table as CSV...</source>
+        <translation>&amp;Izvezi tablicu kao CSV...</translation>
+    </message>
+    <message>
+        <source>Scale step</source>
+        <translation>Korak skale</translation>
+    </message>
+    <message>
+        <source>The image shrinks by this per scale step (the paper&apos;s 0.95; the scale factor is its inverse)</source>
+        <translation>Slika se smanjuje ovoliko po koraku skale (u članku 0,95; faktor skale je njegova recipročna vrijednost)</translation>
+    </message>
+    <message>
+        <source>Distance</source>
+        <translation>Udaljenost</translation>
+    </message>
+    <message>
+        <source>cm</source>
+        <translation>cm</translation>
+    </message>
+    <message>
+        <source>Offset</source>
+        <translation>Pomak</translation>
+    </message>
+    <message>
+        <source>Open Images</source>
+        <translation>Otvori slike</translation>
+    </message>
+    <message>
+        <source>Open the cascades first.</source>
+        <translation>Najprije otvorite kaskade.</translation>
+    </message>
+    <message>
+        <source>Open Image Folder</source>
+        <translation>Otvori mapu slika</translation>
     </message>
 </context>
 <context>

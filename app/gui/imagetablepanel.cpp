@@ -35,9 +35,10 @@ ImageTablePanel::ImageTablePanel(QWidget* parent)
             Q_EMIT imageActivated(m_table.rows[size_t(row)].path);
         }
     });
-    m_status = new QLabel(tr("Open several images (File > Open Images...) to compare the "
-                             "cascades on them."),
-        this);
+    m_status
+        = new QLabel(tr("Open several images (File > Open Images into Table...) to compare the "
+                        "cascades on them."),
+            this);
     m_status->setWordWrap(true);
     m_export = new QPushButton(tr("Export Table as CSV..."), this);
     m_export->setEnabled(false);
