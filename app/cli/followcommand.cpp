@@ -27,7 +27,8 @@ const char* const followUsage
       "                         [--r PX2] [--q-position Q] [--q-velocity Q]\n"
       "                         [--distance-gain K] [--bearing-gain K] [--no-feed-forward]\n"
       "                         [--ideal-detections] [--no-row] [--r-row PX2] [--record DIR]\n"
-      "                         [--offset-r PX2] [--offset-q-position Q] [--offset-q-velocity Q]\n";
+      "                         [--offset-r PX2] [--offset-q-position Q] [--offset-q-velocity Q]\n"
+      "                         [--max-range-ratio R]\n";
 
 const char* const calibrateUsage
     = "Usage: tandem-cli calibrate --data DIR [--cascade FILE] [--out PROFILE.json]\n"
@@ -95,6 +96,7 @@ SessionSettings sessionSettingsOf(const FollowSimulationOptions& o, const QStrin
         {QStringLiteral("offset_ekf_q_velocity"), o.follow.offsetTuning.q(1, 1)},
         {QStringLiteral("use_row"), o.follow.useRow && o.follow.calibration.row.valid()},
         {QStringLiteral("row_r"), o.follow.rowVariancePx2},
+        {QStringLiteral("max_range_ratio"), o.follow.maxRangeRatio},
         {QStringLiteral("profile"), QFileInfo(profilePath).absoluteFilePath()}};
     return s;
 }
@@ -134,7 +136,9 @@ int runFollow(const QStringList& arguments)
         {QStringLiteral("no-feed-forward"),
             QStringLiteral("Do not add the EKFs' leader speeds to the command.")},
         {QStringLiteral("r"),
-            QStringLiteral("Distance EKF measurement variance R, px^2 (50; the paper's 10)."),
+            QStringLiteral(
+                "Distance EKF measurement variance R of the width, px^2 (200; the paper's "
+                "10)."),
             QStringLiteral("PX2")},
         {QStringLiteral("q-position"),
             QStringLiteral("Distance EKF process noise of the position (1; the paper's 0.01)."),
@@ -152,6 +156,10 @@ int runFollow(const QStringList& arguments)
             QStringLiteral("Q")},
         {QStringLiteral("offset-q-velocity"), QStringLiteral("The offset EKF's velocity Q (100)."),
             QStringLiteral("Q")},
+        {QStringLiteral("max-range-ratio"),
+            QStringLiteral("Drop a detection whose width and row ranges differ by more than this "
+                           "factor, a window on part of the leader (1.25; 0: keep all)."),
+            QStringLiteral("R")},
         {QStringLiteral("r-row"),
             QStringLiteral("Measurement variance of the window row, px^2 (2)."),
             QStringLiteral("PX2")},
@@ -183,6 +191,12 @@ int runFollow(const QStringList& arguments)
     o.follow.useRow = !parser.isSet(QStringLiteral("no-row"));
     o.follow.rowVariancePx2
         = read.number(QStringLiteral("r-row"), o.follow.rowVariancePx2, 1e-6, 1e9);
+    o.follow.maxRangeRatio
+        = read.number(QStringLiteral("max-range-ratio"), o.follow.maxRangeRatio, 0, 100);
+    if (o.follow.maxRangeRatio > 0 && o.follow.maxRangeRatio < 1) {
+        err() << "tandem-cli follow: --max-range-ratio: 0 or at least 1\n";
+        return ExitUsage;
+    }
     EkfTuning& tuning = o.follow.tuning;
     tuning.r = read.number(QStringLiteral("r"), tuning.r, 1e-6, 1e9);
     tuning.q(0, 0) = read.number(QStringLiteral("q-position"), tuning.q(0, 0), 0, 1e9);
@@ -250,7 +264,8 @@ int runFollow(const QStringList& arguments)
         csv = std::make_unique<QTextStream>(csvFile.get());
         *csv << "t_s,true_distance_cm,raw_distance_cm,ekf_distance_cm,true_offset_cm,"
                 "raw_offset_cm,ekf_offset_cm,median_distance_cm,median_offset_cm,left_cm_s,"
-                "right_cm_s,tracking,view_class,true_yaw_deg,est_yaw_deg,row_distance_cm\n";
+                "right_cm_s,tracking,view_class,true_yaw_deg,est_yaw_deg,row_distance_cm,"
+                "inconsistent\n";
     }
     std::unique_ptr<SessionRecorder> recorder;
     if (parser.isSet(QStringLiteral("record"))) {
@@ -297,7 +312,7 @@ int runFollow(const QStringList& arguments)
                  << QString::number(f.leftCmS, 'f', 2) << ',' << QString::number(f.rightCmS, 'f', 2)
                  << ',' << (f.tracking ? 1 : 0) << ',' << r.viewClass << ','
                  << QString::number(r.trueYawDeg, 'f', 1) << ',' << cell(r.estimatedYawDeg) << ','
-                 << cell(f.rowDistanceCm) << '\n';
+                 << cell(f.rowDistanceCm) << ',' << (f.inconsistent ? 1 : 0) << '\n';
         },
         &s, &error);
     if (!ran) {

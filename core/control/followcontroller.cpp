@@ -39,7 +39,7 @@ EkfTuning FollowOptions::defaultTuning()
 {
     EkfTuning t;
     t.q = Eigen::Vector2d(1.0, 10.0).asDiagonal();
-    t.r = 50.0;
+    t.r = 200.0;
     t.gateSigma = 3.0;
     t.delaySteps = 5;
     return t;
@@ -90,7 +90,6 @@ FollowStep FollowController::step(
                 = o.calibration.standardRow(*measurement->centreRowPx, measurement->viewClass);
         }
     }
-    m_periodsWithout = measurement ? 0 : m_periodsWithout + 1;
     if (measurement) {
         s.rawDistanceCm = o.calibration.profile.distanceCm(measurement->widthPx);
         if (o.calibration.row.valid() && measurement->centreRowPx) {
@@ -101,19 +100,32 @@ FollowStep FollowController::step(
         }
         s.rawOffsetCm
             = offsetCm(measurement->offsetPx, measurement->widthPx, o.calibration.robotWidthCm);
-        m_heldDistance = s.rawDistanceCm;
-        m_heldOffset = s.rawOffsetCm;
-        m_medianDistanceValue
-            = m_maxChangeDistance.filter(m_medianDistance.filter(*s.rawDistanceCm));
-        m_medianOffsetValue = m_maxChangeOffset.filter(m_medianOffset.filter(*s.rawOffsetCm));
+        const bool withRow = o.useRow && s.rowDistanceCm.has_value();
+        if (withRow && o.maxRangeRatio > 0) {
+            const double ratio = *s.rawDistanceCm / *s.rowDistanceCm;
+            s.inconsistent = !(ratio <= o.maxRangeRatio && ratio * o.maxRangeRatio >= 1.0);
+        }
+        // A window that disagrees with itself ranges for no path. The raw and median paths,
+        // which have no gate of their own, drop it whole; the offset EKF still sees its offset
+        // (and gates it), as it still shows on which side the leader is.
+        if (!s.inconsistent) {
+            // The row ranges more precisely than the width (see DistanceEkf::setRowProfile).
+            const double range = withRow ? *s.rowDistanceCm : *s.rawDistanceCm;
+            m_heldDistance = range;
+            m_heldOffset = s.rawOffsetCm;
+            m_medianDistanceValue = m_maxChangeDistance.filter(m_medianDistance.filter(range));
+            m_medianOffsetValue = m_maxChangeOffset.filter(m_medianOffset.filter(*s.rawOffsetCm));
+        }
     }
+    m_periodsWithout = measurement ? 0 : m_periodsWithout + 1;
     // The EKFs run every period: they predict with the wheels and update when there is a
     // detection (which shows the scene tuning.delaySteps periods ago).
     const double mean = 0.5 * (leftCmS + rightCmS);
     const double difference = rightCmS - leftCmS;
+    const bool ranged = measurement && !s.inconsistent;
     m_distanceEkf.step(mean,
-        measurement ? std::optional<double>(measurement->widthPx) : std::optional<double>(),
-        measurement ? measurement->centreRowPx : std::optional<double>());
+        ranged ? std::optional<double>(measurement->widthPx) : std::optional<double>(),
+        ranged ? measurement->centreRowPx : std::optional<double>());
     if (m_distanceEkf.initialised()) {
         m_offsetEkf.step(difference, m_distanceEkf.distanceCm(),
             m_distanceEkf.measurementTimeDistanceCm(),

@@ -15,7 +15,9 @@ namespace tandem {
 /** @brief Which measurement the controller acts on (paper §4-5). */
 enum class MeasurementPath
 {
-    Raw,    ///< the last detection's distance and offset, held between detections
+    /** The last detection's distance and offset, held between detections; the distance is
+     *  the row's range when the row is in use, else the width's. */
+    Raw,
     Median, ///< raw through Median then MaxChange, the paper's loop before the EKF
     Ekf     ///< the two EKFs, with the wheels' inputs and the camera delay
 };
@@ -54,14 +56,27 @@ struct FollowOptions
      *  profile (ground-plane ranging, beyond the paper); false: the width alone. */
     bool useRow = true;
     double rowVariancePx2 = 2.0; ///< R of the row measurement
+    /**
+     * @brief With the row in use: a detection whose width range and row range differ by more
+     *        than this factor (either way) ranges for no path; the raw and median paths drop
+     *        it whole, the offset EKF still observes its offset (0: keep all).
+     *
+     * A window on part of the leader (the front face of a diagonal view, say) is too narrow
+     * and sits too low: the width reads far and the row near, tens of cm apart, while a
+     * window on the whole robot gives two ranges within about 15 % of each other.
+     */
+    double maxRangeRatio = 1.25;
     /** The offset EKF's c: the paper's d/R² by default; 1/track for an ideal diff drive. */
     double offsetRotationGain = OffsetEkf::paperRotationGain();
 
     /**
      * @brief The distance EKF's tuning in the follow loop: the paper's P0 with Q = diag(1, 10)
-     *        and R = 50 px² (measured on the simulated circle: the paper's Q = diag(0.01, 0.01)
-     *        cannot follow a circling leader's line-of-sight speed, and the detections' width
-     *        errs by about 7 px), a 3-sigma gate and the 250 ms camera delay.
+     *        and R = 200 px², a 3-sigma gate and the 250 ms camera delay. Measured on the
+     *        simulated circle: the paper's Q = diag(0.01, 0.01) cannot follow a circling
+     *        leader's line-of-sight speed; the width errs by about 7 px at random but by up to
+     *        20 cm for whole stretches of one view (a side view's window), two to four times
+     *        what the row errs, so the width weighs less than the row (R = 2 px²) and cannot
+     *        pull the state away from it far enough to have the row gated out.
      */
     static EkfTuning defaultTuning();
     /** @brief The offset EKF's: as defaultTuning() with Q = diag(1, 100) and R = 10 px². */
@@ -86,6 +101,8 @@ struct FollowStep
     /** The same detection's ground-plane range from its row, with a row profile. */
     std::optional<double> rowDistanceCm;
     std::optional<double> rawOffsetCm;
+    /** The detection's width and row ranges disagree (maxRangeRatio): no path ranged by it. */
+    bool inconsistent = false;
     double medianDistanceCm = 0;
     double medianOffsetCm = 0;
     double ekfDistanceCm = 0;

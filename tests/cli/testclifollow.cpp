@@ -42,7 +42,8 @@ private Q_SLOTS:
         QVERIFY(rows[0].startsWith(QStringLiteral("t_s,true_distance_cm,raw_distance_cm,"
                                                   "ekf_distance_cm,true_offset_cm,raw_offset_cm,"
                                                   "ekf_offset_cm")));
-        QVERIFY2(rows[0].endsWith(QStringLiteral(",true_yaw_deg,est_yaw_deg,row_distance_cm")),
+        QVERIFY2(rows[0].endsWith(
+                     QStringLiteral(",true_yaw_deg,est_yaw_deg,row_distance_cm,inconsistent")),
             qPrintable(rows[0]));
         const int columns = int(rows[0].split(u',').size());
         int measured = 0;
@@ -58,14 +59,18 @@ private Q_SLOTS:
                 ++measured;
                 QVERIFY2(std::fabs(f[2].toDouble() - f[1].toDouble()) < 40, qPrintable(rows[i]));
                 // The row's ground-plane range comes with every detection.
-                QVERIFY2(std::fabs(f[columns - 1].toDouble() - f[1].toDouble()) < 40,
+                QVERIFY2(std::fabs(f[columns - 2].toDouble() - f[1].toDouble()) < 40,
                     qPrintable(rows[i]));
             }
+            // A detection whose width and row disagree is flagged; only a detection can be.
+            QVERIFY2(f[columns - 1] == QStringLiteral("0")
+                    || (f[columns - 1] == QStringLiteral("1") && !f[2].isEmpty()),
+                qPrintable(rows[i]));
             // A yaw estimate only with a detection; in (-180, 180].
-            if (!f[columns - 2].isEmpty()) {
+            if (!f[columns - 3].isEmpty()) {
                 ++yaws;
                 QVERIFY(!f[2].isEmpty());
-                QVERIFY(f[columns - 2].toDouble() > -180 && f[columns - 2].toDouble() <= 180);
+                QVERIFY(f[columns - 3].toDouble() > -180 && f[columns - 3].toDouble() <= 180);
             }
         }
         // 15 fps against 20 periods a second: most periods with a frame carry a detection.
@@ -130,6 +135,9 @@ private Q_SLOTS:
         QTest::newRow("negative R")
             << QStringList{f, QStringLiteral("--sim"), QStringLiteral("--r"), QStringLiteral("-1")}
             << 2 << QStringLiteral("--r");
+        QTest::newRow("range ratio below 1") << QStringList{f, QStringLiteral("--sim"),
+            QStringLiteral("--max-range-ratio"), QStringLiteral("0.8")}
+                                             << 2 << QStringLiteral("--max-range-ratio");
         QTest::newRow("missing profile") << QStringList{f, QStringLiteral("--sim"),
             QStringLiteral("--profile"), QStringLiteral("/nonexistent/p.json")}
                                          << 1 << QStringLiteral("/nonexistent/p.json");

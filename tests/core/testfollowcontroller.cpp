@@ -15,6 +15,22 @@ FollowMeasurement seen(const FollowOptions& options, double distanceCm, double o
     return {w, offsetCm * w / options.calibration.robotWidthCm, ViewClass::Unknown, {}};
 }
 
+/** Options whose calibration also ranges by the row: d(y) = 8000 / (y - 200) cm. */
+FollowOptions withRow(MeasurementPath path)
+{
+    FollowOptions o;
+    o.path = path;
+    o.calibration.row = RowProfile{8000, 200, 0};
+    return o;
+}
+
+/** A window as wide as a leader @p widthCm away, its centre on the row of @p rowCm. */
+FollowMeasurement seenAt(const FollowOptions& options, double widthCm, double rowCm)
+{
+    return {options.calibration.profile.widthPx(widthCm), 0, ViewClass::Unknown,
+        options.calibration.row.rowPx(rowCm)};
+}
+
 } // namespace
 
 class TestFollowController : public QObject
@@ -114,6 +130,81 @@ private Q_SLOTS:
         s = c.step(0, 0, FollowMeasurement{w, 0, ViewClass::FrontBack, {}});
         QVERIFY(std::fabs(*s.rawDistanceCm - o.calibration.profile.distanceCm(w)) < 1e-6);
         QVERIFY(*s.rawDistanceCm > 205); // narrower: farther on the every-view scale
+    }
+
+    void rawAndMedianPathsRangeByTheRow()
+    {
+        // Width 190 cm, row 8000 / (250 - 200) = 160 cm: 1.19 apart, a whole-robot window.
+        FollowOptions o = withRow(MeasurementPath::Raw);
+        QCOMPARE(o.calibration.row.rowPx(160), 250.0);
+        FollowController raw(o);
+        FollowStep s = raw.step(0, 0, seenAt(o, 190, 160));
+        QVERIFY(!s.inconsistent);
+        QVERIFY(std::fabs(*s.rawDistanceCm - 190) < 1e-6); // still the paper's d(w)
+        QVERIFY(std::fabs(*s.rowDistanceCm - 160) < 1e-9);
+        QVERIFY(std::fabs(s.distanceErrorCm) < 1e-9); // the controller acts on the row
+        // --no-row: the width, 30 cm too far.
+        o.useRow = false;
+        FollowController widthOnly(o);
+        s = widthOnly.step(0, 0, seenAt(o, 190, 160));
+        QVERIFY(std::fabs(s.distanceErrorCm - 30) < 1e-6);
+
+        FollowOptions m = withRow(MeasurementPath::Median);
+        FollowController median(m);
+        for (const double row : {180.0, 170.0, 200.0}) {
+            s = median.step(0, 0, seenAt(m, 190, row));
+        }
+        // The medians 180, 175, 180: each within MaxChange's 15 cm of the one before.
+        QVERIFY(std::fabs(s.medianDistanceCm - 180) < 1e-9);
+        QVERIFY(std::fabs(s.distanceErrorCm - 20) < 1e-9);
+    }
+
+    void partialWindowsRangeForNoPath()
+    {
+        FollowOptions o = withRow(MeasurementPath::Raw);
+        FollowController c(o);
+        c.step(0, 0, seenAt(o, 170, 160));
+        // Too narrow for its row (the front face of a diagonal view): 240 / 160 = 1.5.
+        FollowMeasurement partial = seenAt(o, 240, 160);
+        partial.offsetPx = 8;
+        FollowStep s = c.step(0, 0, partial);
+        QVERIFY(s.inconsistent);
+        QVERIFY(std::fabs(*s.rawDistanceCm - 240) < 1e-6); // reported all the same
+        QVERIFY(s.rowDistanceCm && s.rawOffsetCm);
+        QVERIFY(s.tracking);
+        QVERIFY(std::fabs(s.distanceErrorCm) < 1e-9); // the 160 cm before it held
+        // The raw path drops it whole: the offset 0 before it held too.
+        QVERIFY(std::fabs(s.offsetErrorCm) < 1e-9);
+        // Too wide (120 / 160 = 0.75) is as wrong.
+        s = c.step(0, 0, seenAt(o, 120, 160));
+        QVERIFY(s.inconsistent);
+        QVERIFY(std::fabs(s.distanceErrorCm) < 1e-9);
+        // Within the ratio (1.2) it is used.
+        s = c.step(0, 0, seenAt(o, 192, 160));
+        QVERIFY(!s.inconsistent);
+        // Ratio 0 keeps everything; the row still ranges.
+        o.maxRangeRatio = 0;
+        FollowController all(o);
+        s = all.step(0, 0, seenAt(o, 240, 170));
+        QVERIFY(!s.inconsistent);
+        QVERIFY(std::fabs(s.distanceErrorCm - 10) < 1e-9);
+
+        // The distance EKF does not see such a detection: it only predicts, as without one;
+        // the offset EKF does.
+        FollowOptions e = withRow(MeasurementPath::Ekf);
+        FollowController dropped(e);
+        FollowController none(e);
+        for (FollowController* f : {&dropped, &none}) {
+            f->step(10, 10, seenAt(e, 170, 160));
+            f->step(10, 10, seenAt(e, 168, 159));
+        }
+        const FollowStep a = dropped.step(10, 12, partial);
+        const FollowStep b = none.step(10, 12, std::nullopt);
+        QVERIFY(a.inconsistent);
+        QCOMPARE(a.ekfDistanceCm, b.ekfDistanceCm);
+        // Pulled towards the 8 px on the right.
+        QVERIFY2(a.ekfOffsetCm > b.ekfOffsetCm + 1,
+            qPrintable(QStringLiteral("%1 %2").arg(a.ekfOffsetCm).arg(b.ekfOffsetCm)));
     }
 
     void ekfPathFollowsTheFilter()
