@@ -157,8 +157,9 @@ int runFollow(const QStringList& arguments)
         {QStringLiteral("offset-q-velocity"), QStringLiteral("The offset EKF's velocity Q (100)."),
             QStringLiteral("Q")},
         {QStringLiteral("max-range-ratio"),
-            QStringLiteral("Drop a detection whose width and row ranges differ by more than this "
-                           "factor, a window on part of the leader (1.25; 0: keep all)."),
+            QStringLiteral("A detection whose width and row ranges differ by more than this "
+                           "factor (a window on part of the leader) ranges for no path (1.25; "
+                           "0: keep all)."),
             QStringLiteral("R")},
         {QStringLiteral("r-row"),
             QStringLiteral("Measurement variance of the window row, px^2 (2)."),
