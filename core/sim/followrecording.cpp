@@ -39,7 +39,8 @@ SessionSettings followSessionSettings(
         {QStringLiteral("offset_ekf_q_position"), o.follow.offsetTuning.q(0, 0)},
         {QStringLiteral("offset_ekf_q_velocity"), o.follow.offsetTuning.q(1, 1)},
         {QStringLiteral("use_row"), o.follow.useRow && o.follow.calibration.row.valid()},
-        {QStringLiteral("row_r"), o.follow.rowVariancePx2}};
+        {QStringLiteral("row_r"), o.follow.rowVariancePx2},
+        {QStringLiteral("max_range_ratio"), o.follow.maxRangeRatio}};
     for (auto it = extra.begin(); it != extra.end(); ++it) {
         s.run.insert(it.key(), it.value());
     }
