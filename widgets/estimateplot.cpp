@@ -152,6 +152,11 @@ void EstimatePlot::clear()
     redraw();
 }
 
+void EstimatePlot::paintNow()
+{
+    m_view->viewport()->repaint();
+}
+
 void EstimatePlot::redraw()
 {
     const double end = m_frames.empty() ? m_windowS : std::max(m_windowS, m_frames.back().tS);

@@ -66,6 +66,9 @@ public:
 
     /** @brief Redraws now instead of at the next batch. */
     void redraw();
+    /** @brief Paints the chart now (QWidget::repaint() would leave the chart view's own
+     *         viewport for later), for an owner that measures its paints. */
+    void paintNow();
 
     /** @brief The points @p path shows now (after the last redraw). */
     int shownPoints(Path path) const;

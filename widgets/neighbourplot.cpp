@@ -132,6 +132,11 @@ void NeighbourPlot::clear()
     redraw();
 }
 
+void NeighbourPlot::paintNow()
+{
+    m_view->viewport()->repaint();
+}
+
 void NeighbourPlot::redraw()
 {
     const double end = m_frames.empty() ? m_windowS : std::max(m_windowS, m_frames.back().tS);

@@ -256,19 +256,31 @@ void MainWindow::showLiveFrame(const LiveFrame& frame)
         known(frame.trueDistanceCm));
     m_offsetPlot->addFrame(
         frame.tS, f.rawOffsetCm, f.medianOffsetCm, f.ekfOffsetCm, known(frame.trueOffsetCm));
-    // The paints are part of the GUI's cost of a frame: do them now, inside the measurement;
-    // the plot in batches of about 200 ms.
+    // The paints are part of the GUI's cost of a frame: do them now, inside the measurement.
+    // The plots are redrawn in batches of about 200 ms, one chart a frame: at 15 fps the
+    // three charts of a batch take three frames, and no frame pays for two.
     m_view->repaint();
     if (m_plotRedrawn.elapsed() >= 200 && !m_plot->isPaused()) {
-        m_plot->redraw();
-        m_plot->repaint();
-        if (m_distancePlot->isVisible()) { // the Estimates dock, in the same batch
-            for (EstimatePlot* p : {m_distancePlot, m_offsetPlot}) {
-                p->redraw();
-                p->repaint();
-            }
-        }
+        m_plotsDue = {0, 1, 2};
         m_plotRedrawn.restart();
+    }
+    while (!m_plotsDue.empty()) {
+        const int which = m_plotsDue.front();
+        m_plotsDue.erase(m_plotsDue.begin());
+        if (which == 0) {
+            if (m_plot->isVisible()) { // a hidden dock: nothing to draw
+                m_plot->redraw();
+                m_plot->paintNow();
+                break;
+            }
+            continue;
+        }
+        EstimatePlot* p = which == 1 ? m_distancePlot : m_offsetPlot;
+        if (p->isVisible()) {
+            p->redraw();
+            p->paintNow();
+            break;
+        }
     }
     ++m_framesShown;
     if (m_guiMs.size() >= 20000) {

@@ -173,6 +173,8 @@ private:
 
     NeighbourPlot* m_plot = nullptr;
     QElapsedTimer m_plotRedrawn;
+    std::vector<int>
+        m_plotsDue; ///< charts of this batch still to draw: 0 neighbours, 1-2 estimates
     EstimatePlot* m_distancePlot = nullptr;
     EstimatePlot* m_offsetPlot = nullptr;
     ImageTablePanel* m_imageTable = nullptr;
