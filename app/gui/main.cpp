@@ -131,7 +131,7 @@ int main(int argc, char* argv[])
 
     tandem::MainWindow window;
     if (!QSettings().contains(QString::fromLatin1(tandem::appsettings::kGeometry))) {
-        window.resize(1200, 700); // the first start; later ones restore the last geometry
+        window.resize(1280, 800); // the first start; later ones restore the last geometry
     }
     window.show();
 
