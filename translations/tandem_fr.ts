@@ -319,6 +319,10 @@ Commande gauche %3, droite %4 cm/s</translation>
         <source>%1: a recording is running already</source>
         <translation>%1 : un enregistrement est déjà en cours</translation>
     </message>
+    <message>
+        <source>%1: the run has ended, nothing to record</source>
+        <translation>%1 : la session est terminée, rien à enregistrer</translation>
+    </message>
 </context>
 <context>
     <name>tandem::LiveSimulation</name>

@@ -320,6 +320,10 @@ Naredba lijevo %3, desno %4 cm/s</translation>
         <source>%1: a recording is running already</source>
         <translation>%1: snimanje je već u tijeku</translation>
     </message>
+    <message>
+        <source>%1: the run has ended, nothing to record</source>
+        <translation>%1: rad je završio, nema se što snimiti</translation>
+    </message>
 </context>
 <context>
     <name>tandem::LiveSimulation</name>

@@ -25,12 +25,14 @@ bool LiveRun::launch(std::function<QString()> body)
         return false;
     }
     m_stop = false;
+    m_ended = false;
     m_thread = std::thread([this, body = std::move(body)] {
         const QString error = body();
         {
             const std::lock_guard lock(m_mutex);
             m_error = error;
         }
+        m_ended = true;
         QMetaObject::invokeMethod(this, &LiveRun::finished, Qt::QueuedConnection);
     });
     return true;
@@ -53,10 +55,15 @@ bool LiveRun::startRecording(const QString& dir, QString* error)
         *error = tr("%1: a recording is running already").arg(dir);
         return false;
     }
+    if (!isRunning()) {
+        *error = tr("%1: the run has ended, nothing to record").arg(dir);
+        return false;
+    }
     m_recording = SessionRecorder::create(dir, settings, error);
     m_recordingError.clear();
     m_recordedSteps = 0;
-    return m_recording != nullptr;
+    m_recordingOn = m_recording != nullptr;
+    return m_recordingOn;
 }
 
 bool LiveRun::stopRecording(QString* error)
@@ -70,13 +77,13 @@ bool LiveRun::stopRecording(QString* error)
         *error = m_recordingError.isEmpty() ? m_recording->errorString() : m_recordingError;
     }
     m_recording.reset();
+    m_recordingOn = false;
     return ok;
 }
 
 bool LiveRun::isRecording() const
 {
-    const std::lock_guard lock(m_recordingMutex);
-    return m_recording != nullptr;
+    return m_recordingOn.load();
 }
 
 void LiveRun::record(const std::function<bool(SessionRecorder&, int step)>& write)

@@ -58,7 +58,8 @@ public:
 
     /** @brief Ends the run and waits for its thread; a recording is closed. */
     void stop();
-    bool isRunning() const { return m_thread.joinable(); }
+    /** @brief Started and not ended yet (by stop(), the source's end or an error). */
+    bool isRunning() const { return m_thread.joinable() && !m_ended.load(); }
 
     /** @brief Frames the thread produced, frames replaced before the GUI took them. */
     int produced() const { return m_produced.load(); }
@@ -125,6 +126,7 @@ private:
 
     std::thread m_thread;
     std::atomic<bool> m_stop{false};
+    std::atomic<bool> m_ended{false}; ///< the thread's body returned
     mutable std::mutex m_mutex;
     std::optional<LiveFrame> m_mailbox;
     bool m_deliveryPending = false;
@@ -139,6 +141,7 @@ private:
 
     mutable std::mutex m_recordingMutex;
     std::unique_ptr<SessionRecorder> m_recording;
+    std::atomic<bool> m_recordingOn{false}; ///< for isRecording() without the writer's lock
     QString m_recordingError;
     int m_recordedSteps = 0;
 };

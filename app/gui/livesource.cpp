@@ -58,6 +58,7 @@ QString LiveSource::run(const LiveSourceOptions& o)
     QElapsedTimer clock;
     clock.start();
     Frame frame;
+    double firstStampS = 0;
     for (int index = 0; !stopRequested(); ++index) {
         if (!source->read(frame)) {
             return source->errorString();
@@ -80,7 +81,7 @@ QString LiveSource::run(const LiveSourceOptions& o)
         applyPendingOptions(detector);
         LiveFrame out;
         out.detection = detector.detect(image);
-        out.tS = dueS;
+        out.tS = live || frame.timestampS <= 0 ? dueS : frame.timestampS;
         const Decision& d = out.detection.decision;
         std::optional<FollowMeasurement> measurement;
         if (d.hit && d.location) {

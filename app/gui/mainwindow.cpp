@@ -113,6 +113,8 @@ void MainWindow::startLive(LiveRun* run, const QStringList& cascadeNames)
         if (m_recordAction->isChecked()) {
             m_recordAction->setChecked(false); // closes the recording and says where it is
         }
+        m_recordAction->setEnabled(false); // nothing left to record
+        m_last.reset(); // a live detection: the still detector must never redecide it
         const QString why = run->errorString();
         if (why.isEmpty()) {
             statusBar()->showMessage(tr("%1 ended").arg(run->description()));
@@ -177,6 +179,7 @@ void MainWindow::stopSimulation()
     }
     m_recordAction->setEnabled(false);
     m_followPanel->clearStep();
+    m_last.reset(); // a live detection: the still detector must never redecide it
     m_live->stop();
     // A frame it queued before stopping must not reach the window any more.
     disconnect(m_live, nullptr, this, nullptr);
@@ -260,18 +263,24 @@ void MainWindow::showLiveFrame(const LiveFrame& frame)
     // The plots are redrawn in batches of about 200 ms, one chart a frame: at 15 fps the
     // three charts of a batch take three frames, and no frame pays for two.
     m_view->repaint();
-    if (m_plotRedrawn.elapsed() >= 200 && !m_plot->isPaused()) {
+    // Frames 200 ms or more apart (stills, a slow source): the whole batch at once.
+    const bool slow = m_sinceLastFrame.isValid() && m_sinceLastFrame.elapsed() >= 200;
+    m_sinceLastFrame.restart();
+    if (m_plot->isPaused()) {
+        m_plotsDue.clear(); // paused: not even the rest of a batch begun before
+    } else if (m_plotsDue.empty() && m_plotRedrawn.elapsed() >= 200) {
         m_plotsDue = {0, 1, 2};
         m_plotRedrawn.restart();
     }
-    while (!m_plotsDue.empty()) {
+    bool drawn = false;
+    while (!m_plotsDue.empty() && (!drawn || slow)) {
         const int which = m_plotsDue.front();
         m_plotsDue.erase(m_plotsDue.begin());
         if (which == 0) {
             if (m_plot->isVisible()) { // a hidden dock: nothing to draw
                 m_plot->redraw();
                 m_plot->paintNow();
-                break;
+                drawn = true;
             }
             continue;
         }
@@ -279,7 +288,7 @@ void MainWindow::showLiveFrame(const LiveFrame& frame)
         if (p->isVisible()) {
             p->redraw();
             p->paintNow();
-            break;
+            drawn = true;
         }
     }
     ++m_framesShown;
@@ -691,7 +700,7 @@ bool MainWindow::openImages(const QStringList& paths)
     if (m_cascadeFiles.isEmpty() || paths.isEmpty()) {
         return false;
     }
-    SearchOptions search;
+    SearchOptions search = searchOptions(); // as the still view searches
     search.tracking = false;
     m_imageTable->run(m_cascadeFiles, paths, search, decisionOptions());
     if (auto* dock = qobject_cast<QDockWidget*>(m_imageTable->parentWidget())) {
@@ -783,7 +792,17 @@ void MainWindow::runDetection()
                 const bool moved = self->m_thresholdsPending;
                 if (moved) {
                     self->m_thresholdsPending = false;
-                    detector->setDecisionOptions(self->decisionOptions());
+                    // The detector now in use (setCascades() may have replaced this one).
+                    self->m_detector->setDecisionOptions(self->decisionOptions());
+                    if (detector != self->m_detector) {
+                        detector->setDecisionOptions(self->decisionOptions());
+                    }
+                }
+                if (self->isLive()) {
+                    // A live run started meanwhile: the still result and reruns are moot.
+                    self->m_searchPending = false;
+                    self->m_rerun = false;
+                    return;
                 }
                 if (self->m_searchPending) {
                     self->m_searchPending = false;
@@ -940,7 +959,7 @@ void MainWindow::applyFollow()
 
 QString MainWindow::startRecording(const QString& parentDir)
 {
-    if (!m_live) {
+    if (!isLive()) {
         return {};
     }
     const QString parent

@@ -173,6 +173,7 @@ private:
 
     NeighbourPlot* m_plot = nullptr;
     QElapsedTimer m_plotRedrawn;
+    QElapsedTimer m_sinceLastFrame;
     std::vector<int>
         m_plotsDue; ///< charts of this batch still to draw: 0 neighbours, 1-2 estimates
     EstimatePlot* m_distancePlot = nullptr;

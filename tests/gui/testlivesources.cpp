@@ -217,6 +217,26 @@ private Q_SLOTS:
         }
         QCOMPARE(window.view()->image().size(),
             QImage(test::opencvData(QStringLiteral("messi5.jpg"))).size());
+        // Ended by itself: not live any more, nothing to record.
+        QVERIFY(!window.isLive());
+        QVERIFY(window.startRecording(dir.path()).isEmpty());
+    }
+
+    void thresholdsAfterALiveRunNeverRedecideItsFrame()
+    {
+        // The simulation has five cascades, the still view one: redeciding the last live
+        // detection with the still detector would index past its bank.
+        MainWindow window;
+        window.show();
+        window.setCascades(
+            {test::stockCascade(QStringLiteral("haarcascade_frontalface_alt2.xml"))});
+        window.setSimulationOptions(simulatedWorld());
+        QVERIFY(window.startSimulation());
+        QTRY_VERIFY_WITH_TIMEOUT(window.liveStats().frames >= 3, 60000);
+        window.stopSimulation();
+        window.minNeighboursSlider()->setValue(7);
+        window.minPercentageSlider()->setValue(20);
+        QVERIFY(!window.lastDetection());
     }
 
     void mjpegStreamOfTheSimulatedRobot()
