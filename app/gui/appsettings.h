@@ -27,6 +27,8 @@ inline constexpr const char* kFilter = "follow/filter";
 inline constexpr const char* kLanguage = "ui/language";           ///< en, hr or fr; empty: system's
 inline constexpr const char* kRecordingsDir = "recording/folder"; ///< where Record puts sessions
 inline constexpr const char* kLastSource = "sources/last";        ///< the last path or URL opened
+inline constexpr const char* kRobotHost = "robot/host";           ///< the Wifibot last connected to
+inline constexpr const char* kRobotPort = "robot/port";
 ///@}
 
 /** @brief The interface languages: codes (`en`, `hr`, `fr`), in menu order. */

@@ -11,14 +11,15 @@
 #include <QStatusBar>
 #include <QTimer>
 
+#include "appsettings.h"
 #include "connectdialog.h"
 
 namespace tandem {
 
 namespace {
 
-const QString hostKey = QStringLiteral("robot/host");
-const QString portKey = QStringLiteral("robot/port");
+const QString hostKey = QString::fromLatin1(appsettings::kRobotHost);
+const QString portKey = QString::fromLatin1(appsettings::kRobotPort);
 
 } // namespace
 
@@ -32,8 +33,12 @@ RobotConnection::RobotConnection(QMainWindow* window)
     m_dock->setWidget(m_panel);
     // Beside the Neighbours plot, leaving it most of the width.
     window->addDockWidget(Qt::BottomDockWidgetArea, m_dock);
-    // (once the window is laid out: before, resizeDocks() does not hold)
+    // (once the window is laid out: before, resizeDocks() does not hold), on the first start
+    // only: later ones restore the user's layout
     QTimer::singleShot(0, this, [this] {
+        if (QSettings().contains(QString::fromLatin1(appsettings::kState))) {
+            return;
+        }
         QList<QDockWidget*> docks;
         QList<int> widths;
         const int mine = std::max(
