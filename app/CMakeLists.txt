@@ -24,6 +24,8 @@ add_library(tandem_gui STATIC
     gui/mainwindow.h
     gui/robotconnection.cpp
     gui/robotconnection.h
+    gui/robotfollower.cpp
+    gui/robotfollower.h
 )
 target_include_directories(tandem_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
 target_link_libraries(tandem_gui PUBLIC tandem_widgets tandem_resources)
@@ -49,6 +51,7 @@ qt_add_translations(tandem
         gui/mainwindow.cpp
         gui/mainwindow.h
         gui/robotconnection.cpp
+        gui/robotfollower.cpp
         ${PROJECT_SOURCE_DIR}/widgets/detectionview.cpp
         ${PROJECT_SOURCE_DIR}/widgets/estimateplot.cpp
         ${PROJECT_SOURCE_DIR}/widgets/followpanel.cpp

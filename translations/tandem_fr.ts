@@ -804,6 +804,26 @@ Commande gauche %3, droite %4 cm/s</translation>
         <source>Open Image Folder</source>
         <translation>Ouvrir un dossier d&apos;images</translation>
     </message>
+    <message>
+        <source>&amp;Follow with the Robot</source>
+        <translation>&amp;Suivre avec le robot</translation>
+    </message>
+    <message>
+        <source>The connected Wifibot follows the leader its camera (the live source) sees, with the Follow dock&apos;s settings</source>
+        <translation>Le Wifibot connecté suit le meneur que voit sa caméra (la source en direct), avec les réglages du panneau Suivi</translation>
+    </message>
+    <message>
+        <source>Follow with the robot: open its camera first (Sources &gt; MJPEG Stream...)</source>
+        <translation>Suivre avec le robot : ouvrez d&apos;abord sa caméra (Sources &gt; Flux MJPEG...)</translation>
+    </message>
+    <message>
+        <source>Follow with the robot: connect to it first (Robot menu)</source>
+        <translation>Suivre avec le robot : connectez-vous d&apos;abord à lui (menu Robot)</translation>
+    </message>
+    <message>
+        <source>Following with %1</source>
+        <translation>Suivi avec %1</translation>
+    </message>
 </context>
 <context>
     <name>tandem::NeighbourPlot</name>

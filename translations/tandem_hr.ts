@@ -805,6 +805,26 @@ Naredba lijevo %3, desno %4 cm/s</translation>
         <source>Open Image Folder</source>
         <translation>Otvori mapu slika</translation>
     </message>
+    <message>
+        <source>&amp;Follow with the Robot</source>
+        <translation>&amp;Prati s robotom</translation>
+    </message>
+    <message>
+        <source>The connected Wifibot follows the leader its camera (the live source) sees, with the Follow dock&apos;s settings</source>
+        <translation>Spojeni Wifibot prati vođu kojeg vidi njegova kamera (izvor uživo), s postavkama ploče Praćenje</translation>
+    </message>
+    <message>
+        <source>Follow with the robot: open its camera first (Sources &gt; MJPEG Stream...)</source>
+        <translation>Praćenje s robotom: najprije otvorite njegovu kameru (Izvori &gt; MJPEG tok...)</translation>
+    </message>
+    <message>
+        <source>Follow with the robot: connect to it first (Robot menu)</source>
+        <translation>Praćenje s robotom: najprije se spojite na njega (izbornik Robot)</translation>
+    </message>
+    <message>
+        <source>Following with %1</source>
+        <translation>Praćenje s %1</translation>
+    </message>
 </context>
 <context>
     <name>tandem::NeighbourPlot</name>

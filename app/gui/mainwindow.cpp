@@ -50,6 +50,8 @@
 #include "imageconvert.h"
 #include "neighbourplot.h"
 #include "robotconnection.h"
+#include "robotfollower.h"
+#include "teleoppanel.h"
 
 namespace tandem {
 
@@ -114,6 +116,7 @@ void MainWindow::startLive(LiveRun* run, const QStringList& cascadeNames)
             m_recordAction->setChecked(false); // closes the recording and says where it is
         }
         m_recordAction->setEnabled(false); // nothing left to record
+        stopRobotFollowing();
         m_last.reset(); // a live detection: the still detector must never redecide it
         const QString why = run->errorString();
         if (why.isEmpty()) {
@@ -179,7 +182,8 @@ void MainWindow::stopSimulation()
     }
     m_recordAction->setEnabled(false);
     m_followPanel->clearStep();
-    m_last.reset(); // a live detection: the still detector must never redecide it
+    m_last.reset();       // a live detection: the still detector must never redecide it
+    stopRobotFollowing(); // no camera, no following: the robot stops
     m_live->stop();
     // A frame it queued before stopping must not reach the window any more.
     disconnect(m_live, nullptr, this, nullptr);
@@ -246,7 +250,11 @@ void MainWindow::showLiveFrame(const LiveFrame& frame)
             .arg(frame.detection.detectMs, 0, 'f', 1)
             .arg(m_live ? m_live->dropped() : 0)
             .arg(m_live && m_live->isRecording() ? tr(" | recording") : QString()));
-    m_followPanel->showStep(f);
+    if (m_follower->isFollowing()) {
+        m_follower->addFrame(frame); // its step goes to the Follow dock
+    } else {
+        m_followPanel->showStep(f);
+    }
     std::vector<int> neighbours;
     for (const CascadeDetection& c : frame.detection.cascades) {
         neighbours.push_back(c.neighbours);
@@ -438,6 +446,23 @@ void MainWindow::buildUi()
 
     m_robot = new RobotConnection(this); // the Robot menu, the Teleoperation dock
     viewMenu->addAction(m_robot->dock()->toggleViewAction());
+    m_follower = new RobotFollower(this);
+    m_follower->setYield([this] { return m_robot->panel() && m_robot->panel()->isDriving(); });
+    connect(m_follower, &RobotFollower::stepped, m_followPanel, &FollowPanel::showStep);
+    m_robot->menu()->addSeparator();
+    m_followRobotAction = m_robot->menu()->addAction(tr("&Follow with the Robot"));
+    m_followRobotAction->setCheckable(true);
+    m_followRobotAction->setShortcut(QKeySequence(Qt::Key_F6));
+    m_followRobotAction->setToolTip(tr("The connected Wifibot follows the leader its camera "
+                                       "(the live source) sees, with the Follow dock's settings"));
+    connect(m_followRobotAction, &QAction::toggled, this, [this](bool on) {
+        if (on && !startRobotFollowing()) {
+            const QSignalBlocker block(m_followRobotAction);
+            m_followRobotAction->setChecked(false);
+        } else if (!on) {
+            stopRobotFollowing();
+        }
+    });
 
     QMenu* settingsMenu = menuBar()->addMenu(tr("Se&ttings"));
     QMenu* language = settingsMenu->addMenu(tr("&Language"));
@@ -949,12 +974,46 @@ void MainWindow::chooseSource(const QString& kind)
     }
 }
 
+bool MainWindow::startRobotFollowing()
+{
+    RobotLink* link = m_robot->link();
+    if (!qobject_cast<LiveSource*>(m_live) || !isLive()) {
+        statusBar()->showMessage(
+            tr("Follow with the robot: open its camera first (Sources > MJPEG Stream...)"));
+        return false;
+    }
+    if (!link || link->state() != RobotLink::State::Connected) {
+        statusBar()->showMessage(tr("Follow with the robot: connect to it first (Robot menu)"));
+        return false;
+    }
+    m_follower->start(link, m_followPanel->applyTo(m_liveOptions.follow));
+    if (m_followRobotAction && !m_followRobotAction->isChecked()) {
+        const QSignalBlocker block(m_followRobotAction);
+        m_followRobotAction->setChecked(true);
+    }
+    statusBar()->showMessage(tr("Following with %1").arg(link->description()));
+    return true;
+}
+
+void MainWindow::stopRobotFollowing()
+{
+    if (!m_follower || !m_follower->isFollowing()) {
+        return;
+    }
+    m_follower->stop();
+    if (m_followRobotAction) {
+        const QSignalBlocker block(m_followRobotAction);
+        m_followRobotAction->setChecked(false);
+    }
+}
+
 void MainWindow::applyFollow()
 {
     m_liveOptions.follow = m_followPanel->applyTo(m_liveOptions.follow);
     if (auto* sim = qobject_cast<LiveSimulation*>(m_live)) {
         sim->setFollowOptions(m_liveOptions.follow); // from the next control period
     }
+    m_follower->setOptions(m_liveOptions.follow);
 }
 
 QString MainWindow::startRecording(const QString& parentDir)

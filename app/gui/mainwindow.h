@@ -31,6 +31,7 @@ class NeighbourPlot;
 class FollowPanel;
 class LiveRun;
 class RobotConnection;
+class RobotFollower;
 struct LiveFrame;
 
 /** @brief What the live view did so far, for the status bar and `tandem --quit-after`. */
@@ -94,6 +95,14 @@ public:
     /** @brief Ends the recording; false (with a message) when a write failed. */
     bool stopRecording();
     FollowPanel* followPanel() const { return m_followPanel; }
+    /**
+     * @brief Follows with the connected Wifibot through the live source (its camera): the
+     *        Follow dock's settings, a command every 50 ms to the robot.
+     * @return false (with a message in the status bar) without a live source or a robot
+     */
+    bool startRobotFollowing();
+    void stopRobotFollowing();
+    RobotFollower* robotFollower() const { return m_follower; }
     LiveStats liveStats() const;
 
     /** @brief The thresholds the sliders set, applied from the next frame (live) or at once to
@@ -191,6 +200,8 @@ private:
     QStringList m_cascadeNames; ///< of the table's rows
     LiveRun* m_live = nullptr;
     FollowPanel* m_followPanel = nullptr;
+    RobotFollower* m_follower = nullptr;
+    QAction* m_followRobotAction = nullptr;
     QAction* m_recordAction = nullptr;
     QString m_recordingDir;
     FollowSimulationOptions m_liveOptions;

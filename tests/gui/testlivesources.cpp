@@ -20,6 +20,9 @@
 #include "followpanel.h"
 #include "liverun.h"
 #include "mainwindow.h"
+#include "robot/tcprobotlink.h"
+#include "robotconnection.h"
+#include "robotfollower.h"
 #include "testsupport.h"
 #include "video/replaysource.h"
 
@@ -264,6 +267,59 @@ private Q_SLOTS:
         QVERIFY2(hits >= 5, qPrintable(QString::number(hits)));
         window.stopSimulation();
         QVERIFY(!window.isLive());
+        server.kill();
+        server.waitForFinished();
+    }
+
+    void followsWithARobotThroughItsCamera()
+    {
+        // sim-serve is a whole Wifibot: its camera as MJPEG, its wheels over the protocol.
+        QProcess server;
+        const test::SimServePorts ports
+            = test::startSimServe(server, QStringLiteral(TANDEM_CLI), 120);
+        QVERIFY2(ports.camera != 0 && ports.protocol != 0, ports.banner.constData());
+        MainWindow window;
+        window.show();
+        window.setCascades(shippedCascades());
+        window.setSimulationOptions(simulatedWorld()); // the simulated camera's profile
+        TcpRobotLink::Options link;
+        link.port = ports.protocol;
+        window.robot()->connectTo(link);
+        TcpRobotLink* robot = window.robot()->link();
+        QTRY_VERIFY_WITH_TIMEOUT(robot->state() == RobotLink::State::Connected, 15000);
+        std::vector<wifibot::Reply> replies;
+        connect(robot, &RobotLink::replyReceived, this,
+            [&replies](const wifibot::Reply& r) { replies.push_back(r); });
+        QVERIFY(!window.startRobotFollowing()); // no camera yet
+
+        QVERIFY(window.openSource(
+            QStringLiteral("http://127.0.0.1:%1/?action=stream").arg(ports.camera)));
+        QTRY_VERIFY_WITH_TIMEOUT(window.liveStats().frames >= 3, 60000);
+        QVERIFY(window.startRobotFollowing());
+        QTRY_VERIFY_WITH_TIMEOUT(window.robotFollower()->periods() >= 60, 30000); // 3 s
+        QVERIFY(window.robotFollower()->lastStep()->tracking);
+        QTRY_VERIFY_WITH_TIMEOUT(!replies.empty(), 5000);
+        const wifibot::Reply before = replies.back();
+        QTRY_VERIFY_WITH_TIMEOUT(window.robotFollower()->periods() >= 100, 30000);
+        const wifibot::Reply after = replies.back();
+        // The robot drove: its own odometry moved under the follower's commands.
+        QVERIFY2(std::abs(after.leftOdometry - before.leftOdometry)
+                    + std::abs(after.rightOdometry - before.rightOdometry)
+                > 50,
+            qPrintable(QStringLiteral("%1 %2 -> %3 %4")
+                           .arg(before.leftOdometry)
+                           .arg(before.rightOdometry)
+                           .arg(after.leftOdometry)
+                           .arg(after.rightOdometry)));
+
+        // The camera gone, the robot stops.
+        window.stopSimulation();
+        QVERIFY(!window.robotFollower()->isFollowing());
+        replies.clear();
+        QTRY_VERIFY_WITH_TIMEOUT(replies.size() >= 4, 5000);
+        QCOMPARE(replies.back().leftSpeed, std::int16_t(0));
+        QCOMPARE(replies.back().rightSpeed, std::int16_t(0));
+        window.robot()->disconnectRobot();
         server.kill();
         server.waitForFinished();
     }
