@@ -95,6 +95,11 @@ int main(int argc, char* argv[])
             QStringLiteral("Save the window to FILE once the first detection is shown (in the "
                            "simulated world 3 s later), then quit."),
             QStringLiteral("FILE")},
+        {QStringLiteral("profile"),
+            QStringLiteral("Distance profile (tandem-cli calibrate's JSON) of the camera of live "
+                           "sources and of following with a robot; the simulated world keeps "
+                           "its own."),
+            QStringLiteral("FILE")},
         {QStringLiteral("quit-after"),
             QStringLiteral("Quit after SECONDS, printing frames=N dropped=M detect_ms_p50=X "
                            "gui_ms_p95=Y."),
@@ -116,6 +121,16 @@ int main(int argc, char* argv[])
     }
 
     // --lang, else Settings > Language, else the system's.
+    std::optional<tandem::DistanceCalibration> sourceProfile;
+    if (parser.isSet(QStringLiteral("profile"))) {
+        QString error;
+        sourceProfile
+            = tandem::loadDistanceCalibration(parser.value(QStringLiteral("profile")), &error);
+        if (!sourceProfile) {
+            std::fprintf(stderr, "tandem: --profile: %s\n", qPrintable(error));
+            return 2;
+        }
+    }
     const QString lang
         = tandem::appsettings::chooseLanguage(QSettings(), parser.value(QStringLiteral("lang")));
     QTranslator translator;
@@ -152,6 +167,9 @@ int main(int argc, char* argv[])
     const auto world = shippedWorld(&worldError);
     if (world) {
         window.setSimulationOptions(*world);
+    }
+    if (sourceProfile) {
+        window.setSourceCalibration(*sourceProfile);
     }
     // Without an image or cascades of one's own: the simulated world, live. Otherwise (or
     // without the shipped cascades) a still image: a render of the simulated leader for the

@@ -162,7 +162,7 @@ bool MainWindow::openSource(const QString& input)
     options.cascadeFiles = m_cascadeFiles;
     options.search = searchOptions();
     options.decision = decisionOptions();
-    options.follow = m_followPanel->applyTo(m_liveOptions.follow);
+    options.follow = sourceFollowOptions();
     auto* source = new LiveSource(this);
     startLive(source, m_detector->bank().names());
     source->start(options);
@@ -974,6 +974,20 @@ void MainWindow::chooseSource(const QString& kind)
     }
 }
 
+void MainWindow::setSourceCalibration(const DistanceCalibration& calibration)
+{
+    m_sourceCalibration = calibration;
+}
+
+FollowOptions MainWindow::sourceFollowOptions() const
+{
+    FollowOptions o = m_followPanel->applyTo(m_liveOptions.follow);
+    if (m_sourceCalibration) {
+        o.calibration = *m_sourceCalibration;
+    }
+    return o;
+}
+
 bool MainWindow::startRobotFollowing()
 {
     RobotLink* link = m_robot->link();
@@ -986,7 +1000,7 @@ bool MainWindow::startRobotFollowing()
         statusBar()->showMessage(tr("Follow with the robot: connect to it first (Robot menu)"));
         return false;
     }
-    m_follower->start(link, m_followPanel->applyTo(m_liveOptions.follow));
+    m_follower->start(link, sourceFollowOptions());
     if (m_followRobotAction && !m_followRobotAction->isChecked()) {
         const QSignalBlocker block(m_followRobotAction);
         m_followRobotAction->setChecked(true);
@@ -1013,7 +1027,7 @@ void MainWindow::applyFollow()
     if (auto* sim = qobject_cast<LiveSimulation*>(m_live)) {
         sim->setFollowOptions(m_liveOptions.follow); // from the next control period
     }
-    m_follower->setOptions(m_liveOptions.follow);
+    m_follower->setOptions(sourceFollowOptions());
 }
 
 QString MainWindow::startRecording(const QString& parentDir)

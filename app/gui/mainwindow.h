@@ -101,6 +101,8 @@ public:
      * @return false (with a message in the status bar) without a live source or a robot
      */
     bool startRobotFollowing();
+    /** @brief The camera profile of live sources and robot following (else the world's). */
+    void setSourceCalibration(const DistanceCalibration& calibration);
     void stopRobotFollowing();
     RobotFollower* robotFollower() const { return m_follower; }
     LiveStats liveStats() const;
@@ -155,6 +157,8 @@ private:
     void buildSourcesMenu(QMenu* menu);
     void chooseSource(const QString& kind);
     void applyFollow();
+    /** The follow options of live sources and the robot: the panel's, with their profile. */
+    FollowOptions sourceFollowOptions() const;
     void toggleRecording(bool on);
     void restoreSettings();
     void saveSettings() const;
@@ -201,6 +205,7 @@ private:
     LiveRun* m_live = nullptr;
     FollowPanel* m_followPanel = nullptr;
     RobotFollower* m_follower = nullptr;
+    std::optional<DistanceCalibration> m_sourceCalibration;
     QAction* m_followRobotAction = nullptr;
     QAction* m_recordAction = nullptr;
     QString m_recordingDir;

@@ -78,6 +78,21 @@ private Q_SLOTS:
         QCOMPARE(p.exitCode(), 2);
         QVERIFY(p.readAllStandardError().contains("--quit-after: 'soon'"));
     }
+
+    void profileThatCannotBeReadIsNamed()
+    {
+        QProcess p;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+        p.setProcessEnvironment(env);
+        p.start(QStringLiteral(TANDEM_GUI),
+            {QStringLiteral("--profile"), QStringLiteral("/nonexistent/camera.json"),
+                QStringLiteral("--quit-after"), QStringLiteral("1")});
+        QVERIFY(p.waitForFinished(60000));
+        QCOMPARE(p.exitCode(), 2);
+        const QByteArray err = p.readAllStandardError();
+        QVERIFY2(err.contains("--profile: /nonexistent/camera.json"), err.constData());
+    }
 };
 
 QTEST_APPLESS_MAIN(TestGuiLaunch)
