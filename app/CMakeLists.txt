@@ -57,6 +57,7 @@ qt_add_translations(tandem
         ${PROJECT_SOURCE_DIR}/widgets/followpanel.cpp
         ${PROJECT_SOURCE_DIR}/widgets/neighbourplot.cpp
         ${PROJECT_SOURCE_DIR}/widgets/teleoppanel.cpp
+        ${PROJECT_SOURCE_DIR}/widgets/timeplot.cpp
     LUPDATE_OPTIONS -no-obsolete -locations none
 )
 

@@ -102,10 +102,6 @@
 <context>
     <name>tandem::EstimatePlot</name>
     <message>
-        <source>Time (s)</source>
-        <translation>Temps (s)</translation>
-    </message>
-    <message>
         <source>raw</source>
         <translation>brute</translation>
     </message>
@@ -828,10 +824,6 @@ Commande gauche %3, droite %4 cm/s</translation>
 <context>
     <name>tandem::NeighbourPlot</name>
     <message>
-        <source>Time (s)</source>
-        <translation>Temps (s)</translation>
-    </message>
-    <message>
         <source>Neighbours</source>
         <translation>Voisins</translation>
     </message>
@@ -988,6 +980,13 @@ Commande gauche %3, droite %4 cm/s</translation>
     <message>
         <source>Hold W/↑ S/↓ to drive, A/← D/→ to turn; release or Space stops.</source>
         <translation>Maintenez W/↑ S/↓ pour rouler, A/← D/→ pour tourner ; relâcher ou Espace arrête.</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::TimePlot</name>
+    <message>
+        <source>Time (s)</source>
+        <translation>Temps (s)</translation>
     </message>
 </context>
 </TS>

@@ -102,10 +102,6 @@
 <context>
     <name>tandem::EstimatePlot</name>
     <message>
-        <source>Time (s)</source>
-        <translation>Vrijeme (s)</translation>
-    </message>
-    <message>
         <source>raw</source>
         <translation>izmjereno</translation>
     </message>
@@ -829,10 +825,6 @@ Naredba lijevo %3, desno %4 cm/s</translation>
 <context>
     <name>tandem::NeighbourPlot</name>
     <message>
-        <source>Time (s)</source>
-        <translation>Vrijeme (s)</translation>
-    </message>
-    <message>
         <source>Neighbours</source>
         <translation>Susjedi</translation>
     </message>
@@ -989,6 +981,13 @@ Naredba lijevo %3, desno %4 cm/s</translation>
     <message>
         <source>Hold W/↑ S/↓ to drive, A/← D/→ to turn; release or Space stops.</source>
         <translation>Držite W/↑ S/↓ za vožnju, A/← D/→ za skretanje; otpuštanje ili razmaknica zaustavlja.</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::TimePlot</name>
+    <message>
+        <source>Time (s)</source>
+        <translation>Vrijeme (s)</translation>
     </message>
 </context>
 </TS>

@@ -10,6 +10,8 @@ add_library(tandem_widgets STATIC
     imageconvert.h
     neighbourplot.cpp
     neighbourplot.h
+    timeplot.cpp
+    timeplot.h
     teleoppanel.cpp
     teleoppanel.h
 )

@@ -21,29 +21,17 @@ namespace tandem {
 
 namespace {
 
-constexpr int kRedrawMs = 200;
-
 /** The smallest span of the y axis, in the quantity's unit: noise-free runs stay readable. */
 constexpr double kMinSpan = 20.0;
 
 } // namespace
 
 EstimatePlot::EstimatePlot(QWidget* parent)
-    : QWidget(parent)
+    : TimePlot(parent)
 {
-    m_chart = new QChart;
-    m_chart->legend()->setAlignment(Qt::AlignRight);
-    m_chart->setMargins(QMargins(4, 4, 4, 4));
-    m_chart->layout()->setContentsMargins(0, 0, 0, 0);
-    m_x = new QValueAxis(m_chart);
-    m_x->setTitleText(tr("Time (s)"));
-    m_x->setLabelFormat(QStringLiteral("%.0f"));
-    m_y = new QValueAxis(m_chart);
     m_y->setLabelFormat(QStringLiteral("%.0f"));
     m_y->setTickType(QValueAxis::TicksDynamic);
     m_y->setTickAnchor(0);
-    m_chart->addAxis(m_x, Qt::AlignBottom);
-    m_chart->addAxis(m_y, Qt::AlignLeft);
 
     auto* raw = new QScatterSeries(m_chart);
     raw->setName(tr("raw"));
@@ -81,23 +69,9 @@ EstimatePlot::EstimatePlot(QWidget* parent)
         s->attachAxis(m_y);
     }
 
-    m_view = new QChartView(m_chart, this);
-    m_view->setRenderHint(QPainter::Antialiasing, false);
     m_readout = new QLabel(this);
     m_readout->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    auto* layout = new QVBoxLayout(this);
-    layout->setContentsMargins(0, 0, 0, 0);
-    layout->setSpacing(2);
-    layout->addWidget(m_view, 1);
-    layout->addWidget(m_readout);
-    m_timer = new QTimer(this);
-    m_timer->setInterval(kRedrawMs);
-    connect(m_timer, &QTimer::timeout, this, [this] {
-        if (m_dirty && !m_paused) {
-            redraw();
-        }
-    });
-    m_timer->start();
+    plotLayout()->addWidget(m_readout);
     setQuantity(tr("Value"), QString());
     setMinimumHeight(180);
     redraw(); // the empty window's axes, not Qt's 0 to 1
@@ -115,46 +89,12 @@ void EstimatePlot::addFrame(
     double tS, std::optional<double> raw, double median, double ekf, std::optional<double> truth)
 {
     m_frames.push_back({tS, raw, median, ekf, truth});
-    // Keep a little more than the window, so that a longer window can be chosen later.
-    while (!m_frames.empty() && m_frames.front().tS < tS - 2 * m_windowS) {
-        m_frames.pop_front();
-    }
-    m_dirty = true;
+    trim(m_frames);
 }
 
-void EstimatePlot::setPaused(bool paused)
-{
-    m_paused = paused;
-    if (!paused && m_dirty) {
-        redraw();
-    }
-}
-
-void EstimatePlot::setWindowSeconds(double seconds)
-{
-    m_windowS = std::max(1.0, seconds);
-    m_dirty = true;
-}
-
-void EstimatePlot::setAutoRedraw(bool enabled)
-{
-    if (enabled) {
-        m_timer->start();
-    } else {
-        m_timer->stop();
-    }
-}
-
-void EstimatePlot::clear()
+void EstimatePlot::clearFrames()
 {
     m_frames.clear();
-    m_dirty = true;
-    redraw();
-}
-
-void EstimatePlot::paintNow()
-{
-    m_view->viewport()->repaint();
 }
 
 void EstimatePlot::redraw()

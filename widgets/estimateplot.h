@@ -9,6 +9,8 @@
 #include <QString>
 #include <QWidget>
 
+#include "timeplot.h"
+
 class QChart;
 class QChartView;
 class QLabel;
@@ -30,7 +32,7 @@ namespace tandem {
  * scrolling window of the last @c windowS seconds. Paused, frames are still buffered but the
  * chart and the RMSE read-out stand still.
  */
-class EstimatePlot : public QWidget
+class EstimatePlot : public TimePlot
 {
     Q_OBJECT
 
@@ -56,19 +58,8 @@ public:
      */
     void addFrame(double tS, std::optional<double> raw, double median, double ekf,
         std::optional<double> truth);
-    void setPaused(bool paused);
-    bool isPaused() const { return m_paused; }
-    void setWindowSeconds(double seconds);
-    double windowSeconds() const { return m_windowS; }
-    /** @brief Off: only redraw() redraws, for an owner that batches. */
-    void setAutoRedraw(bool enabled);
-    void clear();
 
-    /** @brief Redraws now instead of at the next batch. */
-    void redraw();
-    /** @brief Paints the chart now (QWidget::repaint() would leave the chart view's own
-     *         viewport for later), for an owner that measures its paints. */
-    void paintNow();
+    void redraw() override;
 
     /** @brief The points @p path shows now (after the last redraw). */
     int shownPoints(Path path) const;
@@ -85,6 +76,9 @@ public:
     /** @brief The read-out under the chart. */
     QString rmseText() const;
 
+protected:
+    void clearFrames() override;
+
 private:
     struct Frame
     {
@@ -99,20 +93,12 @@ private:
 
     QXYSeries* series(Path path) const { return m_series[size_t(path)]; }
 
-    QChart* m_chart = nullptr;
-    QChartView* m_view = nullptr;
-    QValueAxis* m_x = nullptr;
-    QValueAxis* m_y = nullptr;
     std::array<QXYSeries*, kPaths> m_series{};
     QLabel* m_readout = nullptr;
-    QTimer* m_timer = nullptr;
     std::deque<Frame> m_frames;
     std::array<std::optional<double>, kPaths> m_rmse{};
     QString m_name;
     QString m_unit;
-    double m_windowS = 20.0;
-    bool m_paused = false;
-    bool m_dirty = false;
 };
 
 } // namespace tandem

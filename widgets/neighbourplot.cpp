@@ -14,27 +14,13 @@
 
 namespace tandem {
 
-namespace {
-
-constexpr int kRedrawMs = 200;
-
-} // namespace
+namespace { } // namespace
 
 NeighbourPlot::NeighbourPlot(QWidget* parent)
-    : QWidget(parent)
+    : TimePlot(parent)
 {
-    m_chart = new QChart;
-    m_chart->legend()->setAlignment(Qt::AlignRight);
-    m_chart->setMargins(QMargins(4, 4, 4, 4));
-    m_chart->layout()->setContentsMargins(0, 0, 0, 0);
-    m_x = new QValueAxis(m_chart);
-    m_x->setTitleText(tr("Time (s)"));
-    m_x->setLabelFormat(QStringLiteral("%.0f"));
-    m_y = new QValueAxis(m_chart);
     m_y->setTitleText(tr("Neighbours"));
     m_y->setLabelFormat(QStringLiteral("%d"));
-    m_chart->addAxis(m_x, Qt::AlignBottom);
-    m_chart->addAxis(m_y, Qt::AlignLeft);
     m_minLine = new QLineSeries(m_chart);
     m_minLine->setName(tr("min_neighbours"));
     QPen dashed(QColor(90, 90, 90), 1.5, Qt::DashLine);
@@ -49,19 +35,6 @@ NeighbourPlot::NeighbourPlot(QWidget* parent)
         s->attachAxis(m_x);
         s->attachAxis(m_y);
     }
-    m_view = new QChartView(m_chart, this);
-    m_view->setRenderHint(QPainter::Antialiasing, false);
-    auto* layout = new QVBoxLayout(this);
-    layout->setContentsMargins(0, 0, 0, 0);
-    layout->addWidget(m_view);
-    m_timer = new QTimer(this);
-    m_timer->setInterval(kRedrawMs);
-    connect(m_timer, &QTimer::timeout, this, [this] {
-        if (m_dirty && !m_paused) {
-            redraw();
-        }
-    });
-    m_timer->start();
     setMinimumHeight(240);
 }
 
@@ -86,11 +59,7 @@ void NeighbourPlot::setCascadeNames(const QStringList& names)
 void NeighbourPlot::addFrame(double tS, const std::vector<int>& neighbours, int selected, bool hit)
 {
     m_frames.push_back({tS, neighbours, selected, hit});
-    // Keep a little more than the window, so that a longer window can be chosen later.
-    while (!m_frames.empty() && m_frames.front().tS < tS - 2 * m_windowS) {
-        m_frames.pop_front();
-    }
-    m_dirty = true;
+    trim(m_frames);
 }
 
 void NeighbourPlot::setMinNeighbours(int minNeighbours)
@@ -102,39 +71,9 @@ void NeighbourPlot::setMinNeighbours(int minNeighbours)
     }
 }
 
-void NeighbourPlot::setPaused(bool paused)
-{
-    m_paused = paused;
-    if (!paused && m_dirty) {
-        redraw();
-    }
-}
-
-void NeighbourPlot::setWindowSeconds(double seconds)
-{
-    m_windowS = std::max(1.0, seconds);
-    m_dirty = true;
-}
-
-void NeighbourPlot::setAutoRedraw(bool enabled)
-{
-    if (enabled) {
-        m_timer->start();
-    } else {
-        m_timer->stop();
-    }
-}
-
-void NeighbourPlot::clear()
+void NeighbourPlot::clearFrames()
 {
     m_frames.clear();
-    m_dirty = true;
-    redraw();
-}
-
-void NeighbourPlot::paintNow()
-{
-    m_view->viewport()->repaint();
 }
 
 void NeighbourPlot::redraw()

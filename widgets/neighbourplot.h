@@ -7,6 +7,8 @@
 #include <QStringList>
 #include <QWidget>
 
+#include "timeplot.h"
+
 class QChart;
 class QChartView;
 class QLineSeries;
@@ -24,7 +26,7 @@ namespace tandem {
  * QXYSeries::replace(); Qt Charts' per-point append() costs O(N)), over a scrolling window of
  * the last @c windowS seconds. Paused, frames are still buffered but the chart stands still.
  */
-class NeighbourPlot : public QWidget
+class NeighbourPlot : public TimePlot
 {
     Q_OBJECT
 
@@ -39,12 +41,6 @@ public:
      */
     void addFrame(double tS, const std::vector<int>& neighbours, int selected, bool hit);
     void setMinNeighbours(int minNeighbours);
-    void setPaused(bool paused);
-    bool isPaused() const { return m_paused; }
-    void setWindowSeconds(double seconds);
-    /** @brief Off: only redraw() (or a new min_neighbours) redraws, for an owner that batches. */
-    void setAutoRedraw(bool enabled);
-    void clear();
 
     /** @brief The points series @p i shows now (after the last redraw). */
     int shownPoints(int i) const;
@@ -53,11 +49,10 @@ public:
     /** @brief The y of the min_neighbours line shown now. */
     double shownMinNeighbours() const;
 
-    /** @brief Redraws now instead of at the next batch. */
-    void redraw();
-    /** @brief Paints the chart now (QWidget::repaint() would leave the chart view's own
-     *         viewport for later), for an owner that measures its paints. */
-    void paintNow();
+    void redraw() override;
+
+protected:
+    void clearFrames() override;
 
 private:
     struct Frame
@@ -68,19 +63,11 @@ private:
         bool hit;
     };
 
-    QChart* m_chart = nullptr;
-    QChartView* m_view = nullptr;
-    QValueAxis* m_x = nullptr;
-    QValueAxis* m_y = nullptr;
     std::vector<QLineSeries*> m_series;
     QLineSeries* m_minLine = nullptr;
     QScatterSeries* m_hits = nullptr;
-    QTimer* m_timer = nullptr;
     std::deque<Frame> m_frames;
     int m_minNeighbours = 3;
-    double m_windowS = 20.0;
-    bool m_paused = false;
-    bool m_dirty = false;
 };
 
 } // namespace tandem
