@@ -336,13 +336,9 @@ private Q_SLOTS:
         // The simulated world's true box of the leader is drawn, where the cascades find it;
         // the pixel readout reaches the status bar.
         QString error;
-        const auto calibration = loadDistanceCalibration(
-            QStringLiteral(TANDEM_CASCADES_DIR "/sim-distance-profile.json"), &error);
-        QVERIFY2(calibration, qPrintable(error));
-        FollowSimulationOptions o;
-        o.cascadeDir = QStringLiteral(TANDEM_CASCADES_DIR);
-        o.durationS = 60;
-        o.follow.calibration = *calibration;
+        const auto world = test::simulatedWorld(60, &error);
+        QVERIFY2(world, qPrintable(error));
+        const FollowSimulationOptions& o = *world;
         MainWindow window;
         window.resize(1000, 600);
         window.show();

@@ -33,15 +33,11 @@ namespace {
 FollowSimulationOptions simulatedWorld()
 {
     QString error;
-    const auto calibration = loadDistanceCalibration(
-        QStringLiteral(TANDEM_CASCADES_DIR "/sim-distance-profile.json"), &error);
-    if (!calibration) {
+    auto world = test::simulatedWorld(600, &error);
+    if (!world) {
         qFatal("%s", qPrintable(error));
     }
-    FollowSimulationOptions o;
-    o.cascadeDir = QStringLiteral(TANDEM_CASCADES_DIR);
-    o.durationS = 600;
-    o.follow.calibration = *calibration;
+    FollowSimulationOptions o = *world;
     o.follow.offsetRotationGain = 1.0 / o.follow.trackCm;
     return o;
 }

@@ -197,13 +197,9 @@ private Q_SLOTS:
         // Live frames queued before the simulation stopped must not land on the still image,
         // and the table goes back to the still image's cascades.
         QString error;
-        const auto calibration = loadDistanceCalibration(
-            QStringLiteral(TANDEM_CASCADES_DIR "/sim-distance-profile.json"), &error);
-        QVERIFY2(calibration, qPrintable(error));
-        FollowSimulationOptions o;
-        o.cascadeDir = QStringLiteral(TANDEM_CASCADES_DIR);
-        o.durationS = 60;
-        o.follow.calibration = *calibration;
+        const auto world = test::simulatedWorld(60, &error);
+        QVERIFY2(world, qPrintable(error));
+        const FollowSimulationOptions& o = *world;
         MainWindow window;
         window.resize(1000, 600);
         window.show();

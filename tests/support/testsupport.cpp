@@ -13,6 +13,8 @@
 #include <QProcess>
 #include <QRegularExpression>
 
+#include "estimation/profilefile.h"
+
 namespace tandem::test {
 
 QString opencvData(const QString& name)
@@ -126,6 +128,20 @@ SimServePorts startSimServe(
         return {};
     }
     return waitForSimServe(process);
+}
+
+std::optional<FollowSimulationOptions> simulatedWorld(double durationS, QString* error)
+{
+    const auto calibration = loadDistanceCalibration(
+        QStringLiteral(TANDEM_CASCADES_DIR "/sim-distance-profile.json"), error);
+    if (!calibration) {
+        return std::nullopt;
+    }
+    FollowSimulationOptions o;
+    o.cascadeDir = QStringLiteral(TANDEM_CASCADES_DIR);
+    o.durationS = durationS;
+    o.follow.calibration = *calibration;
+    return o;
 }
 
 } // namespace tandem::test

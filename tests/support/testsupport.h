@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
@@ -8,6 +9,8 @@
 #include <QProcess>
 #include <QString>
 #include <QStringList>
+
+#include "sim/followsimulation.h"
 
 namespace tandem::test {
 
@@ -58,6 +61,12 @@ SimServePorts waitForSimServe(QProcess& process);
  */
 SimServePorts startSimServe(
     QProcess& process, const QString& cli, int quitAfterS, const QStringList& extra = {});
+
+/**
+ * @brief The shipped simulated world: the five cascades and the simulated camera's profile,
+ *        for @p durationS seconds; none (with @p error naming the profile) when it cannot be read.
+ */
+std::optional<FollowSimulationOptions> simulatedWorld(double durationS, QString* error);
 
 /** @brief Largest absolute coordinate difference between two rectangles. */
 int maxCornerDistance(const cv::Rect& a, const cv::Rect& b);
