@@ -105,6 +105,15 @@ int runFollow(const QStringList& arguments)
                            "factor (a window on part of the leader) ranges for no path (1.25; "
                            "0: keep all)."),
             QStringLiteral("R")},
+        {QStringLiteral("no-heading"),
+            QStringLiteral("Offset EKF without the leader's sideways speed from its heading "
+                           "(the yaw of side views): the paper's filter.")},
+        {QStringLiteral("heading-r"),
+            QStringLiteral("Variance of the sideways speed from the heading, (cm/s)^2 (100)."),
+            QStringLiteral("V")},
+        {QStringLiteral("leader-speed-time"),
+            QStringLiteral("Smoothing time of the leader's speed estimate, s (1)."),
+            QStringLiteral("S")},
         {QStringLiteral("r-row"),
             QStringLiteral("Measurement variance of the window row, px^2 (2)."),
             QStringLiteral("PX2")},
@@ -136,6 +145,11 @@ int runFollow(const QStringList& arguments)
     o.follow.useRow = !parser.isSet(QStringLiteral("no-row"));
     o.follow.rowVariancePx2
         = read.number(QStringLiteral("r-row"), o.follow.rowVariancePx2, 1e-6, 1e9);
+    o.follow.useHeading = !parser.isSet(QStringLiteral("no-heading"));
+    o.follow.headingVelocityVariance
+        = read.number(QStringLiteral("heading-r"), o.follow.headingVelocityVariance, 1e-6, 1e9);
+    o.follow.leaderSpeedTimeS
+        = read.number(QStringLiteral("leader-speed-time"), o.follow.leaderSpeedTimeS, 0.05, 1e4);
     o.follow.maxRangeRatio
         = read.number(QStringLiteral("max-range-ratio"), o.follow.maxRangeRatio, 0, 100);
     if (o.follow.maxRangeRatio > 0 && o.follow.maxRangeRatio < 1) {
@@ -210,7 +224,7 @@ int runFollow(const QStringList& arguments)
         *csv << "t_s,true_distance_cm,raw_distance_cm,ekf_distance_cm,true_offset_cm,"
                 "raw_offset_cm,ekf_offset_cm,median_distance_cm,median_offset_cm,left_cm_s,"
                 "right_cm_s,tracking,view_class,true_yaw_deg,est_yaw_deg,row_distance_cm,"
-                "inconsistent\n";
+                "inconsistent,captured_distance_cm,captured_offset_cm\n";
     }
     std::unique_ptr<SessionRecorder> recorder;
     if (parser.isSet(QStringLiteral("record"))) {
@@ -247,7 +261,8 @@ int runFollow(const QStringList& arguments)
                  << QString::number(f.leftCmS, 'f', 2) << ',' << QString::number(f.rightCmS, 'f', 2)
                  << ',' << (f.tracking ? 1 : 0) << ',' << r.viewClass << ','
                  << QString::number(r.trueYawDeg, 'f', 1) << ',' << cell(r.estimatedYawDeg) << ','
-                 << cell(f.rowDistanceCm) << ',' << (f.inconsistent ? 1 : 0) << '\n';
+                 << cell(f.rowDistanceCm) << ',' << (f.inconsistent ? 1 : 0) << ','
+                 << cell(r.capturedDistanceCm) << ',' << cell(r.capturedOffsetCm) << '\n';
         },
         &s, &error);
     if (!ran) {
@@ -288,6 +303,18 @@ int runFollow(const QStringList& arguments)
                  .arg(s.medianOffsetRmseCm, 0, 'f', 2)
                  .arg(s.ekfOffsetRmseCm, 0, 'f', 2)
                  .arg(ratio(s.ekfOffsetRmseCm, s.rawOffsetRmseCm), 0, 'f', 3)
+          << QStringLiteral("all_periods_distance_rmse_cm held_raw=%1 median=%2 ekf=%3 "
+                            "ekf_over_raw=%4\n")
+                 .arg(s.heldRawDistanceRmseCm, 0, 'f', 2)
+                 .arg(s.allMedianDistanceRmseCm, 0, 'f', 2)
+                 .arg(s.allEkfDistanceRmseCm, 0, 'f', 2)
+                 .arg(ratio(s.allEkfDistanceRmseCm, s.heldRawDistanceRmseCm), 0, 'f', 3)
+          << QStringLiteral("all_periods_offset_rmse_cm held_raw=%1 median=%2 ekf=%3 "
+                            "ekf_over_raw=%4\n")
+                 .arg(s.heldRawOffsetRmseCm, 0, 'f', 2)
+                 .arg(s.allMedianOffsetRmseCm, 0, 'f', 2)
+                 .arg(s.allEkfOffsetRmseCm, 0, 'f', 2)
+                 .arg(ratio(s.allEkfOffsetRmseCm, s.heldRawOffsetRmseCm), 0, 'f', 3)
           << QStringLiteral("yaw estimates=%1 median_error_deg=%2\n")
                  .arg(s.yawEstimates)
                  .arg(s.medianYawErrorDeg, 0, 'f', 1)

@@ -36,6 +36,8 @@ struct LiveFrame
     double trueYawDeg = 0;
     std::optional<double> estimatedYawDeg;
     std::optional<cv::Rect> trueBox; ///< the leader's true box in the image, when visible
+    /** What the follow loop measured of the detection (measureDecision()), with a hit. */
+    std::optional<FollowMeasurement> measurement;
 };
 
 /**

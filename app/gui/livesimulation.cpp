@@ -51,7 +51,7 @@ bool LiveSimulation::start(FollowSimulationOptions options)
                 }
                 const FollowSimulationFrame& f = row.frames.back();
                 post(LiveFrame{f.image, f.detection, row.step, row.tS, true, row.trueDistanceCm,
-                    row.trueOffsetCm, row.trueYawDeg, row.estimatedYawDeg, f.trueBox});
+                    row.trueOffsetCm, row.trueYawDeg, row.estimatedYawDeg, f.trueBox, {}});
             },
             &summary, &error);
         return ok ? QString() : error;

@@ -9,7 +9,6 @@
 
 #include "detection/cascadebank.h"
 #include "detection/detector.h"
-#include "detection/orientation.h"
 #include "video/framesource.h"
 #include "video/replaysource.h"
 #include "video/sessionrecorder.h"
@@ -58,7 +57,6 @@ QString LiveSource::run(const LiveSourceOptions& o)
     QElapsedTimer clock;
     clock.start();
     Frame frame;
-    double firstStampS = 0;
     for (int index = 0; !stopRequested(); ++index) {
         if (!source->read(frame)) {
             return source->errorString();
@@ -82,18 +80,11 @@ QString LiveSource::run(const LiveSourceOptions& o)
         LiveFrame out;
         out.detection = detector.detect(image);
         out.tS = live || frame.timestampS <= 0 ? dueS : frame.timestampS;
-        const Decision& d = out.detection.decision;
-        std::optional<FollowMeasurement> measurement;
-        if (d.hit && d.location) {
-            const cv::Rect& r = *d.location;
-            measurement = FollowMeasurement{double(r.width), r.x + r.width / 2.0 - image.cols / 2.0,
-                d.viewClass, r.y + r.height / 2.0};
-            const YawEstimate yaw = estimateYaw(image, r, d.viewClass);
-            if (yaw.valid) {
-                out.estimatedYawDeg = yaw.yawDeg;
-            }
+        out.measurement = measureDecision(image, out.detection.decision);
+        if (out.measurement) {
+            out.estimatedYawDeg = out.measurement->yawDeg;
         }
-        out.step = controller.step(0.0, 0.0, measurement);
+        out.step = controller.step(0.0, 0.0, out.measurement);
         if (replay && replay->row() && replay->row()->trueDistanceCm) {
             out.hasTruth = true;
             out.trueDistanceCm = *replay->row()->trueDistanceCm;

@@ -71,11 +71,8 @@ void RobotFollower::setOptions(const FollowOptions& options)
 
 void RobotFollower::addFrame(const LiveFrame& frame)
 {
-    const Decision& d = frame.detection.decision;
-    if (d.hit && d.location) {
-        const cv::Rect& r = *d.location;
-        m_measurement = FollowMeasurement{double(r.width),
-            r.x + r.width / 2.0 - frame.image.cols / 2.0, d.viewClass, r.y + r.height / 2.0};
+    if (frame.measurement) {
+        m_measurement = frame.measurement;
     }
 }
 

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+
+#include "detection/decision.h"
+#include "detection/orientation.h"
 
 namespace tandem {
 
@@ -35,6 +39,24 @@ bool measurementPathFromName(const QString& name, MeasurementPath* path)
     return false;
 }
 
+std::optional<FollowMeasurement> measureDecision(const cv::Mat& image, const Decision& decision)
+{
+    if (!decision.hit || !decision.location) {
+        return std::nullopt;
+    }
+    const cv::Rect& r = *decision.location;
+    FollowMeasurement m;
+    m.widthPx = r.width;
+    m.offsetPx = r.x + r.width / 2.0 - image.cols / 2.0;
+    m.viewClass = decision.viewClass;
+    m.centreRowPx = r.y + r.height / 2.0;
+    const YawEstimate yaw = estimateYaw(image, r, decision.viewClass);
+    if (yaw.valid) {
+        m.yawDeg = yaw.yawDeg;
+    }
+    return m;
+}
+
 EkfTuning FollowOptions::defaultTuning()
 {
     EkfTuning t;
@@ -62,6 +84,7 @@ FollowController::FollowController(const FollowOptions& options)
     , m_distanceEkf(options.calibration.profile, options.tuning)
     , m_offsetEkf(options.calibration.profile, options.offsetTuning, options.offsetRotationGain,
           options.calibration.robotWidthCm)
+    , m_plainOffsetEkf(m_offsetEkf)
 {
     if (options.useRow && options.calibration.row.valid()) {
         m_distanceEkf.setRowProfile(options.calibration.row, options.rowVariancePx2);
@@ -71,6 +94,41 @@ FollowController::FollowController(const FollowOptions& options)
 void FollowController::reset()
 {
     *this = FollowController(m_options);
+}
+
+void FollowController::observeHeading(double yawDeg, ViewClass viewClass)
+{
+    // How far off sin ψ is, by the class the yaw came with (measured on the simulated circle):
+    // a side view fixes the heading to a few degrees, where sin ψ hardly changes; a front or
+    // back view's yaw errs by 20° and more at the median, and sin ψ is near 0 with a slope of
+    // 1 there, so those views tell nothing here.
+    double sinError = 0;
+    switch (viewClass) {
+    case ViewClass::SideExtreme:
+        sinError = 0.05;
+        break;
+    case ViewClass::Side:
+        sinError = 0.3;
+        break;
+    default:
+        return;
+    }
+    const FollowOptions& o = m_options;
+    // The heading against the camera's axis: the yaw is against the line of sight, which is
+    // the bearing atan(x / D) to the right of the axis. The leader then moves at
+    // s (-sin φ, cos φ) sideways and away, at the time of the measurement.
+    const double distance = m_distanceEkf.measurementTimeDistanceCm();
+    const double sideways = m_offsetEkf.filter().measurementState()[0];
+    const double phi = yawDeg * std::numbers::pi / 180.0 - std::atan2(sideways, distance);
+    const double away = m_distanceEkf.filter().measurementState()[1];
+    const double across = m_plainOffsetEkf.filter().measurementState()[1];
+    const double speed = away * std::cos(phi) - across * std::sin(phi);
+    const double alpha
+        = std::clamp(o.tuning.periodS / std::max(o.leaderSpeedTimeS, 1e-6), 0.0, 1.0);
+    m_leaderSpeed += alpha * (speed - m_leaderSpeed);
+    const double spread = m_leaderSpeed * sinError;
+    m_offsetEkf.observeVelocity(
+        -m_leaderSpeed * std::sin(phi), o.headingVelocityVariance + spread * spread);
 }
 
 FollowStep FollowController::step(
@@ -130,7 +188,17 @@ FollowStep FollowController::step(
         m_offsetEkf.step(difference, m_distanceEkf.distanceCm(),
             m_distanceEkf.measurementTimeDistanceCm(),
             measurement ? std::optional<double>(measurement->offsetPx) : std::optional<double>());
+        if (o.useHeading) {
+            m_plainOffsetEkf.step(difference, m_distanceEkf.distanceCm(),
+                m_distanceEkf.measurementTimeDistanceCm(),
+                measurement ? std::optional<double>(measurement->offsetPx)
+                            : std::optional<double>());
+        }
+        if (o.useHeading && measurement && measurement->yawDeg && m_offsetEkf.initialised()) {
+            observeHeading(*measurement->yawDeg, measurement->viewClass);
+        }
     }
+    s.leaderSpeedCmS = m_leaderSpeed;
     s.medianDistanceCm = m_medianDistanceValue;
     s.medianOffsetCm = m_medianOffsetValue;
     s.ekfDistanceCm = m_distanceEkf.initialised() ? m_distanceEkf.distanceCm() : 0.0;

@@ -2,6 +2,8 @@
 
 #include <optional>
 
+#include <opencv2/core/mat.hpp>
+
 #include <QString>
 #include <QStringList>
 
@@ -68,6 +70,24 @@ struct FollowOptions
      * window on the whole robot gives two ranges within about 15 % of each other.
      */
     double maxRangeRatio = 1.25;
+    /**
+     * @brief The leader's heading as its yaw shows it tells the offset EKF which way it moves
+     *        (beyond the paper): a wheeled robot moves along its heading, so seen at yaw ψ it
+     *        moves sideways at -s sin ψ, s its speed. With this on, the offset EKF observes
+     *        that sideways speed at every side-view detection with a yaw.
+     *
+     * s is the distance filter's speed and the speed of a paper offset filter run beside it
+     * (which no heading observation fed) projected on the heading, smoothed over
+     * leaderSpeedTimeS. Measured on the simulated circle (seeds 1-6) against the paper's
+     * filter: where the leader turns in front of the follower and shows its sides (seed 1) the
+     * offset error falls from 0.78 to 0.74 of raw (0.84 to 0.71 over every period), on the
+     * other seeds it stays within a few per cent; front and back views, whose yaw errs by 20°
+     * and more, are not used.
+     */
+    bool useHeading = true;
+    /** Variance of that sideways-speed observation, (cm/s)². */
+    double headingVelocityVariance = 100.0;
+    double leaderSpeedTimeS = 1.0;
     /** The offset EKF's c: the paper's d/R² by default; 1/track for an ideal diff drive. */
     double offsetRotationGain = OffsetEkf::paperRotationGain();
 
@@ -94,7 +114,18 @@ struct FollowMeasurement
     ViewClass viewClass = ViewClass::Unknown;
     /** The window centre's image row, for the row profile. */
     std::optional<double> centreRowPx;
+    /** The leader's yaw the image shows (estimateYaw()), degrees: 0 its back. */
+    std::optional<double> yawDeg;
 };
+
+struct Decision;
+
+/**
+ * @brief What the follow loop measures of a decided detection in the 8-bit BGR @p image: its
+ *        window's width, centre offset and row, its class, and the yaw the image shows
+ *        (estimateYaw()); none without a hit.
+ */
+std::optional<FollowMeasurement> measureDecision(const cv::Mat& image, const Decision& decision);
 
 /** @brief What one control period computed. */
 struct FollowStep
@@ -109,6 +140,8 @@ struct FollowStep
     double medianOffsetCm = 0;
     double ekfDistanceCm = 0;
     double ekfOffsetCm = 0;
+    /** The leader's own speed along its heading, cm/s (useHeading). */
+    double leaderSpeedCmS = 0;
     bool tracking = false; ///< a leader seen within lostAfterPeriods
     double leftCmS = 0;    ///< the command
     double rightCmS = 0;
@@ -142,6 +175,9 @@ public:
     const FollowOptions& options() const { return m_options; }
 
 private:
+    /** The leader's speed and its sideways motion from a detection's yaw (useHeading). */
+    void observeHeading(double yawDeg, ViewClass viewClass);
+
     FollowOptions m_options;
     MedianFilter m_medianDistance;
     MedianFilter m_medianOffset;
@@ -149,10 +185,14 @@ private:
     MaxChangeFilter m_maxChangeOffset;
     DistanceEkf m_distanceEkf;
     OffsetEkf m_offsetEkf;
+    /** The paper's offset filter beside it when useHeading: its speed, which no heading
+     *  observation fed, gives the leader's speed. */
+    OffsetEkf m_plainOffsetEkf;
     std::optional<double> m_heldDistance;
     std::optional<double> m_heldOffset;
     double m_medianDistanceValue = 0;
     double m_medianOffsetValue = 0;
+    double m_leaderSpeed = 0;
     int m_periodsWithout = 1 << 20;
 };
 

@@ -52,17 +52,28 @@ bool TwoStateEkf::update(double z, double predicted, double jacobian)
 
 bool TwoStateEkf::update(double z, double predicted, double jacobian, double r)
 {
-    const Eigen::RowVector2d h(jacobian, 0.0);
+    if (correct(Eigen::RowVector2d(jacobian, 0.0), z - predicted, r)) {
+        m_rejected = 0;
+        return true;
+    }
+    ++m_rejected;
+    return false;
+}
+
+bool TwoStateEkf::updateVelocity(double z, double r)
+{
+    return correct(Eigen::RowVector2d(0.0, 1.0), z - m_state[1], r);
+}
+
+bool TwoStateEkf::correct(const Eigen::RowVector2d& h, double innovation, double r)
+{
     const double s = (h * m_p * h.transpose())(0, 0) + r;
-    const double innovation = z - predicted;
     m_innovation = innovation;
     m_innovationVariance = s;
     if (m_tuning.gateSigma > 0
         && innovation * innovation > m_tuning.gateSigma * m_tuning.gateSigma * s) {
-        ++m_rejected;
         return false;
     }
-    m_rejected = 0;
     const Eigen::Vector2d k = m_p * h.transpose() / s;
     m_state += k * innovation;
     m_p = (Eigen::Matrix2d::Identity() - k * h) * m_p;
@@ -173,6 +184,11 @@ bool OffsetEkf::step(double wheelSpeedDifference, double distanceCm, double meas
         return true;
     }
     return false;
+}
+
+bool OffsetEkf::observeVelocity(double cmS, double variance)
+{
+    return m_ekf.initialised() && std::isfinite(cmS) && m_ekf.updateVelocity(cmS, variance);
 }
 
 } // namespace tandem

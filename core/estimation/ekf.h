@@ -63,6 +63,12 @@ public:
     bool update(double z, double predicted, double jacobian);
     /** @brief update() with its own measurement variance @p r (a second sensor). */
     bool update(double z, double predicted, double jacobian, double r);
+    /**
+     * @brief Measurement update of the measurement-time velocity by a direct observation
+     *        @p z of it with variance @p r, gated like update(); a rejection here does not
+     *        count towards a restart (it says nothing about where the target is).
+     */
+    bool updateVelocity(double z, double r);
 
     /** @brief The state the measurements refer to (delaySteps periods ago). */
     const Eigen::Vector2d& measurementState() const { return m_state; }
@@ -79,6 +85,8 @@ public:
 
 private:
     void predict(Eigen::Vector2d& x, Eigen::Matrix2d& p, double inputIncrement) const;
+    /** The Kalman update along @p h; false when the gate rejects @p innovation. */
+    bool correct(const Eigen::RowVector2d& h, double innovation, double r);
     /** The measurement-time state and covariance predicted over the logged inputs. */
     std::pair<Eigen::Vector2d, Eigen::Matrix2d> carriedForward() const;
 
@@ -161,6 +169,13 @@ public:
      */
     bool step(double wheelSpeedDifference, double distanceCm, double measurementDistanceCm,
         std::optional<double> offsetPx);
+
+    /**
+     * @brief Observes the leader's sideways speed at the measurement time, @p cmS (positive to
+     *        the right) with variance @p variance, e.g. from its heading (beyond the paper);
+     *        nothing before the first offset.
+     */
+    bool observeVelocity(double cmS, double variance);
 
     bool initialised() const { return m_ekf.initialised(); }
     double offsetCm() const { return m_ekf.estimate()[0]; }

@@ -40,7 +40,10 @@ SessionSettings followSessionSettings(
         {QStringLiteral("offset_ekf_q_velocity"), o.follow.offsetTuning.q(1, 1)},
         {QStringLiteral("use_row"), o.follow.useRow && o.follow.calibration.row.valid()},
         {QStringLiteral("row_r"), o.follow.rowVariancePx2},
-        {QStringLiteral("max_range_ratio"), o.follow.maxRangeRatio}};
+        {QStringLiteral("max_range_ratio"), o.follow.maxRangeRatio},
+        {QStringLiteral("use_heading"), o.follow.useHeading},
+        {QStringLiteral("heading_r"), o.follow.headingVelocityVariance},
+        {QStringLiteral("leader_speed_time_s"), o.follow.leaderSpeedTimeS}};
     for (auto it = extra.begin(); it != extra.end(); ++it) {
         s.run.insert(it.key(), it.value());
     }

@@ -65,6 +65,8 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
     odometry.add(session.robots().reply(), 0.0);
     double nextFrameMs = 0;
     Rms truthError, rawD, medianD, ekfD, rawX, medianX, ekfX;
+    Rms heldD, allMedianD, allEkfD, heldX, allMedianX, allEkfX;
+    std::optional<double> heldDistance, heldOffset;
     int judged = 0, within10 = 0, within5 = 0;
     std::vector<double> yawErrors;
     const int periods = int(std::lround(o.durationS / periodS));
@@ -99,23 +101,25 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
                 // The window the leader's true distance and offset give, at capture time:
                 // what the loop does with perfect detections (still delayed, at the frame rate).
                 const double w = o.follow.calibration.profile.widthPx(frame.geometry.distanceCm);
-                measurement = FollowMeasurement{
-                    w, frame.geometry.offsetCm * w / o.follow.calibration.robotWidthCm, {}, {}};
+                measurement = FollowMeasurement{};
+                measurement->widthPx = w;
+                measurement->offsetPx
+                    = frame.geometry.offsetCm * w / o.follow.calibration.robotWidthCm;
                 if (o.follow.calibration.row.valid()) {
                     measurement->centreRowPx
                         = o.follow.calibration.row.rowPx(frame.geometry.distanceCm);
                 }
                 row.viewClass = viewClassName(frame.geometry.viewClass);
-            } else if (d.hit && d.location) {
-                const cv::Rect& r = *d.location;
-                measurement = FollowMeasurement{double(r.width),
-                    r.x + r.width / 2.0 - frame.image.cols / 2.0, d.viewClass,
-                    r.y + r.height / 2.0};
+                row.capturedDistanceCm = frame.geometry.distanceCm;
+                row.capturedOffsetCm = frame.geometry.offsetCm;
+            } else if (auto m = measureDecision(frame.image, d)) {
+                measurement = m;
                 row.viewClass = viewClassName(d.viewClass);
+                row.capturedDistanceCm = frame.geometry.distanceCm;
+                row.capturedOffsetCm = frame.geometry.offsetCm;
                 // The yaw the picture shows, against the truth when it was taken.
-                const YawEstimate yaw = estimateYaw(frame.image, r, d.viewClass);
-                if (yaw.valid) {
-                    row.estimatedYawDeg = yaw.yawDeg;
+                if (m->yawDeg) {
+                    row.estimatedYawDeg = m->yawDeg;
                     row.capturedYawDeg = frame.geometry.yawDeg;
                 }
             }
@@ -145,6 +149,10 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
         if (onRow) {
             onRow(row);
         }
+        if (row.step.rawDistanceCm) {
+            heldDistance = row.step.rawDistanceCm;
+            heldOffset = row.step.rawOffsetCm;
+        }
         if (row.tS >= o.judgedAfterS) {
             ++judged;
             const double e = g.distanceCm - o.follow.setPointCm;
@@ -154,15 +162,24 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
             if (row.estimatedYawDeg) {
                 yawErrors.push_back(angleDifferenceDeg(*row.estimatedYawDeg, row.capturedYawDeg));
             }
-            if (measurement) {
+            const FollowStep& f = row.step;
+            if (f.rawDistanceCm) {
                 ++summary->detections;
-                rawD.add(*row.step.rawDistanceCm - g.distanceCm);
-                rawX.add(*row.step.rawOffsetCm - g.offsetCm);
+                rawD.add(*f.rawDistanceCm - g.distanceCm);
+                rawX.add(*f.rawOffsetCm - g.offsetCm);
+                medianD.add(f.medianDistanceCm - g.distanceCm);
+                medianX.add(f.medianOffsetCm - g.offsetCm);
+                ekfD.add(f.ekfDistanceCm - g.distanceCm);
+                ekfX.add(f.ekfOffsetCm - g.offsetCm);
             }
-            medianD.add(row.step.medianDistanceCm - g.distanceCm);
-            medianX.add(row.step.medianOffsetCm - g.offsetCm);
-            ekfD.add(row.step.ekfDistanceCm - g.distanceCm);
-            ekfX.add(row.step.ekfOffsetCm - g.offsetCm);
+            if (heldDistance) {
+                heldD.add(*heldDistance - g.distanceCm);
+                heldX.add(*heldOffset - g.offsetCm);
+                allMedianD.add(f.medianDistanceCm - g.distanceCm);
+                allMedianX.add(f.medianOffsetCm - g.offsetCm);
+                allEkfD.add(f.ekfDistanceCm - g.distanceCm);
+                allEkfX.add(f.ekfOffsetCm - g.offsetCm);
+            }
         }
         session.advance(periodMs);
     }
@@ -179,6 +196,12 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
     summary->rawOffsetRmseCm = rawX.value();
     summary->medianOffsetRmseCm = medianX.value();
     summary->ekfOffsetRmseCm = ekfX.value();
+    summary->heldRawDistanceRmseCm = heldD.value();
+    summary->allMedianDistanceRmseCm = allMedianD.value();
+    summary->allEkfDistanceRmseCm = allEkfD.value();
+    summary->heldRawOffsetRmseCm = heldX.value();
+    summary->allMedianOffsetRmseCm = allMedianX.value();
+    summary->allEkfOffsetRmseCm = allEkfX.value();
     summary->yawEstimates = int(yawErrors.size());
     summary->medianYawErrorDeg = medianOf(yawErrors);
     summary->seconds

@@ -67,7 +67,11 @@ struct FollowSimulationRow
     QString viewClass; ///< decided by the cascades this period; empty without a detection
     /** The yaw from the class, battery colours and hubs of this period's detection, if any. */
     std::optional<double> estimatedYawDeg;
-    double capturedYawDeg = 0;                 ///< the true yaw when that frame was taken
+    double capturedYawDeg = 0; ///< the true yaw when that frame was taken
+    /** The true distance and offset when this period's detection's frame was taken (what a
+     *  perfect detector would have measured), if the period has a detection. */
+    std::optional<double> capturedDistanceCm;
+    std::optional<double> capturedOffsetCm;
     std::vector<FollowSimulationFrame> frames; ///< the frames that arrived this period, in order
     int leftCommandTicks = 0;                  ///< the command sent, ticks per 50 ms
     int rightCommandTicks = 0;
@@ -83,12 +87,22 @@ struct FollowSimulationSummary
     double within10Percent = 0; ///< % of periods with |true distance - set point| <= 10 cm
     double within5Percent = 0;
     double trueDistanceRmsErrorCm = 0; ///< true distance against the set point
-    double rawDistanceRmseCm = 0;      ///< measurement against truth, periods with one
+    /** Against the truth now, over the periods with a new detection (raw has a value only
+     *  there): the measurement, and the filtered estimates in the same periods. */
+    double rawDistanceRmseCm = 0;
     double medianDistanceRmseCm = 0;
     double ekfDistanceRmseCm = 0;
     double rawOffsetRmseCm = 0;
     double medianOffsetRmseCm = 0;
     double ekfOffsetRmseCm = 0;
+    /** Over every judged period once there was a detection: the raw measurement held since its
+     *  detection, and the estimates (what each path would act on). */
+    double heldRawDistanceRmseCm = 0;
+    double allMedianDistanceRmseCm = 0;
+    double allEkfDistanceRmseCm = 0;
+    double heldRawOffsetRmseCm = 0;
+    double allMedianOffsetRmseCm = 0;
+    double allEkfOffsetRmseCm = 0;
     int yawEstimates = 0;         ///< detections with a yaw estimate
     double medianYawErrorDeg = 0; ///< against the yaw when each frame was taken
     double seconds = 0;           ///< wall time of the run

@@ -1,4 +1,6 @@
+#include <array>
 #include <cmath>
+#include <optional>
 
 #include <QDir>
 #include <QFile>
@@ -42,10 +44,19 @@ private Q_SLOTS:
         QVERIFY(rows[0].startsWith(QStringLiteral("t_s,true_distance_cm,raw_distance_cm,"
                                                   "ekf_distance_cm,true_offset_cm,raw_offset_cm,"
                                                   "ekf_offset_cm")));
-        QVERIFY2(rows[0].endsWith(
-                     QStringLiteral(",true_yaw_deg,est_yaw_deg,row_distance_cm,inconsistent")),
+        QVERIFY2(rows[0].endsWith(QStringLiteral(",true_yaw_deg,est_yaw_deg,row_distance_cm,"
+                                                 "inconsistent,captured_distance_cm,"
+                                                 "captured_offset_cm")),
             qPrintable(rows[0]));
-        const int columns = int(rows[0].split(u',').size());
+        const QStringList header = rows[0].split(u',');
+        const int columns = int(header.size());
+        const auto column
+            = [&header](const char* name) { return int(header.indexOf(QLatin1String(name))); };
+        const int yawColumn = column("est_yaw_deg");
+        const int rowColumn = column("row_distance_cm");
+        const int inconsistentColumn = column("inconsistent");
+        const int capturedDistance = column("captured_distance_cm");
+        const int capturedOffset = column("captured_offset_cm");
         int measured = 0;
         int yaws = 0;
         for (int i = 1; i < rows.size(); ++i) {
@@ -59,18 +70,28 @@ private Q_SLOTS:
                 ++measured;
                 QVERIFY2(std::fabs(f[2].toDouble() - f[1].toDouble()) < 40, qPrintable(rows[i]));
                 // The row's ground-plane range comes with every detection.
-                QVERIFY2(std::fabs(f[columns - 2].toDouble() - f[1].toDouble()) < 40,
+                QVERIFY2(
+                    std::fabs(f[rowColumn].toDouble() - f[1].toDouble()) < 40, qPrintable(rows[i]));
+            }
+            // The truth the detection's frame saw comes with every detection and only then:
+            // 250 ms before the truth now, a few cm from it at the robots' speeds.
+            QCOMPARE(f[capturedDistance].isEmpty(), f[2].isEmpty());
+            QCOMPARE(f[capturedOffset].isEmpty(), f[2].isEmpty());
+            if (!f[2].isEmpty()) {
+                QVERIFY2(std::fabs(f[capturedDistance].toDouble() - f[1].toDouble()) < 20,
+                    qPrintable(rows[i]));
+                QVERIFY2(std::fabs(f[capturedOffset].toDouble() - f[4].toDouble()) < 20,
                     qPrintable(rows[i]));
             }
             // A detection whose width and row disagree is flagged; only a detection can be.
-            QVERIFY2(f[columns - 1] == QStringLiteral("0")
-                    || (f[columns - 1] == QStringLiteral("1") && !f[2].isEmpty()),
+            QVERIFY2(f[inconsistentColumn] == QStringLiteral("0")
+                    || (f[inconsistentColumn] == QStringLiteral("1") && !f[2].isEmpty()),
                 qPrintable(rows[i]));
             // A yaw estimate only with a detection; in (-180, 180].
-            if (!f[columns - 3].isEmpty()) {
+            if (!f[yawColumn].isEmpty()) {
                 ++yaws;
                 QVERIFY(!f[2].isEmpty());
-                QVERIFY(f[columns - 3].toDouble() > -180 && f[columns - 3].toDouble() <= 180);
+                QVERIFY(f[yawColumn].toDouble() > -180 && f[yawColumn].toDouble() <= 180);
             }
         }
         // 15 fps against 20 periods a second: most periods with a frame carry a detection.
@@ -84,6 +105,80 @@ private Q_SLOTS:
                                                   "ekf=[0-9.]+ ekf_over_raw=[0-9.]+"))
                     .match(r.out)
                     .hasMatch());
+        for (const char* line : {"all_periods_distance_rmse_cm", "all_periods_offset_rmse_cm"}) {
+            QVERIFY2(QRegularExpression(QLatin1String(line)
+                         + QStringLiteral(" held_raw=[0-9.]+ median=[0-9.]+ ekf=[0-9.]+ "
+                                          "ekf_over_raw=[0-9.]+"))
+                         .match(r.out)
+                         .hasMatch(),
+                qPrintable(r.out));
+        }
+    }
+
+    void summaryComparesLikeWithLike()
+    {
+        // The summary's RMSEs, worked out again from the CSV: raw, median and EKF over the
+        // same periods (those with a detection), and over every period once there was one
+        // with the raw measurement held.
+        QTemporaryDir dir;
+        const QString csv = dir.filePath(QStringLiteral("follow.csv"));
+        const test::ProcessRun r = cli({QStringLiteral("follow"), QStringLiteral("--sim"),
+            QStringLiteral("--duration"), QStringLiteral("9"), QStringLiteral("--csv"), csv});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QFile file(csv);
+        QVERIFY(file.open(QIODevice::ReadOnly | QIODevice::Text));
+        const QStringList rows = QString::fromUtf8(file.readAll()).trimmed().split(u'\n');
+        const QStringList header = rows[0].split(u',');
+        const auto at = [&header](const QStringList& f, const char* name) {
+            return f[header.indexOf(QLatin1String(name))];
+        };
+        struct Sum
+        {
+            double squares = 0;
+            int n = 0;
+            void add(double e) { squares += e * e, ++n; }
+            double rms() const { return std::sqrt(squares / n); }
+        };
+        Sum raw, median, ekf, held, allMedian, allEkf;
+        std::optional<double> heldOffset;
+        for (int i = 1; i < rows.size(); ++i) {
+            const QStringList f = rows[i].split(u',');
+            const double truth = at(f, "true_offset_cm").toDouble();
+            if (!at(f, "raw_offset_cm").isEmpty()) {
+                heldOffset = at(f, "raw_offset_cm").toDouble();
+            }
+            if (f[0].toDouble() < 5 - 1e-9) {
+                continue;
+            }
+            if (!at(f, "raw_offset_cm").isEmpty()) {
+                raw.add(at(f, "raw_offset_cm").toDouble() - truth);
+                median.add(at(f, "median_offset_cm").toDouble() - truth);
+                ekf.add(at(f, "ekf_offset_cm").toDouble() - truth);
+            }
+            if (heldOffset) {
+                held.add(*heldOffset - truth);
+                allMedian.add(at(f, "median_offset_cm").toDouble() - truth);
+                allEkf.add(at(f, "ekf_offset_cm").toDouble() - truth);
+            }
+        }
+        QVERIFY(raw.n > 20 && held.n > raw.n);
+        const auto printed = [&r](const QString& pattern) {
+            const QRegularExpressionMatch m = QRegularExpression(pattern).match(r.out);
+            return std::array<double, 3>{
+                m.captured(1).toDouble(), m.captured(2).toDouble(), m.captured(3).toDouble()};
+        };
+        // The CSV holds two decimals: a few thousandths of a cm either way.
+        const auto near = [](double a, double b) { return std::fabs(a - b) < 0.01; };
+        const auto sameRows = printed(
+            QStringLiteral("\\noffset_rmse_cm raw=([0-9.]+) median=([0-9.]+) ekf=([0-9.]+)"));
+        QVERIFY2(near(sameRows[0], raw.rms()), qPrintable(r.out));
+        QVERIFY2(near(sameRows[1], median.rms()), qPrintable(r.out));
+        QVERIFY2(near(sameRows[2], ekf.rms()), qPrintable(r.out));
+        const auto everyRow = printed(QStringLiteral(
+            "all_periods_offset_rmse_cm held_raw=([0-9.]+) median=([0-9.]+) ekf=([0-9.]+)"));
+        QVERIFY2(near(everyRow[0], held.rms()), qPrintable(r.out));
+        QVERIFY2(near(everyRow[1], allMedian.rms()), qPrintable(r.out));
+        QVERIFY2(near(everyRow[2], allEkf.rms()), qPrintable(r.out));
     }
 
     void idealDetectionsAreTheDelayedTruth()

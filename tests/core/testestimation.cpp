@@ -147,6 +147,36 @@ private Q_SLOTS:
         QVERIFY(std::fabs(p(1, 1) - 9.990055843637814) < 1e-12);
     }
 
+    void velocityObservationByHand()
+    {
+        // H = [0 1]: from P = diag(10, 10) at (5, 0), z = 2 with r = 10 gives S = 20, K = (0,
+        // 1/2): the velocity halfway, the position and its variance untouched.
+        TwoStateEkf ekf;
+        ekf.initialise(5);
+        QVERIFY(ekf.updateVelocity(2, 10));
+        QCOMPARE(ekf.lastInnovationVariance(), 20.0);
+        QCOMPARE(ekf.measurementState()[0], 5.0);
+        QCOMPARE(ekf.measurementState()[1], 1.0);
+        QCOMPARE(ekf.measurementCovariance()(0, 0), 10.0);
+        QCOMPARE(ekf.measurementCovariance()(1, 1), 5.0);
+        // One period on: P = [[10.0225, 0.25], [0.25, 5.01]] at (5.05, 1); z = 3 moves the
+        // position too, through the covariance: K = (0.25, 5.01) / 15.01, innovation 2.
+        ekf.advance(0);
+        QVERIFY(ekf.updateVelocity(3, 10));
+        QVERIFY(std::fabs(ekf.measurementState()[0] - (5.05 + 2 * 0.25 / 15.01)) < 1e-12);
+        QVERIFY(std::fabs(ekf.measurementState()[1] - (1 + 2 * 5.01 / 15.01)) < 1e-12);
+        QVERIFY(
+            std::fabs(ekf.measurementCovariance()(1, 1) - (5.01 - 5.01 * 5.01 / 15.01)) < 1e-12);
+        // Gated like a position, but a rejected speed does not count towards a restart.
+        EkfTuning gated;
+        gated.gateSigma = 1;
+        TwoStateEkf g(gated);
+        g.initialise(0);
+        QVERIFY(!g.updateVelocity(100, 1));
+        QCOMPARE(g.rejectedInARow(), 0);
+        QCOMPARE(g.measurementState()[1], 0.0);
+    }
+
     void delayIsCarriedForward()
     {
         // A measurement that arrives three periods late, applied to the state of its time and

@@ -3,6 +3,7 @@
 #include <QTest>
 
 #include "control/followcontroller.h"
+#include "detection/decision.h"
 
 using namespace tandem;
 
@@ -12,7 +13,7 @@ namespace {
 FollowMeasurement seen(const FollowOptions& options, double distanceCm, double offsetCm)
 {
     const double w = options.calibration.profile.widthPx(distanceCm);
-    return {w, offsetCm * w / options.calibration.robotWidthCm, ViewClass::Unknown, {}};
+    return {w, offsetCm * w / options.calibration.robotWidthCm, ViewClass::Unknown, {}, {}};
 }
 
 /** Options whose calibration also ranges by the row: d(y) = 8000 / (y - 200) cm. */
@@ -28,7 +29,7 @@ FollowOptions withRow(MeasurementPath path)
 FollowMeasurement seenAt(const FollowOptions& options, double widthCm, double rowCm)
 {
     return {options.calibration.profile.widthPx(widthCm), 0, ViewClass::Unknown,
-        options.calibration.row.rowPx(rowCm)};
+        options.calibration.row.rowPx(rowCm), {}};
 }
 
 } // namespace
@@ -124,10 +125,10 @@ private Q_SLOTS:
         o.calibration.side = side;
         FollowController c(o);
         const double w = side.widthPx(200);
-        FollowStep s = c.step(0, 0, FollowMeasurement{w, 0, ViewClass::SideExtreme, {}});
+        FollowStep s = c.step(0, 0, FollowMeasurement{w, 0, ViewClass::SideExtreme, {}, {}});
         QVERIFY(std::fabs(*s.rawDistanceCm - 200) < 1e-6);
         // Without a profile of its group (front/back here) the width is taken as it is.
-        s = c.step(0, 0, FollowMeasurement{w, 0, ViewClass::FrontBack, {}});
+        s = c.step(0, 0, FollowMeasurement{w, 0, ViewClass::FrontBack, {}, {}});
         QVERIFY(std::fabs(*s.rawDistanceCm - o.calibration.profile.distanceCm(w)) < 1e-6);
         QVERIFY(*s.rawDistanceCm > 205); // narrower: farther on the every-view scale
     }
@@ -205,6 +206,55 @@ private Q_SLOTS:
         // Pulled towards the 8 px on the right.
         QVERIFY2(a.ekfOffsetCm > b.ekfOffsetCm + 1,
             qPrintable(QStringLiteral("%1 %2").arg(a.ekfOffsetCm).arg(b.ekfOffsetCm)));
+    }
+
+    void measuresADecidedWindow()
+    {
+        const cv::Mat image(240, 320, CV_8UC3, cv::Scalar(90, 90, 90));
+        Decision d;
+        QVERIFY(!measureDecision(image, d));
+        d.hit = true;
+        QVERIFY(!measureDecision(image, d)); // a hit needs its window
+        d.location = cv::Rect(100, 50, 60, 26);
+        d.viewClass = ViewClass::Side;
+        const auto m = measureDecision(image, d);
+        QVERIFY(m);
+        QCOMPARE(m->widthPx, 60.0);
+        QCOMPARE(m->offsetPx, 100 + 30 - 160.0); // centre 130 against the image's 160
+        QCOMPARE(m->centreRowPx.value_or(0), 63.0);
+        QCOMPARE(m->viewClass, ViewClass::Side);
+    }
+
+    void headingGivesTheLeadersSidewaysSpeed()
+    {
+        // A leader 160 cm away showing its left side (yaw 90) drives to the image's left at
+        // 20 cm/s while the follower stands; each detection shows the scene 250 ms before.
+        // With the heading, the speed along the heading comes out near 20 cm/s (positive:
+        // forwards); without it, or from front views, there is none.
+        const auto run = [](bool heading, ViewClass viewClass) {
+            FollowOptions o;
+            o.useHeading = heading;
+            o.driving = false;
+            FollowController c(o);
+            FollowStep s;
+            double worst = 0;
+            for (int k = 0; k < 120; ++k) {
+                const double t = k * 0.05;
+                FollowMeasurement m = seen(o, 160, 60 - 20 * (t - 0.25));
+                m.viewClass = viewClass;
+                m.yawDeg = 90;
+                s = c.step(0, 0, m);
+                if (t >= 4) {
+                    worst = std::max(worst, std::fabs(s.ekfOffsetCm - (60 - 20 * t)));
+                }
+            }
+            return std::pair{s.leaderSpeedCmS, worst};
+        };
+        const auto [speed, worst] = run(true, ViewClass::SideExtreme);
+        QVERIFY2(speed > 15 && speed < 25, qPrintable(QString::number(speed)));
+        QVERIFY2(worst < 3, qPrintable(QString::number(worst)));
+        QCOMPARE(run(false, ViewClass::SideExtreme).first, 0.0);
+        QCOMPARE(run(true, ViewClass::FrontBack).first, 0.0);
     }
 
     void ekfPathFollowsTheFilter()
