@@ -222,6 +222,18 @@ Commande gauche %3, droite %4 cm/s</translation>
         <source>Not running</source>
         <translation>À l&apos;arrêt</translation>
     </message>
+    <message>
+        <source>Leader&apos;s heading (side views)</source>
+        <translation>Cap du meneur (vues de côté)</translation>
+    </message>
+    <message>
+        <source>The offset EKF also takes the leader&apos;s sideways speed from the yaw of side views and its estimated speed; off: the paper&apos;s filter</source>
+        <translation>L&apos;EKF du décalage tire aussi la vitesse latérale du meneur du lacet des vues de côté et de sa vitesse estimée ; désactivé : le filtre de l&apos;article</translation>
+    </message>
+    <message>
+        <source>Leader speed %1 cm/s</source>
+        <translation>Vitesse du meneur %1 cm/s</translation>
+    </message>
 </context>
 <context>
     <name>tandem::ImageTablePanel</name>

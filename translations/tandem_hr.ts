@@ -222,6 +222,18 @@ Naredba lijevo %3, desno %4 cm/s</translation>
         <source>Not running</source>
         <translation>Ne radi</translation>
     </message>
+    <message>
+        <source>Leader&apos;s heading (side views)</source>
+        <translation>Smjer vođe (bočni pogledi)</translation>
+    </message>
+    <message>
+        <source>The offset EKF also takes the leader&apos;s sideways speed from the yaw of side views and its estimated speed; off: the paper&apos;s filter</source>
+        <translation>EKF pomaka uzima i bočnu brzinu vođe iz zakreta bočnih pogleda i njegove procijenjene brzine; isključeno: filtar iz članka</translation>
+    </message>
+    <message>
+        <source>Leader speed %1 cm/s</source>
+        <translation>Brzina vođe %1 cm/s</translation>
+    </message>
 </context>
 <context>
     <name>tandem::ImageTablePanel</name>

@@ -1,5 +1,6 @@
 #include "followpanel.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -34,6 +35,11 @@ FollowPanel::FollowPanel(QWidget* parent)
     m_path->addItem(tr("EKF"), measurementPathName(MeasurementPath::Ekf));
     m_path->setToolTip(tr("The measurement the controller acts on"));
     connect(m_path, &QComboBox::currentIndexChanged, this, &FollowPanel::emitChanged);
+    m_heading = new QCheckBox(tr("Leader's heading (side views)"), this);
+    m_heading->setToolTip(
+        tr("The offset EKF also takes the leader's sideways speed from the yaw of side views "
+           "and its estimated speed; off: the paper's filter"));
+    connect(m_heading, &QCheckBox::toggled, this, &FollowPanel::emitChanged);
     m_follow = new QPushButton(this);
     m_follow->setCheckable(true);
     m_follow->setToolTip(tr("Off: the follower only estimates and stands still"));
@@ -47,6 +53,7 @@ FollowPanel::FollowPanel(QWidget* parent)
     form->addRow(tr("Distance gain"), m_distanceGain);
     form->addRow(tr("Bearing gain"), m_bearingGain);
     form->addRow(tr("Filter"), m_path);
+    form->addRow(m_heading);
     form->addRow(m_follow);
     form->addRow(m_errors);
     setOptions(m_options);
@@ -61,6 +68,7 @@ void FollowPanel::setOptions(const FollowOptions& options)
     m_distanceGain->setValue(options.distanceGain);
     m_bearingGain->setValue(options.bearingGain);
     m_path->setCurrentIndex(m_path->findData(measurementPathName(options.path)));
+    m_heading->setChecked(options.useHeading);
     m_follow->setChecked(options.driving);
     updateButton();
     m_updating = false;
@@ -77,6 +85,7 @@ FollowOptions FollowPanel::applyTo(FollowOptions o) const
     o.distanceGain = m_distanceGain->value();
     o.bearingGain = m_bearingGain->value();
     measurementPathFromName(m_path->currentData().toString(), &o.path);
+    o.useHeading = m_heading->isChecked();
     o.driving = m_follow->isChecked();
     return o;
 }
@@ -98,13 +107,16 @@ void FollowPanel::updateButton()
 
 void FollowPanel::showStep(const FollowStep& step)
 {
-    const QString text = step.tracking
+    QString text = step.tracking
         ? tr("Distance error %1 cm, offset %2 cm\nCommand left %3, right %4 cm/s")
               .arg(step.distanceErrorCm, 0, 'f', 1)
               .arg(step.offsetErrorCm, 0, 'f', 1)
               .arg(step.leftCmS, 0, 'f', 0)
               .arg(step.rightCmS, 0, 'f', 0)
         : tr("No leader in sight: standing still");
+    if (step.tracking && m_heading->isChecked()) {
+        text += QLatin1Char('\n') + tr("Leader speed %1 cm/s").arg(step.leaderSpeedCmS, 0, 'f', 0);
+    }
     if (text != m_errorsText) {
         m_errorsText = text;
         m_errors->setText(text);

@@ -91,6 +91,7 @@ FollowOptions loadFollow(const QSettings& s, FollowOptions o)
     if (measurementPathFromName(s.value(key(kFilter)).toString(), &path)) {
         o.path = path;
     }
+    o.useHeading = s.value(key(kHeading), o.useHeading).toBool();
     return o;
 }
 
@@ -100,6 +101,7 @@ void saveFollow(QSettings& s, const FollowOptions& o)
     s.setValue(key(kDistanceGain), o.distanceGain);
     s.setValue(key(kBearingGain), o.bearingGain);
     s.setValue(key(kFilter), measurementPathName(o.path));
+    s.setValue(key(kHeading), o.useHeading);
 }
 
 QString recordingsDir(const QSettings& s)

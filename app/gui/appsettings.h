@@ -24,6 +24,7 @@ inline constexpr const char* kSetPoint = "follow/set_point_cm";
 inline constexpr const char* kDistanceGain = "follow/distance_gain";
 inline constexpr const char* kBearingGain = "follow/bearing_gain";
 inline constexpr const char* kFilter = "follow/filter";
+inline constexpr const char* kHeading = "follow/heading";
 inline constexpr const char* kLanguage = "ui/language";           ///< en, hr or fr; empty: system's
 inline constexpr const char* kRecordingsDir = "recording/folder"; ///< where Record puts sessions
 inline constexpr const char* kLastSource = "sources/last";        ///< the last path or URL opened

@@ -1,5 +1,6 @@
 #include <QAction>
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
@@ -95,7 +96,9 @@ private Q_SLOTS:
             window.addDockWidget(Qt::LeftDockWidgetArea, follow);
             window.minNeighboursSlider()->setValue(9);
             window.followPanel()->setPointSpin()->setValue(135);
-            window.followPanel()->pathCombo()->setCurrentIndex(1); // median
+            window.followPanel()->pathCombo()->setCurrentIndex(1);    // median
+            QVERIFY(window.followPanel()->headingBox()->isChecked()); // the default
+            window.followPanel()->headingBox()->setChecked(false);
             window.close();
         }
         MainWindow again;
@@ -111,6 +114,8 @@ private Q_SLOTS:
         QCOMPARE(again.decisionOptions().minNeighbours, 9);
         QCOMPARE(again.followPanel()->options().setPointCm, 135.0);
         QCOMPARE(again.followPanel()->options().path, MeasurementPath::Median);
+        QVERIFY(!again.followPanel()->options().useHeading);
+        QVERIFY(!again.followPanel()->headingBox()->isChecked());
     }
 
     void followDockActsFromTheNextPeriod()
@@ -123,6 +128,9 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(log.frames.size() >= 5, 60000);
         const FollowStep& before = log.frames.back().step;
         QVERIFY(before.tracking);
+        // The heading is on by default, and the dock shows the leader's estimated speed.
+        QVERIFY2(window.followPanel()->errorsText().contains(QStringLiteral("Leader speed")),
+            qPrintable(window.followPanel()->errorsText()));
         QCOMPARE(before.distanceErrorCm, before.ekfDistanceCm - 160.0);
 
         window.followPanel()->setPointSpin()->setValue(120);
