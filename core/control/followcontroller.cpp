@@ -188,12 +188,10 @@ FollowStep FollowController::step(
         m_offsetEkf.step(difference, m_distanceEkf.distanceCm(),
             m_distanceEkf.measurementTimeDistanceCm(),
             measurement ? std::optional<double>(measurement->offsetPx) : std::optional<double>());
-        if (o.useHeading) {
-            m_plainOffsetEkf.step(difference, m_distanceEkf.distanceCm(),
-                m_distanceEkf.measurementTimeDistanceCm(),
-                measurement ? std::optional<double>(measurement->offsetPx)
-                            : std::optional<double>());
-        }
+        // Always stepped, so that the heading can be switched on at any time.
+        m_plainOffsetEkf.step(difference, m_distanceEkf.distanceCm(),
+            m_distanceEkf.measurementTimeDistanceCm(),
+            measurement ? std::optional<double>(measurement->offsetPx) : std::optional<double>());
         if (o.useHeading && measurement && measurement->yawDeg && m_offsetEkf.initialised()) {
             observeHeading(*measurement->yawDeg, measurement->viewClass);
         }
