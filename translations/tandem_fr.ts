@@ -138,8 +138,8 @@
         <translation>REQM par rapport à la vérité (dernières %1 s) : vérité inconnue</translation>
     </message>
     <message>
-        <source>RMSE against the truth (last %1 s): raw %2, median %3, EKF %4</source>
-        <translation>REQM par rapport à la vérité (dernières %1 s) : brute %2, médiane %3, EKF %4</translation>
+        <source>RMSE at the detections (last %1 s): raw %2, median %3, EKF %4</source>
+        <translation>REQM aux détections (dernières %1 s) : brute %2, médiane %3, EKF %4</translation>
     </message>
 </context>
 <context>

@@ -138,8 +138,8 @@
         <translation>RMSE prema stvarnom stanju (zadnjih %1 s): stvarno stanje nepoznato</translation>
     </message>
     <message>
-        <source>RMSE against the truth (last %1 s): raw %2, median %3, EKF %4</source>
-        <translation>RMSE prema stvarnom stanju (zadnjih %1 s): izmjereno %2, medijan %3, EKF %4</translation>
+        <source>RMSE at the detections (last %1 s): raw %2, median %3, EKF %4</source>
+        <translation>RMSE pri detekcijama (zadnjih %1 s): izmjereno %2, medijan %3, EKF %4</translation>
     </message>
 </context>
 <context>

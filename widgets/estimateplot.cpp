@@ -106,11 +106,14 @@ void EstimatePlot::redraw()
     std::array<int, kPaths> counts{};
     double lo = std::numeric_limits<double>::infinity();
     double hi = -lo;
+    bool scored = false;
     const auto add = [&](Path path, double tS, double value, const std::optional<double>& truth) {
         points[size_t(path)].append(QPointF(tS, value));
         lo = std::min(lo, value);
         hi = std::max(hi, value);
-        if (truth && path != Path::Truth) {
+        // Scored like with like: every path at the frames with a detection, the only ones
+        // at which raw has a value.
+        if (truth && scored && path != Path::Truth) {
             const double e = value - *truth;
             squares[size_t(path)] += e * e;
             ++counts[size_t(path)];
@@ -120,6 +123,7 @@ void EstimatePlot::redraw()
         if (f.tS < start) {
             continue;
         }
+        scored = f.raw.has_value();
         if (f.raw) {
             add(Path::Raw, f.tS, *f.raw, f.truth);
         }
@@ -137,6 +141,7 @@ void EstimatePlot::redraw()
             : std::nullopt;
     }
     const bool truthKnown = !points[size_t(Path::Truth)].isEmpty();
+    m_truthKnown = truthKnown;
     if (series(Path::Truth)->isVisible() != truthKnown) {
         series(Path::Truth)->setVisible(truthKnown);
     }
@@ -189,10 +194,10 @@ QString EstimatePlot::rmseText() const
         const std::optional<double> r = rmse(path);
         return r ? tr("%1 %2").arg(*r, 0, 'f', 1).arg(m_unit).trimmed() : tr("-");
     };
-    if (!rmse(Path::Median) && !rmse(Path::Ekf)) {
+    if (!m_truthKnown) {
         return tr("RMSE against the truth (last %1 s): no truth known").arg(m_windowS, 0, 'f', 0);
     }
-    return tr("RMSE against the truth (last %1 s): raw %2, median %3, EKF %4")
+    return tr("RMSE at the detections (last %1 s): raw %2, median %3, EKF %4")
         .arg(m_windowS, 0, 'f', 0)
         .arg(value(Path::Raw), value(Path::Median), value(Path::Ekf));
 }

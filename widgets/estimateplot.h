@@ -25,7 +25,8 @@ namespace tandem {
 /**
  * @brief The paper's Figs. 16-17 live for one quantity (distance or offset): the raw
  *        measurement, the median + MaxChange filter, the EKF and, when known, the truth, over
- *        time, with each estimate's RMSE against the truth over the frames in the window.
+ *        time, with each estimate's RMSE against the truth over the frames in the window that
+ *        have a detection (raw has a value only there, so all are scored on the same frames).
  *
  * Frames are buffered and the chart is redrawn in batches (every 200 ms, or by the owner with
  * redraw() after setAutoRedraw(false)) with one QXYSeries::replace() per series, over a
@@ -97,6 +98,7 @@ private:
     QLabel* m_readout = nullptr;
     std::deque<Frame> m_frames;
     std::array<std::optional<double>, kPaths> m_rmse{};
+    bool m_truthKnown = false;
     QString m_name;
     QString m_unit;
 };

@@ -35,15 +35,16 @@ private Q_SLOTS:
         plot.addFrame(4, 300.0, 400, 500, std::nullopt);
         plot.redraw();
 
-        // raw: errors 10, -4; median: 3, 4, -2, 0; EKF: 1, -1, 1, -1.
+        // All at the frames with a measurement (0 s and 2 s): raw errors 10, -4; median 3,
+        // -2; EKF 1, 1. The EKF's -1 at 1 s and 3 s and the median's 4 and 0 are not scored.
         QVERIFY(plot.rmse(Path::Raw));
         QVERIFY(std::abs(*plot.rmse(Path::Raw) - std::sqrt(58.0)) < 1e-9);
-        QVERIFY(std::abs(*plot.rmse(Path::Median) - std::sqrt(29.0 / 4)) < 1e-9);
+        QVERIFY(std::abs(*plot.rmse(Path::Median) - std::sqrt(13.0 / 2)) < 1e-9);
         QVERIFY(std::abs(*plot.rmse(Path::Ekf) - 1.0) < 1e-9);
         QVERIFY(!plot.rmse(Path::Truth));
         const QString text = plot.rmseText();
         QVERIFY2(text.contains(QStringLiteral("raw 7.6 cm"))
-                && text.contains(QStringLiteral("median 2.7 cm"))
+                && text.contains(QStringLiteral("median 2.5 cm"))
                 && text.contains(QStringLiteral("EKF 1.0 cm")),
             qPrintable(text));
 
@@ -67,6 +68,14 @@ private Q_SLOTS:
         QVERIFY(!plot.rmse(Path::Ekf));
         QCOMPARE(plot.shownPoints(Path::Truth), 0);
         QVERIFY(plot.rmseText().contains(QStringLiteral("no truth")));
+
+        // The truth known but no detection yet: nothing scored, and it says so per path.
+        EstimatePlot waiting;
+        waiting.addFrame(0, std::nullopt, 50, 55, 60.0);
+        waiting.redraw();
+        QVERIFY(!waiting.rmse(Path::Ekf));
+        QVERIFY2(waiting.rmseText().contains(QStringLiteral("raw -, median -, EKF -")),
+            qPrintable(waiting.rmseText()));
     }
 
     void windowScrollsAndPauseHoldsIt()
@@ -96,7 +105,7 @@ private Q_SLOTS:
         // Paused, new frames wait, through batches; resumed, they show.
         plot.setPaused(true);
         for (int k = 301; k <= 350; ++k) {
-            plot.addFrame(k / 10.0, std::nullopt, 100, 130, 100.0);
+            plot.addFrame(k / 10.0, 100.0, 100, 130, 100.0);
         }
         QTest::qWait(500); // longer than a batch
         QCOMPARE(plot.shownRange(), QPointF(20, 30));
