@@ -54,6 +54,9 @@ QString LiveSource::run(const LiveSourceOptions& o)
     FollowController controller(o.follow);
     const bool live = dynamic_cast<ThreadedCapture*>(source.get()) != nullptr;
     const auto* replay = dynamic_cast<ReplaySource*>(source.get());
+    const double nominalFps = source->nominalFps();
+    m_fps = nominalFps > 0 ? nominalFps : live ? 0.0 : std::max(0.1, o.stillsPerSecond);
+    double firstLiveS = -1;
     QElapsedTimer clock;
     clock.start();
     Frame frame;
@@ -80,6 +83,14 @@ QString LiveSource::run(const LiveSourceOptions& o)
         LiveFrame out;
         out.detection = detector.detect(image);
         out.tS = live || frame.timestampS <= 0 ? dueS : frame.timestampS;
+        if (live && nominalFps <= 0) {
+            // A stream states no rate: the one it has kept since its first frame.
+            if (firstLiveS < 0) {
+                firstLiveS = dueS;
+            } else if (dueS > firstLiveS) {
+                m_fps = index / (dueS - firstLiveS);
+            }
+        }
         out.measurement = measureDecision(image, out.detection.decision);
         if (out.measurement) {
             out.estimatedYawDeg = out.measurement->yawDeg;
@@ -134,6 +145,9 @@ SessionSettings LiveSource::recordingSettings() const
     }
     s.search = searchOptions();
     s.decision = decisionOptions();
+    if (m_fps.load() > 0) {
+        s.fps = m_fps.load();
+    }
     return s;
 }
 

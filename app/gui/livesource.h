@@ -1,5 +1,7 @@
 #pragma once
 
+#include <atomic>
+
 #include <mutex>
 
 #include <QStringList>
@@ -58,6 +60,9 @@ private:
 
     mutable std::mutex m_mutex;
     LiveSourceOptions m_options;
+    /** The rate a recording's frames.avi is marked with: the source's own, the stills' pace,
+     *  or for a stream the rate measured so far; 0 before the source is open. */
+    std::atomic<double> m_fps{0.0};
 };
 
 } // namespace tandem

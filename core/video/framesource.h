@@ -37,6 +37,9 @@ public:
     virtual QString errorString() const = 0;
     /** @brief What this source reads, for messages and titles. */
     virtual QString description() const = 0;
+    /** @brief The frame rate the source states (a video file's, a camera's, a recording's);
+     *         0 when it states none (a stream, stills). */
+    virtual double nominalFps() const { return 0.0; }
 };
 
 /** @brief File endings read as still images. */

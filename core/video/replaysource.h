@@ -35,6 +35,8 @@ public:
     bool read(Frame& frame) override;
     QString errorString() const override { return m_error; }
     QString description() const override;
+    /** @brief The recording's own rate (settings.json's fps). */
+    double nominalFps() const override { return m_settings.fps; }
 
     /** @brief Moves to the next frame and gives it, paused or not; false at the end. */
     bool step(Frame& frame);

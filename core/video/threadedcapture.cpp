@@ -24,6 +24,7 @@ ThreadedCapture::ThreadedCapture(
     : m_source(std::move(source))
     , m_options(options)
     , m_description(m_source->description())
+    , m_nominalFps(m_source->nominalFps())
     , m_lastFrameAt(Clock::now())
 {
     m_thread = std::thread([this] { run(); });

@@ -91,6 +91,7 @@ public:
     bool read(Frame& frame) override;
     QString errorString() const override;
     QString description() const override;
+    double nominalFps() const override { return m_nominalFps; }
 
 private:
     using Clock = std::chrono::steady_clock;
@@ -101,6 +102,7 @@ private:
     std::unique_ptr<FrameSource> m_source;
     const ThreadedCaptureOptions m_options;
     const QString m_description;
+    const double m_nominalFps; ///< read before the capture thread starts
 
     mutable std::mutex m_mutex;
     std::condition_variable m_changed;

@@ -1,5 +1,7 @@
 #include "video/videocapturesource.h"
 
+#include <cmath>
+
 #include <QFile>
 
 namespace tandem {
@@ -26,7 +28,17 @@ VideoCaptureSource::VideoCaptureSource(const QString& input, int timeoutMs)
                   .arg(input)
             : QStringLiteral("video '%1': cannot be opened (not a video file FFmpeg can decode)")
                   .arg(input);
+        return;
     }
+    if (!m_isStream) {
+        readFps();
+    }
+}
+
+void VideoCaptureSource::readFps()
+{
+    const double fps = m_capture.get(cv::CAP_PROP_FPS);
+    m_fps = std::isfinite(fps) && fps > 0 && fps <= 1000 ? fps : 0.0;
 }
 
 VideoCaptureSource::VideoCaptureSource(int device)
@@ -41,7 +53,9 @@ VideoCaptureSource::VideoCaptureSource(int device)
     }
     if (!m_capture.isOpened()) {
         m_error = QStringLiteral("%1: cannot be opened (no such camera, or busy)").arg(m_input);
+        return;
     }
+    readFps();
 }
 
 bool VideoCaptureSource::read(Frame& frame)

@@ -31,6 +31,9 @@ public:
     bool read(Frame& frame) override;
     QString errorString() const override { return m_error; }
     QString description() const override { return m_input; }
+    /** @brief A file's or a camera's CAP_PROP_FPS; 0 for a stream URL, whose FFmpeg rate is a
+     *         guess. */
+    double nominalFps() const override { return m_fps; }
 
 private:
     QString m_input;
@@ -38,6 +41,8 @@ private:
     QString m_error;
     int m_next = 0;
     bool m_isStream = false;
+    double m_fps = 0;
+    void readFps();
 };
 
 } // namespace tandem

@@ -1,3 +1,7 @@
+#include <cmath>
+
+#include <opencv2/videoio.hpp>
+
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
@@ -383,6 +387,36 @@ private Q_SLOTS:
         QVERIFY(!log.frames.empty());
         QVERIFY(log.frames.back().hasTruth);
         QVERIFY(log.frames.back().trueDistanceCm > 50);
+    }
+
+    void recordingKeepsTheSourcesFrameRate()
+    {
+        // A video file's frames.avi is marked with the file's own rate, not the default 15.
+        const QString video = test::opencvData(QStringLiteral("vtest.avi"));
+        const double fps
+            = cv::VideoCapture(video.toStdString(), cv::CAP_FFMPEG).get(cv::CAP_PROP_FPS);
+        QVERIFY2(fps > 0 && std::fabs(fps - 15.0) > 0.5, qPrintable(QString::number(fps)));
+        QTemporaryDir parent;
+        MainWindow window;
+        window.show();
+        window.setCascades(
+            {test::stockCascade(QStringLiteral("haarcascade_frontalface_alt2.xml"))});
+        QVERIFY(window.openSource(video));
+        QTRY_VERIFY_WITH_TIMEOUT(window.liveRun()->produced() >= 2, 60000);
+        const QString dir = window.startRecording(parent.path());
+        QVERIFY(!dir.isEmpty());
+        const int produced = window.liveRun()->produced();
+        QTRY_VERIFY_WITH_TIMEOUT(window.liveRun()->produced() >= produced + 5, 60000);
+        QVERIFY(window.stopRecording());
+        QString error;
+        const auto replay = ReplaySource::open(dir, &error);
+        QVERIFY2(replay, qPrintable(error));
+        QCOMPARE(replay->settings().fps, fps);
+        QCOMPARE(replay->nominalFps(), fps);
+        QCOMPARE(cv::VideoCapture(
+                     QDir(dir).filePath(QStringLiteral("frames.avi")).toStdString(), cv::CAP_FFMPEG)
+                     .get(cv::CAP_PROP_FPS),
+            fps);
     }
 
 private:
