@@ -282,7 +282,15 @@ int runFollow(const QStringList& arguments)
               << (recordError.isEmpty() ? recorder->errorString() : recordError) << "\n";
         return ExitFailure;
     }
-    const auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
+    // `NAME RAW=… median=… ekf=… ekf_over_raw=…`, RAW the raw path's key.
+    const auto rmseLine = [](const QString& nameAndRaw, const PathRmse& r) {
+        return QStringLiteral("%1=%2 median=%3 ekf=%4 ekf_over_raw=%5\n")
+            .arg(nameAndRaw)
+            .arg(r.raw, 0, 'f', 2)
+            .arg(r.median, 0, 'f', 2)
+            .arg(r.ekf, 0, 'f', 2)
+            .arg(r.raw > 0 ? r.ekf / r.raw : 0.0, 0, 'f', 3);
+    };
     out() << QStringLiteral("filter=%1 trajectory=%2 set_point_cm=%3 judged_s=%4 detections=%5\n")
                  .arg(filter, trajectory)
                  .arg(o.follow.setPointCm, 0, 'f', 0)
@@ -293,28 +301,11 @@ int runFollow(const QStringList& arguments)
                  .arg(s.within10Percent, 0, 'f', 1)
                  .arg(s.within5Percent, 0, 'f', 1)
                  .arg(s.trueDistanceRmsErrorCm, 0, 'f', 2)
-          << QStringLiteral("distance_rmse_cm raw=%1 median=%2 ekf=%3 ekf_over_raw=%4\n")
-                 .arg(s.rawDistanceRmseCm, 0, 'f', 2)
-                 .arg(s.medianDistanceRmseCm, 0, 'f', 2)
-                 .arg(s.ekfDistanceRmseCm, 0, 'f', 2)
-                 .arg(ratio(s.ekfDistanceRmseCm, s.rawDistanceRmseCm), 0, 'f', 3)
-          << QStringLiteral("offset_rmse_cm raw=%1 median=%2 ekf=%3 ekf_over_raw=%4\n")
-                 .arg(s.rawOffsetRmseCm, 0, 'f', 2)
-                 .arg(s.medianOffsetRmseCm, 0, 'f', 2)
-                 .arg(s.ekfOffsetRmseCm, 0, 'f', 2)
-                 .arg(ratio(s.ekfOffsetRmseCm, s.rawOffsetRmseCm), 0, 'f', 3)
-          << QStringLiteral("all_periods_distance_rmse_cm held_raw=%1 median=%2 ekf=%3 "
-                            "ekf_over_raw=%4\n")
-                 .arg(s.heldRawDistanceRmseCm, 0, 'f', 2)
-                 .arg(s.allMedianDistanceRmseCm, 0, 'f', 2)
-                 .arg(s.allEkfDistanceRmseCm, 0, 'f', 2)
-                 .arg(ratio(s.allEkfDistanceRmseCm, s.heldRawDistanceRmseCm), 0, 'f', 3)
-          << QStringLiteral("all_periods_offset_rmse_cm held_raw=%1 median=%2 ekf=%3 "
-                            "ekf_over_raw=%4\n")
-                 .arg(s.heldRawOffsetRmseCm, 0, 'f', 2)
-                 .arg(s.allMedianOffsetRmseCm, 0, 'f', 2)
-                 .arg(s.allEkfOffsetRmseCm, 0, 'f', 2)
-                 .arg(ratio(s.allEkfOffsetRmseCm, s.heldRawOffsetRmseCm), 0, 'f', 3)
+          << rmseLine(QStringLiteral("distance_rmse_cm raw"), s.distance)
+          << rmseLine(QStringLiteral("offset_rmse_cm raw"), s.offset)
+          << rmseLine(
+                 QStringLiteral("all_periods_distance_rmse_cm held_raw"), s.everyPeriodDistance)
+          << rmseLine(QStringLiteral("all_periods_offset_rmse_cm held_raw"), s.everyPeriodOffset)
           << QStringLiteral("yaw estimates=%1 median_error_deg=%2\n")
                  .arg(s.yawEstimates)
                  .arg(s.medianYawErrorDeg, 0, 'f', 1)

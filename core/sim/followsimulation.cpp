@@ -28,6 +28,19 @@ struct Rms
     double value() const { return n ? std::sqrt(sum / n) : 0.0; }
 };
 
+/** The three paths' errors against one truth. */
+struct PathErrors
+{
+    Rms raw, median, ekf;
+    void add(double rawValue, double medianValue, double ekfValue, double truth)
+    {
+        raw.add(rawValue - truth);
+        median.add(medianValue - truth);
+        ekf.add(ekfValue - truth);
+    }
+    PathRmse value() const { return {raw.value(), median.value(), ekf.value()}; }
+};
+
 } // namespace
 
 bool runFollowSimulation(const FollowSimulationOptions& o,
@@ -64,8 +77,8 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
     OdometryTracker odometry(model.ticksPerMetre);
     odometry.add(session.robots().reply(), 0.0);
     double nextFrameMs = 0;
-    Rms truthError, rawD, medianD, ekfD, rawX, medianX, ekfX;
-    Rms heldD, allMedianD, allEkfD, heldX, allMedianX, allEkfX;
+    Rms truthError;
+    PathErrors distance, offset, everyDistance, everyOffset;
     std::optional<double> heldDistance, heldOffset;
     int judged = 0, within10 = 0, within5 = 0;
     std::vector<double> yawErrors;
@@ -165,20 +178,12 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
             const FollowStep& f = row.step;
             if (f.rawDistanceCm) {
                 ++summary->detections;
-                rawD.add(*f.rawDistanceCm - g.distanceCm);
-                rawX.add(*f.rawOffsetCm - g.offsetCm);
-                medianD.add(f.medianDistanceCm - g.distanceCm);
-                medianX.add(f.medianOffsetCm - g.offsetCm);
-                ekfD.add(f.ekfDistanceCm - g.distanceCm);
-                ekfX.add(f.ekfOffsetCm - g.offsetCm);
+                distance.add(*f.rawDistanceCm, f.medianDistanceCm, f.ekfDistanceCm, g.distanceCm);
+                offset.add(*f.rawOffsetCm, f.medianOffsetCm, f.ekfOffsetCm, g.offsetCm);
             }
             if (heldDistance) {
-                heldD.add(*heldDistance - g.distanceCm);
-                heldX.add(*heldOffset - g.offsetCm);
-                allMedianD.add(f.medianDistanceCm - g.distanceCm);
-                allMedianX.add(f.medianOffsetCm - g.offsetCm);
-                allEkfD.add(f.ekfDistanceCm - g.distanceCm);
-                allEkfX.add(f.ekfOffsetCm - g.offsetCm);
+                everyDistance.add(*heldDistance, f.medianDistanceCm, f.ekfDistanceCm, g.distanceCm);
+                everyOffset.add(*heldOffset, f.medianOffsetCm, f.ekfOffsetCm, g.offsetCm);
             }
         }
         session.advance(periodMs);
@@ -190,18 +195,10 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
     summary->within10Percent = judged ? 100.0 * within10 / judged : 0.0;
     summary->within5Percent = judged ? 100.0 * within5 / judged : 0.0;
     summary->trueDistanceRmsErrorCm = truthError.value();
-    summary->rawDistanceRmseCm = rawD.value();
-    summary->medianDistanceRmseCm = medianD.value();
-    summary->ekfDistanceRmseCm = ekfD.value();
-    summary->rawOffsetRmseCm = rawX.value();
-    summary->medianOffsetRmseCm = medianX.value();
-    summary->ekfOffsetRmseCm = ekfX.value();
-    summary->heldRawDistanceRmseCm = heldD.value();
-    summary->allMedianDistanceRmseCm = allMedianD.value();
-    summary->allEkfDistanceRmseCm = allEkfD.value();
-    summary->heldRawOffsetRmseCm = heldX.value();
-    summary->allMedianOffsetRmseCm = allMedianX.value();
-    summary->allEkfOffsetRmseCm = allEkfX.value();
+    summary->distance = distance.value();
+    summary->offset = offset.value();
+    summary->everyPeriodDistance = everyDistance.value();
+    summary->everyPeriodOffset = everyOffset.value();
     summary->yawEstimates = int(yawErrors.size());
     summary->medianYawErrorDeg = medianOf(yawErrors);
     summary->seconds

@@ -79,6 +79,14 @@ struct FollowSimulationRow
     std::int32_t rightOdometryTicks = 0;
 };
 
+/** @brief RMSE against the truth now of the raw measurement and the two filtered paths. */
+struct PathRmse
+{
+    double raw = 0;
+    double median = 0;
+    double ekf = 0;
+};
+
 /** @brief What a run amounted to, over the periods after judgedAfterS. */
 struct FollowSimulationSummary
 {
@@ -87,22 +95,14 @@ struct FollowSimulationSummary
     double within10Percent = 0; ///< % of periods with |true distance - set point| <= 10 cm
     double within5Percent = 0;
     double trueDistanceRmsErrorCm = 0; ///< true distance against the set point
-    /** Against the truth now, over the periods with a new detection (raw has a value only
-     *  there): the measurement, and the filtered estimates in the same periods. */
-    double rawDistanceRmseCm = 0;
-    double medianDistanceRmseCm = 0;
-    double ekfDistanceRmseCm = 0;
-    double rawOffsetRmseCm = 0;
-    double medianOffsetRmseCm = 0;
-    double ekfOffsetRmseCm = 0;
+    /** Over the periods with a new detection (raw has a value only there): the measurement,
+     *  and the filtered estimates in the same periods; cm. */
+    PathRmse distance;
+    PathRmse offset;
     /** Over every judged period once there was a detection: the raw measurement held since its
-     *  detection, and the estimates (what each path would act on). */
-    double heldRawDistanceRmseCm = 0;
-    double allMedianDistanceRmseCm = 0;
-    double allEkfDistanceRmseCm = 0;
-    double heldRawOffsetRmseCm = 0;
-    double allMedianOffsetRmseCm = 0;
-    double allEkfOffsetRmseCm = 0;
+     *  detection, and the estimates (what each path acts on); cm. */
+    PathRmse everyPeriodDistance;
+    PathRmse everyPeriodOffset;
     int yawEstimates = 0;         ///< detections with a yaw estimate
     double medianYawErrorDeg = 0; ///< against the yaw when each frame was taken
     double seconds = 0;           ///< wall time of the run
