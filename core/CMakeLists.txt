@@ -13,6 +13,8 @@ add_library(tandem_core STATIC
     estimation/profilefile.h
     estimation/measurementfilters.cpp
     estimation/measurementfilters.h
+    estimation/orderstatistics.cpp
+    estimation/orderstatistics.h
     evaluation/cascadeevaluation.cpp
     evaluation/cascadeevaluation.h
     evaluation/imagetable.cpp

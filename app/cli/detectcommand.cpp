@@ -11,6 +11,7 @@
 #include "detection/cascadebank.h"
 #include "detection/detectionformat.h"
 #include "detection/detector.h"
+#include "estimation/orderstatistics.h"
 #include "video/framesource.h"
 
 namespace tandem::cli {
@@ -23,17 +24,6 @@ const char* const usage
       "                         [--min-percentage P] [--no-tracking] [--max-frames N]\n"
       "                         [--format csv|json] [--stats] [--evaluator tandem|opencv]\n"
       "                         [--equalize] INPUT\n";
-
-double percentile(std::vector<double> values, double p)
-{
-    if (values.empty()) {
-        return 0.0;
-    }
-    std::sort(values.begin(), values.end());
-    // Nearest rank: the smallest value with at least p % of the values at or below it.
-    const auto rank = size_t(std::ceil(p / 100.0 * double(values.size())));
-    return values[std::clamp<size_t>(rank, 1, values.size()) - 1];
-}
 
 } // namespace
 
@@ -155,10 +145,20 @@ int runDetect(const QStringList& arguments)
         out() << detectionCsvHeader() << "\n";
     }
     std::vector<double> times;
+    // Per search mode: a full search acquires, tracking keeps (issue: acquisition's cost).
+    double fullMsSum = 0.0;
+    double trackingMsSum = 0.0;
+    int fullFrames = 0;
     Frame frame;
     while ((maxFrames < 0 || int(times.size()) < maxFrames) && source->read(frame)) {
         const FrameDetection result = detector.detect(frame.image);
         times.push_back(result.detectMs);
+        if (result.mode == SearchMode::Full) {
+            fullMsSum += result.detectMs;
+            ++fullFrames;
+        } else {
+            trackingMsSum += result.detectMs;
+        }
         if (format == QLatin1String("csv")) {
             for (const QString& row : detectionCsvRows(frame.index, frame.name, result, names)) {
                 out() << row << "\n";
@@ -178,10 +178,15 @@ int runDetect(const QStringList& arguments)
         const double mean = times.empty()
             ? 0.0
             : std::accumulate(times.begin(), times.end(), 0.0) / double(times.size());
-        err() << QStringLiteral("frames=%1 detect_ms_mean=%2 detect_ms_p95=%3")
+        const int trackingFrames = int(times.size()) - fullFrames;
+        err() << QStringLiteral("frames=%1 detect_ms_mean=%2 detect_ms_p95=%3 full_ms_mean=%4 "
+                                "tracking_ms_mean=%5 full_frames=%6")
                      .arg(times.size())
                      .arg(mean, 0, 'f', 3)
-                     .arg(percentile(times, 95.0), 0, 'f', 3)
+                     .arg(quantile(times, 0.95), 0, 'f', 3)
+                     .arg(fullFrames ? fullMsSum / fullFrames : 0.0, 0, 'f', 3)
+                     .arg(trackingFrames ? trackingMsSum / trackingFrames : 0.0, 0, 'f', 3)
+                     .arg(fullFrames)
               << "\n";
     }
     err().flush();

@@ -39,6 +39,7 @@
 
 #include "appsettings.h"
 #include "detection/detector.h"
+#include "estimation/orderstatistics.h"
 #include "followpanel.h"
 #include "video/imagefoldersource.h"
 #include "livesimulation.h"
@@ -66,21 +67,6 @@ MainWindow::~MainWindow()
 {
     stopSimulation();
 }
-
-namespace {
-
-/** The @p q quantile of @p values (0 for none). */
-double quantile(std::vector<double> values, double q)
-{
-    if (values.empty()) {
-        return 0;
-    }
-    const auto k = size_t(std::clamp(q, 0.0, 1.0) * double(values.size() - 1) + 0.5);
-    std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(k), values.end());
-    return values[k];
-}
-
-} // namespace
 
 bool MainWindow::isLive() const
 {

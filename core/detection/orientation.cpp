@@ -238,17 +238,4 @@ double angleDifferenceDeg(double aDeg, double bDeg)
     return d > 180.0 ? 360.0 - d : d;
 }
 
-double medianOf(std::vector<double> values)
-{
-    if (values.empty()) {
-        return 0;
-    }
-    const auto mid = values.begin() + std::ptrdiff_t(values.size() / 2);
-    std::nth_element(values.begin(), mid, values.end());
-    if (values.size() % 2 == 1) {
-        return *mid;
-    }
-    return 0.5 * (*mid + *std::max_element(values.begin(), mid));
-}
-
 } // namespace tandem

@@ -95,7 +95,4 @@ YawEstimate estimateYaw(const cv::Mat& frame, const cv::Rect& window, ViewClass 
 /** @brief |a - b| folded to [0, 180]. */
 double angleDifferenceDeg(double aDeg, double bDeg);
 
-/** @brief The median of @p values (0 for none). */
-double medianOf(std::vector<double> values);
-
 } // namespace tandem

@@ -11,6 +11,7 @@
 
 #include "detection/orientation.h"
 #include "detection/viewclass.h"
+#include "estimation/orderstatistics.h"
 
 namespace tandem {
 
@@ -364,7 +365,7 @@ bool evaluateOrientation(const QString& cascadeDir, const QString& dirPath,
         }
     }
     r->yawEstimated = int(yawErrors.size());
-    r->medianYawErrorDeg = medianOf(yawErrors);
+    r->medianYawErrorDeg = median(yawErrors);
     r->yawWithin30 = int(
         std::count_if(yawErrors.begin(), yawErrors.end(), [](double e) { return e <= 30.0; }));
     return true;

@@ -7,6 +7,7 @@
 #include "detection/cascadebank.h"
 #include "detection/detector.h"
 #include "detection/orientation.h"
+#include "estimation/orderstatistics.h"
 #include "robot/odometry.h"
 #include "robot/wifibotprotocol.h"
 #include "sim/simsession.h"
@@ -200,7 +201,7 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
     summary->everyPeriodDistance = everyDistance.value();
     summary->everyPeriodOffset = everyOffset.value();
     summary->yawEstimates = int(yawErrors.size());
-    summary->medianYawErrorDeg = medianOf(yawErrors);
+    summary->medianYawErrorDeg = median(yawErrors);
     summary->seconds
         = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return true;

@@ -88,8 +88,13 @@ private Q_SLOTS:
         QVERIFY(lines[2].endsWith(QStringLiteral(",2.jpg")));
         const QString last = r.err.trimmed().section(QLatin1Char('\n'), -1);
         static const QRegularExpression stats(
-            QStringLiteral("^frames=2 detect_ms_mean=[0-9.]+ detect_ms_p95=[0-9.]+$"));
-        QVERIFY2(stats.match(last).hasMatch(), qPrintable(last));
+            QStringLiteral("^frames=2 detect_ms_mean=([0-9.]+) detect_ms_p95=[0-9.]+ "
+                           "full_ms_mean=([0-9.]+) tracking_ms_mean=([0-9.]+) full_frames=2$"));
+        const QRegularExpressionMatch m = stats.match(last);
+        QVERIFY2(m.hasMatch(), qPrintable(last));
+        // Neither frame follows a hit: both are full searches, none tracks.
+        QCOMPARE(m.captured(2), m.captured(1));
+        QCOMPARE(m.captured(3), QStringLiteral("0.000"));
     }
 
     void noTrackingRawHitsEqualDetectMultiScale()

@@ -7,6 +7,7 @@
 #include "estimation/ekf.h"
 #include "estimation/rowprofile.h"
 #include "estimation/measurementfilters.h"
+#include "estimation/orderstatistics.h"
 
 using namespace tandem;
 
@@ -98,6 +99,25 @@ private Q_SLOTS:
         QCOMPARE(offsetCm(-50, 133), -50 * 37.0 / 133);
         QCOMPARE(offsetCm(10, 100, 40), 4.0);
         QCOMPARE(offsetCm(10, 0), 0.0);
+    }
+
+    void orderStatistics()
+    {
+        QCOMPARE(median({3, 1, 2}), 2.0);
+        QCOMPARE(median({4, 1, 3, 2}), 2.5);
+        QCOMPARE(median({}), 0.0);
+        QCOMPARE(quantile({5}, 0.95), 5.0);
+        // Type 7: h = (n - 1) q = 0.9 between the ranks 0 and 1 of {10, 20}.
+        QCOMPARE(quantile({20, 10}, 0.9), 19.0);
+        std::vector<double> ramp;
+        for (int i = 100; i >= 0; --i) {
+            ramp.push_back(i);
+        }
+        QCOMPARE(quantile(ramp, 0.95), 95.0);
+        QCOMPARE(quantile(ramp, 0.0), 0.0);
+        QCOMPARE(quantile(ramp, 1.0), 100.0);
+        QCOMPARE(quantile(ramp, 2.0), 100.0);
+        QCOMPARE(quantile({1, 1, 3, 3}, 0.5), 2.0);
     }
 
     void medianFilter()

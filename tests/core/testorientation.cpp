@@ -152,9 +152,6 @@ private Q_SLOTS:
         QCOMPARE(angleDifferenceDeg(170, -170), 20.0);
         QCOMPARE(angleDifferenceDeg(-90, 90), 180.0);
         QCOMPARE(angleDifferenceDeg(10, 370), 0.0);
-        QCOMPARE(medianOf({3, 1, 2}), 2.0);
-        QCOMPARE(medianOf({4, 1, 3, 2}), 2.5);
-        QCOMPARE(medianOf({}), 0.0);
     }
 };
 
