@@ -113,7 +113,8 @@ int main(int argc, char* argv[])
     if (parser.isSet(QStringLiteral("quit-after"))) {
         bool ok = false;
         quitAfterS = parser.value(QStringLiteral("quit-after")).toDouble(&ok);
-        if (!ok || !(*quitAfterS >= 0)) {
+        // QTimer counts int milliseconds: refuse what it cannot hold rather than overflow.
+        if (!ok || !(*quitAfterS >= 0) || *quitAfterS > 2'000'000) {
             std::fprintf(stderr, "tandem: --quit-after: '%s' is not a number of seconds\n",
                 qPrintable(parser.value(QStringLiteral("quit-after"))));
             return 2;

@@ -55,8 +55,12 @@ std::array<std::uint8_t, kCommandSize> encodeCommand(const Command& c)
     std::array<std::uint8_t, kCommandSize> f{};
     f[0] = 0xFF;
     f[1] = 0x07;
-    putU16(&f[2], std::uint16_t(std::min(std::abs(c.left), kMaxSpeed)));
-    putU16(&f[4], std::uint16_t(std::min(std::abs(c.right), kMaxSpeed)));
+    // The magnitude in 64 bits: std::abs of the most negative int is undefined.
+    const auto magnitude = [](int speed) {
+        return std::uint16_t(std::min<std::int64_t>(std::llabs(std::int64_t(speed)), kMaxSpeed));
+    };
+    putU16(&f[2], magnitude(c.left));
+    putU16(&f[4], magnitude(c.right));
     std::uint8_t flags = c.relays & RelayMask;
     flags |= c.closedLoopLeft ? ClosedLoopLeft : 0;
     flags |= c.left >= 0 ? LeftForward : 0;

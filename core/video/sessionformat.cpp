@@ -1,5 +1,8 @@
 #include "video/sessionformat.h"
 
+#include <cmath>
+#include <limits>
+
 #include <QCryptographicHash>
 #include <QFile>
 #include <QJsonArray>
@@ -72,8 +75,9 @@ public:
     {
         bool ok = false;
         const double v = m_fields[c].toDouble(&ok);
-        if (!ok) {
+        if (!ok || !std::isfinite(v)) {
             fail(c, QStringLiteral("a number"));
+            return 0.0;
         }
         return v;
     }
@@ -92,6 +96,16 @@ public:
             fail(c, QStringLiteral("a whole number"));
         }
         return v;
+    }
+    /** A whole number that fits an int (an index, a command, a pixel). */
+    int integer(Column c)
+    {
+        const std::int64_t v = whole(c);
+        if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) {
+            fail(c, QStringLiteral("a whole number in range"));
+            return 0;
+        }
+        return int(v);
     }
     bool flag(Column c)
     {
@@ -118,21 +132,38 @@ private:
 class JsonReader
 {
 public:
-    double real(const QJsonObject& o, const QString& prefix, const char* key)
+    /** A finite number in [@p min, @p max] (above @p min when @p aboveMin). */
+    double real(const QJsonObject& o, const QString& prefix, const char* key,
+        double min = std::numeric_limits<double>::lowest(),
+        double max = std::numeric_limits<double>::max(), bool aboveMin = false)
     {
         const QJsonValue v = o.value(QLatin1String(key));
-        if (!v.isDouble()) {
+        if (!v.isDouble() || !std::isfinite(v.toDouble())) {
             fail(prefix, key, QStringLiteral("a number"));
+            return 0.0;
         }
-        return v.toDouble();
+        const double x = v.toDouble();
+        if (x < min || x > max || (aboveMin && x == min)) {
+            outOfRange(prefix, key, x, min, max, aboveMin);
+            return 0.0;
+        }
+        return x;
     }
-    int whole(const QJsonObject& o, const QString& prefix, const char* key)
+    /** A whole number in [@p min, @p max], checked before it is converted to int. */
+    int whole(const QJsonObject& o, const QString& prefix, const char* key, int min = 0,
+        int max = std::numeric_limits<int>::max())
     {
-        const double v = real(o, prefix, key);
-        if (v != double(int(v))) {
+        const QJsonValue v = o.value(QLatin1String(key));
+        const double x = v.toDouble();
+        if (!v.isDouble() || !std::isfinite(x) || x != std::floor(x)) {
             fail(prefix, key, QStringLiteral("a whole number"));
+            return 0;
         }
-        return int(v);
+        if (x < double(min) || x > double(max)) {
+            outOfRange(prefix, key, x, min, max, false);
+            return 0;
+        }
+        return int(x);
     }
     bool boolean(const QJsonObject& o, const QString& prefix, const char* key)
     {
@@ -158,11 +189,17 @@ public:
         }
         return v.toObject();
     }
+    /** [width, height], whole pixels from 0 to kMaxPixels. */
     cv::Size size(const QJsonObject& o, const QString& prefix, const char* key)
     {
         const QJsonArray a = o.value(QLatin1String(key)).toArray();
-        if (a.size() != 2 || !a[0].isDouble() || !a[1].isDouble()) {
-            fail(prefix, key, QStringLiteral("[width, height]"));
+        const auto pixels = [](const QJsonValue& v) {
+            const double x = v.toDouble(-1.0);
+            return v.isDouble() && x >= 0 && x <= kMaxPixels && x == std::floor(x);
+        };
+        if (a.size() != 2 || !pixels(a[0]) || !pixels(a[1])) {
+            fail(prefix, key,
+                QStringLiteral("[width, height] in whole pixels up to %1").arg(kMaxPixels));
             return {};
         }
         return {a[0].toInt(), a[1].toInt()};
@@ -174,9 +211,25 @@ public:
                           .arg(prefix, QLatin1String(key), what);
         }
     }
+    void outOfRange(
+        const QString& prefix, const char* key, double value, double min, double max, bool aboveMin)
+    {
+        QString range = aboveMin ? QStringLiteral("above %1").arg(min)
+                                 : QStringLiteral("at least %1").arg(min);
+        if (max < std::numeric_limits<int>::max()) {
+            range += QStringLiteral(" and at most %1").arg(max);
+        }
+        if (m_error.isEmpty()) {
+            m_error = QStringLiteral("field '%1%2': %3 is not %4")
+                          .arg(prefix, QLatin1String(key))
+                          .arg(value)
+                          .arg(range);
+        }
+    }
     const QString& error() const { return m_error; }
 
 private:
+    static constexpr int kMaxPixels = 100000;
     QString m_error;
 };
 
@@ -263,8 +316,8 @@ std::optional<TelemetryRow> parseTelemetryRow(const QString& line, QString* erro
     FieldReader r(fields);
     TelemetryRow row;
     row.tS = r.real(ColT);
-    row.step = int(r.whole(ColStep));
-    row.frame = int(r.whole(ColFrame));
+    row.step = r.integer(ColStep);
+    row.frame = r.integer(ColFrame);
     if (row.frame < -1) {
         r.fail(ColFrame, QStringLiteral("a frame index (-1 for none)"));
     }
@@ -276,8 +329,8 @@ std::optional<TelemetryRow> parseTelemetryRow(const QString& line, QString* erro
             r.fail(ColFrameHash, QStringLiteral("16 hex digits"));
         }
     }
-    row.leftCommand = int(r.whole(ColLeftCommand));
-    row.rightCommand = int(r.whole(ColRightCommand));
+    row.leftCommand = r.integer(ColLeftCommand);
+    row.rightCommand = r.integer(ColRightCommand);
     row.leftOdometry = r.whole(ColLeftOdometry);
     row.rightOdometry = r.whole(ColRightOdometry);
     if (!r.text(ColSearch).isEmpty()) {
@@ -287,15 +340,15 @@ std::optional<TelemetryRow> parseTelemetryRow(const QString& line, QString* erro
             && d.search != QLatin1String(searchModeName(SearchMode::Tracking))) {
             r.fail(ColSearch, QStringLiteral("full or tracking"));
         }
-        d.selected = int(r.whole(ColSelected));
+        d.selected = r.integer(ColSelected);
         d.hit = r.flag(ColHit);
         d.viewClass = r.text(ColViewClass);
         if (viewClassName(viewClassFromName(d.viewClass)) != d.viewClass) {
             r.fail(ColViewClass, QStringLiteral("a view class"));
         }
         if (!r.text(ColX).isEmpty()) {
-            d.window = cv::Rect(int(r.whole(ColX)), int(r.whole(ColY)), int(r.whole(ColWidth)),
-                int(r.whole(ColHeight)));
+            d.window = cv::Rect(
+                r.integer(ColX), r.integer(ColY), r.integer(ColWidth), r.integer(ColHeight));
         }
         const QString hits = r.text(ColCascadeHits);
         for (const QString& pair : hits.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
@@ -459,7 +512,7 @@ std::optional<SessionSettings> loadSessionSettings(const QString& path, QString*
     const QJsonObject root = document.object();
     JsonReader r;
     SessionSettings s;
-    s.format = r.whole(root, {}, "format");
+    s.format = r.whole(root, {}, "format", 1);
     if (r.error().isEmpty() && s.format != session::kFormatVersion) {
         *error = QStringLiteral("%1: field 'format': %2, this Tandem reads format %3")
                      .arg(path)
@@ -468,7 +521,7 @@ std::optional<SessionSettings> loadSessionSettings(const QString& path, QString*
         return std::nullopt;
     }
     s.source = r.string(root, {}, "source");
-    s.fps = r.real(root, {}, "fps");
+    s.fps = r.real(root, {}, "fps", 0.0, 1000.0, true);
     const QJsonArray cascades = root.value(QLatin1String("cascades")).toArray();
     if (cascades.isEmpty()) {
         r.fail({}, "cascades", QStringLiteral("a list of {file, sha256}"));
@@ -482,22 +535,22 @@ std::optional<SessionSettings> loadSessionSettings(const QString& path, QString*
     const QString sp = QStringLiteral("search.");
     const QJsonObject search = r.object(root, {}, "search");
     SearchOptions& so = s.search;
-    so.scaleFactor = r.real(search, sp, "scale_factor");
+    so.scaleFactor = r.real(search, sp, "scale_factor", 1.0, 10.0, true);
     so.minSize = r.size(search, sp, "min_size");
     so.maxSize = r.size(search, sp, "max_size");
     so.equalizeHistogram = r.boolean(search, sp, "equalize_histogram");
-    so.groupEps = r.real(search, sp, "group_eps");
+    so.groupEps = r.real(search, sp, "group_eps", 0.0, 10.0);
     so.tracking = r.boolean(search, sp, "tracking");
-    so.trackingSizeTolerance = r.real(search, sp, "tracking_size_tolerance");
-    so.trackingMargin = r.real(search, sp, "tracking_margin");
-    so.framesToReacquire = r.whole(search, sp, "frames_to_reacquire");
+    so.trackingSizeTolerance = r.real(search, sp, "tracking_size_tolerance", 0.0, 10.0);
+    so.trackingMargin = r.real(search, sp, "tracking_margin", 0.0, 100.0);
+    so.framesToReacquire = r.whole(search, sp, "frames_to_reacquire", 0, 1000000);
     so.concurrent = r.boolean(search, sp, "concurrent");
     so.ownEvaluator = r.boolean(search, sp, "own_evaluator");
     const QString dp = QStringLiteral("decision.");
     const QJsonObject decision = r.object(root, {}, "decision");
-    s.decision.minNeighbours = r.whole(decision, dp, "min_neighbours");
-    s.decision.minPercentage = r.real(decision, dp, "min_percentage");
-    s.decision.historyLength = r.whole(decision, dp, "history_length");
+    s.decision.minNeighbours = r.whole(decision, dp, "min_neighbours", 0, 1000000);
+    s.decision.minPercentage = r.real(decision, dp, "min_percentage", 0.0, 100.0);
+    s.decision.historyLength = r.whole(decision, dp, "history_length", 1, 1000);
     s.run = root.value(QLatin1String("run")).toObject();
     if (!r.error().isEmpty()) {
         *error = QStringLiteral("%1: %2").arg(path, r.error());

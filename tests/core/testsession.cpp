@@ -4,6 +4,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -334,6 +335,25 @@ private Q_SLOTS:
         QTest::newRow("settings field")
             << "settings.json" << 0 << "FIELD:\"scale_factor\":"
             << "settings.json: field 'search.scale_factor': missing or not a number";
+        QTest::newRow("scale factor below 1")
+            << "settings.json" << 0 << "VALUE:scale_factor:0.95"
+            << "settings.json: field 'search.scale_factor': 0.95 is not above 1";
+        QTest::newRow("neighbours out of int range")
+            << "settings.json" << 0 << "VALUE:min_neighbours:1e10"
+            << "settings.json: field 'decision.min_neighbours': 1e+10 is not at least 0 and at "
+               "most 1e+06";
+        QTest::newRow("history not whole")
+            << "settings.json" << 0 << "VALUE:history_length:2.5"
+            << "settings.json: field 'decision.history_length': missing or not a whole number";
+        QTest::newRow("percentage above 100")
+            << "settings.json" << 0 << "VALUE:min_percentage:150"
+            << "settings.json: field 'decision.min_percentage': 150 is not at least 0 and at "
+               "most 100";
+        QTest::newRow("step out of int range")
+            << "telemetry.csv" << 3 << "SECTION:1:99999999999"
+            << "telemetry.csv line 3: field 'step': '99999999999' is not a whole number in range";
+        QTest::newRow("time not finite") << "telemetry.csv" << 3 << "SECTION:0:nan"
+                                         << "telemetry.csv line 3: field 't_s': 'nan' is not";
     }
     void badSessionsAreNamed()
     {
@@ -352,6 +372,19 @@ private Q_SLOTS:
             f.close();
             QVERIFY(text.contains(replacement.mid(6)));
             text.replace(replacement.mid(6), QStringLiteral("\"scale\":"));
+            QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+            f.write(text.toUtf8());
+        } else if (replacement.startsWith(QLatin1String("VALUE:"))) {
+            // A key's value replaced by another.
+            const QStringList parts = replacement.split(QLatin1Char(':'));
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            QString text = QString::fromUtf8(f.readAll());
+            f.close();
+            const QRegularExpression value(
+                QStringLiteral("\"%1\": *[^,\n}]+").arg(QRegularExpression::escape(parts[1])));
+            QVERIFY(text.contains(value));
+            text.replace(value, QStringLiteral("\"%1\": %2").arg(parts[1], parts[2]));
             QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
             f.write(text.toUtf8());
         } else {

@@ -1,4 +1,5 @@
 #include <cstring>
+#include <limits>
 
 #include <QTest>
 
@@ -33,6 +34,16 @@ class TestWifibotProtocol : public QObject
     Q_OBJECT
 
 private Q_SLOTS:
+    void extremeSpeedsClamp()
+    {
+        // The extremes of int clamp to 360 in their direction (no std::abs(INT_MIN)).
+        const auto extreme = encodeCommand(
+            {std::numeric_limits<int>::min(), std::numeric_limits<int>::max(), false, false});
+        QCOMPARE(int(extreme[2] | extreme[3] << 8), 360);
+        QCOMPARE(int(extreme[4] | extreme[5] << 8), 360);
+        QCOMPARE(int(extreme[6] & (LeftForward | RightForward)), int(RightForward));
+    }
+
     void crcCheckValue()
     {
         const char* check = "123456789";
