@@ -23,6 +23,8 @@ add_library(tandem_core STATIC
     evaluation/posturetable.h
     control/followcontroller.cpp
     control/followcontroller.h
+    control/followloop.cpp
+    control/followloop.h
     detection/cascadebank.cpp
     detection/cascadebank.h
     detection/decision.cpp
@@ -48,6 +50,7 @@ add_library(tandem_core STATIC
     robot/tcprobotlink.h
     robot/wifibotprotocol.cpp
     robot/wifibotprotocol.h
+    robot/wifibotmodel.h
     sim/datasetrenderer.cpp
     sim/datasetrenderer.h
     sim/followrecording.cpp
@@ -74,7 +77,6 @@ add_library(tandem_core STATIC
     sim/simulatedsource.h
     sim/simworld.cpp
     sim/simworld.h
-    sim/wifibotmodel.h
     sim/wifibotsimserver.cpp
     sim/wifibotsimserver.h
     training/cascademodel.cpp

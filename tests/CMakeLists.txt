@@ -39,6 +39,7 @@ tandem_add_test(test_wifibotprotocol SOURCES core/testwifibotprotocol.cpp LABELS
 tandem_add_test(test_evaluation SOURCES core/testevaluation.cpp LABELS core)
 tandem_add_test(test_estimation SOURCES core/testestimation.cpp LABELS core)
 tandem_add_test(test_followcontroller SOURCES core/testfollowcontroller.cpp LABELS core)
+tandem_add_test(test_followloop SOURCES core/testfollowloop.cpp LABELS core)
 tandem_add_test(test_tcprobotlink SOURCES core/testtcprobotlink.cpp LABELS core)
 tandem_add_test(test_odometry SOURCES core/testodometry.cpp LABELS core)
 tandem_add_test(test_training SOURCES core/testtraining.cpp LABELS core)

@@ -250,7 +250,7 @@ int runFollow(const QStringList& arguments)
             if (!csv) {
                 return;
             }
-            const FollowStep& f = r.step;
+            const FollowStep& f = r.tick.step;
             *csv << QString::number(r.tS, 'f', 2) << ','
                  << QString::number(r.trueDistanceCm, 'f', 2) << ',' << cell(f.rawDistanceCm) << ','
                  << QString::number(f.ekfDistanceCm, 'f', 2) << ','

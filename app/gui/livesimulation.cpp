@@ -50,8 +50,9 @@ bool LiveSimulation::start(FollowSimulationOptions options)
                     return;
                 }
                 const FollowSimulationFrame& f = row.frames.back();
-                post(LiveFrame{f.image, f.detection, row.step, row.tS, true, row.trueDistanceCm,
-                    row.trueOffsetCm, row.trueYawDeg, row.estimatedYawDeg, f.trueBox, {}});
+                post(
+                    LiveFrame{f.image, f.detection, row.tick.step, row.tS, true, row.trueDistanceCm,
+                        row.trueOffsetCm, row.trueYawDeg, row.estimatedYawDeg, f.trueBox, {}});
             },
             &summary, &error);
         return ok ? QString() : error;

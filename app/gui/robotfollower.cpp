@@ -6,7 +6,7 @@
 #include <QTimer>
 
 #include "liverun.h"
-#include "sim/wifibotmodel.h"
+#include "robot/wifibotmodel.h"
 
 namespace tandem {
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 namespace tandem {
@@ -21,5 +22,32 @@ double quantile(std::vector<double> values, double q);
 
 /** @brief quantile(values, 0.5). */
 double median(std::vector<double> values);
+
+/**
+ * @brief Quantiles of a stream of values in fixed memory: a histogram of bins of one width
+ *        over a fixed range, for runs whose length has no bound (a follow loop all afternoon).
+ *
+ * quantile() is that of the values rounded to their bins' centres (type 7, as quantile()), so
+ * it is within half a bin of the exact one; values outside the range count in its end bins.
+ */
+class StreamingQuantile
+{
+public:
+    /** @param binWidth > 0; the histogram holds (max - min) / binWidth + 1 bins */
+    StreamingQuantile(double min, double max, double binWidth);
+
+    void add(double value);
+    std::int64_t count() const { return m_count; }
+    /** @brief The @p q quantile (0 without values). */
+    double quantile(double q) const;
+
+private:
+    double valueAtRank(std::int64_t rank) const;
+
+    double m_min;
+    double m_binWidth;
+    std::vector<std::int64_t> m_bins;
+    std::int64_t m_count = 0;
+};
 
 } // namespace tandem

@@ -52,17 +52,9 @@ SessionSettings followSessionSettings(
 
 TelemetryRow followTelemetry(const FollowSimulationRow& r, int step)
 {
-    TelemetryRow t;
+    TelemetryRow t = r.tick.telemetry();
     t.tS = r.tS;
     t.step = step;
-    t.leftCommand = r.leftCommandTicks;
-    t.rightCommand = r.rightCommandTicks;
-    t.leftOdometry = r.leftOdometryTicks;
-    t.rightOdometry = r.rightOdometryTicks;
-    t.rawDistanceCm = r.step.rawDistanceCm;
-    t.rawOffsetCm = r.step.rawOffsetCm;
-    t.ekfDistanceCm = r.step.ekfDistanceCm;
-    t.ekfOffsetCm = r.step.ekfOffsetCm;
     t.trueDistanceCm = r.trueDistanceCm;
     t.trueOffsetCm = r.trueOffsetCm;
     return t;

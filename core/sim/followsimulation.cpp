@@ -4,11 +4,11 @@
 #include <cmath>
 #include <thread>
 
+#include "control/followloop.h"
 #include "detection/cascadebank.h"
 #include "detection/detector.h"
 #include "detection/orientation.h"
 #include "estimation/orderstatistics.h"
-#include "robot/odometry.h"
 #include "robot/wifibotprotocol.h"
 #include "sim/simsession.h"
 #include "sim/simworld.h"
@@ -63,26 +63,21 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
     sessionOptions.cameraFps = o.cameraFps;
     sessionOptions.cameraDelayMs = o.cameraDelayMs;
     SimSession session(sessionOptions);
-    FollowController controller(o.follow);
-    const WifibotModel model;
+    FollowLoop loop(o.follow);
     const PinholeCamera camera;
-    const double periodS = model.controlPeriodS;
+    const double periodS = loop.model().controlPeriodS;
     const auto periodMs = std::int64_t(std::lround(periodS * 1000));
     const double frameMs = 1000.0 / o.cameraFps;
-    // Command ticks per 50 ms of a wheel speed in cm/s.
-    const auto ticksOf
-        = [&](double cmS) { return int(std::lround(model.ticksOfSpeed(cmS / 100.0))); };
 
     *summary = {};
     const auto started = std::chrono::steady_clock::now();
-    OdometryTracker odometry(model.ticksPerMetre);
-    odometry.add(session.robots().reply(), 0.0);
+    loop.addReply(session.robots().reply(), 0.0);
     double nextFrameMs = 0;
     Rms truthError;
     PathErrors distance, offset, everyDistance, everyOffset;
     std::optional<double> heldDistance, heldOffset;
     int judged = 0, within10 = 0, within5 = 0;
-    std::vector<double> yawErrors;
+    StreamingQuantile yawErrors(0.0, 180.0, 0.01);
     const int periods = int(std::lround(o.durationS / periodS));
     for (int k = 0; k < periods; ++k) {
         if (o.stop && o.stop->load()) {
@@ -95,7 +90,6 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
         }
         FollowSimulationRow row;
         row.tS = k * periodS;
-        std::optional<FollowMeasurement> measurement;
         while (double(session.nowMs()) >= nextFrameMs) {
             nextFrameMs += frameMs;
             std::int64_t captureMs = 0;
@@ -115,19 +109,20 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
                 // The window the leader's true distance and offset give, at capture time:
                 // what the loop does with perfect detections (still delayed, at the frame rate).
                 const double w = o.follow.calibration.profile.widthPx(frame.geometry.distanceCm);
-                measurement = FollowMeasurement{};
-                measurement->widthPx = w;
-                measurement->offsetPx
+                FollowMeasurement measurement;
+                measurement.widthPx = w;
+                measurement.offsetPx
                     = frame.geometry.offsetCm * w / o.follow.calibration.robotWidthCm;
                 if (o.follow.calibration.row.valid()) {
-                    measurement->centreRowPx
+                    measurement.centreRowPx
                         = o.follow.calibration.row.rowPx(frame.geometry.distanceCm);
                 }
+                loop.addMeasurement(measurement);
                 row.viewClass = viewClassName(frame.geometry.viewClass);
                 row.capturedDistanceCm = frame.geometry.distanceCm;
                 row.capturedOffsetCm = frame.geometry.offsetCm;
             } else if (auto m = measureDecision(frame.image, d)) {
-                measurement = m;
+                loop.addMeasurement(*m);
                 row.viewClass = viewClassName(d.viewClass);
                 row.capturedDistanceCm = frame.geometry.distanceCm;
                 row.capturedOffsetCm = frame.geometry.offsetCm;
@@ -138,22 +133,13 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
                 }
             }
         }
-        const wifibot::Reply reply = session.robots().reply();
-        row.leftOdometryTicks = reply.leftOdometry;
-        row.rightOdometryTicks = reply.rightOdometry;
-        const std::optional<WheelMotion> wheels = odometry.add(reply, session.nowMs() / 1000.0);
+        // The simulated robot answers at once: its state is as old as the clock says.
+        loop.addReply(session.robots().reply(), session.nowMs() / 1000.0);
         if (o.beforeStep) {
-            o.beforeStep(controller);
+            o.beforeStep(loop.controller());
         }
-        row.step = controller.step(
-            wheels ? wheels->leftCmS : 0.0, wheels ? wheels->rightCmS : 0.0, measurement);
-
-        wifibot::Command command;
-        command.left = ticksOf(row.step.leftCmS);
-        command.right = ticksOf(row.step.rightCmS);
-        session.robots().command(command, session.nowMs());
-        row.leftCommandTicks = command.left;
-        row.rightCommandTicks = command.right;
+        row.tick = loop.step();
+        session.robots().command(row.tick.command, session.nowMs());
 
         const LeaderGeometry g = leaderGeometry(
             camera, session.robots().followerPose(), session.robots().leaderPose());
@@ -163,9 +149,9 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
         if (onRow) {
             onRow(row);
         }
-        if (row.step.rawDistanceCm) {
-            heldDistance = row.step.rawDistanceCm;
-            heldOffset = row.step.rawOffsetCm;
+        if (row.tick.step.rawDistanceCm) {
+            heldDistance = row.tick.step.rawDistanceCm;
+            heldOffset = row.tick.step.rawOffsetCm;
         }
         if (row.tS >= o.judgedAfterS) {
             ++judged;
@@ -174,9 +160,9 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
             within10 += std::fabs(e) <= 10.0;
             within5 += std::fabs(e) <= 5.0;
             if (row.estimatedYawDeg) {
-                yawErrors.push_back(angleDifferenceDeg(*row.estimatedYawDeg, row.capturedYawDeg));
+                yawErrors.add(angleDifferenceDeg(*row.estimatedYawDeg, row.capturedYawDeg));
             }
-            const FollowStep& f = row.step;
+            const FollowStep& f = row.tick.step;
             if (f.rawDistanceCm) {
                 ++summary->detections;
                 distance.add(*f.rawDistanceCm, f.medianDistanceCm, f.ekfDistanceCm, g.distanceCm);
@@ -200,8 +186,8 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
     summary->offset = offset.value();
     summary->everyPeriodDistance = everyDistance.value();
     summary->everyPeriodOffset = everyOffset.value();
-    summary->yawEstimates = int(yawErrors.size());
-    summary->medianYawErrorDeg = median(yawErrors);
+    summary->yawEstimates = int(yawErrors.count());
+    summary->medianYawErrorDeg = yawErrors.quantile(0.5);
     summary->seconds
         = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return true;

@@ -10,6 +10,7 @@
 #include <QString>
 
 #include "control/followcontroller.h"
+#include "control/followloop.h"
 #include "detection/detectionresult.h"
 #include "detection/searchoptions.h"
 #include "sim/kinematics.h"
@@ -63,7 +64,8 @@ struct FollowSimulationRow
     double trueDistanceCm = 0;
     double trueOffsetCm = 0;
     double trueYawDeg = 0;
-    FollowStep step;
+    /** The loop's period: the estimates, the command sent, the odometry read. */
+    FollowTick tick;
     QString viewClass; ///< decided by the cascades this period; empty without a detection
     /** The yaw from the class, battery colours and hubs of this period's detection, if any. */
     std::optional<double> estimatedYawDeg;
@@ -73,10 +75,6 @@ struct FollowSimulationRow
     std::optional<double> capturedDistanceCm;
     std::optional<double> capturedOffsetCm;
     std::vector<FollowSimulationFrame> frames; ///< the frames that arrived this period, in order
-    int leftCommandTicks = 0;                  ///< the command sent, ticks per 50 ms
-    int rightCommandTicks = 0;
-    std::int32_t leftOdometryTicks = 0; ///< the reply's cumulative odometry the step read
-    std::int32_t rightOdometryTicks = 0;
 };
 
 /** @brief RMSE against the truth now of the raw measurement and the two filtered paths. */

@@ -7,7 +7,7 @@
 #include <QString>
 #include <QStringList>
 
-#include "sim/wifibotmodel.h"
+#include "robot/wifibotmodel.h"
 
 namespace tandem {
 

@@ -7,7 +7,7 @@
 #include <opencv2/core/types.hpp>
 
 #include "sim/kinematics.h"
-#include "sim/wifibotmodel.h"
+#include "robot/wifibotmodel.h"
 
 namespace tandem {
 

@@ -118,6 +118,30 @@ private Q_SLOTS:
         QCOMPARE(quantile(ramp, 1.0), 100.0);
         QCOMPARE(quantile(ramp, 2.0), 100.0);
         QCOMPARE(quantile({1, 1, 3, 3}, 0.5), 2.0);
+
+        // In fixed memory: within half a bin of the exact quantile.
+        StreamingQuantile streaming(0.0, 180.0, 0.01);
+        QCOMPARE(streaming.quantile(0.5), 0.0);
+        std::mt19937 random(7);
+        std::exponential_distribution<double> errors(1.0 / 12.0);
+        std::vector<double> all;
+        for (int i = 0; i < 5001; ++i) {
+            const double e = std::min(errors(random), 250.0);
+            all.push_back(e);
+            streaming.add(e);
+        }
+        QCOMPARE(streaming.count(), std::int64_t(5001));
+        for (const double q : {0.0, 0.1, 0.5, 0.9, 0.95}) {
+            const double exact = quantile(all, q);
+            QVERIFY2(std::fabs(streaming.quantile(q) - std::min(exact, 180.0)) <= 0.005 + 1e-9,
+                qPrintable(QStringLiteral("q %1: %2 against %3")
+                               .arg(q)
+                               .arg(streaming.quantile(q))
+                               .arg(exact)));
+        }
+        // Beyond the range: counted in the end bin.
+        streaming.add(250.0);
+        QCOMPARE(streaming.quantile(1.0), 180.0);
     }
 
     void medianFilter()
