@@ -116,6 +116,25 @@ void LiveRun::post(LiveFrame frame)
     }
 }
 
+void LiveRun::setFollowOptions(const FollowOptions& options)
+{
+    const std::lock_guard lock(m_mutex);
+    m_pendingFollow = options;
+    m_follow = options;
+}
+
+std::optional<FollowOptions> LiveRun::takePendingFollowOptions()
+{
+    const std::lock_guard lock(m_mutex);
+    return std::exchange(m_pendingFollow, std::nullopt);
+}
+
+std::optional<FollowOptions> LiveRun::followOptions() const
+{
+    const std::lock_guard lock(m_mutex);
+    return m_follow;
+}
+
 void LiveRun::setInitialOptions(const SearchOptions& search, const DecisionOptions& decision)
 {
     const std::lock_guard lock(m_mutex);

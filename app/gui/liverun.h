@@ -74,6 +74,8 @@ public:
     void setDecisionOptions(const DecisionOptions& options);
     /** @brief Search settings (scale factor, sizes, tracking) for the next frame on. */
     void setSearchOptions(const SearchOptions& options);
+    /** @brief Follow settings (set point, gains, filter, driving) for the next period on. */
+    void setFollowOptions(const FollowOptions& options);
     /** @brief The settings in force from the next frame on (what a recording says it used). */
     DecisionOptions decisionOptions() const;
     SearchOptions searchOptions() const;
@@ -114,6 +116,10 @@ protected:
     void setInitialOptions(const SearchOptions& search, const DecisionOptions& decision);
     /** @brief Applies settings the GUI changed since the last call (from the run's thread). */
     void applyPendingOptions(Detector& detector);
+    /** @brief Follow settings the GUI changed since the last call, if any (run's thread). */
+    std::optional<FollowOptions> takePendingFollowOptions();
+    /** @brief The follow settings the GUI gave last (for a recording's settings). */
+    std::optional<FollowOptions> followOptions() const;
     /** @brief settings.json of a recording started now. */
     virtual SessionSettings recordingSettings() const = 0;
     /**
@@ -135,7 +141,9 @@ private:
     std::vector<double> m_detectMs;
     std::optional<DecisionOptions> m_pendingDecision; ///< set by the GUI, taken by the run
     std::optional<SearchOptions> m_pendingSearch;
-    DecisionOptions m_decision; ///< in force from the next frame
+    std::optional<FollowOptions> m_pendingFollow;
+    std::optional<FollowOptions> m_follow; ///< the last the GUI gave
+    DecisionOptions m_decision;            ///< in force from the next frame
     SearchOptions m_search;
     QString m_error;
     std::atomic<int> m_produced{0};

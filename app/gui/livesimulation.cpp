@@ -23,12 +23,7 @@ bool LiveSimulation::start(FollowSimulationOptions options)
     options.stop = stopFlag();
     options.beforeDetection = [this](Detector& detector) { applyPendingOptions(detector); };
     options.beforeStep = [this](FollowController& controller) {
-        std::optional<FollowOptions> pending;
-        {
-            const std::lock_guard lock(m_mutex);
-            pending.swap(m_pendingFollow);
-        }
-        if (pending) {
+        if (const std::optional<FollowOptions> pending = takePendingFollowOptions()) {
             controller.setOptions(*pending);
         }
     };
@@ -59,13 +54,6 @@ bool LiveSimulation::start(FollowSimulationOptions options)
     });
 }
 
-void LiveSimulation::setFollowOptions(const FollowOptions& options)
-{
-    const std::lock_guard lock(m_mutex);
-    m_pendingFollow = options;
-    m_options.follow = options;
-}
-
 QString LiveSimulation::description() const
 {
     const std::lock_guard lock(m_mutex);
@@ -81,6 +69,9 @@ SessionSettings LiveSimulation::recordingSettings() const
     }
     o.search = searchOptions();
     o.decision = decisionOptions();
+    if (const std::optional<FollowOptions> follow = followOptions()) {
+        o.follow = *follow; // as changed since the start
+    }
     return followSessionSettings(o, QStringLiteral("tandem (simulated world)"), {});
 }
 

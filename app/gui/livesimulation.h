@@ -25,8 +25,6 @@ public:
      * @return false when it is already running
      */
     bool start(FollowSimulationOptions options);
-    /** @brief Follow settings (set point, gains, filter, on/off) for the next period on. */
-    void setFollowOptions(const FollowOptions& options);
 
     QString description() const override;
 
@@ -35,8 +33,7 @@ protected:
 
 private:
     mutable std::mutex m_mutex;
-    FollowSimulationOptions m_options; ///< as started, with the settings changed since
-    std::optional<FollowOptions> m_pendingFollow;
+    FollowSimulationOptions m_options; ///< as started
 };
 
 } // namespace tandem

@@ -1,6 +1,7 @@
 #include "livesource.h"
 
 #include <chrono>
+#include <cmath>
 #include <thread>
 
 #include <opencv2/imgproc.hpp>
@@ -40,6 +41,7 @@ bool LiveSource::start(LiveSourceOptions options)
 
 QString LiveSource::run(const LiveSourceOptions& o)
 {
+    m_startedAt = Clock::now().time_since_epoch().count();
     QString error;
     const std::unique_ptr<FrameSource> source = openFrameSource(o.input, &error);
     if (!source) {
@@ -51,29 +53,63 @@ QString LiveSource::run(const LiveSourceOptions& o)
         return bank.errorString().isEmpty() ? tr("no cascades") : bank.errorString();
     }
     Detector detector(std::move(bank), o.search, o.decision);
-    FollowController controller(o.follow);
-    const bool live = dynamic_cast<ThreadedCapture*>(source.get()) != nullptr;
+    FollowLoop loop(o.follow);
+    const double periodS = loop.model().controlPeriodS;
+    auto* const capture = dynamic_cast<ThreadedCapture*>(source.get());
+    const bool live = capture != nullptr;
     const auto* replay = dynamic_cast<ReplaySource*>(source.get());
     const double nominalFps = source->nominalFps();
     m_fps = nominalFps > 0 ? nominalFps : live ? 0.0 : std::max(0.1, o.stillsPerSecond);
     double firstLiveS = -1;
+    // The last period stepped: a frame that no period took yet is shown with it.
+    FollowTick last;
+    const auto period = [&](const FollowTick& tick) {
+        sendTick(tick);
+        recordPeriod(tick);
+        last = tick;
+    };
     QElapsedTimer clock;
     clock.start();
     Frame frame;
-    for (int index = 0; !stopRequested(); ++index) {
-        if (!source->read(frame)) {
-            return source->errorString();
-        }
-        // Files are shown at their own pace: a video's time stamps, stills a few a second.
-        const double dueS = live   ? clock.elapsed() / 1000.0
-            : frame.timestampS > 0 ? frame.timestampS
-                                   : index / std::max(0.1, o.stillsPerSecond);
-        while (!live && !stopRequested() && clock.elapsed() < dueS * 1000.0) {
-            const double leftMs = dueS * 1000.0 - double(clock.elapsed());
-            std::this_thread::sleep_for(std::chrono::milliseconds(int(std::min(50.0, leftMs)) + 1));
-        }
-        if (stopRequested()) {
-            break;
+    for (int index = 0; !stopRequested();) {
+        // The loop's clock: a live source's wall time, a file's own time stamps (a video's, or
+        // stills a few a second).
+        double nowS = 0;
+        if (live) {
+            // Wait for a frame no longer than until the next period is due.
+            const double untilNextMs = (loop.nextStepS() - clockS()) * 1000.0;
+            const bool got = capture->waitForNext(frame, std::max(1, int(std::ceil(untilNextMs))));
+            const CaptureStatus status = capture->status();
+            {
+                const std::lock_guard lock(m_mutex);
+                m_captureStatus = status;
+            }
+            nowS = clockS();
+            feed(loop);
+            loop.advanceTo(nowS, period);
+            if (!got) {
+                if (status.state == CaptureState::Ended || status.state == CaptureState::Failed) {
+                    return capture->errorString();
+                }
+                continue; // a period without a frame, or a stall
+            }
+        } else {
+            if (!source->read(frame)) {
+                return source->errorString();
+            }
+            nowS = frame.timestampS > 0 ? frame.timestampS
+                                        : index / std::max(0.1, o.stillsPerSecond);
+            // Shown at the file's own pace.
+            while (!stopRequested() && clock.elapsed() < nowS * 1000.0) {
+                const double leftMs = nowS * 1000.0 - double(clock.elapsed());
+                std::this_thread::sleep_for(
+                    std::chrono::milliseconds(int(std::min(50.0, leftMs)) + 1));
+            }
+            if (stopRequested()) {
+                break;
+            }
+            feed(loop);
+            loop.advanceTo(nowS, period);
         }
         cv::Mat image = frame.image;
         if (image.channels() == 1) {
@@ -82,44 +118,101 @@ QString LiveSource::run(const LiveSourceOptions& o)
         applyPendingOptions(detector);
         LiveFrame out;
         out.detection = detector.detect(image);
-        out.tS = live || frame.timestampS <= 0 ? dueS : frame.timestampS;
+        out.tS = nowS;
         if (live && nominalFps <= 0) {
             // A stream states no rate: the one it has kept since its first frame.
             if (firstLiveS < 0) {
-                firstLiveS = dueS;
-            } else if (dueS > firstLiveS) {
-                m_fps = index / (dueS - firstLiveS);
+                firstLiveS = nowS;
+            } else if (nowS > firstLiveS) {
+                m_fps = index / (nowS - firstLiveS);
             }
         }
         out.measurement = measureDecision(image, out.detection.decision);
         if (out.measurement) {
             out.estimatedYawDeg = out.measurement->yawDeg;
+            loop.addMeasurement(*out.measurement);
         }
-        out.step = controller.step(0.0, 0.0, out.measurement);
+        // The period the frame falls in takes its detection: step it now, on a live source up
+        // to one period before its time (the loop never runs further ahead of the clock).
+        std::optional<FollowTick> taken;
+        loop.advanceTo(nowS + periodS, [&](const FollowTick& tick) {
+            sendTick(tick);
+            taken = tick;
+            last = tick;
+        });
+        out.step = last.step;
         if (replay && replay->row() && replay->row()->trueDistanceCm) {
             out.hasTruth = true;
             out.trueDistanceCm = *replay->row()->trueDistanceCm;
             out.trueOffsetCm = replay->row()->trueOffsetCm.value_or(0.0);
         }
         out.image = image;
-        recordFrame(out);
+        recordFrame(out, last);
         post(std::move(out));
+        ++index;
     }
     return {};
 }
 
-void LiveSource::recordFrame(const LiveFrame& frame)
+double LiveSource::clockS() const
 {
-    record([&frame](SessionRecorder& recorder, int step) {
-        TelemetryRow t;
-        t.tS = frame.tS;
-        t.step = step;
+    const Clock::time_point started{Clock::duration(m_startedAt.load())};
+    return std::chrono::duration<double>(Clock::now() - started).count();
+}
+
+void LiveSource::addReply(const wifibot::Reply& reply, qint64 ageMs)
+{
+    const double measuredS = clockS() - std::max<qint64>(0, ageMs) / 1000.0;
+    const std::lock_guard lock(m_mutex);
+    m_replies.emplace_back(reply, measuredS);
+}
+
+void LiveSource::setTickSink(std::function<void(const FollowTick&)> sink)
+{
+    const std::lock_guard lock(m_sinkMutex);
+    m_tickSink = std::move(sink);
+}
+
+std::optional<CaptureStatus> LiveSource::captureStatus() const
+{
+    const std::lock_guard lock(m_mutex);
+    return m_captureStatus;
+}
+
+void LiveSource::feed(FollowLoop& loop)
+{
+    if (const std::optional<FollowOptions> follow = takePendingFollowOptions()) {
+        loop.setOptions(*follow);
+    }
+    std::vector<std::pair<wifibot::Reply, double>> replies;
+    {
+        const std::lock_guard lock(m_mutex);
+        replies.swap(m_replies);
+    }
+    for (const auto& [reply, measuredS] : replies) {
+        loop.addReply(reply, measuredS);
+    }
+}
+
+void LiveSource::sendTick(const FollowTick& tick)
+{
+    const std::lock_guard lock(m_sinkMutex);
+    if (m_tickSink) {
+        m_tickSink(tick);
+    }
+}
+
+void LiveSource::recordPeriod(const FollowTick& tick)
+{
+    record([&tick](SessionRecorder& recorder, int) { return recorder.addRow(tick.telemetry()); });
+}
+
+void LiveSource::recordFrame(const LiveFrame& frame, const FollowTick& tick)
+{
+    record([&frame, &tick](SessionRecorder& recorder, int) {
+        TelemetryRow t = tick.telemetry();
         t.frameTimeS = frame.tS;
         t.detection = telemetryDetection(frame.detection);
-        t.rawDistanceCm = frame.step.rawDistanceCm;
-        t.rawOffsetCm = frame.step.rawOffsetCm;
-        t.ekfDistanceCm = frame.step.ekfDistanceCm;
-        t.ekfOffsetCm = frame.step.ekfOffsetCm;
         if (frame.hasTruth) {
             t.trueDistanceCm = frame.trueDistanceCm;
             t.trueOffsetCm = frame.trueOffsetCm;

@@ -236,10 +236,8 @@ void MainWindow::showLiveFrame(const LiveFrame& frame)
             .arg(frame.detection.detectMs, 0, 'f', 1)
             .arg(m_live ? m_live->dropped() : 0)
             .arg(m_live && m_live->isRecording() ? tr(" | recording") : QString()));
-    if (m_follower->isFollowing()) {
-        m_follower->addFrame(frame); // its step goes to the Follow dock
-    } else {
-        m_followPanel->showStep(f);
+    if (!m_follower->isFollowing()) {
+        m_followPanel->showStep(f); // else each period of the robot's goes there
     }
     std::vector<int> neighbours;
     for (const CascadeDetection& c : frame.detection.cascades) {
@@ -977,7 +975,8 @@ FollowOptions MainWindow::sourceFollowOptions() const
 bool MainWindow::startRobotFollowing()
 {
     RobotLink* link = m_robot->link();
-    if (!qobject_cast<LiveSource*>(m_live) || !isLive()) {
+    auto* source = qobject_cast<LiveSource*>(m_live);
+    if (!source || !isLive()) {
         statusBar()->showMessage(
             tr("Follow with the robot: open its camera first (Sources > MJPEG Stream...)"));
         return false;
@@ -986,7 +985,7 @@ bool MainWindow::startRobotFollowing()
         statusBar()->showMessage(tr("Follow with the robot: connect to it first (Robot menu)"));
         return false;
     }
-    m_follower->start(link, sourceFollowOptions());
+    m_follower->start(link, source, sourceFollowOptions());
     if (m_followRobotAction && !m_followRobotAction->isChecked()) {
         const QSignalBlocker block(m_followRobotAction);
         m_followRobotAction->setChecked(true);
@@ -1010,8 +1009,12 @@ void MainWindow::stopRobotFollowing()
 void MainWindow::applyFollow()
 {
     m_liveOptions.follow = m_followPanel->applyTo(m_liveOptions.follow);
-    if (auto* sim = qobject_cast<LiveSimulation*>(m_live)) {
-        sim->setFollowOptions(m_liveOptions.follow); // from the next control period
+    // From the next control period: the simulation's with its world's profile, a source's with
+    // the camera's.
+    if (qobject_cast<LiveSimulation*>(m_live)) {
+        m_live->setFollowOptions(m_liveOptions.follow);
+    } else if (m_live) {
+        m_live->setFollowOptions(sourceFollowOptions());
     }
     m_follower->setOptions(sourceFollowOptions());
 }

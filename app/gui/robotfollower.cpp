@@ -1,46 +1,34 @@
 #include "robotfollower.h"
 
-#include <algorithm>
-#include <cmath>
+#include <QMetaObject>
 
-#include <QTimer>
-
-#include "liverun.h"
-#include "robot/wifibotmodel.h"
+#include "livesource.h"
 
 namespace tandem {
 
 RobotFollower::RobotFollower(QObject* parent)
     : QObject(parent)
-    , m_timer(new QTimer(this))
-{
-    m_timer->setInterval(50); // the control period
-    m_timer->setTimerType(Qt::PreciseTimer);
-    connect(m_timer, &QTimer::timeout, this, &RobotFollower::tick);
-}
+{ }
 
 RobotFollower::~RobotFollower()
 {
     stop();
 }
 
-void RobotFollower::start(RobotLink* link, const FollowOptions& options)
+void RobotFollower::start(RobotLink* link, LiveSource* source, const FollowOptions& options)
 {
     stop();
-    if (!link) {
+    if (!link || !source) {
         return;
     }
     m_link = link;
-    m_controller = FollowController(options);
-    m_odometry.reset();
-    m_wheels.reset();
-    m_measurement.reset();
+    m_source = source;
     m_last.reset();
     m_periods = 0;
-    m_clock.start();
+    source->setFollowOptions(options);
     connect(link, &RobotLink::replyReceived, this, [this](const wifibot::Reply& reply) {
-        if (const auto motion = m_odometry.add(reply, m_clock.elapsed() / 1000.0)) {
-            m_wheels = motion;
+        if (m_source && m_link) {
+            m_source->addReply(reply, m_link->replyLagMs());
         }
     });
     connect(link, &RobotLink::stateChanged, this, [this](RobotLink::State state) {
@@ -48,12 +36,22 @@ void RobotFollower::start(RobotLink* link, const FollowOptions& options)
             stop(); // lost: never drive on after a reconnect without being asked again
         }
     });
-    m_timer->start();
+    connect(source, &QObject::destroyed, this, &RobotFollower::stop);
+    // Called on the source's thread; the command is sent from the GUI thread, where the link
+    // lives. A call queued when this object goes is dropped with it.
+    source->setTickSink([this](const FollowTick& tick) {
+        QMetaObject::invokeMethod(
+            this, [this, tick] { drive(tick); }, Qt::QueuedConnection);
+    });
 }
 
 void RobotFollower::stop()
 {
-    m_timer->stop();
+    if (m_source) {
+        m_source->setTickSink({}); // no period reaches drive() after this
+        disconnect(m_source, nullptr, this, nullptr);
+    }
+    m_source = nullptr;
     if (m_link) {
         disconnect(m_link, nullptr, this, nullptr);
         m_link->stop();
@@ -63,42 +61,27 @@ void RobotFollower::stop()
 
 void RobotFollower::setOptions(const FollowOptions& options)
 {
-    m_controller.setOptions(options);
+    if (m_source) {
+        m_source->setFollowOptions(options);
+    }
     if (!options.driving && m_link) {
         m_link->stop();
     }
 }
 
-void RobotFollower::addFrame(const LiveFrame& frame)
-{
-    if (frame.measurement) {
-        m_measurement = frame.measurement;
-    }
-}
-
-void RobotFollower::tick()
+void RobotFollower::drive(const FollowTick& tick)
 {
     if (!m_link || m_link->state() != RobotLink::State::Connected) {
         return;
     }
-    const FollowStep step = m_controller.step(
-        m_wheels ? m_wheels->leftCmS : 0.0, m_wheels ? m_wheels->rightCmS : 0.0, m_measurement);
-    m_measurement.reset();
     ++m_periods;
-    m_last = step;
-    const WifibotModel model;
-    const auto ticks = [&model](double cmS) {
-        return int(std::clamp(std::lround(model.ticksOfSpeed(cmS / 100.0)), -360L, 360L));
-    };
+    m_last = tick.step;
     if (m_yield && m_yield()) {
         return; // the user drives (teleoperation): the robot is theirs
     }
-    if (m_controller.options().driving) {
-        m_link->setSpeeds(ticks(step.leftCmS), ticks(step.rightCmS));
-    } else {
-        m_link->stop();
-    }
-    Q_EMIT stepped(step);
+    // A stop when not driving or when the loop's guard refused the controller's speeds.
+    m_link->setSpeeds(tick.command.left, tick.command.right);
+    Q_EMIT stepped(tick.step);
 }
 
 } // namespace tandem

@@ -3,27 +3,25 @@
 #include <functional>
 #include <optional>
 
-#include <QElapsedTimer>
 #include <QObject>
 #include <QPointer>
 
-#include "control/followcontroller.h"
-#include "robot/odometry.h"
+#include "control/followloop.h"
 #include "robot/robotlink.h"
-
-class QTimer;
 
 namespace tandem {
 
-struct LiveFrame;
+class LiveSource;
 
 /**
- * @brief Follows with a real Wifibot: the newest detection of a live source (its camera) and
- *        the link's odometry into the follow controller every 50 ms, its command to the link.
+ * @brief Follows with a real Wifibot: the GUI's end of the follow loop that a live source (the
+ *        robot's camera) runs on its thread.
  *
- * Runs on the GUI thread, where the link lives; the controller costs microseconds a period.
- * The robot is stopped when following is switched off, the link is lost or replaced, the
- * source ends, and when this object goes. A frozen GUI stops the robot too: the link turns a
+ * The robot's replies go to the source's FollowLoop with their age; every period's command
+ * comes back here and goes to the link, which lives on the GUI thread. Nothing here steps a
+ * controller of its own: the estimates the window shows and records are those of the loop that
+ * drives. The robot is stopped when following is switched off, the link is lost or replaced,
+ * the source ends, and when this object goes. A frozen run stops the robot too: the link turns a
  * command not refreshed within its deadman into a stop.
  */
 class RobotFollower : public QObject
@@ -34,15 +32,13 @@ public:
     explicit RobotFollower(QObject* parent = nullptr);
     ~RobotFollower() override;
 
-    /** @brief Starts following through @p link (stops the previous one). */
-    void start(RobotLink* link, const FollowOptions& options);
+    /** @brief Starts following through @p link with @p source's loop (stops the last one). */
+    void start(RobotLink* link, LiveSource* source, const FollowOptions& options);
     /** @brief Stops the robot and ends following. */
     void stop();
     bool isFollowing() const { return m_link != nullptr; }
     /** @brief Set point, gains, filter, driving, from the next period. */
     void setOptions(const FollowOptions& options);
-    /** @brief A frame of the camera source: its detection is the next period's measurement. */
-    void addFrame(const LiveFrame& frame);
 
     /** @brief The last period's step (what was sent), if any. */
     const std::optional<FollowStep>& lastStep() const { return m_last; }
@@ -54,15 +50,11 @@ Q_SIGNALS:
     void stepped(const tandem::FollowStep& step);
 
 private:
-    void tick();
+    /** A period of the loop, on the GUI thread: its command to the robot. */
+    void drive(const FollowTick& tick);
 
     QPointer<RobotLink> m_link;
-    QTimer* m_timer = nullptr;
-    FollowController m_controller;
-    OdometryTracker m_odometry;
-    QElapsedTimer m_clock;
-    std::optional<WheelMotion> m_wheels;
-    std::optional<FollowMeasurement> m_measurement;
+    QPointer<LiveSource> m_source;
     std::optional<FollowStep> m_last;
     int m_periods = 0;
     std::function<bool()> m_yield;

@@ -40,6 +40,11 @@ public:
     virtual State state() const = 0;
     /** @brief What the link talks to, for the status bar. */
     virtual QString description() const = 0;
+    /**
+     * @brief How old the state of the newest reply is, ms: since the command it answers was
+     *        sent. -1 when not known; a link in the same process answers at once (0).
+     */
+    virtual qint64 replyLagMs() const { return 0; }
 
 Q_SIGNALS:
     void stateChanged(tandem::RobotLink::State state);

@@ -59,7 +59,7 @@ public:
      *        the age of the odometry and speeds it reports. -1 before the first reply of the
      *        current connection.
      */
-    qint64 replyLagMs() const { return m_replyLagMs; }
+    qint64 replyLagMs() const override { return m_replyLagMs; }
     /** @brief The last socket or protocol problem, for the status bar; empty when none. */
     QString lastError() const { return m_lastError; }
 
