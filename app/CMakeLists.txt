@@ -72,6 +72,12 @@ add_executable(tandem-cli
     cli/evaluatecommand.h
     cli/followcommand.cpp
     cli/followcommand.h
+    cli/followcsv.cpp
+    cli/followcsv.h
+    cli/followrobot.cpp
+    cli/followrobot.h
+    cli/interruptwatch.cpp
+    cli/interruptwatch.h
     cli/main.cpp
     cli/posturescommand.cpp
     cli/posturescommand.h

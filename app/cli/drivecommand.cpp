@@ -1,21 +1,14 @@
 #include "drivecommand.h"
 
-#include <cerrno>
 #include <csignal>
-#include <cstring>
-#include <functional>
-#include <optional>
-
-#include <fcntl.h>
-#include <unistd.h>
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QElapsedTimer>
-#include <QSocketNotifier>
 #include <QTimer>
 
 #include "cliutil.h"
+#include "interruptwatch.h"
 #include "robot/tcprobotlink.h"
 
 namespace tandem::cli {
@@ -25,80 +18,6 @@ namespace {
 const char* const usage
     = "Usage: tandem-cli drive --host H [--port 15020] --left L --right R --duration S\n"
       "                        [--deadman-ms 250]\n";
-
-int g_signalPipe[2] = {-1, -1};
-
-void onSignal(int signal)
-{
-    // Only async-signal-safe calls here: the event loop reads the byte and does the rest.
-    const int savedErrno = errno;
-    const auto byte = static_cast<unsigned char>(signal);
-    [[maybe_unused]] const ssize_t written = ::write(g_signalPipe[1], &byte, 1);
-    errno = savedErrno;
-}
-
-/**
- * While it lives, SIGINT and SIGTERM reach the event loop through a self-pipe read by a
- * QSocketNotifier and call the onInterrupt() handler there; the previous handlers come back when
- * it goes.
- */
-class InterruptWatch
-{
-public:
-    InterruptWatch()
-    {
-        if (::pipe2(g_signalPipe, O_CLOEXEC | O_NONBLOCK) != 0) {
-            err() << "tandem-cli drive: warning: no signal pipe (" << std::strerror(errno)
-                  << "); Ctrl-C will end it without a stop frame, the firmware's watchdog stops "
-                     "the motors\n";
-            return;
-        }
-        m_notifier.emplace(g_signalPipe[0], QSocketNotifier::Read);
-        QObject::connect(&*m_notifier, &QSocketNotifier::activated, &*m_notifier, [this] {
-            unsigned char byte = 0;
-            while (::read(g_signalPipe[0], &byte, 1) == 1) {
-                if (m_signal == 0) {
-                    m_signal = byte;
-                    if (m_onSignal) {
-                        m_onSignal(m_signal);
-                    }
-                }
-            }
-        });
-        struct sigaction action = {};
-        action.sa_handler = onSignal;
-        sigemptyset(&action.sa_mask);
-        action.sa_flags = SA_RESTART;
-        ::sigaction(SIGINT, &action, &m_oldInt);
-        ::sigaction(SIGTERM, &action, &m_oldTerm);
-    }
-    ~InterruptWatch()
-    {
-        if (!m_notifier) {
-            return;
-        }
-        ::sigaction(SIGINT, &m_oldInt, nullptr);
-        ::sigaction(SIGTERM, &m_oldTerm, nullptr);
-        m_notifier.reset();
-        ::close(g_signalPipe[0]);
-        ::close(g_signalPipe[1]);
-        g_signalPipe[0] = g_signalPipe[1] = -1;
-    }
-    InterruptWatch(const InterruptWatch&) = delete;
-    InterruptWatch& operator=(const InterruptWatch&) = delete;
-
-    /** @brief Called in the event loop with the first signal that came. */
-    void onInterrupt(std::function<void(int)> handler) { m_onSignal = std::move(handler); }
-    /** @brief The first signal that came, 0 when none. */
-    int signal() const { return m_signal; }
-
-private:
-    std::optional<QSocketNotifier> m_notifier;
-    std::function<void(int)> m_onSignal;
-    struct sigaction m_oldInt = {};
-    struct sigaction m_oldTerm = {};
-    int m_signal = 0;
-};
 
 } // namespace
 
@@ -199,7 +118,7 @@ int runDrive(const QStringList& arguments)
     end.setSingleShot(true);
     QObject::connect(&end, &QTimer::timeout, [&] { QCoreApplication::exit(0); });
 
-    InterruptWatch interrupts;
+    InterruptWatch interrupts("drive");
     interrupts.onInterrupt([&](int signal) {
         out() << QStringLiteral("t=%1 interrupted by %2: stopping\n")
                      .arg(clock.elapsed() / 1000.0, 0, 'f', 1)

@@ -9,6 +9,8 @@
 #include <QTextStream>
 
 #include "cliutil.h"
+#include "followcsv.h"
+#include "followrobot.h"
 #include "detection/viewclass.h"
 #include "estimation/profilefile.h"
 #include "evaluation/cascadeevaluation.h"
@@ -23,6 +25,9 @@ namespace {
 
 const char* const followUsage
     = "Usage: tandem-cli follow --sim [--trajectory T] [--duration S] [--set-point CM] [--seed N]\n"
+      "       tandem-cli follow --host H [--port 15020] --camera URL [--duration S]\n"
+      "                         [--set-point CM] [--stall-ms 500] [--offset-rotation-gain C]\n"
+      "       with either:\n"
       "                         [--filter raw|median|ekf] [--csv FILE]\n"
       "                         [--cascades DIR] [--profile FILE] [--no-gate] [--no-delay]\n"
       "                         [--r PX2] [--q-position Q] [--q-velocity Q]\n"
@@ -40,11 +45,6 @@ QString shippedProfile()
     return QStringLiteral(TANDEM_CASCADES_DIR "/sim-distance-profile.json");
 }
 
-QString cell(const std::optional<double>& v)
-{
-    return v ? QString::number(*v, 'f', 2) : QString();
-}
-
 } // namespace
 
 int runFollow(const QStringList& arguments)
@@ -52,6 +52,24 @@ int runFollow(const QStringList& arguments)
     QCommandLineParser parser;
     parser.addOptions({
         {QStringLiteral("sim"), QStringLiteral("Follow in the built-in simulated world.")},
+        {QStringLiteral("host"),
+            QStringLiteral("Follow with the Wifibot at this address (its TCP protocol)."),
+            QStringLiteral("H")},
+        {QStringLiteral("port"), QStringLiteral("The robot's protocol port (15020)."),
+            QStringLiteral("P")},
+        {QStringLiteral("camera"),
+            QStringLiteral("The robot's camera: its MJPEG stream, e.g. "
+                           "http://H:8080/?action=stream (or camera:N)."),
+            QStringLiteral("URL")},
+        {QStringLiteral("stall-ms"),
+            QStringLiteral("With --host: a camera that gives no frame this long stops the robot "
+                           "and the run (500)."),
+            QStringLiteral("MS")},
+        {QStringLiteral("offset-rotation-gain"),
+            QStringLiteral("The offset EKF's rotation gain c, 1/cm: the paper's d/R^2 for a "
+                           "Wifibot by default (--host), 1/track for the simulated follower "
+                           "(--sim)."),
+            QStringLiteral("C")},
         {QStringLiteral("trajectory"),
             QStringLiteral("The leader's: circle (default), line, figure8, stopgo, random."),
             QStringLiteral("T")},
@@ -125,15 +143,23 @@ int runFollow(const QStringList& arguments)
     if (const auto done = parseCommandLine(parser, arguments, "follow", followUsage)) {
         return *done;
     }
-    if (!parser.isSet(QStringLiteral("sim"))) {
-        err() << "tandem-cli follow: only --sim for now: following a real Wifibot needs its link "
-                 "(tandem-cli drive) and camera\n"
+    const bool sim = parser.isSet(QStringLiteral("sim"));
+    const bool robot = parser.isSet(QStringLiteral("host"));
+    if (sim == robot) {
+        err() << "tandem-cli follow: either --sim (the simulated world) or --host (a Wifibot)\n"
+              << followUsage;
+        return ExitUsage;
+    }
+    if (robot && !parser.isSet(QStringLiteral("camera"))) {
+        err() << "tandem-cli follow: --host needs --camera (the robot's MJPEG stream)\n"
               << followUsage;
         return ExitUsage;
     }
     OptionReader read(parser);
     FollowSimulationOptions o;
-    o.durationS = read.number(QStringLiteral("duration"), o.durationS, 0.05, 86400);
+    // A robot follows until the time is up or it is interrupted (0: until interrupted).
+    o.durationS = read.number(
+        QStringLiteral("duration"), robot ? 0.0 : o.durationS, robot ? 0.0 : 0.05, 86400);
     o.follow.setPointCm = read.number(QStringLiteral("set-point"), 160, 60, 450);
     o.seed = std::uint32_t(read.integer(QStringLiteral("seed"), 1, 0, 1 << 30));
     o.follow.distanceGain
@@ -168,6 +194,10 @@ int runFollow(const QStringList& arguments)
         err() << "tandem-cli follow: " << read.error() << "\n";
         return ExitUsage;
     }
+    if (robot && o.idealDetections) {
+        err() << "tandem-cli follow: --ideal-detections: only with --sim\n";
+        return ExitUsage;
+    }
     if (parser.isSet(QStringLiteral("record")) && o.idealDetections) {
         err() << "tandem-cli follow: --record: not with --ideal-detections (no detection to "
                  "record)\n";
@@ -188,8 +218,10 @@ int runFollow(const QStringList& arguments)
         return ExitFailure;
     }
     o.follow.calibration = *calibration;
-    // The simulated follower is an ideal differential drive: c = 1/track.
-    o.follow.offsetRotationGain = 1.0 / o.follow.trackCm;
+    // The simulated follower is an ideal differential drive: c = 1/track; a Wifibot turns as
+    // the paper says.
+    o.follow.offsetRotationGain = read.number(QStringLiteral("offset-rotation-gain"),
+        robot ? OffsetEkf::paperRotationGain() : 1.0 / o.follow.trackCm, 0, 100);
     if (parser.isSet(QStringLiteral("no-gate"))) {
         o.follow.tuning.gateSigma = 0;
     }
@@ -210,21 +242,33 @@ int runFollow(const QStringList& arguments)
         }
         o.follow.offsetTuning = offset;
     }
-
-    std::unique_ptr<QSaveFile> csvFile;
-    std::unique_ptr<QTextStream> csv;
-    if (parser.isSet(QStringLiteral("csv"))) {
-        csvFile = std::make_unique<QSaveFile>(parser.value(QStringLiteral("csv")));
-        if (!csvFile->open(QIODevice::WriteOnly | QIODevice::Text)) {
-            err() << "tandem-cli follow: " << csvFile->fileName()
-                  << ": cannot be written: " << csvFile->errorString() << "\n";
-            return ExitFailure;
+    if (robot) {
+        FollowRobotOptions r;
+        r.host = parser.value(QStringLiteral("host"));
+        r.port = quint16(read.integer(QStringLiteral("port"), 15020, 1, 65535));
+        r.camera = parser.value(QStringLiteral("camera"));
+        r.durationS = o.durationS;
+        r.stallMs = read.integer(QStringLiteral("stall-ms"), r.stallMs, 50, 60000);
+        if (!read.ok()) {
+            err() << "tandem-cli follow: " << read.error() << "\n";
+            return ExitUsage;
         }
-        csv = std::make_unique<QTextStream>(csvFile.get());
-        *csv << "t_s,true_distance_cm,raw_distance_cm,ekf_distance_cm,true_offset_cm,"
-                "raw_offset_cm,ekf_offset_cm,median_distance_cm,median_offset_cm,left_cm_s,"
-                "right_cm_s,tracking,view_class,true_yaw_deg,est_yaw_deg,row_distance_cm,"
-                "inconsistent,captured_distance_cm,captured_offset_cm\n";
+        r.follow = o.follow;
+        r.cascadeDir = o.cascadeDir;
+        r.search = o.search;
+        r.decision = o.decision;
+        r.csvPath = parser.value(QStringLiteral("csv"));
+        r.recordDir = parser.value(QStringLiteral("record"));
+        r.profilePath = QFileInfo(profilePath).absoluteFilePath();
+        r.filter = filter;
+        return runFollowRobot(r);
+    }
+
+    FollowCsv csv;
+    if (parser.isSet(QStringLiteral("csv"))
+        && !csv.open(parser.value(QStringLiteral("csv")), true, &error)) {
+        err() << "tandem-cli follow: " << error << "\n";
+        return ExitFailure;
     }
     std::unique_ptr<SessionRecorder> recorder;
     if (parser.isSet(QStringLiteral("record"))) {
@@ -247,35 +291,18 @@ int runFollow(const QStringList& arguments)
                 recordError = recorder->errorString();
             }
             ++step;
-            if (!csv) {
-                return;
-            }
-            const FollowStep& f = r.tick.step;
-            *csv << QString::number(r.tS, 'f', 2) << ','
-                 << QString::number(r.trueDistanceCm, 'f', 2) << ',' << cell(f.rawDistanceCm) << ','
-                 << QString::number(f.ekfDistanceCm, 'f', 2) << ','
-                 << QString::number(r.trueOffsetCm, 'f', 2) << ',' << cell(f.rawOffsetCm) << ','
-                 << QString::number(f.ekfOffsetCm, 'f', 2) << ','
-                 << QString::number(f.medianDistanceCm, 'f', 2) << ','
-                 << QString::number(f.medianOffsetCm, 'f', 2) << ','
-                 << QString::number(f.leftCmS, 'f', 2) << ',' << QString::number(f.rightCmS, 'f', 2)
-                 << ',' << (f.tracking ? 1 : 0) << ',' << r.viewClass << ','
-                 << QString::number(r.trueYawDeg, 'f', 1) << ',' << cell(r.estimatedYawDeg) << ','
-                 << cell(f.rowDistanceCm) << ',' << (f.inconsistent ? 1 : 0) << ','
-                 << cell(r.capturedDistanceCm) << ',' << cell(r.capturedOffsetCm) << '\n';
+            const FollowCsvTruth truth{r.trueDistanceCm, r.trueOffsetCm, r.trueYawDeg,
+                r.capturedDistanceCm, r.capturedOffsetCm};
+            csv.write(r.tS, r.tick.step, r.viewClass, r.estimatedYawDeg, &truth);
         },
         &s, &error);
     if (!ran) {
         err() << "tandem-cli follow: " << error << "\n";
         return ExitFailure;
     }
-    if (csv) {
-        csv->flush();
-        if (!csvFile->commit()) {
-            err() << "tandem-cli follow: " << csvFile->fileName()
-                  << ": write failed: " << csvFile->errorString() << "\n";
-            return ExitFailure;
-        }
+    if (!csv.commit(&error)) {
+        err() << "tandem-cli follow: " << error << "\n";
+        return ExitFailure;
     }
     if (recorder && (!recordError.isEmpty() || !recorder->close())) {
         err() << "tandem-cli follow: --record: "

@@ -5,13 +5,16 @@
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QFile>
 #include <QHostAddress>
+#include <QTextStream>
 #include <QTimer>
 
 #include "cliutil.h"
 #include "sim/mjpegserver.h"
 #include "sim/simcamerastreamer.h"
 #include "sim/simrobots.h"
+#include "sim/simworld.h"
 #include "sim/wifibotsimserver.h"
 
 namespace tandem::cli {
@@ -21,7 +24,8 @@ namespace {
 const char* const usage
     = "Usage: tandem-cli sim-serve [--port 15020] [--camera-port 8080] [--bind 127.0.0.1]\n"
       "                            [--trajectory circle|line|figure8|stopgo|random] [--seed S]\n"
-      "                            [--fps F] [--delay-ms MS] [--quit-after SECONDS]\n";
+      "                            [--fps F] [--delay-ms MS] [--quit-after SECONDS]\n"
+      "                            [--truth FILE]\n";
 
 std::atomic<bool> g_stop{false};
 
@@ -52,6 +56,11 @@ int runSimServe(const QStringList& arguments)
             QStringLiteral("MS")},
         {QStringLiteral("quit-after"), QStringLiteral("Stop after SECONDS (default: never)."),
             QStringLiteral("SECONDS")},
+        {QStringLiteral("truth"),
+            QStringLiteral("Write the world's truth every 50 ms to FILE: t_s, the leader's true "
+                           "distance and offset from the follower's camera, both robots' "
+                           "positions (cm)."),
+            QStringLiteral("FILE")},
         {QStringLiteral("help"), QStringLiteral("Show this help.")},
     });
     if (const auto done = parseCommandLine(parser, arguments, "sim-serve", usage)) {
@@ -101,6 +110,39 @@ int runSimServe(const QStringList& arguments)
     QObject::connect(&streamer, &SimCameraStreamer::frameReady, &camera,
         [&camera](const QByteArray& jpeg, qint64) { camera.publish(jpeg); });
     streamer.start();
+
+    // The truth, so that a follow run against this world can be judged: whole lines, flushed,
+    // so a reader sees every row up to the last 50 ms while the server runs.
+    QFile truthFile(parser.value(QStringLiteral("truth")));
+    QTextStream truth(&truthFile);
+    QTimer truthTimer;
+    if (parser.isSet(QStringLiteral("truth"))) {
+        if (!truthFile.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text)) {
+            err() << "tandem-cli sim-serve: --truth: " << truthFile.fileName()
+                  << ": cannot be written: " << truthFile.errorString() << "\n";
+            return ExitFailure;
+        }
+        truth << "t_s,true_distance_cm,true_offset_cm,leader_x_cm,leader_y_cm,follower_x_cm,"
+                 "follower_y_cm\n";
+        truth.flush();
+        const std::int64_t startMs = protocol.nowMs();
+        const PinholeCamera pinhole;
+        truthTimer.setInterval(50);
+        truthTimer.setTimerType(Qt::PreciseTimer);
+        QObject::connect(&truthTimer, &QTimer::timeout, &truthTimer, [&, startMs, pinhole] {
+            const std::int64_t nowMs = protocol.nowMs();
+            robots.advance(nowMs);
+            const Pose2D& follower = robots.followerPose();
+            const Pose2D& leader = robots.leaderPose();
+            const LeaderGeometry g = leaderGeometry(pinhole, follower, leader);
+            const auto cm = [](double v) { return QString::number(v, 'f', 2); };
+            truth << QString::number((nowMs - startMs) / 1000.0, 'f', 3) << ',' << cm(g.distanceCm)
+                  << ',' << cm(g.offsetCm) << ',' << cm(leader.x * 100) << ',' << cm(leader.y * 100)
+                  << ',' << cm(follower.x * 100) << ',' << cm(follower.y * 100) << '\n';
+            truth.flush();
+        });
+        truthTimer.start();
+    }
 
     out() << "Wifibot protocol on " << bindText << ":" << protocol.port() << "\n"
           << "camera on http://" << bindText << ":" << camera.port() << "/?action=stream\n"

@@ -43,6 +43,9 @@ public:
     std::uint64_t crcErrors() const;
     int clientCount() const { return int(m_parsers.size()); }
 
+    /** @brief The clock the robots move by, ms. */
+    std::int64_t nowMs() const { return m_clock(); }
+
 Q_SIGNALS:
     /** A valid command was applied. */
     void commandApplied(const tandem::wifibot::Command& command);

@@ -4,6 +4,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
@@ -218,6 +219,19 @@ private Q_SLOTS:
         QTest::addColumn<QString>("mention");
         const QString f = QStringLiteral("follow");
         QTest::newRow("no --sim") << QStringList{f} << 2 << QStringLiteral("--sim");
+        QTest::newRow("both --sim and --host") << QStringList{f, QStringLiteral("--sim"),
+            QStringLiteral("--host"), QStringLiteral("127.0.0.1")}
+                                               << 2 << QStringLiteral("--host");
+        QTest::newRow("--host without --camera") << QStringList{f, QStringLiteral("--host"),
+            QStringLiteral("127.0.0.1")} << 2 << QStringLiteral("--camera");
+        QTest::newRow("--host with --ideal-detections") << QStringList{f, QStringLiteral("--host"),
+            QStringLiteral("127.0.0.1"), QStringLiteral("--camera"),
+            QStringLiteral("http://127.0.0.1:1/"),
+            QStringLiteral("--ideal-detections")} << 2 << QStringLiteral("--ideal-detections");
+        QTest::newRow("--host, nothing there") << QStringList{f, QStringLiteral("--host"),
+            QStringLiteral("127.0.0.1"), QStringLiteral("--port"), QStringLiteral("1"),
+            QStringLiteral("--camera"), QStringLiteral("http://127.0.0.1:1/?action=stream")}
+                                               << 1 << QStringLiteral("127.0.0.1:1");
         QTest::newRow("bad filter") << QStringList{f, QStringLiteral("--sim"),
             QStringLiteral("--filter"), QStringLiteral("kalman")}
                                     << 2 << QStringLiteral("--filter");
@@ -253,6 +267,123 @@ private Q_SLOTS:
         QVERIFY(!r.crashed);
         QCOMPARE(r.exitCode, exitCode);
         QVERIFY2(r.err.contains(mention), qPrintable(r.err));
+    }
+
+    void followsARobotOverLoopback()
+    {
+        // sim-serve is a whole Wifibot (protocol and MJPEG camera) and writes the truth; follow
+        // --host drives it through its camera for 30 s, judged on that truth.
+        QTemporaryDir dir;
+        const QString truth = dir.filePath(QStringLiteral("truth.csv"));
+        const QString csv = dir.filePath(QStringLiteral("follow.csv"));
+        QProcess server;
+        const test::SimServePorts ports = test::startSimServe(
+            server, QStringLiteral(TANDEM_CLI), 90, {QStringLiteral("--truth"), truth});
+        QVERIFY2(ports.camera != 0 && ports.protocol != 0, ports.banner.constData());
+        const test::ProcessRun r = cli({QStringLiteral("follow"), QStringLiteral("--host"),
+            QStringLiteral("127.0.0.1"), QStringLiteral("--port"), QString::number(ports.protocol),
+            QStringLiteral("--camera"),
+            QStringLiteral("http://127.0.0.1:%1/?action=stream").arg(ports.camera),
+            QStringLiteral("--duration"), QStringLiteral("30"), QStringLiteral("--set-point"),
+            QStringLiteral("160"), QStringLiteral("--csv"), csv});
+        QVERIFY(!r.crashed);
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err + r.out.right(400)));
+        static const QRegularExpression stopped(
+            QStringLiteral("stopped: periods=(\\d+) detections=(\\d+) replies=(\\d+)"));
+        const QRegularExpressionMatch m = stopped.match(r.out);
+        QVERIFY2(m.hasMatch(), qPrintable(r.out.right(400)));
+        // A period every 50 ms, whatever the frame rate.
+        const int periods = m.captured(1).toInt();
+        QVERIFY2(periods >= 570 && periods <= 610, qPrintable(m.captured(0)));
+        QVERIFY2(m.captured(2).toInt() > 100, qPrintable(m.captured(0)));
+
+        // follow --sim's columns without the truth, a row per period.
+        QFile file(csv);
+        QVERIFY(file.open(QIODevice::ReadOnly | QIODevice::Text));
+        const QStringList rows = QString::fromUtf8(file.readAll()).trimmed().split(u'\n');
+        QCOMPARE(rows[0],
+            QStringLiteral("t_s,raw_distance_cm,ekf_distance_cm,raw_offset_cm,ekf_offset_cm,"
+                           "median_distance_cm,median_offset_cm,left_cm_s,right_cm_s,tracking,"
+                           "view_class,est_yaw_deg,row_distance_cm,inconsistent"));
+        QCOMPARE(int(rows.size()) - 1, periods);
+
+        // Judged on the world's truth from 5 s to 30 s of the server's clock (the run started a
+        // moment after it): the follower keeps the circling leader near the set point.
+        QTest::qWait(1000);
+        QFile truthFile(truth);
+        QVERIFY(truthFile.open(QIODevice::ReadOnly | QIODevice::Text));
+        const QStringList truthRows = QString::fromUtf8(truthFile.readAll()).trimmed().split(u'\n');
+        QCOMPARE(truthRows[0],
+            QStringLiteral("t_s,true_distance_cm,true_offset_cm,leader_x_cm,leader_y_cm,"
+                           "follower_x_cm,follower_y_cm"));
+        int judged = 0;
+        int within10 = 0;
+        for (qsizetype i = 1; i < truthRows.size(); ++i) {
+            const QStringList f = truthRows[i].split(u',');
+            QCOMPARE(f.size(), 7);
+            const double t = f[0].toDouble();
+            if (t >= 5.0 && t <= 30.0) {
+                ++judged;
+                within10 += std::fabs(f[1].toDouble() - 160.0) <= 10.0 ? 1 : 0;
+            }
+        }
+        const double percent = judged ? 100.0 * within10 / judged : 0.0;
+        qInfo("follow --host on sim-serve: %.1f %% of %d periods within 10 cm", percent, judged);
+        QVERIFY2(judged > 400, qPrintable(QString::number(judged)));
+        QVERIFY2(percent >= 75.0, qPrintable(QString::number(percent)));
+
+        // The stop frame came last: the follower stands still after the run.
+        const QStringList last = truthRows.back().split(u',');
+        QTest::qWait(600);
+        truthFile.seek(0);
+        const QStringList later = QString::fromUtf8(truthFile.readAll()).trimmed().split(u'\n');
+        const QStringList now = later.back().split(u',');
+        QVERIFY(later.size() > truthRows.size());
+        QVERIFY2(std::fabs(now[5].toDouble() - last[5].toDouble()) < 0.5
+                && std::fabs(now[6].toDouble() - last[6].toDouble()) < 0.5,
+            qPrintable(truthRows.back() + QStringLiteral(" -> ") + later.back()));
+        server.kill();
+        server.waitForFinished();
+    }
+
+    void robotFollowingEndsOnSignalAndOnALostRobot()
+    {
+        QTemporaryDir dir;
+        const QString truth = dir.filePath(QStringLiteral("truth.csv"));
+        QProcess server;
+        const test::SimServePorts ports = test::startSimServe(
+            server, QStringLiteral(TANDEM_CLI), 60, {QStringLiteral("--truth"), truth});
+        QVERIFY2(ports.camera != 0 && ports.protocol != 0, ports.banner.constData());
+        const QStringList args{QStringLiteral("follow"), QStringLiteral("--host"),
+            QStringLiteral("127.0.0.1"), QStringLiteral("--port"), QString::number(ports.protocol),
+            QStringLiteral("--camera"),
+            QStringLiteral("http://127.0.0.1:%1/?action=stream").arg(ports.camera)};
+
+        // SIGTERM: a stop frame, the summary, 128 + 15.
+        QProcess follow;
+        follow.start(QStringLiteral(TANDEM_CLI), args);
+        QVERIFY(follow.waitForStarted());
+        QTRY_VERIFY_WITH_TIMEOUT(follow.readAllStandardOutput().contains("tracking="), 30000);
+        follow.terminate();
+        QVERIFY(follow.waitForFinished(10000));
+        QCOMPARE(follow.exitStatus(), QProcess::NormalExit);
+        QCOMPARE(follow.exitCode(), 143);
+        const QString out = QString::fromUtf8(follow.readAllStandardOutput());
+        QVERIFY2(out.contains(QStringLiteral("interrupted by SIGTERM: stopping")), qPrintable(out));
+        QVERIFY2(out.contains(QStringLiteral("stopped: periods=")), qPrintable(out));
+
+        // The robot gone mid-run: it is reported and the run ends with status 1.
+        follow.start(QStringLiteral(TANDEM_CLI), args);
+        QVERIFY(follow.waitForStarted());
+        QTRY_VERIFY_WITH_TIMEOUT(follow.readAllStandardOutput().contains("tracking="), 30000);
+        server.kill();
+        server.waitForFinished();
+        QVERIFY(follow.waitForFinished(15000));
+        QCOMPARE(follow.exitCode(), 1);
+        const QString err = QString::fromUtf8(follow.readAllStandardError());
+        QVERIFY2(err.contains(QStringLiteral("robot stopped"))
+                || err.contains(QStringLiteral("lost")) || err.contains(QStringLiteral("camera")),
+            qPrintable(err));
     }
 
     void calibrateWritesAProfile()
