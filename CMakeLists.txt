@@ -13,6 +13,7 @@ find_package(benchmark QUIET)
 qt_standard_project_setup()
 
 include(cmake/TandemOptions.cmake)
+include(cmake/TandemInstallDirs.cmake)
 
 enable_testing()
 
@@ -20,4 +21,5 @@ add_subdirectory(core)
 add_subdirectory(widgets)
 add_subdirectory(resources)
 add_subdirectory(app)
+add_subdirectory(dist)
 add_subdirectory(tests)

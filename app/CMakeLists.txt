@@ -1,9 +1,8 @@
+# The shipped files (cascades, profile, sim-leader.png) are found at run time: tandem::dataPath.
 set(TANDEM_PATH_DEFINITIONS
     TANDEM_VERSION="${PROJECT_VERSION}"
-    TANDEM_CASCADES_DIR="${PROJECT_SOURCE_DIR}/cascades"
     TANDEM_STOCK_CASCADES_DIR="/usr/share/opencv4/haarcascades"
     TANDEM_DEFAULT_IMAGE="/usr/share/doc/opencv-doc/examples/data/messi5.jpg"
-    TANDEM_SIM_IMAGE="${PROJECT_SOURCE_DIR}/docs/sim-leader.png"
 )
 
 # The GUI's window classes, in a library so that the GUI tests drive the very same code.

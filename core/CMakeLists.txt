@@ -19,6 +19,8 @@ add_library(tandem_core STATIC
     evaluation/imagetable.h
     evaluation/posturetable.cpp
     evaluation/posturetable.h
+    install/datapaths.cpp
+    install/datapaths.h
     control/followcontroller.cpp
     control/followcontroller.h
     detection/cascadebank.cpp
@@ -113,7 +115,15 @@ target_link_libraries(tandem_core
 target_include_directories(tandem_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 set_target_properties(tandem_core PROPERTIES AUTOMOC ON)
 
+# The shipped files relative to the executable (cmake/TandemInstallDirs.cmake): no absolute path.
+set_source_files_properties(install/datapaths.cpp
+    PROPERTIES COMPILE_DEFINITIONS TANDEM_DATA_FROM_BINDIR="${TANDEM_DATA_FROM_BINDIR}")
+
 # The Haar evaluator must round exactly as OpenCV does: no fused multiply-add, ever (its AVX2
 # path is chosen at run time, per function, so the file itself stays baseline x86-64).
 set_source_files_properties(detection/stumpcascade.cpp training/haarfeature.cpp
     PROPERTIES COMPILE_OPTIONS "-O3;-ffp-contract=off")
+# CV_Assert keeps __FILE__ in the binary: relative to the checkout, never the checkout's own path
+# (tests/install checks the installed binaries for it).
+set_property(SOURCE detection/stumpcascade.cpp training/haarfeature.cpp
+    APPEND PROPERTY COMPILE_OPTIONS -fmacro-prefix-map=${PROJECT_SOURCE_DIR}/=)

@@ -60,6 +60,22 @@ tandem_add_test(test_cli_follow SOURCES cli/testclifollow.cpp LABELS cli CLI)
 tandem_add_test(test_cli_replay SOURCES cli/testclireplay.cpp LABELS cli CLI)
 tandem_add_test(test_cli_drive SOURCES cli/testclidrive.cpp LABELS cli CLI)
 
+# An install into a temporary prefix outside the checkout (tests/install/checkinstall.cmake): the
+# installed tandem-cli finds the shipped cascades with the source tree out of reach, the installed
+# tandem opens the simulated world, no installed binary holds a path of the checkout, and the
+# desktop entry and AppStream file validate. It installs the built binaries: build first.
+find_program(TANDEM_DESKTOP_FILE_VALIDATE desktop-file-validate)
+find_program(TANDEM_APPSTREAMCLI appstreamcli)
+add_test(NAME test_install
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+        -DBUILD_CLI=$<TARGET_FILE:tandem-cli> -DIMAGE=${PROJECT_SOURCE_DIR}/docs/sim-leader.png
+        -DAPP_ID=${TANDEM_APP_ID} -DBINDIR=${CMAKE_INSTALL_BINDIR} -DDATADIR=${CMAKE_INSTALL_DATADIR}
+        -DDESKTOP_FILE_VALIDATE=${TANDEM_DESKTOP_FILE_VALIDATE}
+        -DAPPSTREAMCLI=${TANDEM_APPSTREAMCLI}
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/install/checkinstall.cmake)
+# Only this test writes the build tree's install_manifest.txt; the lock keeps a second one apart.
+set_tests_properties(test_install PROPERTIES LABELS cli RESOURCE_LOCK tandem_install TIMEOUT 300)
+
 # The GUI tests keep their settings apart from the user's (XDG_CONFIG_HOME).
 set(TANDEM_GUI_TEST_ENVIRONMENT QT_QPA_PLATFORM=offscreen
     XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-test-config)

@@ -11,6 +11,7 @@
 #include "detection/cascadebank.h"
 #include "detection/detectionformat.h"
 #include "detection/detector.h"
+#include "install/datapaths.h"
 #include "video/framesource.h"
 
 namespace tandem::cli {
@@ -43,7 +44,8 @@ int runDetect(const QStringList& arguments)
     parser.setApplicationDescription(QStringLiteral(
         "Runs every cascade on each frame of INPUT (an image, a folder of images sorted by name, "
         "a video file or a stream URL) and prints, per frame and cascade, the raw hits, the "
-        "neighbour count and the representative window."));
+        "neighbour count and the representative window. Without --cascade or --cascades-dir: "
+        "the shipped Wifibot cascades (share/tandem/cascades)."));
     parser.addOptions({
         {QStringLiteral("cascade"), QStringLiteral("Cascade XML file (repeatable)."),
             QStringLiteral("FILE")},
@@ -128,17 +130,21 @@ int runDetect(const QStringList& arguments)
 
     const QStringList cascadeFiles = parser.values(QStringLiteral("cascade"));
     const QString cascadesDir = parser.value(QStringLiteral("cascades-dir"));
-    if (cascadeFiles.isEmpty() && cascadesDir.isEmpty()) {
-        err() << "tandem-cli detect: no cascade given; use --cascade FILE or --cascades-dir DIR\n";
-        return ExitUsage;
-    }
+    const bool shipped = cascadeFiles.isEmpty() && cascadesDir.isEmpty();
     CascadeBank bank;
+    if (shipped) {
+        bank.loadDirectory(dataPath(QStringLiteral("cascades")));
+    }
     if (!cascadesDir.isEmpty()) {
         bank.loadDirectory(cascadesDir);
     }
     bank.load(cascadeFiles);
     if (!bank.errors().empty()) {
-        err() << "tandem-cli detect: " << bank.errorString() << "\n";
+        err() << "tandem-cli detect: " << bank.errorString()
+              << (shipped ? " (the shipped cascades; --cascade FILE or --cascades-dir DIR "
+                            "names others)"
+                          : "")
+              << "\n";
         return ExitFailure;
     }
 

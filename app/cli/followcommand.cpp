@@ -12,6 +12,7 @@
 #include "detection/viewclass.h"
 #include "estimation/profilefile.h"
 #include "evaluation/cascadeevaluation.h"
+#include "install/datapaths.h"
 #include "sim/datasetrenderer.h"
 #include "sim/followsimulation.h"
 #include "sim/followrecording.h"
@@ -37,7 +38,7 @@ const char* const calibrateUsage
 
 QString shippedProfile()
 {
-    return QStringLiteral(TANDEM_CASCADES_DIR "/sim-distance-profile.json");
+    return dataPath(QStringLiteral("cascades/sim-distance-profile.json"));
 }
 
 QString cell(const std::optional<double>& v)
@@ -177,7 +178,7 @@ int runFollow(const QStringList& arguments)
     measurementPathFromName(filter, &o.follow.path);
     o.cascadeDir = parser.isSet(QStringLiteral("cascades"))
         ? parser.value(QStringLiteral("cascades"))
-        : QStringLiteral(TANDEM_CASCADES_DIR);
+        : dataPath(QStringLiteral("cascades"));
     const QString profilePath = parser.isSet(QStringLiteral("profile"))
         ? parser.value(QStringLiteral("profile"))
         : shippedProfile();

@@ -17,6 +17,7 @@
 #include "appsettings.h"
 #include "detection/viewclass.h"
 #include "estimation/profilefile.h"
+#include "install/datapaths.h"
 #include "mainwindow.h"
 
 namespace {
@@ -25,7 +26,7 @@ namespace {
 QStringList defaultCascades()
 {
     QStringList files;
-    const QDir shipped(QStringLiteral(TANDEM_CASCADES_DIR));
+    const QDir shipped(tandem::dataPath(QStringLiteral("cascades")));
     for (const QString& name : tandem::wifiCascadeNames()) {
         if (shipped.exists(name + QStringLiteral(".xml"))) {
             files << shipped.filePath(name + QStringLiteral(".xml"));
@@ -49,7 +50,7 @@ QStringList defaultCascades()
 /** The shipped simulated world: the five cascades and the simulated camera's profile. */
 std::optional<tandem::FollowSimulationOptions> shippedWorld(QString* error)
 {
-    const QDir shipped(QStringLiteral(TANDEM_CASCADES_DIR));
+    const QDir shipped(tandem::dataPath(QStringLiteral("cascades")));
     for (const QString& name : tandem::wifiCascadeNames()) {
         if (!shipped.exists(name + QStringLiteral(".xml"))) {
             *error = QStringLiteral("%1: no %2.xml").arg(shipped.path(), name);
@@ -165,6 +166,9 @@ int main(int argc, char* argv[])
     const QStringList images = parser.positionalArguments();
     QString worldError;
     const auto world = shippedWorld(&worldError);
+    if (!world) {
+        std::fprintf(stderr, "tandem: no simulated world: %s\n", qPrintable(worldError));
+    }
     if (world) {
         window.setSimulationOptions(*world);
     }
@@ -179,10 +183,10 @@ int main(int argc, char* argv[])
     if (live) {
         window.startSimulation();
     } else {
-        const bool wifibot
-            = QDir(QStringLiteral(TANDEM_CASCADES_DIR)).exists(QStringLiteral("wifi_all.xml"));
-        const QString fallback
-            = wifibot ? QStringLiteral(TANDEM_SIM_IMAGE) : QStringLiteral(TANDEM_DEFAULT_IMAGE);
+        const bool wifibot = QDir(tandem::dataPath(QStringLiteral("cascades")))
+                                 .exists(QStringLiteral("wifi_all.xml"));
+        const QString fallback = wifibot ? tandem::dataPath(QStringLiteral("sim-leader.png"))
+                                         : QStringLiteral(TANDEM_DEFAULT_IMAGE);
         window.openImage(images.isEmpty() ? fallback : images.first());
     }
 

@@ -140,6 +140,21 @@ private Q_SLOTS:
         QCOMPARE(own.out, opencv.out);
     }
 
+    void withoutACascadeOptionTheShippedCascades()
+    {
+        // The build stages the shipped cascades beside tandem-cli (share/tandem/cascades), the
+        // place an install puts them: the same rows as the checkout's cascades named.
+        const QString image = test::opencvData(QStringLiteral("messi5.jpg"));
+        const test::ProcessRun shipped = cli({QStringLiteral("detect"), image});
+        const test::ProcessRun named = cli({QStringLiteral("detect"),
+            QStringLiteral("--cascades-dir"), QStringLiteral(TANDEM_CASCADES_DIR), image});
+        QVERIFY2(shipped.exitCode == 0 && named.exitCode == 0, qPrintable(shipped.err + named.err));
+        QCOMPARE(shipped.out, named.out);
+        const QStringList lines = shipped.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+        QCOMPARE(lines.size(), 6);
+        QVERIFY2(lines[1].startsWith(QStringLiteral("0,wifi_all,")), qPrintable(lines[1]));
+    }
+
     void badInputs_data()
     {
         QTest::addColumn<QStringList>("args");
@@ -170,7 +185,6 @@ private Q_SLOTS:
         QTest::newRow("malformed cascade") << QStringList{d, c, eye, c,
             test::testData(QStringLiteral("malformed_cascade.xml")), image}
                                            << QStringLiteral("malformed_cascade.xml");
-        QTest::newRow("no cascade") << QStringList{d, image} << QStringLiteral("no cascade");
         QTest::newRow("bad scale factor") << QStringList{d, c, eye,
             QStringLiteral("--scale-factor"), QStringLiteral("0.95"), image}
                                           << QStringLiteral("--scale-factor");
