@@ -52,14 +52,17 @@ set(CPACK_PACKAGE_VENDOR Tandem)
 set(CPACK_PACKAGE_CONTACT "Tandem Developer <dev@tandem.invalid>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
     "workbench for visual leader-follower tracking of mobile robots")
-set(CPACK_PACKAGE_DESCRIPTION
-    "A follower Wifibot finds a leader Wifibot in its camera image with five Haar cascades, "
-    "turns the detection into distance and sideways offset, filters both with extended Kalman "
-    "filters and drives to keep a set distance. Tandem validates cascades on still images, "
-    "trains and evaluates them, tunes thresholds, annotates frames, compares filtered against "
-    "raw measurements, teleoperates the robot and watches it follow, in a simulated world of its "
-    "own when no robot is at hand. The package holds the desktop application (tandem), the "
-    "command-line tool (tandem-cli) and the five shipped Wifibot cascades.")
+# One string, its lines as the control file shows them (CPack indents them).
+string(JOIN "\n" CPACK_PACKAGE_DESCRIPTION
+    "A follower Wifibot finds a leader Wifibot in its camera image with five Haar"
+    "cascades, turns the detection into distance and sideways offset, filters both"
+    "with extended Kalman filters and drives to keep a set distance. Tandem validates"
+    "cascades on still images, trains and evaluates them, tunes thresholds, annotates"
+    "frames, compares filtered against raw measurements, teleoperates the robot and"
+    "watches it follow, in a simulated world of its own when no robot is at hand."
+    ""
+    "The package holds the desktop application (tandem), the command-line tool"
+    "(tandem-cli) and the five shipped Wifibot cascades.")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
