@@ -25,6 +25,7 @@ add_library(tandem_gui STATIC
     gui/robotconnection.h
     gui/robotfollower.cpp
     gui/robotfollower.h
+    gui/workerguard.h
 )
 target_include_directories(tandem_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
 target_link_libraries(tandem_gui PUBLIC tandem_widgets tandem_resources)

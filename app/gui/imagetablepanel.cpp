@@ -16,6 +16,7 @@
 #include <QVBoxLayout>
 
 #include "detection/viewclass.h"
+#include "workerguard.h"
 
 namespace tandem {
 
@@ -87,8 +88,15 @@ void ImageTablePanel::run(const QStringList& cascadeFiles, const QStringList& im
                 },
                 Qt::QueuedConnection);
         };
-        const bool ok = runImageTable(
-            cascadeFiles, images, search, decision, &table, &error, progress, cancel.get());
+        bool ok = false;
+        const QString thrown = runGuarded(tr("The image table"), [&] {
+            ok = runImageTable(
+                cascadeFiles, images, search, decision, &table, &error, progress, cancel.get());
+        });
+        if (!thrown.isEmpty()) {
+            ok = false;
+            error = thrown;
+        }
         if (cancel->load()) {
             return;
         }

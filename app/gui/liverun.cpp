@@ -4,6 +4,7 @@
 
 #include "detection/detector.h"
 #include "video/sessionrecorder.h"
+#include "workerguard.h"
 
 namespace tandem {
 
@@ -27,7 +28,11 @@ bool LiveRun::launch(std::function<QString()> body)
     m_stop = false;
     m_ended = false;
     m_thread = std::thread([this, body = std::move(body)] {
-        const QString error = body();
+        QString error;
+        const QString thrown = runGuarded(description(), [&body, &error] { error = body(); });
+        if (!thrown.isEmpty()) {
+            error = thrown;
+        }
         {
             const std::lock_guard lock(m_mutex);
             m_error = error;

@@ -45,6 +45,7 @@
 #include "livesimulation.h"
 #include "livesource.h"
 #include "video/replaysource.h"
+#include "workerguard.h"
 #include "detectionview.h"
 #include "estimateplot.h"
 #include "imagetablepanel.h"
@@ -789,8 +790,25 @@ void MainWindow::runDetection()
     auto detector = m_detector;
     cv::Mat image = m_image;
     QThreadPool::globalInstance()->start([self, detector, image] {
-        detector->reset();
-        FrameDetection result = detector->detect(image);
+        FrameDetection result;
+        const QString error = runGuarded(tr("Detection"), [&] {
+            detector->reset();
+            result = detector->detect(image);
+        });
+        if (!error.isEmpty()) {
+            // The detection ends with its message; the window goes on.
+            QMetaObject::invokeMethod(
+                qApp,
+                [self, error] {
+                    if (self) {
+                        self->m_busy = false;
+                        self->m_rerun = false;
+                        self->statusBar()->showMessage(error);
+                    }
+                },
+                Qt::QueuedConnection);
+            return;
+        }
         QMetaObject::invokeMethod(
             qApp,
             [self, detector, result]() mutable {
