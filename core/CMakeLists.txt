@@ -15,6 +15,8 @@ add_library(tandem_core STATIC
     estimation/measurementfilters.h
     evaluation/cascadeevaluation.cpp
     evaluation/cascadeevaluation.h
+    evaluation/datasetevaluation.cpp
+    evaluation/datasetevaluation.h
     evaluation/imagetable.cpp
     evaluation/imagetable.h
     evaluation/posturetable.cpp
