@@ -12,6 +12,10 @@ add_library(tandem_gui STATIC
     gui/appsettings.h
     gui/connectdialog.cpp
     gui/connectdialog.h
+    gui/decisiontext.cpp
+    gui/decisiontext.h
+    gui/evaluationpanel.cpp
+    gui/evaluationpanel.h
     gui/imagetablepanel.cpp
     gui/imagetablepanel.h
     gui/liverun.cpp
@@ -44,6 +48,8 @@ qt_add_translations(tandem
         gui/main.cpp
         gui/appsettings.cpp
         gui/connectdialog.cpp
+        gui/decisiontext.cpp
+        gui/evaluationpanel.cpp
         gui/imagetablepanel.cpp
         gui/liverun.cpp
         gui/livesimulation.cpp
@@ -56,6 +62,7 @@ qt_add_translations(tandem
         ${PROJECT_SOURCE_DIR}/widgets/estimateplot.cpp
         ${PROJECT_SOURCE_DIR}/widgets/followpanel.cpp
         ${PROJECT_SOURCE_DIR}/widgets/neighbourplot.cpp
+        ${PROJECT_SOURCE_DIR}/widgets/prcurveplot.cpp
         ${PROJECT_SOURCE_DIR}/widgets/teleoppanel.cpp
         ${PROJECT_SOURCE_DIR}/widgets/timeplot.cpp
     LUPDATE_OPTIONS -no-obsolete -locations none

@@ -37,6 +37,7 @@ tandem_add_test(test_stumpcascade SOURCES core/teststumpcascade.cpp LABELS core)
 tandem_add_test(test_tracking SOURCES core/testtracking.cpp LABELS core)
 tandem_add_test(test_wifibotprotocol SOURCES core/testwifibotprotocol.cpp LABELS core)
 tandem_add_test(test_evaluation SOURCES core/testevaluation.cpp LABELS core)
+tandem_add_test(test_datasetevaluation SOURCES core/testdatasetevaluation.cpp LABELS core)
 tandem_add_test(test_estimation SOURCES core/testestimation.cpp LABELS core)
 tandem_add_test(test_followcontroller SOURCES core/testfollowcontroller.cpp LABELS core)
 tandem_add_test(test_tcprobotlink SOURCES core/testtcprobotlink.cpp LABELS core)
@@ -54,6 +55,7 @@ tandem_add_test(test_simserve_cli SOURCES sim/testsimservecli.cpp LABELS sim CLI
 tandem_add_test(test_render_cli SOURCES sim/testrendercli.cpp LABELS sim CLI)
 
 tandem_add_test(test_cli_detect SOURCES cli/testclidetect.cpp LABELS cli CLI)
+tandem_add_test(test_cli_evaluate_dataset SOURCES cli/testclievaluatedataset.cpp LABELS cli CLI)
 
 tandem_add_test(test_cli_train SOURCES cli/testclitrain.cpp LABELS cli CLI)
 tandem_add_test(test_cli_follow SOURCES cli/testclifollow.cpp LABELS cli CLI)
@@ -75,6 +77,10 @@ tandem_add_test(test_estimateplot SOURCES gui/testestimateplot.cpp LABELS gui
     LIBRARIES tandem_gui ENVIRONMENT ${TANDEM_GUI_TEST_ENVIRONMENT})
 tandem_add_test(test_imagetable SOURCES gui/testimagetable.cpp LABELS gui
     LIBRARIES tandem_gui ENVIRONMENT ${TANDEM_GUI_TEST_ENVIRONMENT})
+tandem_add_test(test_evaluationpanel SOURCES gui/testevaluationpanel.cpp LABELS gui
+    LIBRARIES tandem_gui ENVIRONMENT ${TANDEM_GUI_TEST_ENVIRONMENT})
+tandem_add_test(test_decisiontext SOURCES gui/testdecisiontext.cpp LABELS gui
+    LIBRARIES tandem_gui)
 tandem_add_test(test_gui_launch SOURCES gui/testguilaunch.cpp LABELS gui LIBRARIES Qt6::Gui
     ENVIRONMENT XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-test-config)
 target_compile_definitions(test_gui_launch PRIVATE TANDEM_GUI="$<TARGET_FILE:tandem>")

@@ -10,6 +10,8 @@ add_library(tandem_widgets STATIC
     imageconvert.h
     neighbourplot.cpp
     neighbourplot.h
+    prcurveplot.cpp
+    prcurveplot.h
     timeplot.cpp
     timeplot.h
     teleoppanel.cpp

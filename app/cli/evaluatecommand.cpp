@@ -2,10 +2,14 @@
 
 #include <QCommandLineParser>
 #include <QDir>
+#include <QRegularExpression>
+#include <QSaveFile>
 
 #include "cliutil.h"
+#include "detection/cascadebank.h"
 #include "detection/viewclass.h"
 #include "evaluation/cascadeevaluation.h"
+#include "evaluation/datasetevaluation.h"
 #include "sim/datasetrenderer.h"
 
 namespace tandem::cli {
@@ -17,7 +21,10 @@ const char* const usage
       "                           [--scale-factor 1.1]\n"
       "                           [--min-neighbours 3] [--iou 0.5] [--min-distance 100]\n"
       "                           [--max-distance 350] [--max-frames N] [--min-visible 0.9]\n"
-      "                           [--classes fb_extreme,front_back,...]\n";
+      "                           [--classes fb_extreme,front_back,...]\n"
+      "       tandem-cli evaluate --dataset FILE (--cascades-dir DIR | --cascade FILE...)\n"
+      "                           [--iou 0.5] [--min-neighbours N] [--min-percentage P]\n"
+      "                           [--tracking] [--sweep-min-neighbours A:B] [--csv FILE]\n";
 
 QString evaluationLine(const CascadeEvaluation& r)
 {
@@ -35,13 +42,172 @@ QString evaluationLine(const CascadeEvaluation& r)
         .arg(r.leaderFreeFalsePositives);
 }
 
+/** `TP=.. FP=.. FN=.. TN=.. precision=.. recall=.. f=..` */
+QString countsLine(const DetectionCounts& c)
+{
+    return QStringLiteral("TP=%1 FP=%2 FN=%3 TN=%4 precision=%5 recall=%6 f=%7")
+        .arg(c.truePositives)
+        .arg(c.falsePositives)
+        .arg(c.falseNegatives)
+        .arg(c.trueNegatives)
+        .arg(c.precision(), 0, 'f', 3)
+        .arg(c.recall(), 0, 'f', 3)
+        .arg(c.fMeasure(), 0, 'f', 3);
+}
+
+QString scoreLine(const DetectionCounts& c, double msPerFrame)
+{
+    return countsLine(c) + QStringLiteral(" ms_per_frame=%1").arg(msPerFrame, 0, 'f', 2);
+}
+
+/**
+ * The dataset form: the Detector (bank, search, decision) over an imglab dataset's images, the
+ * decided window of each frame matched to its boxes.
+ */
+int runEvaluateDataset(const QCommandLineParser& parser)
+{
+    OptionReader read(parser);
+    DatasetEvaluationOptions o;
+    o.minIou = read.number(QStringLiteral("iou"), o.minIou, 0.01, 1.0);
+    o.decision.minNeighbours
+        = read.integer(QStringLiteral("min-neighbours"), o.decision.minNeighbours, 0, 100000);
+    o.decision.minPercentage
+        = read.number(QStringLiteral("min-percentage"), o.decision.minPercentage, 0.0, 100.0);
+    o.search.tracking = parser.isSet(QStringLiteral("tracking"));
+    if (!read.ok()) {
+        err() << "tandem-cli evaluate: " << read.error() << "\n";
+        return ExitUsage;
+    }
+    std::optional<std::pair<int, int>> sweep;
+    if (parser.isSet(QStringLiteral("sweep-min-neighbours"))) {
+        const QString value = parser.value(QStringLiteral("sweep-min-neighbours"));
+        static const QRegularExpression form(
+            QStringLiteral("^\\s*(\\d{1,6})\\s*:\\s*(\\d{1,6})\\s*$"));
+        const auto match = form.match(value);
+        if (!match.hasMatch() || match.captured(1).toInt() > match.captured(2).toInt()) {
+            err() << "tandem-cli evaluate: --sweep-min-neighbours: '" << value
+                  << "' is not of the form A:B with 0 <= A <= B (e.g. 0:20)\n";
+            return ExitUsage;
+        }
+        sweep = std::make_pair(match.captured(1).toInt(), match.captured(2).toInt());
+    }
+    for (const char* other : {"data", "cascades", "scale-factor", "min-distance", "max-distance",
+             "max-frames", "min-visible", "classes"}) {
+        if (parser.isSet(QString::fromLatin1(other))) {
+            err() << "tandem-cli evaluate: --" << other << " goes with --data, not --dataset\n";
+            return ExitUsage;
+        }
+    }
+    const QStringList cascadeFiles = parser.values(QStringLiteral("cascade"));
+    const QString cascadesDir = parser.value(QStringLiteral("cascades-dir"));
+    if (cascadeFiles.isEmpty() == cascadesDir.isEmpty()) {
+        err() << "tandem-cli evaluate: --dataset takes either --cascades-dir DIR or one or more "
+                 "--cascade FILE\n"
+              << usage;
+        return ExitUsage;
+    }
+    const QString datasetPath = parser.value(QStringLiteral("dataset"));
+    const auto loadBank = [&](CascadeBank* bank) {
+        if (!cascadesDir.isEmpty()) {
+            bank->loadDirectory(cascadesDir);
+        }
+        bank->load(cascadeFiles);
+        return bank->errors().empty();
+    };
+    {
+        CascadeBank check;
+        if (!loadBank(&check)) {
+            err() << "tandem-cli evaluate: " << check.errorString() << "\n";
+            return ExitFailure;
+        }
+    }
+    // One detection run; with tracking on the search follows the decisions, so every threshold
+    // of a sweep needs a run of its own.
+    const auto evaluate = [&](const DecisionOptions& decision) -> std::optional<DatasetEvaluation> {
+        CascadeBank bank;
+        loadBank(&bank);
+        DatasetEvaluationOptions run = o;
+        run.decision = decision;
+        QString error;
+        auto result = DatasetEvaluation::run(
+            datasetPath, std::move(bank), run, &error, [](int done, int total) {
+                if (done % 100 == 0 || done == total) {
+                    err() << "evaluated " << done << "/" << total << "\n";
+                    err().flush();
+                }
+            });
+        if (!result) {
+            err() << "tandem-cli evaluate: " << error << "\n";
+        }
+        return result;
+    };
+    std::optional<DatasetEvaluation> evaluation = evaluate(o.decision);
+    if (!evaluation) {
+        return ExitFailure;
+    }
+    if (sweep) {
+        for (int n = sweep->first; n <= sweep->second; ++n) {
+            DecisionOptions d = o.decision;
+            d.minNeighbours = n;
+            if (evaluation->isReplayExact() || n == o.decision.minNeighbours) {
+                out() << "min_neighbours=" << n << " "
+                      << scoreLine(evaluation->score(d).counts, evaluation->msPerFrame()) << "\n";
+            } else {
+                const std::optional<DatasetEvaluation> again = evaluate(d);
+                if (!again) {
+                    return ExitFailure;
+                }
+                out() << "min_neighbours=" << n << " "
+                      << scoreLine(again->score().counts, again->msPerFrame()) << "\n";
+            }
+            out().flush();
+        }
+    }
+    const DatasetScore score = evaluation->score();
+    for (int k = 0; k < int(score.perCascade.size()); ++k) {
+        out() << "cascade=" << evaluation->cascadeNames().value(k) << " "
+              << countsLine(score.perCascade[size_t(k)]) << "\n";
+    }
+    if (parser.isSet(QStringLiteral("csv"))) {
+        const QString path = parser.value(QStringLiteral("csv"));
+        QSaveFile file(path);
+        if (!file.open(QIODevice::WriteOnly | QIODevice::Text)
+            || file.write(datasetEvaluationCsv(*evaluation, score).toUtf8()) < 0
+            || !file.commit()) {
+            err() << "tandem-cli evaluate: " << path
+                  << ": cannot be written: " << file.errorString() << "\n";
+            return ExitFailure;
+        }
+    }
+    out() << scoreLine(score.counts, evaluation->msPerFrame()) << "\n";
+    return ExitOk;
+}
+
 } // namespace
 
 int runEvaluate(const QStringList& arguments)
 {
     QCommandLineParser parser;
     parser.addOptions({
-        {QStringLiteral("cascade"), QStringLiteral("The cascade XML."), QStringLiteral("FILE")},
+        {QStringLiteral("cascade"), QStringLiteral("The cascade XML (with --dataset: repeatable)."),
+            QStringLiteral("FILE")},
+        {QStringLiteral("dataset"),
+            QStringLiteral("An imglab dataset: the Detector's decided window on each image "
+                           "against its boxes."),
+            QStringLiteral("FILE")},
+        {QStringLiteral("cascades-dir"),
+            QStringLiteral("With --dataset: every *.xml of DIR as the bank."),
+            QStringLiteral("DIR")},
+        {QStringLiteral("min-percentage"),
+            QStringLiteral("With --dataset: share in % of the last 10 frames (default 50)."),
+            QStringLiteral("P")},
+        {QStringLiteral("tracking"),
+            QStringLiteral("With --dataset: track across the images (default: full search).")},
+        {QStringLiteral("sweep-min-neighbours"),
+            QStringLiteral("With --dataset: one line per min_neighbours from A to B first."),
+            QStringLiteral("A:B")},
+        {QStringLiteral("csv"), QStringLiteral("With --dataset: one row per image to FILE."),
+            QStringLiteral("FILE")},
         {QStringLiteral("cascades"),
             QStringLiteral("A folder with the five wifi_*.xml: each on the leaders of its view "
                            "classes, then how well the oriented ones tell front/back from side."),
@@ -70,6 +236,16 @@ int runEvaluate(const QStringList& arguments)
     });
     if (const auto done = parseCommandLine(parser, arguments, "evaluate", usage)) {
         return *done;
+    }
+    if (parser.isSet(QStringLiteral("dataset"))) {
+        return runEvaluateDataset(parser);
+    }
+    for (const char* other :
+        {"cascades-dir", "min-percentage", "tracking", "sweep-min-neighbours", "csv"}) {
+        if (parser.isSet(QString::fromLatin1(other))) {
+            err() << "tandem-cli evaluate: --" << other << " goes with --dataset\n" << usage;
+            return ExitUsage;
+        }
     }
     OptionReader read(parser);
     CascadeEvaluationOptions o;

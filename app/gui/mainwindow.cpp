@@ -38,6 +38,8 @@
 #include <QVBoxLayout>
 
 #include "appsettings.h"
+#include "decisiontext.h"
+#include "evaluationpanel.h"
 #include "detection/detector.h"
 #include "followpanel.h"
 #include "video/imagefoldersource.h"
@@ -364,6 +366,20 @@ void MainWindow::buildUi()
     imageTable->setWidget(m_imageTable);
     addDockWidget(Qt::BottomDockWidgetArea, imageTable);
     tabifyDockWidget(neighbours, imageTable);
+    m_evaluation = new EvaluationPanel(this);
+    m_evaluation->setSetupProvider([this] {
+        SearchOptions search = searchOptions();
+        search.tracking = false; // the dock's own check box chooses
+        return EvaluationSetup{m_cascadeFiles, search, decisionOptions()};
+    });
+    // A frame in error opens as the still image.
+    connect(m_evaluation, &EvaluationPanel::frameActivated, this,
+        [this](int, const QString& path) { openImage(path); });
+    auto* evaluation = new QDockWidget(tr("Evaluation"), this);
+    evaluation->setObjectName(QStringLiteral("evaluationDock"));
+    evaluation->setWidget(m_evaluation);
+    addDockWidget(Qt::BottomDockWidgetArea, evaluation);
+    tabifyDockWidget(neighbours, evaluation);
     neighbours->raise();
 
     m_followPanel = new FollowPanel(this);
@@ -385,6 +401,16 @@ void MainWindow::buildUi()
         tr("&Export Table as CSV..."), m_imageTable, &ImageTablePanel::chooseExportFile);
     exportTable->setEnabled(false);
     connect(m_imageTable, &ImageTablePanel::exportAvailable, exportTable, &QAction::setEnabled);
+    file->addAction(tr("Evaluate &Dataset..."), this, [this, evaluation] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Evaluate Dataset"),
+            QFileInfo(m_evaluation->datasetPath()).absolutePath(),
+            tr("imglab datasets (*.xml);;All files (*)"));
+        if (!path.isEmpty()) {
+            evaluation->show();
+            evaluation->raise();
+            m_evaluation->setDataset(path);
+        }
+    });
     file->addAction(tr("Open Cascade &Folder..."), this, &MainWindow::chooseCascadeFolder);
     file->addAction(tr("Open Cascade &Files..."), this, &MainWindow::chooseCascadeFiles);
     file->addSeparator();
@@ -437,6 +463,7 @@ void MainWindow::buildUi()
     viewMenu->addAction(follow->toggleViewAction());
     viewMenu->addAction(estimates->toggleViewAction());
     viewMenu->addAction(imageTable->toggleViewAction());
+    viewMenu->addAction(evaluation->toggleViewAction());
     QAction* pause = viewMenu->addAction(tr("&Pause Plots"));
     pause->setCheckable(true);
     pause->setShortcut(QKeySequence(Qt::Key_P));
@@ -635,6 +662,7 @@ void MainWindow::applyThresholds()
 {
     const DecisionOptions o = decisionOptions();
     m_plot->setMinNeighbours(o.minNeighbours);
+    m_evaluation->setDecisionOptions(o); // re-decided from its kept votes
     if (m_live) {
         m_live->setDecisionOptions(o); // from the next frame
     }
@@ -889,20 +917,7 @@ void MainWindow::showDetection(const FrameDetection& detection)
             }
         }
     }
-    const Decision& d = detection.decision;
-    if (d.hit) {
-        m_decisionLabel->setText(tr("Hit: %1 with %2 neighbours (class: %3)")
-                                     .arg(name(d.selected))
-                                     .arg(detection.cascades[size_t(d.selected)].neighbours)
-                                     .arg(viewClassName(d.viewClass)));
-    } else if (d.selected >= 0) {
-        m_decisionLabel->setText(tr("No hit: best is %1 with %2 neighbours, not more than %3")
-                                     .arg(name(d.selected))
-                                     .arg(detection.cascades[size_t(d.selected)].neighbours)
-                                     .arg(m_minNeighboursSpin->value()));
-    } else {
-        m_decisionLabel->setText(tr("No cascade found anything."));
-    }
+    m_decisionLabel->setText(decisionText(detection, m_cascadeNames, decisionOptions()));
     if (!isLive()) {
         statusBar()->showMessage(tr("%1 cascades, detection %2 ms")
                                      .arg(detection.cascades.size())

@@ -26,6 +26,7 @@ namespace tandem {
 class Detector;
 class DetectionView;
 class EstimatePlot;
+class EvaluationPanel;
 class ImageTablePanel;
 class NeighbourPlot;
 class FollowPanel;
@@ -123,6 +124,8 @@ public:
     EstimatePlot* distancePlot() const { return m_distancePlot; }
     EstimatePlot* offsetPlot() const { return m_offsetPlot; }
     ImageTablePanel* imageTable() const { return m_imageTable; }
+    /** @brief The Evaluation dock's panel (a dataset against the window's detector). */
+    EvaluationPanel* evaluationPanel() const { return m_evaluation; }
     QSlider* minPercentageSlider() const { return m_minPercentageSlider; }
 
     /** @brief The last detection shown, if any. */
@@ -192,6 +195,7 @@ private:
     EstimatePlot* m_distancePlot = nullptr;
     EstimatePlot* m_offsetPlot = nullptr;
     ImageTablePanel* m_imageTable = nullptr;
+    EvaluationPanel* m_evaluation = nullptr;
     QSlider* m_minNeighboursSlider = nullptr;
     QSpinBox* m_minNeighboursSpin = nullptr;
     QSlider* m_minPercentageSlider = nullptr;

@@ -1,0 +1,41 @@
+#include "decisiontext.h"
+
+#include <QCoreApplication>
+
+#include "detection/viewclass.h"
+
+namespace tandem {
+
+QString decisionText(
+    const FrameDetection& detection, const QStringList& names, const DecisionOptions& options)
+{
+    const Decision& d = detection.decision;
+    if (d.selected < 0 || d.selected >= int(detection.cascades.size())) {
+        return QCoreApplication::translate("DecisionText", "No cascade found anything.");
+    }
+    const QString name
+        = d.selected < names.size() ? names[d.selected] : QString::number(d.selected);
+    const int neighbours = detection.cascades[size_t(d.selected)].neighbours;
+    if (d.hit) {
+        return QCoreApplication::translate("DecisionText", "Hit: %1 with %2 neighbours (class: %3)")
+            .arg(name)
+            .arg(neighbours)
+            .arg(viewClassName(d.viewClass));
+    }
+    const QString passed = QCoreApplication::translate("DecisionText", "passed");
+    const QString failed = QCoreApplication::translate("DecisionText", "failed");
+    const bool enoughNeighbours = neighbours > options.minNeighbours;
+    const bool enoughShare = d.sharePercent > options.minPercentage;
+    return QCoreApplication::translate("DecisionText",
+        "No hit: best is %1. Neighbours %2 > %3: %4. Share of the recent frames %5 % > "
+        "%6 %: %7.")
+        .arg(name)
+        .arg(neighbours)
+        .arg(options.minNeighbours)
+        .arg(enoughNeighbours ? passed : failed)
+        .arg(d.sharePercent, 0, 'f', 0)
+        .arg(options.minPercentage, 0, 'f', 0)
+        .arg(enoughShare ? passed : failed);
+}
+
+} // namespace tandem
