@@ -56,6 +56,9 @@ tandem_add_test(test_render_cli SOURCES sim/testrendercli.cpp LABELS sim CLI)
 
 tandem_add_test(test_cli_detect SOURCES cli/testclidetect.cpp LABELS cli CLI)
 tandem_add_test(test_cli_evaluate_dataset SOURCES cli/testclievaluatedataset.cpp LABELS cli CLI)
+# The README's figures on 200 renders: minutes of detection.
+tandem_add_test(test_cli_evaluate_quality SOURCES cli/testclievaluatequality.cpp LABELS cli slow
+    CLI)
 
 tandem_add_test(test_cli_train SOURCES cli/testclitrain.cpp LABELS cli CLI)
 tandem_add_test(test_cli_follow SOURCES cli/testclifollow.cpp LABELS cli CLI)
