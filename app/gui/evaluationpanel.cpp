@@ -85,8 +85,8 @@ EvaluationPanel::EvaluationPanel(QWidget* parent)
         t->setSelectionBehavior(QAbstractItemView::SelectRows);
         t->setSelectionMode(QAbstractItemView::SingleSelection);
         t->verticalHeader()->hide();
-        t->horizontalHeader()->setStretchLastSection(true);
     }
+    m_errors->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
     connect(m_errors, &QTableWidget::cellClicked, this, [this](int row, int) { activateRow(row); });
     m_curve = new PrCurvePlot(this);
 
@@ -107,8 +107,9 @@ EvaluationPanel::EvaluationPanel(QWidget* parent)
     auto* split = new QSplitter(Qt::Horizontal, this);
     split->addWidget(left);
     split->addWidget(m_curve);
-    split->setStretchFactor(0, 3);
-    split->setStretchFactor(1, 2);
+    split->setStretchFactor(0, 1);
+    split->setStretchFactor(1, 1);
+    split->setSizes({550, 450});
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
     layout->addWidget(m_status);

@@ -662,7 +662,9 @@ void MainWindow::applyThresholds()
 {
     const DecisionOptions o = decisionOptions();
     m_plot->setMinNeighbours(o.minNeighbours);
-    m_evaluation->setDecisionOptions(o); // re-decided from its kept votes
+    if (m_evaluation) {
+        m_evaluation->setDecisionOptions(o); // re-decided from its kept votes
+    }
     if (m_live) {
         m_live->setDecisionOptions(o); // from the next frame
     }

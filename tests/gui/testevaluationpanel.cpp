@@ -1,5 +1,6 @@
 #include <QCheckBox>
 #include <QDir>
+#include <QDockWidget>
 #include <QFileInfo>
 #include <QLabel>
 #include <QSignalSpy>
@@ -46,7 +47,8 @@ private Q_SLOTS:
     {
         RenderDatasetOptions render;
         render.outDir = m_dir.filePath(QStringLiteral("set"));
-        render.count = 12;
+        // The README's screenshot takes a larger set than the test needs.
+        render.count = qEnvironmentVariableIsSet("TANDEM_EVALUATION_SCREENSHOT") ? 60 : 12;
         render.seed = 4;
         render.leaderFree = 0.25;
         QString error;
@@ -106,6 +108,27 @@ private Q_SLOTS:
         QCOMPARE(points[current].y(), c.precision());
         QVERIFY(panel->prCurve()->currentPoint());
         QCOMPARE(panel->prCurve()->currentPoint()->x(), c.recall());
+
+        // TANDEM_EVALUATION_SCREENSHOT=FILE saves the window here (the README's picture).
+        if (const QString shot = qEnvironmentVariable("TANDEM_EVALUATION_SCREENSHOT");
+            !shot.isEmpty()) {
+            auto* dock = qobject_cast<QDockWidget*>(panel->parentWidget());
+            QVERIFY(dock);
+            window.resize(1500, 1000);
+            for (QDockWidget* other : window.findChildren<QDockWidget*>()) {
+                if (other != dock && window.dockWidgetArea(other) == Qt::BottomDockWidgetArea) {
+                    other->hide();
+                }
+            }
+            dock->show();
+            window.resizeDocks({dock}, {560}, Qt::Vertical);
+            // The first frame in error open in the view, with its decision line.
+            QSignalSpy shown(&window, &MainWindow::detectionShown);
+            panel->showNextError();
+            QVERIFY(shown.wait(60000));
+            QTest::qWait(300);
+            QVERIFY(window.grab().save(shot));
+        }
 
         // Moving the slider re-decides from the kept votes: new counts, no new detection.
         int moved = -1;
