@@ -67,6 +67,7 @@ EvaluationPanel::EvaluationPanel(QWidget* parent)
     m_counts->setWordWrap(true);
     m_counts->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_note = new QLabel(this);
+    m_note->setObjectName(QStringLiteral("evaluationNote"));
     m_note->setWordWrap(true);
     m_note->setVisible(false);
 
@@ -291,13 +292,29 @@ void EvaluationPanel::showScore()
     }
     m_cascades->resizeColumnsToContents();
 
-    // The curve over min_neighbours: made again only when the other thresholds change.
+    // The curve over min_neighbours: made again only when the other thresholds change, on a
+    // pool thread (a large dataset takes seconds), the newest request winning.
     const std::pair<double, int> key{m_decision.minPercentage, m_decision.historyLength};
     if (m_sweepKey != key) {
-        const int top = std::clamp(m_evaluation->maxNeighbours() + 1, 1, kMaxSweepNeighbours);
-        m_sweep = m_evaluation->sweepMinNeighbours(0, top, m_decision);
         m_sweepKey = key;
-        m_curve->setSweep(m_sweep);
+        const int sweep = ++m_sweepRun;
+        const int top = std::clamp(m_evaluation->maxNeighbours() + 1, 1, kMaxSweepNeighbours);
+        std::shared_ptr<const DatasetEvaluation> evaluation = m_evaluation;
+        const DecisionOptions base = m_decision;
+        QPointer<EvaluationPanel> self(this);
+        QThreadPool::globalInstance()->start([self, sweep, top, evaluation, base] {
+            auto points = std::make_shared<std::vector<SweepPoint>>(
+                evaluation->sweepMinNeighbours(0, top, base));
+            QMetaObject::invokeMethod(
+                qApp,
+                [self, sweep, points] {
+                    if (self && self->m_sweepRun == sweep) {
+                        self->m_curve->setSweep(*points);
+                        Q_EMIT self->curveReady();
+                    }
+                },
+                Qt::QueuedConnection);
+        });
     }
     m_curve->setCurrent(c);
 

@@ -41,7 +41,8 @@ struct EvaluationSetup
  * cascades and search of the setup provider (the window's) and full search, or tracking when
  * "Track across images" is on. Afterwards setDecisionOptions() re-decides from the kept votes
  * with no new detection; with tracking on that replay is approximate (the search followed the
- * first run's decisions) and the dock says so. Clicking a frame in error emits frameActivated().
+ * first run's decisions) and the dock says so. The PR curve is swept on a pool thread too
+ * (curveReady()). Clicking a frame in error emits frameActivated().
  */
 class EvaluationPanel : public QWidget
 {
@@ -86,6 +87,9 @@ Q_SIGNALS:
     void frameActivated(int imageIndex, const QString& imagePath);
     /** Emitted when a run has ended: @p ok false when it failed or was cancelled. */
     void finished(bool ok);
+    /** Emitted when the PR curve has been drawn for the current min_percentage and history
+     *  (it is swept on a pool thread after a run or a change of those). */
+    void curveReady();
 
 private:
     void start();
@@ -98,11 +102,11 @@ private:
     DecisionOptions m_decision;
     std::shared_ptr<DatasetEvaluation> m_evaluation;
     DatasetScore m_score;
-    std::vector<SweepPoint> m_sweep;
     /** The sweep's other thresholds: it is made again only when these change. */
     std::optional<std::pair<double, int>> m_sweepKey;
     std::shared_ptr<std::atomic<bool>> m_cancel;
-    int m_run = 0; ///< the current run's number; results of older runs are dropped
+    int m_run = 0;      ///< the current run's number; results of older runs are dropped
+    int m_sweepRun = 0; ///< the same for the PR curve's sweeps
     int m_runs = 0;
     bool m_busy = false;
 

@@ -66,9 +66,11 @@ private Q_SLOTS:
         QVERIFY(panel);
         window.minPercentageSlider()->setValue(0); // each frame decides on its own
         QSignalSpy finished(panel, &EvaluationPanel::finished);
+        QSignalSpy curve(panel, &EvaluationPanel::curveReady);
         panel->setDataset(m_dataset);
         QVERIFY(panel->isBusy());
         QVERIFY(finished.wait(300000));
+        QVERIFY(curve.count() == 1 || curve.wait(60000));
         QCOMPARE(finished.first().first().toBool(), true);
         QCOMPARE(panel->detectionRuns(), 1);
 
@@ -147,7 +149,9 @@ private Q_SLOTS:
         QVERIFY(panel->score().counts == core->score(window.decisionOptions()).counts);
         QVERIFY(!(panel->score().counts == c));
         QCOMPARE(panel->prCurve()->currentPoint()->x(), panel->score().counts.recall());
-        QCOMPARE(panel->prCurve()->curvePoints().size(), points.size()); // same sweep
+        QCOMPARE(panel->prCurve()->curvePoints().size(), points.size());
+        QTest::qWait(100);
+        QCOMPARE(curve.count(), 1); // min_neighbours moves only the point: the same sweep
 
         // Above every count every leader is missed: a frame in error to click.
         window.minNeighboursSlider()->setValue(200);
@@ -166,6 +170,31 @@ private Q_SLOTS:
         QVERIFY2(window.windowTitle().contains(QFileInfo(path).fileName()),
             qPrintable(window.windowTitle()));
         QCOMPARE(panel->detectionRuns(), 1);
+
+        // min_percentage is part of the sweep: a new curve, still no new detection.
+        window.minPercentageSlider()->setValue(50);
+        QVERIFY(curve.wait(60000));
+        QCOMPARE(panel->detectionRuns(), 1);
+        QVERIFY(panel->score().counts == core->score(window.decisionOptions()).counts);
+    }
+
+    void trackingSaysTheReplayIsApproximate()
+    {
+        EvaluationPanel panel;
+        panel.setSetupProvider([] {
+            return EvaluationSetup{shippedCascades(), SearchOptions{}, DecisionOptions{}};
+        });
+        auto* note = panel.findChild<QLabel*>(QStringLiteral("evaluationNote"));
+        QVERIFY(note);
+        QVERIFY(note->isHidden());
+        panel.trackingBox()->setChecked(true);
+        QSignalSpy finished(&panel, &EvaluationPanel::finished);
+        panel.setDataset(m_dataset);
+        QVERIFY(finished.wait(300000));
+        QCOMPARE(finished.first().first().toBool(), true);
+        QVERIFY(panel.evaluation()->options().search.tracking);
+        QVERIFY(!panel.evaluation()->isReplayExact());
+        QVERIFY(!note->isHidden());
     }
 
     void aFailureIsAMessageNamingTheWork()
