@@ -1,7 +1,6 @@
 #include "evaluation/datasetevaluation.h"
 
 #include <algorithm>
-#include <numeric>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -14,25 +13,6 @@
 
 namespace tandem {
 
-namespace {
-
-/** The best IoU of @p r with any of @p boxes, and which (-1 for none). */
-std::pair<double, int> bestOverlap(const cv::Rect& r, const std::vector<cv::Rect>& boxes)
-{
-    double best = 0;
-    int index = -1;
-    for (size_t i = 0; i < boxes.size(); ++i) {
-        const double iou = intersectionOverUnion(r, boxes[i]);
-        if (iou > best) {
-            best = iou;
-            index = int(i);
-        }
-    }
-    return {best, index};
-}
-
-} // namespace
-
 FrameOutcome matchFrame(const std::optional<cv::Rect>& detection,
     const std::vector<cv::Rect>& boxes, const std::vector<cv::Rect>& ignored, double minIou)
 {
@@ -43,19 +23,17 @@ FrameOutcome matchFrame(const std::optional<cv::Rect>& detection,
         o.trueNegative = counted == 0;
         return o;
     }
-    const auto [iou, index] = bestOverlap(*detection, boxes);
-    o.iou = iou;
-    if (index >= 0 && iou >= minIou) {
-        o.truePositives = 1;
-        o.falseNegatives = counted - 1;
-        return o;
+    // The project's matcher, with the frame's one detection: it finds at most one box here
+    // (two boxes it overlaps both by half would each claim it, but it is one detection).
+    const FrameMatch m = matchDetections(boxes, {*detection}, minIou);
+    for (const double iou : m.bestIou) {
+        o.iou = std::max(o.iou, iou);
     }
-    o.falseNegatives = counted;
-    const auto [ignoredIou, ignoredIndex] = bestOverlap(*detection, ignored);
-    if (ignoredIndex >= 0 && ignoredIou >= minIou) {
-        o.onIgnored = true;
-    } else {
-        o.falsePositives = 1;
+    o.truePositives = m.found > 0 ? 1 : 0;
+    o.falseNegatives = counted - o.truePositives;
+    if (o.truePositives == 0) {
+        o.onIgnored = matchDetections(ignored, {*detection}, minIou).found > 0;
+        o.falsePositives = o.onIgnored ? 0 : 1;
     }
     return o;
 }

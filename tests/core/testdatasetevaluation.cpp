@@ -113,6 +113,14 @@ private Q_SLOTS:
         QCOMPARE(o.falseNegatives, 1);
         QCOMPARE(outcomeName(o), QStringLiteral("tp+fn"));
 
+        // Two boxes overlapping so much that the one detection finds both at IoU 0.9: it is one
+        // detection, so one TP and one FN.
+        o = matchFrame(cv::Rect(105, 100, 100, 44),
+            {cv::Rect(100, 100, 100, 44), cv::Rect(110, 100, 100, 44)}, {}, 0.5);
+        QCOMPARE(o.truePositives, 1);
+        QCOMPARE(o.falseNegatives, 1);
+        QVERIFY(o.iou > 0.9);
+
         // On an ignore box: neither way; a counted box elsewhere is still missed.
         o = matchFrame(kBox, {}, {kBox}, 0.5);
         QVERIFY(o.onIgnored);
