@@ -234,6 +234,16 @@ void EvaluationPanel::finish(std::shared_ptr<DatasetEvaluation> evaluation, cons
     if (!evaluation) {
         m_status->setText(error.isEmpty() ? tr("Evaluation of %1 cancelled.").arg(name)
                                           : tr("Evaluation of %1 failed: %2").arg(name, error));
+        // Nothing of an earlier dataset stays on show as if it were this one's.
+        m_evaluation.reset();
+        m_score = {};
+        ++m_sweepRun;
+        m_counts->clear();
+        m_note->setVisible(false);
+        m_cascades->setRowCount(0);
+        m_errors->setRowCount(0);
+        m_curve->clear();
+        m_next->setEnabled(false);
         Q_EMIT finished(false);
         return;
     }
