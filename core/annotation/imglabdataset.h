@@ -5,6 +5,7 @@
 
 #include <opencv2/core/types.hpp>
 
+#include <QByteArray>
 #include <QString>
 #include <QStringList>
 
@@ -17,9 +18,12 @@ namespace tandem {
 struct XmlExtra
 {
     /** An attribute (`name='value'`) when @p xml is empty, else a whole element as written. */
-    QString name;
-    QString value;
-    QString xml; ///< the element's own text, from `<` to its closing `>`
+    QString name;  ///< the attribute's (qualified) name, or the element's
+    QString value; ///< the attribute's value, unescaped
+    QString xml;   ///< the element's own text as in the file, from `<` to its closing `>`
+
+    bool isElement() const { return !xml.isEmpty(); }
+    bool operator==(const XmlExtra&) const = default;
 };
 
 /**
@@ -52,11 +56,19 @@ struct ImglabBox
     {
         QString name;
         cv::Point position;
+        std::vector<XmlExtra> extras; ///< unknown attributes and children of the `<part>`
+
+        bool operator==(const Part&) const = default;
     };
-    /** The `<part name x y>` children in file order (dlib keeps them in a map by name). */
+    /**
+     * The `<part name x y>` children in file order (dlib keeps them in a map by name, so a
+     * name appears once; save() writes them sorted by name, as dlib does).
+     */
     std::vector<Part> parts;
     /** Attributes and child elements dlib does not know, in file order. */
     std::vector<XmlExtra> extras;
+
+    bool operator==(const ImglabBox&) const = default;
 };
 
 struct ImglabImage
@@ -65,7 +77,10 @@ struct ImglabImage
     std::vector<ImglabBox> boxes;
     int width = 0;  ///< optional `width` attribute, 0 when absent (dlib's default)
     int height = 0; ///< optional `height` attribute, 0 when absent
+    /** Unknown attributes and children of the `<image>`, in file order. */
     std::vector<XmlExtra> extras;
+
+    bool operator==(const ImglabImage&) const = default;
 };
 
 /**
@@ -73,15 +88,33 @@ struct ImglabImage
  *        <image file='...'><box top='' left='' width='' height=''>...</box></image></images>`.
  *
  * Read and written as dlib 19.24 reads and writes it (`image_dataset_metadata.cpp`): the
- * stylesheet processing instruction, single-quoted attributes, the optional fields only where
- * they differ from dlib's defaults. What dlib does not know survives a load and a save.
+ * stylesheet processing instruction, single-quoted attributes in dlib's order, the optional
+ * fields only where they differ from dlib's defaults, doubles as dlib's `ostream` writes them
+ * (`%.6g`, more digits only when six would change the value), `width`/`height` of an image only
+ * when both are set. A file dlib wrote loads and saves back byte for byte. What dlib does not
+ * know survives a load and a save.
+ *
+ * Text encoding: dlib declares ISO-8859-1 but writes the bytes of its `std::string`s as they
+ * are (UTF-8 on Linux). A file whose bytes are valid UTF-8 is read as UTF-8 whatever it
+ * declares; any other file is read as ISO-8859-1 (latin1Bytes), and save() writes each in the
+ * encoding it was read with, so the bytes of every name survive.
+ *
+ * Where dlib and XML differ: dlib writes names without escaping and does not unescape
+ * attributes. Tandem writes well-formed XML (`&amp;`, `&lt;`, `&gt;`, `&apos;` in attributes,
+ * `&amp;`, `&lt;`, `&gt;` in text), so a file name holding one of `& < > '` reads differently in
+ * dlib; dlib's own file with such a name is not XML and is refused with its line and column.
  */
 struct ImglabDataset
 {
     QString name;
     QString comment;
     std::vector<ImglabImage> images;
-    std::vector<XmlExtra> extras; ///< unknown children of `<dataset>`
+    std::vector<XmlExtra> extras;       ///< unknown attributes and children of `<dataset>`
+    std::vector<XmlExtra> imagesExtras; ///< unknown attributes and children of `<images>`
+    /** The file was not valid UTF-8 and was read, and is written, as ISO-8859-1. */
+    bool latin1Bytes = false;
+
+    bool operator==(const ImglabDataset&) const = default;
 
     /**
      * @brief Reads a dataset file.
@@ -102,6 +135,17 @@ struct ImglabDataset
      *        a failure never leaves a half-written file.
      */
     bool save(const QString& path, QString* error) const;
+
+    /** @brief The dataset as save() writes it (the bytes of the file). */
+    QByteArray toXml() const;
+    /**
+     * @brief Reads a dataset from @p bytes; @p path only names it in the errors.
+     * @param errors every problem found, each "<path>:<line>:<column>: <problem>" (line and
+     *        column from 1, the column in characters)
+     * @param firstOnly stop at the first problem (load())
+     */
+    static std::optional<ImglabDataset> fromXml(
+        const QByteArray& bytes, const QString& path, QStringList* errors, bool firstOnly = false);
 
     /** @brief @p file of an image resolved against the folder of the dataset at @p datasetPath. */
     static QString resolve(const QString& datasetPath, const QString& file);
