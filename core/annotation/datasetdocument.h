@@ -34,13 +34,23 @@ public:
     ~DatasetDocument() override;
 
     /**
-     * @brief Opens @p path (it must exist).
+     * @brief Opens @p path. It must exist, unless its journal does (a new dataset that crashed
+     *        before its first save): the document is then empty, for recover().
+     *
+     * A journal found here is left alone: call hasRecoverableJournal() and then recover() or
+     * discardJournal(). An edit made before either sets the old journal aside
+     * (`<dataset>.journal.old`) rather than mixing it with the new edits.
      * @param error "<file>:<line>:<column>: <problem>" on failure; the document is unchanged
      */
     bool open(const QString& path, QString* error);
 
-    /** @brief A new dataset at @p path (not yet written) holding @p dataset. */
-    void create(const QString& path, ImglabDataset dataset);
+    /**
+     * @brief A new dataset at @p path (not yet written) holding @p dataset; its name, comment
+     *        and images are journalled at once, so a crash before the first save keeps them.
+     *        A journal left at @p path is set aside first (`.journal.old`).
+     * @return false when the journal cannot be written (the document is then empty)
+     */
+    bool create(const QString& path, ImglabDataset dataset, QString* error = nullptr);
 
     /** @brief Whether @p path has a journal newer than itself, i.e. edits that were not saved. */
     static bool hasRecoverableJournal(const QString& path);
@@ -50,11 +60,13 @@ public:
      *        then modified and the journal kept until the next save.
      * @param error names the journal's file and line when it is damaged; the edits before the
      *        damaged line are recovered (a crash can cut the last line short)
-     * @return the number of edits recovered, -1 on an error that recovered nothing
+     * @return the number of edits recovered, -1 on an error that recovered nothing (the
+     *         journal is then not Tandem's, or unreadable)
      */
     int recover(QString* error);
 
-    /** @brief Drops the journal without replaying it (the user chose not to recover). */
+    /** @brief Drops the journal without replaying it (the user chose not to recover); it is
+     *         kept as `<dataset>.journal.old` until the next one is set aside. */
     void discardJournal();
 
     /** @brief Writes the dataset (atomically) and removes the journal. */
@@ -75,6 +87,8 @@ public:
      * @return false (with @p error) when the journal cannot be written; nothing changes then
      */
     bool setBoxes(int index, std::vector<ImglabBox> boxes, QString* error = nullptr);
+    /** @brief Replaces image @p index whole (file, size, boxes); journalled like setBoxes(). */
+    bool setImage(int index, ImglabImage image, QString* error = nullptr);
     /** @brief Appends images (New Dataset from Images/Video); journalled like setBoxes(). */
     bool appendImages(std::vector<ImglabImage> images, QString* error = nullptr);
     bool setName(const QString& name, QString* error = nullptr);
@@ -86,10 +100,15 @@ Q_SIGNALS:
     void modifiedChanged(bool modified);
 
 private:
+    /** Journals with @p write, then applies with @p apply; the old journal first goes aside. */
+    template <typename Write, typename Apply> bool edit(Write write, Apply apply, QString* error);
+    void setModified(bool modified);
+
     QString m_path;
     ImglabDataset m_dataset;
     std::unique_ptr<DatasetJournal> m_journal;
     bool m_modified = false;
+    bool m_journalUndecided = false; ///< a journal found by open(), neither recovered nor dropped
 };
 
 } // namespace tandem

@@ -56,7 +56,7 @@ struct ImglabBox
     {
         QString name;
         cv::Point position;
-        std::vector<XmlExtra> extras; ///< unknown attributes and children of the `<part>`
+        std::vector<XmlExtra> extras{}; ///< unknown attributes and children of the `<part>`
 
         bool operator==(const Part&) const = default;
     };
@@ -66,7 +66,7 @@ struct ImglabBox
      */
     std::vector<Part> parts;
     /** Attributes and child elements dlib does not know, in file order. */
-    std::vector<XmlExtra> extras;
+    std::vector<XmlExtra> extras{};
 
     bool operator==(const ImglabBox&) const = default;
 };
@@ -74,11 +74,11 @@ struct ImglabBox
 struct ImglabImage
 {
     QString file; ///< as written in the file: relative to the dataset's folder or absolute
-    std::vector<ImglabBox> boxes;
+    std::vector<ImglabBox> boxes{};
     int width = 0;  ///< optional `width` attribute, 0 when absent (dlib's default)
     int height = 0; ///< optional `height` attribute, 0 when absent
     /** Unknown attributes and children of the `<image>`, in file order. */
-    std::vector<XmlExtra> extras;
+    std::vector<XmlExtra> extras{};
 
     bool operator==(const ImglabImage&) const = default;
 };
