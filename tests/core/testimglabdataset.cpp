@@ -253,7 +253,7 @@ private Q_SLOTS:
         QTest::newRow("raw &") << QByteArray(
             "<dataset><images><image file='R&D.png'/></images></dataset>")
                                << QStringLiteral(
-                                      "m:1:33: Expected '#' or '[a-zA-Z]', but got '.'.");
+                                      "m:1:39: Expected ';', but got '\''."); // dlib's own file with R&D
     }
     void moreRefusals()
     {
