@@ -5,6 +5,8 @@ add_library(tandem_core STATIC
     annotation/datasetdocument.h
     annotation/datasetjournal.cpp
     annotation/datasetjournal.h
+    annotation/datasetimport.cpp
+    annotation/datasetimport.h
     annotation/imglabdataset.cpp
     annotation/imglabdataset.h
     estimation/distancemodel.cpp

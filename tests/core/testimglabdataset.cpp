@@ -12,6 +12,7 @@
 #include <QTest>
 
 #include "annotation/datasetdocument.h"
+#include "annotation/datasetimport.h"
 #include "annotation/datasetjournal.h"
 #include "annotation/imglabdataset.h"
 #include "testsupport.h"
@@ -250,10 +251,9 @@ private Q_SLOTS:
             "ignore='yes'/></image></images></dataset>")
                                   << QStringLiteral(
                                          "m:1:34: <box> ignore='yes' is not 0, 1, true or false");
-        QTest::newRow("raw &") << QByteArray(
-            "<dataset><images><image file='R&D.png'/></images></dataset>")
-                               << QStringLiteral(
-                                      "m:1:39: Expected ';', but got '\''."); // dlib's own file with R&D
+        QTest::newRow("raw &")
+            << QByteArray("<dataset><images><image file='R&D.png'/></images></dataset>")
+            << QStringLiteral("m:1:39: Expected ';', but got '\''."); // dlib's own file with R&D
     }
     void moreRefusals()
     {
@@ -478,6 +478,94 @@ private Q_SLOTS:
         QVERIFY(!stuck.create(gone, fresh, &error));
         QVERIFY2(error.startsWith(DatasetJournal::journalPath(gone)), qPrintable(error));
         QCOMPARE(stuck.imageCount(), 0);
+    }
+
+    // ---- Datasets from images and videos ------------------------------------------------------
+
+    void imageSizesFromHeaders()
+    {
+        QTemporaryDir dir;
+        const cv::Mat image(37, 53, CV_8UC3, cv::Scalar(1, 2, 3));
+        for (const char* ext : {"png", "jpg", "bmp", "ppm", "tif"}) {
+            const QString path = dir.filePath(QStringLiteral("i.") + QLatin1String(ext));
+            QVERIFY(cv::imwrite(path.toStdString(), image));
+            const auto size = readImageSize(path);
+            QVERIFY2(size, ext);
+            QCOMPARE(*size, cv::Size(53, 37));
+        }
+        QCOMPARE(readImageSize(test::opencvData(QStringLiteral("messi5.jpg"))), cv::Size(548, 342));
+        writeAll(dir.filePath(QStringLiteral("no.png")), "not an image");
+        QVERIFY(!readImageSize(dir.filePath(QStringLiteral("no.png"))));
+    }
+
+    void datasetFromAFolder()
+    {
+        QTemporaryDir dir;
+        QVERIFY(QDir(dir.path()).mkdir(QStringLiteral("shots")));
+        const QStringList names{
+            QStringLiteral("b.png"), QStringLiteral("a.jpg"), QStringLiteral("c.png")};
+        for (int i = 0; i < names.size(); ++i) {
+            const cv::Mat image(10 + i, 20 + i, CV_8UC3, cv::Scalar::all(i * 50));
+            QVERIFY(cv::imwrite(
+                dir.filePath(QStringLiteral("shots/") + names[i]).toStdString(), image));
+        }
+        writeAll(dir.filePath(QStringLiteral("shots/notes.txt")), "not an image");
+        QString error;
+        const QString datasetPath = dir.filePath(QStringLiteral("set.xml"));
+        const auto d
+            = datasetFromImageFolder(dir.filePath(QStringLiteral("shots")), datasetPath, &error);
+        QVERIFY2(d, qPrintable(error));
+        QCOMPARE(d->images.size(), size_t(3));
+        QCOMPARE(d->images[0].file, QStringLiteral("shots/a.jpg"));
+        QCOMPARE(d->images[0].width, 21);
+        QCOMPARE(d->images[0].height, 11);
+        QCOMPARE(d->images[1].file, QStringLiteral("shots/b.png"));
+        QCOMPARE(d->images[2].file, QStringLiteral("shots/c.png"));
+        QCOMPARE(d->images[2].width, 22);
+        QVERIFY(!datasetFromImageFolder(dir.filePath(QStringLiteral("none")), datasetPath, &error));
+        QVERIFY(error.contains(QStringLiteral("none")));
+    }
+
+    void datasetFromAVideo()
+    {
+        QTemporaryDir dir;
+        const QString video = test::opencvData(QStringLiteral("vtest.avi"));
+        QString error;
+        VideoImportOptions o;
+        o.every = 100;
+        const auto d = datasetFromVideo(video, dir.path(), o, &error);
+        QVERIFY2(d, qPrintable(error));
+        cv::VideoCapture capture(video.toStdString());
+        const int frames = int(capture.get(cv::CAP_PROP_FRAME_COUNT));
+        QVERIFY(frames > 700);
+        QCOMPARE(int(d->images.size()), (frames + 99) / 100);
+        QCOMPARE(d->images[0].file, QStringLiteral("frames/000000.png"));
+        QCOMPARE(d->images[1].file, QStringLiteral("frames/000100.png"));
+        QCOMPARE(d->images[0].width, 768);
+        QCOMPARE(d->images[0].height, 576);
+        // The PNG of frame 100 is frame 100 of the video, pixel for pixel.
+        cv::Mat frame;
+        for (int i = 0; i <= 100; ++i) {
+            QVERIFY(capture.read(frame));
+        }
+        const cv::Mat png = cv::imread(dir.filePath(d->images[1].file).toStdString());
+        QCOMPARE(png.size(), frame.size());
+        QCOMPARE(cv::norm(png, frame, cv::NORM_INF), 0.0);
+        QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("frames/000001.png"))));
+        QVERIFY(QDir(dir.filePath(QStringLiteral("frames")))
+                    .entryList({QStringLiteral("*.part.png")})
+                    .isEmpty());
+
+        o.every = 1;
+        o.maxFrames = 3;
+        const auto first = datasetFromVideo(video, dir.filePath(QStringLiteral("b")), o, &error);
+        QVERIFY(first);
+        QCOMPARE(first->images.size(), size_t(3));
+        QCOMPARE(first->images[2].file, QStringLiteral("frames/000002.png"));
+
+        QVERIFY(
+            !datasetFromVideo(dir.filePath(QStringLiteral("nothing.avi")), dir.path(), o, &error));
+        QVERIFY(error.contains(QStringLiteral("nothing.avi")));
     }
 };
 
