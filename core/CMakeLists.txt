@@ -1,6 +1,8 @@
 # tandem_core: the whole robotics core. Qt Core/Network, OpenCV and Eigen only: never Widgets or
 # Charts (the link line below is what enforces it).
 add_library(tandem_core STATIC
+    annotation/datasetconvert.cpp
+    annotation/datasetconvert.h
     annotation/datasetdocument.cpp
     annotation/datasetdocument.h
     annotation/datasetjournal.cpp

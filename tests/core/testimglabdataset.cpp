@@ -11,6 +11,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "annotation/datasetconvert.h"
 #include "annotation/datasetdocument.h"
 #include "annotation/datasetimport.h"
 #include "annotation/datasetjournal.h"
@@ -566,6 +567,153 @@ private Q_SLOTS:
         QVERIFY(
             !datasetFromVideo(dir.filePath(QStringLiteral("nothing.avi")), dir.path(), o, &error));
         QVERIFY(error.contains(QStringLiteral("nothing.avi")));
+    }
+
+    // ---- Pascal VOC and YOLO ------------------------------------------------------------------
+
+    void vocCoordinatesAndRoundTrip()
+    {
+        QTemporaryDir dir;
+        const QString datasetPath = dir.filePath(QStringLiteral("set.xml"));
+        QVERIFY(QDir(dir.path()).mkdir(QStringLiteral("images")));
+        QVERIFY(cv::imwrite(dir.filePath(QStringLiteral("images/b.png")).toStdString(),
+            cv::Mat(30, 40, CV_8UC3, cv::Scalar::all(9))));
+        ImglabDataset d;
+        d.name = QStringLiteral("voc");
+        ImglabImage a{QStringLiteral("images/a.png"), {}, 640, 480};
+        ImglabBox b1 = box(10, 20, 50, 22, "wifi_front");
+        b1.difficult = true;
+        b1.truncated = true;
+        ImglabBox b2 = box(0, 0, 1, 1);
+        b2.ignore = true;
+        b2.occluded = true;
+        a.boxes = {b1, b2};
+        ImglabImage b{
+            QStringLiteral("images/b.png"), {box(3, 4, 5, 6, "wifi_side")}}; // size from the PNG
+        d.images = {a, b};
+        ConvertReport report;
+        QString error;
+        const QString voc = dir.filePath(QStringLiteral("voc"));
+        QVERIFY2(exportVoc(d, datasetPath, voc, &report, &error), qPrintable(error));
+        QCOMPARE(report.images, 2);
+        QCOMPARE(report.boxes, 3);
+        const QByteArray xml = readAll(voc + QStringLiteral("/a.xml"));
+        // left 10, width 50: pixels 10..59 from 0, i.e. 11..60 from 1, both inclusive.
+        QVERIFY2(xml.contains("<xmin>11</xmin>\n      <ymin>21</ymin>\n      <xmax>60</xmax>\n"
+                              "      <ymax>42</ymax>"),
+            xml.constData());
+        QVERIFY(xml.contains("<filename>a.png</filename>"));
+        QVERIFY(xml.contains("<width>640</width>"));
+        QVERIFY(xml.contains("<difficult>1</difficult>"));
+        QVERIFY(xml.contains("<name>object</name>")); // no label
+        QVERIFY(xml.contains("<ignore>1</ignore>"));
+        // a 1-pixel box at 0,0 is the pixel 1,1
+        QVERIFY(xml.contains("<xmin>1</xmin>\n      <ymin>1</ymin>\n      <xmax>1</xmax>"));
+        QVERIFY(readAll(voc + QStringLiteral("/b.xml")).contains("<width>40</width>"));
+
+        QCOMPARE(detectDatasetFormat(voc), DatasetFormat::Voc);
+        const auto back = importVoc(voc, datasetPath, &report, &error);
+        QVERIFY2(back, qPrintable(error));
+        QCOMPARE(back->images.size(), size_t(2));
+        QCOMPARE(back->images[0].file, QStringLiteral("images/a.png"));
+        QCOMPARE(back->images[0].width, 640);
+        QVERIFY(back->images[0].boxes == a.boxes);
+        QCOMPARE(back->images[1].boxes[0].rect, cv::Rect(3, 4, 5, 6));
+        QCOMPARE(back->images[1].height, 30);
+    }
+
+    void vocWrittenByHand()
+    {
+        // The VOC layout: Annotations/ and JPEGImages/, coordinates as some tools write them.
+        QTemporaryDir dir;
+        QVERIFY(QDir(dir.path()).mkpath(QStringLiteral("VOC/Annotations")));
+        QVERIFY(QDir(dir.path()).mkpath(QStringLiteral("VOC/JPEGImages")));
+        QVERIFY(cv::imwrite(dir.filePath(QStringLiteral("VOC/JPEGImages/000001.jpg")).toStdString(),
+            cv::Mat(100, 200, CV_8UC3, cv::Scalar::all(0))));
+        writeAll(dir.filePath(QStringLiteral("VOC/Annotations/000001.xml")),
+            "<annotation><folder>VOC2007</folder><filename>000001.jpg</filename>"
+            "<size><width>200</width><height>100</height><depth>3</depth></size>"
+            "<object><name>dog</name><pose>Left</pose><truncated>1</truncated>"
+            "<difficult>0</difficult><bndbox><xmin>48.0</xmin><ymin>2</ymin><xmax>195</xmax>"
+            "<ymax>100</ymax></bndbox><part><name>head</name><bndbox><xmin>1</xmin><ymin>1</ymin>"
+            "<xmax>2</xmax><ymax>2</ymax></bndbox></part></object></annotation>");
+        writeAll(dir.filePath(QStringLiteral("VOC/Annotations/000002.xml")),
+            "<annotation><filename>x.jpg</filename>\n<object><name>cat</name><bndbox><xmin>1</xmin>"
+            "<ymin>2</ymin><xmax>3</xmax></bndbox></object></annotation>");
+        const QString datasetPath = dir.filePath(QStringLiteral("set.xml"));
+        ConvertReport report;
+        QString error;
+        QCOMPARE(detectDatasetFormat(dir.filePath(QStringLiteral("VOC"))), DatasetFormat::Voc);
+        QVERIFY(!importVoc(dir.filePath(QStringLiteral("VOC")), datasetPath, &report, &error));
+        QCOMPARE(error,
+            dir.filePath(QStringLiteral("VOC/Annotations/000002.xml"))
+                + QStringLiteral(
+                    ":2:93: <object> without a complete <bndbox> (xmin, ymin, xmax, ymax)"));
+        QFile::remove(dir.filePath(QStringLiteral("VOC/Annotations/000002.xml")));
+        const auto d = importVoc(dir.filePath(QStringLiteral("VOC")), datasetPath, &report, &error);
+        QVERIFY2(d, qPrintable(error));
+        QCOMPARE(d->images[0].file, QStringLiteral("VOC/JPEGImages/000001.jpg"));
+        const ImglabBox& b = d->images[0].boxes.at(0);
+        QCOMPARE(d->images[0].boxes.size(), size_t(1)); // the head part is not a box
+        QCOMPARE(b.rect, cv::Rect(47, 1, 148, 99));     // 48..195 and 2..100 from 1
+        QCOMPARE(b.label, QStringLiteral("dog"));
+        QVERIFY(b.truncated && !b.difficult);
+    }
+
+    void yoloNormalisedAndRoundTrip()
+    {
+        QTemporaryDir dir;
+        const QString datasetPath = dir.filePath(QStringLiteral("set.xml"));
+        QVERIFY(cv::imwrite(dir.filePath(QStringLiteral("a.png")).toStdString(),
+            cv::Mat(480, 640, CV_8UC3, cv::Scalar::all(0))));
+        QVERIFY(cv::imwrite(dir.filePath(QStringLiteral("b.jpg")).toStdString(),
+            cv::Mat(100, 200, CV_8UC3, cv::Scalar::all(0))));
+        ImglabDataset d;
+        ImglabImage a{QStringLiteral("a.png"),
+            {box(10, 20, 50, 22, "wifi_front"), box(600, 400, 40, 80, "wifi_side")}};
+        ImglabBox ignored = box(1, 1, 5, 5, "wifi_front");
+        ignored.ignore = true;
+        a.boxes.push_back(ignored);
+        ImglabImage b{QStringLiteral("b.jpg"), {box(0, 0, 200, 100)}}; // no label, the whole image
+        d.images = {a, b};
+        ConvertReport report;
+        QString error;
+        const QString yolo = dir.filePath(QStringLiteral("yolo"));
+        QVERIFY2(exportYolo(d, datasetPath, yolo, &report, &error), qPrintable(error));
+        QCOMPARE(report.boxes, 3);
+        QCOMPARE(report.boxesLeftOut, 1);
+        QCOMPARE(readAll(yolo + QStringLiteral("/classes.txt")),
+            QByteArray("wifi_front\nwifi_side\nobject\n"));
+        // centre (10 + 25, 20 + 11) = (35, 31) over 640x480; size 50x22 over 640x480.
+        QCOMPARE(readAll(yolo + QStringLiteral("/a.txt")),
+            QByteArray("0 0.054688 0.064583 0.078125 0.045833\n"
+                       "1 0.968750 0.916667 0.062500 0.166667\n"));
+        QCOMPARE(readAll(yolo + QStringLiteral("/b.txt")),
+            QByteArray("2 0.500000 0.500000 1.000000 1.000000\n"));
+        QCOMPARE(detectDatasetFormat(yolo), DatasetFormat::Yolo);
+        const auto back = importYolo(yolo, datasetPath, &report, &error);
+        QVERIFY2(back, qPrintable(error));
+        QCOMPARE(back->images.size(), size_t(2));
+        QCOMPARE(back->images[0].file, QStringLiteral("a.png"));
+        QCOMPARE(back->images[0].boxes.size(), size_t(2));
+        QCOMPARE(back->images[0].boxes[0].rect, cv::Rect(10, 20, 50, 22));
+        QCOMPARE(back->images[0].boxes[0].label, QStringLiteral("wifi_front"));
+        QCOMPARE(back->images[0].boxes[1].rect, cv::Rect(600, 400, 40, 80));
+        QCOMPARE(back->images[1].boxes[0].rect, cv::Rect(0, 0, 200, 100));
+        QVERIFY(back->images[1].boxes[0].label.isEmpty());
+        QCOMPARE(back->images[1].width, 200);
+
+        // Without images.txt, the images beside the txt files; a bad line names its line.
+        QFile::remove(yolo + QStringLiteral("/images.txt"));
+        QFile::copy(dir.filePath(QStringLiteral("a.png")), yolo + QStringLiteral("/a.png"));
+        const auto beside = importYolo(yolo, datasetPath, &report, &error);
+        QVERIFY2(beside, qPrintable(error));
+        QCOMPARE(beside->images.size(), size_t(1));
+        QCOMPARE(beside->images[0].file, QStringLiteral("yolo/a.png"));
+        writeAll(yolo + QStringLiteral("/a.txt"), "0 0.5 0.5 0.1 0.1\n7 0.5 0.5 0.1 0.1\n");
+        QVERIFY(!importYolo(yolo, datasetPath, &report, &error));
+        QCOMPARE(
+            error, yolo + QStringLiteral("/a.txt:2: class '7' is not one of classes.txt's 0..2"));
     }
 };
 
