@@ -64,6 +64,8 @@ qt_add_translations(tandem
 add_executable(tandem-cli
     cli/cliutil.cpp
     cli/cliutil.h
+    cli/datasetcommand.cpp
+    cli/datasetcommand.h
     cli/detectcommand.cpp
     cli/detectcommand.h
     cli/drivecommand.cpp

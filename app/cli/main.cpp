@@ -7,6 +7,7 @@
 #include <QCoreApplication>
 
 #include "cliutil.h"
+#include "datasetcommand.h"
 #include "detectcommand.h"
 #include "drivecommand.h"
 #include "evaluatecommand.h"
@@ -30,6 +31,7 @@ const char* const overview
       "  evaluate   a cascade's (or the bank's) hit rate on rendered frames\n"
       "  postures   the paper's Fig. 15a table for the five cascades\n"
       "  calibrate  fit the distance profile d(w) from rendered frames\n"
+      "  dataset    check, count and convert imglab datasets; make one from a video\n"
       "  follow     the closed follow loop in the simulated world (--sim)\n"
       "  drive      drive a Wifibot (or sim-serve) at given wheel speeds, then stop\n"
       "  replay     replay a recorded session through the detector (--check compares)\n"
@@ -64,6 +66,9 @@ int main(int argc, char* argv[])
         }
         if (command == QLatin1String("evaluate")) {
             return runEvaluate(args);
+        }
+        if (command == QLatin1String("dataset")) {
+            return runDataset(args);
         }
         if (command == QLatin1String("drive")) {
             return runDrive(args);

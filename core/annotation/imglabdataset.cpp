@@ -121,13 +121,15 @@ std::optional<bool> parseBool(const QString& text)
 class Reader
 {
 public:
-    Reader(const QString& text, const QString& path, QStringList* errors, bool firstOnly)
+    Reader(const QString& text, const QString& path, QStringList* errors, bool firstOnly,
+        QStringList* imagePositions)
         : m_text(text)
         , m_positions(text)
         , m_xml(text)
         , m_path(path)
         , m_errors(errors)
         , m_firstOnly(firstOnly)
+        , m_imagePositions(imagePositions)
     { }
 
     std::optional<ImglabDataset> read()
@@ -336,6 +338,9 @@ private:
     void readImage(ImglabDataset* dataset)
     {
         ImglabImage image;
+        if (m_imagePositions) {
+            m_imagePositions->append(m_positions.at(m_start));
+        }
         const QXmlStreamAttributes a = m_xml.attributes();
         if (a.hasAttribute(QLatin1String("file"))) {
             image.file = a.value(QLatin1String("file")).toString();
@@ -440,6 +445,7 @@ private:
     QString m_path;
     QStringList* m_errors;
     bool m_firstOnly;
+    QStringList* m_imagePositions;
     bool m_fatal = false;
     qint64 m_start = 0; ///< where the current start tag begins
     QXmlStreamReader::TokenType m_token = QXmlStreamReader::NoToken;
@@ -715,8 +721,8 @@ QByteArray ImglabDataset::toXml() const
     return w.bytes();
 }
 
-std::optional<ImglabDataset> ImglabDataset::fromXml(
-    const QByteArray& bytes, const QString& path, QStringList* errors, bool firstOnly)
+std::optional<ImglabDataset> ImglabDataset::fromXml(const QByteArray& bytes, const QString& path,
+    QStringList* errors, bool firstOnly, QStringList* imagePositions)
 {
     // dlib writes the bytes of its strings under an ISO-8859-1 declaration: UTF-8 when they are
     // UTF-8 (they are on Linux), else each byte is one ISO-8859-1 character.
@@ -727,7 +733,10 @@ std::optional<ImglabDataset> ImglabDataset::fromXml(
         text = QString::fromLatin1(bytes);
     }
     errors->clear();
-    Reader reader(text, path, errors, firstOnly);
+    if (imagePositions) {
+        imagePositions->clear();
+    }
+    Reader reader(text, path, errors, firstOnly, imagePositions);
     auto dataset = reader.read();
     if (dataset) {
         dataset->latin1Bytes = latin1;
@@ -750,7 +759,8 @@ std::optional<ImglabDataset> ImglabDataset::load(const QString& path, QString* e
     return dataset;
 }
 
-std::optional<ImglabDataset> ImglabDataset::check(const QString& path, QStringList* errors)
+std::optional<ImglabDataset> ImglabDataset::check(
+    const QString& path, QStringList* errors, QStringList* imagePositions)
 {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) {
@@ -759,7 +769,7 @@ std::optional<ImglabDataset> ImglabDataset::check(const QString& path, QStringLi
             QStringLiteral("%1:1:1: cannot be opened: %2").arg(path, file.errorString()));
         return std::nullopt;
     }
-    return fromXml(file.readAll(), path, errors, false);
+    return fromXml(file.readAll(), path, errors, false, imagePositions);
 }
 
 bool ImglabDataset::save(const QString& path, QString* error) const

@@ -126,9 +126,11 @@ struct ImglabDataset
      * @brief Reads a dataset file, collecting every problem rather than stopping at the first
      *        one that still lets the reader go on (`tandem-cli dataset check`).
      * @param errors one "<file>:<line>:<column>: <problem>" per problem
+     * @param imagePositions if given, "<line>:<column>" of each `<image>`, in dataset order
      * @return the dataset when there was no problem
      */
-    static std::optional<ImglabDataset> check(const QString& path, QStringList* errors);
+    static std::optional<ImglabDataset> check(
+        const QString& path, QStringList* errors, QStringList* imagePositions = nullptr);
 
     /**
      * @brief Writes the dataset to @p path through a temporary file renamed into place, so that
@@ -143,9 +145,10 @@ struct ImglabDataset
      * @param errors every problem found, each "<path>:<line>:<column>: <problem>" (line and
      *        column from 1, the column in characters)
      * @param firstOnly stop at the first problem (load())
+     * @param imagePositions if given, "<line>:<column>" of each `<image>`, in dataset order
      */
-    static std::optional<ImglabDataset> fromXml(
-        const QByteArray& bytes, const QString& path, QStringList* errors, bool firstOnly = false);
+    static std::optional<ImglabDataset> fromXml(const QByteArray& bytes, const QString& path,
+        QStringList* errors, bool firstOnly = false, QStringList* imagePositions = nullptr);
 
     /** @brief @p file of an image resolved against the folder of the dataset at @p datasetPath. */
     static QString resolve(const QString& datasetPath, const QString& file);
