@@ -55,6 +55,7 @@ tandem_add_test(test_simserve_cli SOURCES sim/testsimservecli.cpp LABELS sim CLI
 tandem_add_test(test_render_cli SOURCES sim/testrendercli.cpp LABELS sim CLI)
 
 tandem_add_test(test_cli_detect SOURCES cli/testclidetect.cpp LABELS cli CLI)
+tandem_add_test(test_cli_dataset SOURCES cli/testclidataset.cpp LABELS cli CLI)
 
 tandem_add_test(test_cli_train SOURCES cli/testclitrain.cpp LABELS cli CLI)
 tandem_add_test(test_cli_follow SOURCES cli/testclifollow.cpp LABELS cli CLI)
