@@ -46,6 +46,16 @@ tandem_add_test(test_framesource SOURCES core/testframesource.cpp LABELS core)
 tandem_add_test(test_threadedcapture SOURCES core/testthreadedcapture.cpp LABELS core CLI)
 tandem_add_test(test_session SOURCES core/testsession.cpp LABELS core)
 tandem_add_test(test_imglabdataset SOURCES core/testimglabdataset.cpp LABELS core)
+# Tandem's imglab files against dlib 19.24's own reader and writer (Debian: libdlib-dev).
+find_library(TANDEM_DLIB dlib)
+find_path(TANDEM_DLIB_INCLUDE dlib/data_io/image_dataset_metadata.h)
+if(NOT TANDEM_DLIB OR NOT TANDEM_DLIB_INCLUDE)
+    message(FATAL_ERROR "test_imglab_dlib needs dlib (Debian: libdlib-dev, which scripts/dev "
+        "installs)")
+endif()
+tandem_add_test(test_imglab_dlib SOURCES core/testimglabdlib.cpp LABELS core
+    LIBRARIES ${TANDEM_DLIB})
+target_include_directories(test_imglab_dlib SYSTEM PRIVATE ${TANDEM_DLIB_INCLUDE})
 
 tandem_add_test(test_kinematics SOURCES sim/testkinematics.cpp LABELS sim)
 tandem_add_test(test_renderer SOURCES sim/testrenderer.cpp LABELS sim)
