@@ -39,10 +39,11 @@ void compareBox(const ImglabBox& t, const meta::box& d)
     QCOMPARE(t.difficult, d.difficult);
     QCOMPARE(t.truncated, d.truncated);
     QCOMPARE(t.occluded, d.occluded);
-    QVERIFY2(t.pose == d.pose, "pose");                    // exactly, not QCOMPARE's fuzzy equality
+    // The doubles exactly, not with QCOMPARE's fuzzy equality.
+    QVERIFY2(t.pose == d.pose, "pose");
     QVERIFY2(t.detectionScore == d.detection_score, "detection_score");
-    QVERIFY2(t.angle == d.angle, "angle");                 // exactly, not QCOMPARE's fuzzy equality
-    QVERIFY2(t.age == d.age, "age");                       // exactly, not QCOMPARE's fuzzy equality
+    QVERIFY2(t.angle == d.angle, "angle");
+    QVERIFY2(t.age == d.age, "age");
     const meta::gender_t gender = t.gender == ImglabBox::Gender::Male ? meta::MALE
         : t.gender == ImglabBox::Gender::Female                       ? meta::FEMALE
                                                                       : meta::UNKNOWN;
