@@ -105,9 +105,9 @@ add_test(NAME test_translations
         -P ${CMAKE_CURRENT_SOURCE_DIR}/translations/checktranslations.cmake)
 set_tests_properties(test_translations PROPERTIES LABELS gui)
 
-# The codec's libFuzzer target, built with clang as a project of its own (tests/fuzz) and run
-# for a bounded time; any broken invariant or sanitizer report fails the test. scripts/fuzz runs
-# it longer by hand.
+# The libFuzzer targets (the Wifibot codec, the imglab reader), built with clang as a project of
+# their own (tests/fuzz) and run for a bounded time; any broken invariant or sanitizer report
+# fails the test. scripts/fuzz runs them longer by hand.
 option(TANDEM_FUZZ "Build the Wifibot codec's libFuzzer target with clang and test with it" ON)
 if(TANDEM_FUZZ)
     find_program(TANDEM_CLANGXX NAMES clang++-14 clang++)
@@ -122,7 +122,7 @@ if(TANDEM_FUZZ)
         BINARY_DIR ${fuzzBuild}
         CMAKE_ARGS -DCMAKE_CXX_COMPILER=${TANDEM_CLANGXX} -DCMAKE_BUILD_TYPE=RelWithDebInfo
         BUILD_ALWAYS ON
-        BUILD_BYPRODUCTS ${fuzzBuild}/fuzz_wifibotprotocol
+        BUILD_BYPRODUCTS ${fuzzBuild}/fuzz_wifibotprotocol ${fuzzBuild}/fuzz_imglabdataset
         INSTALL_COMMAND ""
     )
     # New inputs go to the build tree; the committed seeds are only read.
@@ -133,10 +133,18 @@ if(TANDEM_FUZZ)
             -print_final_stats=1 -artifact_prefix=${fuzzRun}/artifacts/
             ${fuzzRun}/corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
     set_tests_properties(fuzz_wifibotprotocol PROPERTIES LABELS "core;fuzz" TIMEOUT 300)
+    # The imglab reader: never a crash; what loads saves and reloads to the same dataset.
+    set(imglabRun ${CMAKE_CURRENT_BINARY_DIR}/fuzz-run-imglab)
+    file(MAKE_DIRECTORY ${imglabRun}/corpus ${imglabRun}/artifacts)
+    add_test(NAME fuzz_imglabdataset
+        COMMAND ${fuzzBuild}/fuzz_imglabdataset -max_total_time=15 -timeout=10
+            -print_final_stats=1 -artifact_prefix=${imglabRun}/artifacts/
+            ${imglabRun}/corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus-imglab)
+    set_tests_properties(fuzz_imglabdataset PROPERTIES LABELS "core;fuzz" TIMEOUT 300)
     find_program(TANDEM_LLVM_SYMBOLIZER NAMES llvm-symbolizer llvm-symbolizer-14
         HINTS /usr/lib/llvm-14/bin)
     if(TANDEM_LLVM_SYMBOLIZER)
-        set_tests_properties(fuzz_wifibotprotocol PROPERTIES
+        set_tests_properties(fuzz_wifibotprotocol fuzz_imglabdataset PROPERTIES
             ENVIRONMENT ASAN_SYMBOLIZER_PATH=${TANDEM_LLVM_SYMBOLIZER})
     endif()
 endif()

@@ -140,6 +140,13 @@ public:
             if (m_token == QXmlStreamReader::EndDocument) {
                 break;
             }
+            if (m_token == QXmlStreamReader::DTD) {
+                // dlib writes none; one would declare entities that a kept element may use.
+                problem(m_xml.characterOffset(),
+                    QStringLiteral("a document type declaration (<!DOCTYPE>) is not part of "
+                                   "the imglab format"));
+                return std::nullopt;
+            }
             if (m_token != QXmlStreamReader::StartElement) {
                 continue;
             }
@@ -181,6 +188,9 @@ private:
 
     void problem(qint64 offset, const QString& what)
     {
+        if (m_firstOnly && !m_errors->isEmpty()) {
+            return;
+        }
         m_errors->append(QStringLiteral("%1:%2: %3").arg(m_path, m_positions.at(offset), what));
     }
 
@@ -239,6 +249,13 @@ private:
     std::vector<XmlExtra> attributeExtras(std::initializer_list<const char*> known) const
     {
         std::vector<XmlExtra> extras;
+        // Namespace declarations too: a kept attribute or element may use their prefixes.
+        for (const QXmlStreamNamespaceDeclaration& n : m_xml.namespaceDeclarations()) {
+            extras.push_back(
+                {n.prefix().isEmpty() ? QStringLiteral("xmlns")
+                                      : QStringLiteral("xmlns:") + n.prefix().toString(),
+                    n.namespaceUri().toString(), {}});
+        }
         for (const QXmlStreamAttribute& a : m_xml.attributes()) {
             const bool isKnown = std::any_of(known.begin(), known.end(),
                 [&](const char* k) { return a.qualifiedName() == QLatin1String(k); });
@@ -318,9 +335,16 @@ private:
             } else if (name == QLatin1String("comment")) {
                 dataset->comment = text();
             } else if (name == QLatin1String("images")) {
-                auto extras = attributeExtras({});
-                dataset->imagesExtras.insert(
-                    dataset->imagesExtras.end(), extras.begin(), extras.end());
+                // A second <images> adds its images; of its attributes only new names, as
+                // one element is written back.
+                for (XmlExtra& e : attributeExtras({})) {
+                    auto& kept = dataset->imagesExtras;
+                    const bool known = std::any_of(kept.begin(), kept.end(),
+                        [&](const XmlExtra& k) { return !k.isElement() && k.name == e.name; });
+                    if (!known) {
+                        kept.push_back(std::move(e));
+                    }
+                }
                 readChildren(&dataset->imagesExtras, [&] {
                     if (m_xml.name() != QLatin1String("image")) {
                         return false;
@@ -453,7 +477,11 @@ private:
 
 // ---- Writing ---------------------------------------------------------------------------------
 
-/** Writes text in the dataset's encoding; characters ISO-8859-1 lacks become references. */
+/**
+ * Writes text in the dataset's encoding. In ISO-8859-1, a character it lacks becomes a
+ * reference in escaped text; in markup (a kept element, an attribute's name) it cannot, and
+ * the encoder notes that it failed.
+ */
 class Encoder
 {
 public:
@@ -461,7 +489,7 @@ public:
         : m_latin1(latin1)
     { }
 
-    QByteArray operator()(const QString& s) const
+    QByteArray operator()(const QString& s, bool markup = false)
     {
         if (!m_latin1) {
             return s.toUtf8();
@@ -472,14 +500,18 @@ public:
             if (c <= 0xFF) {
                 out += char(c);
             } else {
+                m_failed = m_failed || markup;
                 out += "&#" + QByteArray::number(uint(c)) + ';';
             }
         }
         return out;
     }
 
+    bool failed() const { return m_failed; }
+
 private:
     bool m_latin1;
+    bool m_failed = false;
 };
 
 QString escapeText(const QString& s)
@@ -581,7 +613,8 @@ public:
     {
         for (const XmlExtra& e : extras) {
             if (!e.isElement()) {
-                m_out += ' ' + m_encode(e.name) + "='" + m_encode(escapeAttribute(e.value)) + '\'';
+                m_out += ' ' + m_encode(e.name, true) + "='" + m_encode(escapeAttribute(e.value))
+                    + '\'';
             }
         }
     }
@@ -595,7 +628,7 @@ public:
     {
         for (const XmlExtra& e : extras) {
             if (e.isElement()) {
-                m_out += indent + m_encode(e.xml) + '\n';
+                m_out += indent + m_encode(e.xml, true) + '\n';
             }
         }
     }
@@ -603,6 +636,7 @@ public:
     void raw(const char* s) { m_out += s; }
 
     QByteArray& bytes() { return m_out; }
+    bool failed() const { return m_encode.failed(); }
 
 private:
     Encoder m_encode;
@@ -687,7 +721,22 @@ void writeBox(Writer& w, const ImglabBox& b)
 
 QByteArray ImglabDataset::toXml() const
 {
-    Writer w(latin1Bytes);
+    if (!latin1Bytes) {
+        return write(false);
+    }
+    // ISO-8859-1 as read, unless markup needs more, or unless the bytes would read back as
+    // UTF-8 (all their high bytes happening to form UTF-8): UTF-8 then keeps every string.
+    bool failed = false;
+    QByteArray bytes = write(true, &failed);
+    QStringDecoder utf8(QStringDecoder::Utf8, QStringDecoder::Flag::Stateless);
+    const QString asUtf8 = utf8.decode(bytes);
+    const bool readsAsUtf8 = !utf8.hasError() && asUtf8.size() != bytes.size();
+    return failed || readsAsUtf8 ? write(false) : bytes;
+}
+
+QByteArray ImglabDataset::write(bool latin1, bool* failed) const
+{
+    Writer w(latin1);
     w.raw("<?xml version='1.0' encoding='ISO-8859-1'?>\n"
           "<?xml-stylesheet type='text/xsl' href='image_metadata_stylesheet.xsl'?>\n"
           "<dataset");
@@ -705,7 +754,9 @@ QByteArray ImglabDataset::toXml() const
     for (const ImglabImage& image : images) {
         w.raw("  <image");
         w.attribute("file", image.file);
-        if (image.width != 0 && image.height != 0) {
+        // dlib writes both when both are set; one alone is written too (with the other's 0),
+        // which dlib reads as it is, rather than lost.
+        if (image.width != 0 || image.height != 0) {
             w.attribute("width", (long long)image.width);
             w.attribute("height", (long long)image.height);
         }
@@ -718,6 +769,9 @@ QByteArray ImglabDataset::toXml() const
         w.raw("  </image>\n");
     }
     w.raw("</images>\n</dataset>");
+    if (failed) {
+        *failed = w.failed();
+    }
     return w.bytes();
 }
 

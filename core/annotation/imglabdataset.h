@@ -91,8 +91,8 @@ struct ImglabImage
  * stylesheet processing instruction, single-quoted attributes in dlib's order, the optional
  * fields only where they differ from dlib's defaults, doubles as dlib's `ostream` writes them
  * (`%.6g`, more digits only when six would change the value), `width`/`height` of an image only
- * when both are set. A file dlib wrote loads and saves back byte for byte. What dlib does not
- * know survives a load and a save.
+ * when one is set (dlib: both). A file dlib wrote loads and saves back byte for byte. What dlib
+ * does not know survives a load and a save.
  *
  * Text encoding: dlib declares ISO-8859-1 but writes the bytes of its `std::string`s as they
  * are (UTF-8 on Linux). A file whose bytes are valid UTF-8 is read as UTF-8 whatever it
@@ -150,6 +150,10 @@ struct ImglabDataset
     static std::optional<ImglabDataset> fromXml(const QByteArray& bytes, const QString& path,
         QStringList* errors, bool firstOnly = false, QStringList* imagePositions = nullptr);
 
+private:
+    QByteArray write(bool latin1, bool* failed = nullptr) const;
+
+public:
     /** @brief @p file of an image resolved against the folder of the dataset at @p datasetPath. */
     static QString resolve(const QString& datasetPath, const QString& file);
 };

@@ -94,7 +94,7 @@ private Q_SLOTS:
         image.boxes = {every, male, plain};
         ImglabImage bare;
         bare.file = QStringLiteral("/absolute/x.jpg");
-        bare.width = 640; // without a height: neither is written, as dlib does
+        bare.width = 640; // without a height: dlib would drop it, Tandem keeps it
         t.images = {image, bare};
 
         QTemporaryDir dir;
@@ -118,7 +118,8 @@ private Q_SLOTS:
             compareBox(image.boxes[i], d.images[0].boxes[i]);
         }
         QCOMPARE(d.images[1].filename, bytes(bare.file));
-        QCOMPARE(d.images[1].width, 0L);
+        QCOMPARE(d.images[1].width, 640L);
+        QCOMPARE(d.images[1].height, 0L);
         QVERIFY(d.images[1].boxes.empty());
     }
 

@@ -1,0 +1,1 @@
+<dataset xmlns:x='urn:x'><images x:n='1'><image file='a'><box top='1' left='2' width='3' height='4' x:c='5'><label>&#233;&amp;</label><x:e a='b'><![CDATA[<raw>]]></x:e></box></image></images></dataset>
