@@ -16,14 +16,16 @@ namespace tandem {
  * Every line holds the whole new state of what it changed, so replaying a line twice gives
  * what replaying it once gives:
  *
- *     {"tandemDatasetJournal":1,"dataset":"frames.xml"}                 (first line)
- *     {"op":"image","index":3,"image":{"file":"f/3.png","width":640,"height":480,
- *      "boxes":[{"left":1,"top":2,"width":50,"height":22,"label":"wifi_side",...}]}}
- *     {"op":"images","at":10,"images":[{...},{...}]}        (images from index `at` on)
+ *     {"dataset":"frames.xml","tandemDatasetJournal":1}                 (first line)
+ *     {"image":{"boxes":[{"height":22,"label":"wifi_side","left":1,"top":2,"width":50}],
+ *      "file":"f/3.png","height":480,"width":640},"index":3,"op":"image"}
+ *     {"at":10,"images":[{...},{...}],"op":"images"}        (images from index `at` on)
  *     {"op":"name","value":"..."}    {"op":"comment","value":"..."}
  *
+ * (QJsonDocument writes the keys of an object sorted.)
+ *
  * A box holds every ImglabBox field (the optional ones only when set, as in the XML) and its
- * unknown attributes and elements (`extras`: `[{"name":..,"value":..}` or `{"xml":..}]`).
+ * unknown attributes and elements (`extras`: `[{"name":..,"value":..}, {"name":..,"xml":..}]`).
  * A crash while a line is written leaves it cut short: replay() stops there, keeps what
  * came before, and the next append starts on a clean line.
  */
