@@ -50,6 +50,17 @@ tandem_add_test(test_session SOURCES core/testsession.cpp LABELS core)
 tandem_add_test(test_datapaths SOURCES core/testdatapaths.cpp LABELS core)
 target_compile_definitions(test_datapaths PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_datapaths tandem_data)
+tandem_add_test(test_imglabdataset SOURCES core/testimglabdataset.cpp LABELS core)
+# Tandem's imglab files against dlib 19.24's own reader and writer (Debian: libdlib-dev).
+find_library(TANDEM_DLIB dlib)
+find_path(TANDEM_DLIB_INCLUDE dlib/data_io/image_dataset_metadata.h)
+if(NOT TANDEM_DLIB OR NOT TANDEM_DLIB_INCLUDE)
+    message(FATAL_ERROR "test_imglab_dlib needs dlib (Debian: libdlib-dev, which scripts/dev "
+        "installs)")
+endif()
+tandem_add_test(test_imglab_dlib SOURCES core/testimglabdlib.cpp LABELS core
+    LIBRARIES ${TANDEM_DLIB})
+target_include_directories(test_imglab_dlib SYSTEM PRIVATE ${TANDEM_DLIB_INCLUDE})
 
 tandem_add_test(test_kinematics SOURCES sim/testkinematics.cpp LABELS sim)
 tandem_add_test(test_renderer SOURCES sim/testrenderer.cpp LABELS sim)
@@ -63,6 +74,7 @@ tandem_add_test(test_cli_evaluate_dataset SOURCES cli/testclievaluatedataset.cpp
 # The README's figures on 200 renders: minutes of detection.
 tandem_add_test(test_cli_evaluate_quality SOURCES cli/testclievaluatequality.cpp LABELS cli slow
     CLI)
+tandem_add_test(test_cli_dataset SOURCES cli/testclidataset.cpp LABELS cli CLI)
 
 tandem_add_test(test_cli_train SOURCES cli/testclitrain.cpp LABELS cli CLI)
 tandem_add_test(test_cli_follow SOURCES cli/testclifollow.cpp LABELS cli CLI)
@@ -122,9 +134,9 @@ add_test(NAME test_translations
         -P ${CMAKE_CURRENT_SOURCE_DIR}/translations/checktranslations.cmake)
 set_tests_properties(test_translations PROPERTIES LABELS gui)
 
-# The codec's libFuzzer target, built with clang as a project of its own (tests/fuzz) and run
-# for a bounded time; any broken invariant or sanitizer report fails the test. scripts/fuzz runs
-# it longer by hand.
+# The libFuzzer targets (the Wifibot codec, the imglab reader), built with clang as a project of
+# their own (tests/fuzz) and run for a bounded time; any broken invariant or sanitizer report
+# fails the test. scripts/fuzz runs them longer by hand.
 option(TANDEM_FUZZ "Build the Wifibot codec's libFuzzer target with clang and test with it" ON)
 if(TANDEM_FUZZ)
     find_program(TANDEM_CLANGXX NAMES clang++-14 clang++)
@@ -139,7 +151,7 @@ if(TANDEM_FUZZ)
         BINARY_DIR ${fuzzBuild}
         CMAKE_ARGS -DCMAKE_CXX_COMPILER=${TANDEM_CLANGXX} -DCMAKE_BUILD_TYPE=RelWithDebInfo
         BUILD_ALWAYS ON
-        BUILD_BYPRODUCTS ${fuzzBuild}/fuzz_wifibotprotocol
+        BUILD_BYPRODUCTS ${fuzzBuild}/fuzz_wifibotprotocol ${fuzzBuild}/fuzz_imglabdataset
         INSTALL_COMMAND ""
     )
     # New inputs go to the build tree; the committed seeds are only read.
@@ -150,10 +162,18 @@ if(TANDEM_FUZZ)
             -print_final_stats=1 -artifact_prefix=${fuzzRun}/artifacts/
             ${fuzzRun}/corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
     set_tests_properties(fuzz_wifibotprotocol PROPERTIES LABELS "core;fuzz" TIMEOUT 300)
+    # The imglab reader: never a crash; what loads saves and reloads to the same dataset.
+    set(imglabRun ${CMAKE_CURRENT_BINARY_DIR}/fuzz-run-imglab)
+    file(MAKE_DIRECTORY ${imglabRun}/corpus ${imglabRun}/artifacts)
+    add_test(NAME fuzz_imglabdataset
+        COMMAND ${fuzzBuild}/fuzz_imglabdataset -max_total_time=15 -timeout=10
+            -print_final_stats=1 -artifact_prefix=${imglabRun}/artifacts/
+            ${imglabRun}/corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus-imglab)
+    set_tests_properties(fuzz_imglabdataset PROPERTIES LABELS "core;fuzz" TIMEOUT 300)
     find_program(TANDEM_LLVM_SYMBOLIZER NAMES llvm-symbolizer llvm-symbolizer-14
         HINTS /usr/lib/llvm-14/bin)
     if(TANDEM_LLVM_SYMBOLIZER)
-        set_tests_properties(fuzz_wifibotprotocol PROPERTIES
+        set_tests_properties(fuzz_wifibotprotocol fuzz_imglabdataset PROPERTIES
             ENVIRONMENT ASAN_SYMBOLIZER_PATH=${TANDEM_LLVM_SYMBOLIZER})
     endif()
 endif()
