@@ -481,6 +481,10 @@ Commande gauche %3, droite %4 cm/s</translation>
         <source>Open several images (File &gt; Open Images into Table...) to compare the cascades on them.</source>
         <translation>Ouvrez plusieurs images (Fichier &gt; Ouvrir des images dans le tableau...) pour y comparer les cascades.</translation>
     </message>
+    <message>
+        <source>The image table</source>
+        <translation>La table d&apos;images</translation>
+    </message>
 </context>
 <context>
     <name>tandem::LiveRun</name>
@@ -996,6 +1000,10 @@ Commande gauche %3, droite %4 cm/s</translation>
     <message>
         <source>imglab datasets (*.xml);;All files (*)</source>
         <translation>Jeux de données imglab (*.xml);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <source>Detection</source>
+        <translation>La détection</translation>
     </message>
 </context>
 <context>

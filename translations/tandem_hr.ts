@@ -483,6 +483,10 @@ Naredba lijevo %3, desno %4 cm/s</translation>
         <source>Open several images (File &gt; Open Images into Table...) to compare the cascades on them.</source>
         <translation>Otvorite nekoliko slika (Datoteka &gt; Otvori slike u tablicu...) da na njima usporedite kaskade.</translation>
     </message>
+    <message>
+        <source>The image table</source>
+        <translation>Tablica slika</translation>
+    </message>
 </context>
 <context>
     <name>tandem::LiveRun</name>
@@ -998,6 +1002,10 @@ Naredba lijevo %3, desno %4 cm/s</translation>
     <message>
         <source>imglab datasets (*.xml);;All files (*)</source>
         <translation>imglab skupovi podataka (*.xml);;Sve datoteke (*)</translation>
+    </message>
+    <message>
+        <source>Detection</source>
+        <translation>Detekcija</translation>
     </message>
 </context>
 <context>
