@@ -1005,6 +1005,10 @@ Commande gauche %3, droite %4 cm/s</translation>
         <source>Detection</source>
         <translation>La détection</translation>
     </message>
+    <message>
+        <source>camera stalled %1 s</source>
+        <translation>caméra bloquée depuis %1 s</translation>
+    </message>
 </context>
 <context>
     <name>tandem::NeighbourPlot</name>

@@ -1007,6 +1007,10 @@ Naredba lijevo %3, desno %4 cm/s</translation>
         <source>Detection</source>
         <translation>Detekcija</translation>
     </message>
+    <message>
+        <source>camera stalled %1 s</source>
+        <translation>kamera stoji %1 s</translation>
+    </message>
 </context>
 <context>
     <name>tandem::NeighbourPlot</name>

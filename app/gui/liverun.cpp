@@ -52,6 +52,22 @@ void LiveRun::stop()
     stopRecording(nullptr);
 }
 
+void LiveRun::requestStop()
+{
+    m_stop = true;
+    stopRecording(nullptr);
+}
+
+void LiveRun::abandon()
+{
+    m_stop = true;
+    stopRecording(nullptr);
+    setParent(nullptr);
+    if (m_thread.joinable()) {
+        m_thread.detach();
+    }
+}
+
 bool LiveRun::startRecording(const QString& dir, QString* error)
 {
     const SessionSettings settings = recordingSettings();
@@ -101,6 +117,9 @@ void LiveRun::record(const std::function<bool(SessionRecorder&, int step)>& writ
 
 void LiveRun::post(LiveFrame frame)
 {
+    if (m_stop.load()) {
+        return; // stopped: the window has let go of this run
+    }
     ++m_produced;
     bool ask = false;
     {

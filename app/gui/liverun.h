@@ -60,6 +60,20 @@ public:
 
     /** @brief Ends the run and waits for its thread; a recording is closed. */
     void stop();
+    /**
+     * @brief Asks the run to end and returns at once: the recording is closed, no frame is
+     *        handed on any more, and finished() comes when the thread has ended on its own (a
+     *        stalled stream's read may hold it for seconds). For the GUI thread, which never
+     *        waits on a source.
+     */
+    void requestStop();
+    /** @brief The thread's body has returned (after the end, an error or a stop). */
+    bool hasEnded() const { return m_ended.load(); }
+    /**
+     * @brief For a run whose thread has not ended when the window goes: the thread is let go
+     *        and this object is kept (never deleted) for it until the process ends.
+     */
+    void abandon();
     /** @brief Started and not ended yet (by stop(), the source's end or an error). */
     bool isRunning() const { return m_thread.joinable() && !m_ended.load(); }
 

@@ -34,6 +34,7 @@
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QThreadPool>
+#include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
 
@@ -69,6 +70,27 @@ MainWindow::MainWindow(QWidget* parent)
 MainWindow::~MainWindow()
 {
     stopSimulation();
+    // A run whose thread is still held by its source (a stalled stream) is let go rather than
+    // waited for: closing the window never waits on a source.
+    for (LiveRun* run : findChildren<LiveRun*>()) {
+        if (!run->hasEnded()) {
+            run->abandon();
+        }
+    }
+}
+
+void MainWindow::showCaptureState()
+{
+    const auto* source = qobject_cast<LiveSource*>(m_live);
+    const std::optional<CaptureStatus> status
+        = source ? source->captureStatus() : std::optional<CaptureStatus>();
+    if (!status || status->state != CaptureState::Stalled) {
+        m_captureLabel->hide();
+        return;
+    }
+    m_captureLabel->setText(
+        tr("camera stalled %1 s").arg(status->msSinceLastFrame / 1000.0, 0, 'f', 1));
+    m_captureLabel->show();
 }
 
 bool MainWindow::isLive() const
@@ -173,11 +195,18 @@ void MainWindow::stopSimulation()
     m_followPanel->clearStep();
     m_last.reset();       // a live detection: the still detector must never redecide it
     stopRobotFollowing(); // no camera, no following: the robot stops
-    m_live->stop();
-    // A frame it queued before stopping must not reach the window any more.
-    disconnect(m_live, nullptr, this, nullptr);
-    m_live->deleteLater();
+    // Never waits for the run's thread: it ends on its own and the run goes when it has.
+    LiveRun* run = m_live;
     m_live = nullptr;
+    run->requestStop();
+    // A frame it queued before stopping must not reach the window any more.
+    disconnect(run, nullptr, this, nullptr);
+    if (run->hasEnded()) {
+        run->deleteLater();
+    } else {
+        connect(run, &LiveRun::finished, run, &QObject::deleteLater);
+    }
+    m_captureLabel->hide();
     if (m_detector) {
         setCascadeNames(m_detector->bank().names()); // the still view's cascades again
     }
@@ -507,6 +536,16 @@ void MainWindow::buildUi()
     statusBar()->addPermanentWidget(readout);
     connect(m_view, &DetectionView::pixelHovered, readout,
         [readout](const PixelReadout& r) { readout->setText(DetectionView::describe(r)); });
+    // A live source's stall, as its capture sees it: no frame comes, so no frame can say so.
+    m_captureLabel = new QLabel(this);
+    m_captureLabel->setObjectName(QStringLiteral("captureState"));
+    m_captureLabel->setStyleSheet(QStringLiteral("color: #c00000; font-weight: bold"));
+    m_captureLabel->hide();
+    statusBar()->addPermanentWidget(m_captureLabel);
+    auto* captureWatch = new QTimer(this);
+    captureWatch->setInterval(200);
+    connect(captureWatch, &QTimer::timeout, this, &MainWindow::showCaptureState);
+    captureWatch->start();
     statusBar()->showMessage(tr("Ready"));
 }
 

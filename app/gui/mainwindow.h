@@ -145,6 +145,8 @@ protected:
 
 private:
     void buildUi();
+    /** Shows a live source's stall in the status bar (polled: a stall sends no frame). */
+    void showCaptureState();
     void chooseImage();
     void chooseImages();
     void chooseImageFolder();
@@ -218,6 +220,7 @@ private:
     int m_framesShown = 0;
     qint64 m_liveStartedMs = 0;
     RobotConnection* m_robot = nullptr;
+    QLabel* m_captureLabel = nullptr; ///< a live source's stall, shown while it lasts
 };
 
 } // namespace tandem

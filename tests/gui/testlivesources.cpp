@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
 #include <QAction>
@@ -7,6 +8,9 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
+#include <QElapsedTimer>
+#include <QHostAddress>
+#include <QLabel>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QSpinBox>
@@ -19,6 +23,7 @@
 #include <QSlider>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 
 #include "detectionview.h"
 #include "estimation/profilefile.h"
@@ -28,6 +33,7 @@
 #include "robot/tcprobotlink.h"
 #include "robotconnection.h"
 #include "robotfollower.h"
+#include "sim/mjpegserver.h"
 #include "testsupport.h"
 #include "video/replaysource.h"
 
@@ -330,6 +336,46 @@ private Q_SLOTS:
         window.robot()->disconnectRobot();
         server.kill();
         server.waitForFinished();
+    }
+
+    void aStalledStreamIsShownAndStopsAtOnce()
+    {
+        // An MJPEG server that sends one frame, then nothing, the connection held open.
+        MjpegServer server;
+        QVERIFY(server.listen(QHostAddress::LocalHost, 0));
+        std::vector<uchar> jpeg;
+        QVERIFY(cv::imencode(".jpg", test::readImage(QStringLiteral("messi5.jpg")), jpeg));
+        const QByteArray frame(reinterpret_cast<const char*>(jpeg.data()), qsizetype(jpeg.size()));
+        // Published until the first client takes one, then never again.
+        QTimer publish;
+        QObject::connect(&publish, &QTimer::timeout, &server, [&] { server.publish(frame); });
+        publish.start(100);
+
+        MainWindow window;
+        window.show();
+        window.setCascades(shippedCascades());
+        QVERIFY(window.openSource(
+            QStringLiteral("http://127.0.0.1:%1/?action=stream").arg(server.port())));
+        QTRY_VERIFY_WITH_TIMEOUT(window.liveStats().frames >= 1, 30000);
+        publish.stop();
+        auto* state = window.findChild<QLabel*>(QStringLiteral("captureState"));
+        QVERIFY(state);
+        // The capture calls it a stall after a second without a frame; the window says so.
+        QTRY_VERIFY_WITH_TIMEOUT(state->isVisible(), 10000);
+        QVERIFY2(
+            state->text().startsWith(QStringLiteral("camera stalled ")), qPrintable(state->text()));
+        QVERIFY(window.isLive());
+
+        // Stop returns at once although the source's thread is held by the stalled stream.
+        QElapsedTimer clock;
+        clock.start();
+        window.stopSimulation();
+        const qint64 stopMs = clock.elapsed();
+        QVERIFY2(stopMs < 100, qPrintable(QString::number(stopMs)));
+        QVERIFY(!window.isLive());
+        QVERIFY(!state->isVisible());
+        // The window goes on: a still image runs while the old run winds down.
+        QVERIFY(window.openImage(test::opencvData(QStringLiteral("messi5.jpg"))));
     }
 
     void aSourceThatCannotBeOpenedIsNamed()
