@@ -34,8 +34,9 @@ int runTrain(const QStringList& arguments)
             QStringLiteral("imglab dataset.xml whose boxes are the positives."),
             QStringLiteral("DATASET")},
         {QStringLiteral("role"),
-            QStringLiteral("Which boxes: all, front_back, side, fb_extreme, side_extreme (their "
-                           "view-class labels)."),
+            QStringLiteral("Which boxes: all (every box not ignored, whatever its label; the "
+                           "default), or the view-class labels of front_back, side, fb_extreme, "
+                           "side_extreme."),
             QStringLiteral("ROLE")},
         {QStringLiteral("labels"), QStringLiteral("Which boxes: a comma-separated label list."),
             QStringLiteral("L,...")},
@@ -131,9 +132,15 @@ int runTrain(const QStringList& arguments)
     QString error;
     int sources = 0;
     if (!data.isEmpty()) {
-        QStringList labels = parser.isSet(QStringLiteral("labels"))
-            ? parser.value(QStringLiteral("labels")).split(QLatin1Char(','), Qt::SkipEmptyParts)
-            : datasetLabelsForRole(cascadeRoleFromName(QStringLiteral("wifi_") + role));
+        // --role all takes the dataset whole, whatever its labels (a user's own, `person`,
+        // `robot_a`, or the renders' view classes); the others pick view-class labels.
+        QStringList labels;
+        if (parser.isSet(QStringLiteral("labels"))) {
+            labels = parser.value(QStringLiteral("labels"))
+                         .split(QLatin1Char(','), Qt::SkipEmptyParts);
+        } else if (role != QLatin1String("all")) {
+            labels = datasetLabelsForRole(cascadeRoleFromName(QStringLiteral("wifi_") + role));
+        }
         sources = samples.addDataset(data, labels, &error);
     } else {
         sources = samples.addCrops(crops, &error);

@@ -60,6 +60,42 @@ private Q_SLOTS:
         QCOMPARE(opencv.getOriginalWindowSize(), cv::Size(50, 22));
     }
 
+    void roleAllTakesAnyLabels()
+    {
+        // The renders' boxes relabelled as a user would: --role all takes them whole, a view
+        // role finds none of its labels.
+        QFile in(m_data);
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        QString xml = QString::fromUtf8(in.readAll());
+        xml.replace(QRegularExpression(QStringLiteral("<label>[^<]*</label>")),
+            QStringLiteral("<label>robot_a</label>"));
+        QVERIFY(xml.contains(QStringLiteral("<label>robot_a</label>")));
+        const QString relabelled = m_dir.filePath(QStringLiteral("renders/relabelled.xml"));
+        QFile out(relabelled);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(xml.toUtf8());
+        out.close();
+        const QString cascade = m_dir.filePath(QStringLiteral("robot_a.xml"));
+        const QStringList common{QStringLiteral("--bg"), m_data, QStringLiteral("--out"), cascade,
+            QStringLiteral("--num-pos"), QStringLiteral("40"), QStringLiteral("--num-neg"),
+            QStringLiteral("80"), QStringLiteral("--num-stages"), QStringLiteral("1"),
+            QStringLiteral("--max-weak-count"), QStringLiteral("5"),
+            QStringLiteral("--features-per-round"), QStringLiteral("100")};
+        const test::ProcessRun all
+            = cli(QStringList{QStringLiteral("train"), QStringLiteral("--data"), relabelled,
+                      QStringLiteral("--role"), QStringLiteral("all")}
+                + common);
+        QVERIFY2(all.exitCode == 0, qPrintable(all.err + all.out));
+        QVERIFY(all.out.contains(QStringLiteral("stage 0: ")));
+        QVERIFY(QFile::exists(cascade));
+        const test::ProcessRun side
+            = cli(QStringList{QStringLiteral("train"), QStringLiteral("--data"), relabelled,
+                      QStringLiteral("--role"), QStringLiteral("side")}
+                + common);
+        QCOMPARE(side.exitCode, 1);
+        QVERIFY2(side.err.contains(QStringLiteral("no positives")), qPrintable(side.err));
+    }
+
     void trainsAnLbpCascadeOnRenders()
     {
         const QString out = m_dir.filePath(QStringLiteral("wifi_all_lbp.xml"));
