@@ -6,7 +6,9 @@ project(Tandem
     LANGUAGES CXX)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Network Widgets Charts Test LinguistTools)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio objdetect features2d ml)
+# video: the MIL tracker; tracking (opencv-contrib, in Debian's libopencv-dev): KCF, when there.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio objdetect features2d ml video
+    OPTIONAL_COMPONENTS tracking)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(benchmark QUIET)
 

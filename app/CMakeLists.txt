@@ -8,6 +8,14 @@ set(TANDEM_PATH_DEFINITIONS
 
 # The GUI's window classes, in a library so that the GUI tests drive the very same code.
 add_library(tandem_gui STATIC
+    gui/annotationeditor.cpp
+    gui/annotationeditor.h
+    gui/boxescommand.cpp
+    gui/boxescommand.h
+    gui/datasetimagemodel.cpp
+    gui/datasetimagemodel.h
+    gui/framecache.cpp
+    gui/framecache.h
     gui/appsettings.cpp
     gui/appsettings.h
     gui/connectdialog.cpp
@@ -42,8 +50,10 @@ qt_add_translations(tandem
         ${PROJECT_SOURCE_DIR}/translations/tandem_fr.ts
     SOURCES
         gui/main.cpp
+        gui/annotationeditor.cpp
         gui/appsettings.cpp
         gui/connectdialog.cpp
+        gui/framecache.cpp
         gui/imagetablepanel.cpp
         gui/liverun.cpp
         gui/livesimulation.cpp
@@ -52,6 +62,7 @@ qt_add_translations(tandem
         gui/mainwindow.h
         gui/robotconnection.cpp
         gui/robotfollower.cpp
+        ${PROJECT_SOURCE_DIR}/widgets/annotationview.cpp
         ${PROJECT_SOURCE_DIR}/widgets/detectionview.cpp
         ${PROJECT_SOURCE_DIR}/widgets/estimateplot.cpp
         ${PROJECT_SOURCE_DIR}/widgets/followpanel.cpp

@@ -1,6 +1,8 @@
 # tandem_core: the whole robotics core. Qt Core/Network, OpenCV and Eigen only: never Widgets or
 # Charts (the link line below is what enforces it).
 add_library(tandem_core STATIC
+    annotation/boxpropagator.cpp
+    annotation/boxpropagator.h
     annotation/imglabdataset.cpp
     annotation/imglabdataset.h
     estimation/distancemodel.cpp
@@ -112,6 +114,10 @@ target_link_libraries(tandem_core
 )
 target_include_directories(tandem_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 set_target_properties(tandem_core PROPERTIES AUTOMOC ON)
+if(OpenCV_tracking_FOUND)
+    set_source_files_properties(annotation/boxpropagator.cpp
+        PROPERTIES COMPILE_DEFINITIONS TANDEM_HAVE_OPENCV_TRACKING)
+endif()
 
 # The Haar evaluator must round exactly as OpenCV does: no fused multiply-add, ever (its AVX2
 # path is chosen at run time, per function, so the file itself stays baseline x86-64).

@@ -1,5 +1,7 @@
 # tandem_widgets: reusable Qt widgets over the core's plain results.
 add_library(tandem_widgets STATIC
+    annotationview.cpp
+    annotationview.h
     detectionview.cpp
     detectionview.h
     estimateplot.cpp
@@ -14,6 +16,8 @@ add_library(tandem_widgets STATIC
     timeplot.h
     teleoppanel.cpp
     teleoppanel.h
+    zoompan.cpp
+    zoompan.h
 )
 target_include_directories(tandem_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tandem_widgets

@@ -18,11 +18,9 @@ namespace tandem {
 
 namespace {
 
-constexpr double kZoomStep = 1.25;
-constexpr double kMinScale = 0.02;
-constexpr double kMaxScale = 64.0;
+constexpr double kZoomStep = ZoomPan::kZoomStep;
 /** From this scale on, image pixels are drawn as blocks (readable under the readout). */
-constexpr double kBlockScale = 2.0;
+constexpr double kBlockScale = ZoomPan::kBlockScale;
 
 const QColor kSearchColour(255, 200, 0);
 const QColor kRepresentativeColour(40, 90, 255);
@@ -105,9 +103,7 @@ QList<QAction*> DetectionView::zoomActions() const
 
 void DetectionView::setImage(const QImage& image)
 {
-    if (image.size() != m_image.size()) {
-        m_fit = true; // a zoom is only kept for frames of the same size
-    }
+    m_zoom.setImageSize(image.size()); // a zoom is only kept for frames of the same size
     m_image = image;
     m_composedDirty = true;
     m_batteriesFound = false;
@@ -205,72 +201,27 @@ void DetectionView::setShowTruth(bool show)
 
 // --- zoom and pan ---------------------------------------------------------------------------
 
-double DetectionView::fitScale() const
-{
-    if (m_image.isNull()) {
-        return 1.0;
-    }
-    return std::min(double(width()) / m_image.width(), double(height()) / m_image.height());
-}
-
-QPointF DetectionView::fitOrigin() const
-{
-    const double s = fitScale();
-    return {(width() - m_image.width() * s) / 2.0, (height() - m_image.height() * s) / 2.0};
-}
-
 double DetectionView::scale() const
 {
-    return m_fit ? fitScale() : m_scale;
-}
-
-QPointF DetectionView::origin() const
-{
-    return m_fit ? fitOrigin() : m_origin;
+    return m_zoom.scale();
 }
 
 QPointF DetectionView::imageToWidget(const QPointF& image) const
 {
-    return origin() + image * scale();
+    return m_zoom.imageToWidget(image);
 }
 
 QPointF DetectionView::widgetToImage(const QPointF& widget) const
 {
-    return (widget - origin()) / scale();
-}
-
-void DetectionView::unfit()
-{
-    if (m_fit) {
-        m_scale = fitScale();
-        m_origin = fitOrigin();
-        m_fit = false;
-    }
-}
-
-void DetectionView::clampOrigin()
-{
-    // At least this much of the frame stays in the widget, however far it is dragged.
-    const double w = m_image.width() * m_scale;
-    const double h = m_image.height() * m_scale;
-    const double mx = std::min(48.0, w);
-    const double my = std::min(48.0, h);
-    m_origin.setX(std::clamp(m_origin.x(), mx - w, width() - mx));
-    m_origin.setY(std::clamp(m_origin.y(), my - h, height() - my));
+    return m_zoom.widgetToImage(widget);
 }
 
 void DetectionView::zoomAt(const QPointF& widget, double factor)
 {
-    if (m_image.isNull() || !(factor > 0)) {
-        return;
+    if (m_zoom.zoomAt(widget, factor)) {
+        update();
+        emitReadout();
     }
-    const QPointF at = widgetToImage(widget);
-    unfit();
-    m_scale = std::clamp(m_scale * factor, kMinScale, kMaxScale);
-    m_origin = widget - at * m_scale;
-    clampOrigin();
-    update();
-    emitReadout();
 }
 
 void DetectionView::zoomIn()
@@ -285,31 +236,27 @@ void DetectionView::zoomOut()
 
 void DetectionView::fitToWindow()
 {
-    m_fit = true;
+    m_zoom.fit();
     update();
     emitReadout();
 }
 
 void DetectionView::panBy(const QPointF& delta)
 {
-    if (m_image.isNull()) {
-        return;
+    if (m_zoom.panBy(delta)) {
+        update();
+        emitReadout();
     }
-    unfit();
-    m_origin += delta;
-    clampOrigin();
-    update();
-    emitReadout();
 }
 
 void DetectionView::wheelEvent(QWheelEvent* event)
 {
-    const double steps = event->angleDelta().y() / 120.0;
-    if (steps == 0 || m_image.isNull()) {
+    const double factor = ZoomPan::wheelFactor(event);
+    if (factor == 0 || m_image.isNull()) {
         event->ignore();
         return;
     }
-    zoomAt(event->position(), std::pow(kZoomStep, steps));
+    zoomAt(event->position(), factor);
     event->accept();
 }
 
@@ -607,32 +554,13 @@ void DetectionView::paintEvent(QPaintEvent*)
         return;
     }
     const double scale = this->scale();
-    const QPointF origin = this->origin();
-    // Only the part of the frame in sight, in whole image pixels, so that a deep zoom draws
-    // no more than the widget and pixel edges fall where imageToWidget() says.
-    const QPointF topLeft = widgetToImage(QPointF(0, 0));
-    const QPointF bottomRight = widgetToImage(QPointF(width(), height()));
-    const int x0 = std::max(0, int(std::floor(topLeft.x())));
-    const int y0 = std::max(0, int(std::floor(topLeft.y())));
-    const int x1 = std::min(m_image.width(), int(std::ceil(bottomRight.x())));
-    const int y1 = std::min(m_image.height(), int(std::ceil(bottomRight.y())));
-    if (x1 > x0 && y1 > y0) {
-        const QRectF source(x0, y0, x1 - x0, y1 - y0);
-        const QRectF target(imageToWidget(source.topLeft()), imageToWidget(source.bottomRight()));
-        painter.setRenderHint(QPainter::SmoothPixmapTransform, scale < kBlockScale);
-        painter.drawImage(target, composed(), source);
-    }
+    m_zoom.drawImage(painter, composed());
     if (!m_detection && !m_trueBox) {
         return;
     }
     // The overlays in whole screen pixels: thin pens on integer rectangles take the raster
     // engine's fast path (a few hundred raw hits per frame in the live view).
-    const auto onScreen = [&](const cv::Rect& r) {
-        const QPointF tl = origin + QPointF(r.x, r.y) * scale;
-        return QRect(QPoint(int(std::lround(tl.x())), int(std::lround(tl.y()))),
-            QSize(std::max(1, int(std::lround(r.width * scale))),
-                std::max(1, int(std::lround(r.height * scale)))));
-    };
+    const auto onScreen = [&](const cv::Rect& r) { return m_zoom.onScreen(r); };
     if (m_showTruth && m_trueBox) {
         painter.setPen(QPen(kTruthColour, 2, Qt::DashLine));
         painter.drawRect(onScreen(*m_trueBox));

@@ -12,6 +12,7 @@
 #include <QWidget>
 
 #include "detection/detectionresult.h"
+#include "zoompan.h"
 
 class QAction;
 
@@ -82,7 +83,7 @@ public:
     /** @brief Screen pixels per image pixel. */
     double scale() const;
     /** @brief Whether the frame is scaled to fit (no zoom or pan of the user's). */
-    bool isFit() const { return m_fit; }
+    bool isFit() const { return m_zoom.isFit(); }
     /** @brief Where image point @p image (pixel (x, y) covers [x, x+1) x [y, y+1)) is. */
     QPointF imageToWidget(const QPointF& image) const;
     /** @brief The image point under widget point @p widget. */
@@ -123,14 +124,6 @@ private:
     /** The frame, as RGB32, with the raw hits and battery pixels drawn in; kept until the
      *  frame, the hits or the toggles change. */
     QImage composed() const;
-    /** The scale and origin of the fitted frame. */
-    double fitScale() const;
-    QPointF fitOrigin() const;
-    QPointF origin() const;
-    /** Leaves the fit for the current scale and origin, to change them. */
-    void unfit();
-    /** Keeps some of the frame in sight. */
-    void clampOrigin();
     /** The decided window, if the frame has one. */
     std::optional<cv::Rect> decidedWindow() const;
     /** The frame's pixels inside @p window as 8-bit BGR. */
@@ -168,9 +161,7 @@ private:
     bool m_showBatteries = false;
     bool m_showTruth = true;
 
-    bool m_fit = true;
-    double m_scale = 1.0;
-    QPointF m_origin; ///< widget point of image point (0, 0) when not fit
+    ZoomPan m_zoom{this};
     bool m_dragging = false;
     QPointF m_dragFrom;
     std::optional<QPointF> m_hover;

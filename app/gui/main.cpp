@@ -14,6 +14,7 @@
 #include <QTimer>
 #include <QTranslator>
 
+#include "annotationeditor.h"
 #include "appsettings.h"
 #include "detection/viewclass.h"
 #include "estimation/profilefile.h"
@@ -100,6 +101,17 @@ int main(int argc, char* argv[])
                            "sources and of following with a robot; the simulated world keeps "
                            "its own."),
             QStringLiteral("FILE")},
+        {QStringLiteral("annotate"),
+            QStringLiteral("Open the annotation editor on the imglab dataset FILE (created when it "
+                           "does not exist)."),
+            QStringLiteral("FILE")},
+        {QStringLiteral("images"),
+            QStringLiteral("With --annotate, a new dataset holds the images of DIR."),
+            QStringLiteral("DIR")},
+        {QStringLiteral("recover"),
+            QStringLiteral("With --annotate, recover the dataset's unsaved edits without asking.")},
+        {QStringLiteral("no-recover"),
+            QStringLiteral("With --annotate, drop the dataset's unsaved edits without asking.")},
         {QStringLiteral("quit-after"),
             QStringLiteral("Quit after SECONDS, printing frames=N dropped=M detect_ms_p50=X "
                            "gui_ms_p95=Y."),
@@ -109,6 +121,13 @@ int main(int argc, char* argv[])
         QStringLiteral("Image to open; without one (and without --cascade) Tandem opens on the "
                        "simulated world."));
     parser.process(app);
+    const QString annotate = parser.value(QStringLiteral("annotate"));
+    if (annotate.isEmpty()
+        && (parser.isSet(QStringLiteral("images")) || parser.isSet(QStringLiteral("recover"))
+            || parser.isSet(QStringLiteral("no-recover")))) {
+        std::fprintf(stderr, "tandem: --images, --recover and --no-recover go with --annotate\n");
+        return 2;
+    }
     std::optional<double> quitAfterS;
     if (parser.isSet(QStringLiteral("quit-after"))) {
         bool ok = false;
@@ -175,8 +194,22 @@ int main(int argc, char* argv[])
     // without the shipped cascades) a still image: a render of the simulated leader for the
     // Wifibot cascades, a photo for OpenCV's face cascades.
     const bool live = images.isEmpty() && !parser.isSet(QStringLiteral("cascade"))
-        && !parser.isSet(QStringLiteral("cascades-dir")) && world;
-    if (live) {
+        && !parser.isSet(QStringLiteral("cascades-dir")) && world && annotate.isEmpty();
+    if (!annotate.isEmpty()) {
+        tandem::AnnotationEditor* editor = window.annotationEditor();
+        if (parser.isSet(QStringLiteral("recover"))) {
+            editor->setRecoverAnswer(tandem::AnnotationEditor::Answer::Yes);
+        } else if (parser.isSet(QStringLiteral("no-recover"))) {
+            editor->setRecoverAnswer(tandem::AnnotationEditor::Answer::No);
+        }
+        QString error;
+        if (!editor->openOrCreate(annotate, parser.value(QStringLiteral("images")), &error)) {
+            std::fprintf(stderr, "tandem: --annotate: %s\n", qPrintable(error));
+            return 1;
+        }
+        window.setAnnotating(true);
+        editor->setRecoverAnswer(tandem::AnnotationEditor::Answer::Ask);
+    } else if (live) {
         window.startSimulation();
     } else {
         const bool wifibot
@@ -187,7 +220,11 @@ int main(int argc, char* argv[])
     }
 
     const QString screenshot = parser.value(QStringLiteral("screenshot"));
-    if (!screenshot.isEmpty()) {
+    if (!screenshot.isEmpty() && !annotate.isEmpty()) {
+        // The editor shows its first frame as soon as it is read: a second is plenty.
+        QTimer::singleShot(
+            1000, &app, [&] { QApplication::exit(window.grab().save(screenshot) ? 0 : 1); });
+    } else if (!screenshot.isEmpty()) {
         auto once = std::make_shared<QMetaObject::Connection>();
         *once = QObject::connect(&window, &tandem::MainWindow::detectionShown, &app, [&, once] {
             QObject::disconnect(*once);

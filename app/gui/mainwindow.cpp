@@ -31,12 +31,15 @@
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QSpinBox>
+#include <QStackedWidget>
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QThreadPool>
 #include <QToolBar>
 #include <QVBoxLayout>
 
+#include "annotation/datasetdocument.h"
+#include "annotationeditor.h"
 #include "appsettings.h"
 #include "detection/detector.h"
 #include "followpanel.h"
@@ -312,7 +315,11 @@ void MainWindow::buildUi()
     setWindowIcon(QIcon(QStringLiteral(":/icons/tandem.png")));
 
     m_view = new DetectionView(this);
-    setCentralWidget(m_view);
+    m_modes = new QStackedWidget(this);
+    m_modes->addWidget(m_view);
+    m_editor = new AnnotationEditor(m_modes);
+    m_modes->addWidget(m_editor);
+    setCentralWidget(m_modes);
 
     auto* panel = new QWidget(this);
     auto* layout = new QVBoxLayout(panel);
@@ -388,6 +395,8 @@ void MainWindow::buildUi()
     file->addAction(tr("Open Cascade &Folder..."), this, &MainWindow::chooseCascadeFolder);
     file->addAction(tr("Open Cascade &Files..."), this, &MainWindow::chooseCascadeFiles);
     file->addSeparator();
+    file->addActions(m_editor->fileActions());
+    file->addSeparator();
     m_recordAction = file->addAction(tr("&Record"));
     m_recordAction->setCheckable(true);
     m_recordAction->setEnabled(false);
@@ -430,6 +439,8 @@ void MainWindow::buildUi()
     viewMenu->addActions(m_view->overlayActions());
     viewMenu->addSeparator();
     viewMenu->addActions(m_view->zoomActions());
+    viewMenu->addSeparator();
+    viewMenu->addAction(m_editor->modeAction());
     viewMenu->addSeparator();
     viewMenu->addAction(dock->toggleViewAction());
     viewMenu->addAction(thresholds->toggleViewAction());
@@ -477,6 +488,11 @@ void MainWindow::buildUi()
         languages->addAction(a);
         connect(a, &QAction::triggered, this, [this, code] { chooseLanguage(code); });
     }
+
+    menuBar()->addMenu(m_editor->menu());
+    m_detectionKeys = m_view->overlayActions();
+    m_detectionKeys << raw << reps << pause;
+    wireEditor();
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Tandem"), this, &MainWindow::showAbout);
@@ -1103,6 +1119,10 @@ void MainWindow::saveSettings() const
 
 void MainWindow::closeEvent(QCloseEvent* event)
 {
+    if (!m_editor->maybeClose()) {
+        event->ignore(); // unsaved edits, and the user chose to stay
+        return;
+    }
     stopSimulation(); // the recording is closed, nothing left running
     saveSettings();
     QMainWindow::closeEvent(event);
@@ -1122,6 +1142,69 @@ void MainWindow::showAbout()
            "robots: five Haar cascades, distance and offset, extended Kalman filters and "
            "following.</p>")
             .arg(QCoreApplication::applicationVersion()));
+}
+
+// --- the annotation editor ------------------------------------------------------------------
+
+void MainWindow::wireEditor()
+{
+    m_editor->setDetectorSetup([this] {
+        return AnnotationEditor::DetectorSetup{m_cascadeFiles, searchOptions(), decisionOptions()};
+    });
+    connect(m_editor, &AnnotationEditor::modeRequested, this, &MainWindow::setAnnotating);
+    connect(m_editor, &AnnotationEditor::datasetOpened, this, [this] { setAnnotating(true); });
+    connect(m_editor, &AnnotationEditor::datasetClosed, this, [this] { setAnnotating(false); });
+    connect(m_editor, &AnnotationEditor::statusMessage, this,
+        [this](const QString& message) { statusBar()->showMessage(message); });
+    connect(m_editor, &AnnotationEditor::titleChanged, this,
+        [this](const QString& name, bool modified) {
+            if (isAnnotating()) {
+                setWindowTitle(
+                    name.isEmpty() ? tr("Annotation - Tandem") : tr("%1[*] - Tandem").arg(name));
+                setWindowModified(modified);
+            }
+        });
+}
+
+bool MainWindow::isAnnotating() const
+{
+    return m_modes->currentWidget() == m_editor;
+}
+
+void MainWindow::setAnnotating(bool on)
+{
+    if (on) {
+        stopSimulation(); // nothing runs behind the editor
+    }
+    m_modes->setCurrentWidget(on ? static_cast<QWidget*>(m_editor) : m_view);
+    for (QAction* a : m_detectionKeys) {
+        a->setEnabled(!on); // their single keys are the editor's there
+    }
+    m_editor->setActive(on);
+    if (on) {
+        const DatasetDocument* doc = m_editor->document();
+        setWindowTitle(doc ? tr("%1[*] - Tandem").arg(QFileInfo(doc->path()).fileName())
+                           : tr("Annotation - Tandem"));
+        setWindowModified(doc && doc->isModified());
+    } else {
+        setWindowModified(false);
+        setWindowTitle(m_imagePath.isEmpty()
+                ? tr("Tandem")
+                : tr("%1 - Tandem").arg(QFileInfo(m_imagePath).fileName()));
+    }
+}
+
+bool MainWindow::openDataset(const QString& path, const QString& imagesDir)
+{
+    QString error;
+    if (!m_editor->openOrCreate(path, imagesDir, &error)) {
+        if (!error.isEmpty()) {
+            QMessageBox::warning(this, tr("Open Dataset"), error);
+        }
+        return false;
+    }
+    setAnnotating(true);
+    return true;
 }
 
 } // namespace tandem

@@ -19,10 +19,12 @@ class QMenu;
 class QLabel;
 class QSlider;
 class QSpinBox;
+class QStackedWidget;
 class QTableWidget;
 
 namespace tandem {
 
+class AnnotationEditor;
 class Detector;
 class DetectionView;
 class EstimatePlot;
@@ -132,6 +134,19 @@ public:
     /** @brief The Robot menu, the Teleoperation dock and the link's status label. */
     RobotConnection* robot() const { return m_robot; }
 
+    /** @brief The annotation editor, the window's other mode (its document, showImage()). */
+    AnnotationEditor* annotationEditor() const { return m_editor; }
+    /** @brief Shows the annotation editor (ending a live run) or the detection view again. */
+    void setAnnotating(bool on);
+    bool isAnnotating() const;
+    /**
+     * @brief `tandem --annotate PATH [--images DIR]`: the editor on @p path, created from the
+     *        images of @p imagesDir when it does not exist.
+     */
+    bool openDataset(const QString& path, const QString& imagesDir = {});
+    /** @brief The cascade files loaded (the editor's detector is built from them). */
+    const QStringList& cascadeFiles() const { return m_cascadeFiles; }
+
 Q_SIGNALS:
     /** Emitted when a detection has been shown. */
     void detectionShown();
@@ -142,6 +157,8 @@ protected:
 
 private:
     void buildUi();
+    /** Connects the annotation editor to the window (title, status, mode, detector). */
+    void wireEditor();
     void chooseImage();
     void chooseImages();
     void chooseImageFolder();
@@ -170,6 +187,9 @@ private:
     void setCascadeNames(const QStringList& names);
 
     DetectionView* m_view = nullptr;
+    QStackedWidget* m_modes = nullptr; ///< the detection view or the annotation editor
+    AnnotationEditor* m_editor = nullptr;
+    QList<QAction*> m_detectionKeys; ///< the detection view's plain-key actions, off in the editor
     QTableWidget* m_table = nullptr;
     QComboBox* m_cascadeFilter = nullptr;
     QLabel* m_decisionLabel = nullptr;
