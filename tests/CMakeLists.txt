@@ -45,6 +45,7 @@ tandem_add_test(test_training SOURCES core/testtraining.cpp LABELS core)
 tandem_add_test(test_framesource SOURCES core/testframesource.cpp LABELS core)
 tandem_add_test(test_threadedcapture SOURCES core/testthreadedcapture.cpp LABELS core CLI)
 tandem_add_test(test_session SOURCES core/testsession.cpp LABELS core)
+tandem_add_test(test_boxpropagator SOURCES core/testboxpropagator.cpp LABELS core)
 
 tandem_add_test(test_kinematics SOURCES sim/testkinematics.cpp LABELS sim)
 tandem_add_test(test_renderer SOURCES sim/testrenderer.cpp LABELS sim)

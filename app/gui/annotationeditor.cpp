@@ -33,19 +33,21 @@
 #include "detection/detector.h"
 #include "detection/viewclass.h"
 #include "framecache.h"
+#include "sim/datasetrenderer.h"
 #include "video/imagefoldersource.h"
 
 namespace tandem {
 
 namespace {
 
-/** The labels offered for boxes: none, then the five view class names. */
+/** The labels offered for boxes: none, then the five view classes as rendered datasets label
+ *  them (datasetLabel()). */
 QStringList standardLabels()
 {
     QStringList labels{QString()};
-    for (ViewClass c : {ViewClass::FrontBack, ViewClass::Side, ViewClass::FrontBackExtreme,
-             ViewClass::SideExtreme, ViewClass::Unknown}) {
-        labels << viewClassName(c);
+    for (ViewClass c : {ViewClass::FrontBackExtreme, ViewClass::FrontBack, ViewClass::Unknown,
+             ViewClass::Side, ViewClass::SideExtreme}) {
+        labels << datasetLabel(int(c));
     }
     return labels;
 }
@@ -803,6 +805,7 @@ void AnnotationEditor::detectHere()
     const unsigned generation = m_generation;
     startWork(tr("Detecting..."), [self, generation, path, setup, detector, index]() mutable {
         std::optional<cv::Rect> box;
+        QString label;
         QString error;
         try {
             if (!detector) {
@@ -827,6 +830,9 @@ void AnnotationEditor::detectHere()
                 const FrameDetection d = detector->detect(frame);
                 if (d.decision.hit) {
                     box = d.decision.location;
+                    if (d.decision.viewClass != ViewClass::Unknown) {
+                        label = datasetLabel(int(d.decision.viewClass));
+                    }
                 }
             }
         } catch (const std::exception& e) {
@@ -834,14 +840,14 @@ void AnnotationEditor::detectHere()
         }
         QMetaObject::invokeMethod(
             qApp,
-            [self, generation, box, error, detector, index] {
+            [self, generation, box, label, error, detector, index] {
                 if (!self || generation != self->m_generation) {
                     return;
                 }
                 self->m_busy = false;
                 self->m_detector = detector;
                 if (box) {
-                    self->m_proposals[index].push_back({*box, QString(), tr("detector")});
+                    self->m_proposals[index].push_back({*box, label, tr("detector")});
                     self->say(tr("The detector's window: %1x%2 at (%3, %4)")
                                   .arg(box->width)
                                   .arg(box->height)
