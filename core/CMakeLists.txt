@@ -3,6 +3,10 @@
 add_library(tandem_core STATIC
     annotation/boxpropagator.cpp
     annotation/boxpropagator.h
+    annotation/datasetdocument.cpp
+    annotation/datasetdocument.h
+    annotation/datasetjournal.cpp
+    annotation/datasetjournal.h
     annotation/imglabdataset.cpp
     annotation/imglabdataset.h
     estimation/distancemodel.cpp
