@@ -77,6 +77,10 @@ tandem_add_test(test_estimateplot SOURCES gui/testestimateplot.cpp LABELS gui
     LIBRARIES tandem_gui ENVIRONMENT ${TANDEM_GUI_TEST_ENVIRONMENT})
 tandem_add_test(test_imagetable SOURCES gui/testimagetable.cpp LABELS gui
     LIBRARIES tandem_gui ENVIRONMENT ${TANDEM_GUI_TEST_ENVIRONMENT})
+tandem_add_test(test_annotationeditor SOURCES gui/testannotationeditor.cpp LABELS gui
+    LIBRARIES tandem_gui ENVIRONMENT ${TANDEM_GUI_TEST_ENVIRONMENT})
+target_compile_definitions(test_annotationeditor PRIVATE TANDEM_GUI="$<TARGET_FILE:tandem>")
+add_dependencies(test_annotationeditor tandem)
 tandem_add_test(test_gui_launch SOURCES gui/testguilaunch.cpp LABELS gui LIBRARIES Qt6::Gui
     ENVIRONMENT XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-test-config)
 target_compile_definitions(test_gui_launch PRIVATE TANDEM_GUI="$<TARGET_FILE:tandem>")

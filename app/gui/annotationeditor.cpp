@@ -81,6 +81,9 @@ AnnotationEditor::AnnotationEditor(QWidget* parent)
 AnnotationEditor::~AnnotationEditor()
 {
     m_cancel->store(true); // work under way stops at its next frame and reports to no one
+    // The stack and the document announce their own end: nobody is listening any more.
+    m_undo->disconnect(this);
+    blockSignals(true);
 }
 
 void AnnotationEditor::buildUi()
@@ -301,9 +304,8 @@ bool AnnotationEditor::createDataset(const QString& path, ImglabDataset dataset,
         return false;
     }
     auto document = std::make_unique<DatasetDocument>();
-    document->create(path, std::move(dataset));
     QString why;
-    if (!document->save(&why)) {
+    if (!document->create(path, std::move(dataset), &why) || !document->save(&why)) {
         say(why);
         if (error) {
             *error = why;
@@ -319,7 +321,8 @@ bool AnnotationEditor::createDataset(const QString& path, ImglabDataset dataset,
 
 bool AnnotationEditor::openOrCreate(const QString& path, const QString& imagesDir, QString* error)
 {
-    if (QFileInfo::exists(path)) {
+    // A new dataset that stopped before its first save has its journal only.
+    if (QFileInfo::exists(path) || QFileInfo::exists(path + QStringLiteral(".journal"))) {
         return openDataset(path, error);
     }
     ImglabDataset dataset;
