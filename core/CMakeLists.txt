@@ -3,10 +3,14 @@
 add_library(tandem_core STATIC
     annotation/boxpropagator.cpp
     annotation/boxpropagator.h
+    annotation/datasetconvert.cpp
+    annotation/datasetconvert.h
     annotation/datasetdocument.cpp
     annotation/datasetdocument.h
     annotation/datasetjournal.cpp
     annotation/datasetjournal.h
+    annotation/datasetimport.cpp
+    annotation/datasetimport.h
     annotation/imglabdataset.cpp
     annotation/imglabdataset.h
     estimation/distancemodel.cpp
