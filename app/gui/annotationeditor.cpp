@@ -28,13 +28,13 @@
 
 #include "annotation/boxpropagator.h"
 #include "annotation/datasetdocument.h"
+#include "annotation/datasetimport.h"
 #include "boxescommand.h"
 #include "datasetimagemodel.h"
 #include "detection/detector.h"
 #include "detection/viewclass.h"
 #include "framecache.h"
 #include "sim/datasetrenderer.h"
-#include "video/imagefoldersource.h"
 
 namespace tandem {
 
@@ -326,10 +326,9 @@ bool AnnotationEditor::openOrCreate(const QString& path, const QString& imagesDi
         return openDataset(path, error);
     }
     ImglabDataset dataset;
-    dataset.name = QFileInfo(path).completeBaseName();
     if (!imagesDir.isEmpty()) {
         QString why;
-        const auto folder = ImageFolderSource::fromDirectory(imagesDir, &why);
+        auto folder = datasetFromImageFolder(imagesDir, path, &why);
         if (!folder) {
             if (error) {
                 *error = why;
@@ -337,16 +336,10 @@ bool AnnotationEditor::openOrCreate(const QString& path, const QString& imagesDi
             say(why);
             return false;
         }
-        // Written relative to the dataset's folder where they are under it.
-        const QDir base = QFileInfo(path).absoluteDir();
-        for (const QString& file : folder->files()) {
-            ImglabImage image;
-            const QString relative = base.relativeFilePath(QFileInfo(file).absoluteFilePath());
-            image.file = relative.startsWith(QLatin1String(".."))
-                ? QFileInfo(file).absoluteFilePath()
-                : relative;
-            dataset.images.push_back(image);
-        }
+        dataset = std::move(*folder);
+    }
+    if (dataset.name.isEmpty()) {
+        dataset.name = QFileInfo(path).completeBaseName();
     }
     return createDataset(path, std::move(dataset), error);
 }
@@ -948,7 +941,59 @@ void AnnotationEditor::chooseNewFromImages()
 
 void AnnotationEditor::chooseNewFromVideo()
 {
-    say(tr("New Dataset from Video needs the dataset import (not merged yet)"));
+    const QString video = QFileDialog::getOpenFileName(this, tr("Video File"), QString(),
+        tr("Videos (*.avi *.mp4 *.mkv *.mov *.mjpeg *.webm);;All files (*)"));
+    if (video.isEmpty()) {
+        return;
+    }
+    const QString outDir = QFileDialog::getExistingDirectory(
+        this, tr("Folder for the Frames and the Dataset"), QFileInfo(video).absolutePath());
+    if (!outDir.isEmpty()) {
+        newDatasetFromVideo(video, outDir);
+    }
+}
+
+bool AnnotationEditor::newDatasetFromVideo(const QString& video, const QString& outDir, int every)
+{
+    if (m_busy || !maybeClose()) {
+        return false;
+    }
+    QPointer<AnnotationEditor> self(this);
+    const auto cancel = m_cancel;
+    const unsigned generation = m_generation;
+    startWork(tr("Writing the frames of %1...").arg(video),
+        [self, cancel, generation, video, outDir, every] {
+            QString error;
+            std::optional<ImglabDataset> dataset;
+            try {
+                VideoImportOptions options;
+                options.every = every;
+                dataset = datasetFromVideo(
+                    video, outDir, options, &error, [cancel](int) { return !cancel->load(); });
+            } catch (const std::exception& e) {
+                error = tr("Reading the video failed: %1").arg(QString::fromLocal8Bit(e.what()));
+            }
+            QMetaObject::invokeMethod(
+                qApp,
+                [self, generation, dataset, error, outDir] {
+                    if (!self || generation != self->m_generation) {
+                        return;
+                    }
+                    self->m_busy = false;
+                    if (!dataset) {
+                        self->say(error);
+                        QMessageBox::warning(self, tr("New Dataset from Video"), error);
+                        return;
+                    }
+                    QString why;
+                    const QString path = videoDatasetPath(outDir);
+                    if (!self->createDataset(path, *dataset, &why)) {
+                        QMessageBox::warning(self, tr("New Dataset from Video"), why);
+                    }
+                },
+                Qt::QueuedConnection);
+        });
+    return true;
 }
 
 } // namespace tandem

@@ -81,6 +81,12 @@ public:
      *        creates it from the images of @p imagesDir (none: an empty dataset).
      */
     bool openOrCreate(const QString& path, const QString& imagesDir, QString* error = nullptr);
+    /**
+     * @brief New Dataset from Video: writes every @p every-th frame of @p video as a PNG under
+     *        @p outDir (off the GUI thread) and opens `outDir/dataset.xml` of them, created.
+     * @return false when work is under way or the open dataset stays (unsaved edits)
+     */
+    bool newDatasetFromVideo(const QString& video, const QString& outDir, int every = 1);
     /** @brief Saves the dataset (atomically; the journal goes). */
     bool save();
     /** @brief True when there is nothing unsaved, or the user saved or discarded it (asked

@@ -1123,7 +1123,8 @@ void MainWindow::closeEvent(QCloseEvent* event)
         event->ignore(); // unsaved edits, and the user chose to stay
         return;
     }
-    stopSimulation(); // the recording is closed, nothing left running
+    setAnnotating(false); // the live docks the editor hid are saved as the user had them
+    stopSimulation();     // the recording is closed, nothing left running
     saveSettings();
     QMainWindow::closeEvent(event);
 }
@@ -1175,6 +1176,26 @@ void MainWindow::setAnnotating(bool on)
 {
     if (on) {
         stopSimulation(); // nothing runs behind the editor
+    }
+    if (on != isAnnotating()) {
+        // The live run's docks make room for the frames; they come back with the detection view.
+        if (on) {
+            m_liveDocksHidden.clear();
+            for (auto* dock : findChildren<QDockWidget*>()) {
+                static const QStringList live{QStringLiteral("neighboursDock"),
+                    QStringLiteral("estimatesDock"), QStringLiteral("imageTableDock"),
+                    QStringLiteral("teleopDock")};
+                if (live.contains(dock->objectName()) && dock->isVisible()) {
+                    dock->hide();
+                    m_liveDocksHidden << dock;
+                }
+            }
+        } else {
+            for (QDockWidget* dock : std::as_const(m_liveDocksHidden)) {
+                dock->show();
+            }
+            m_liveDocksHidden.clear();
+        }
     }
     m_modes->setCurrentWidget(on ? static_cast<QWidget*>(m_editor) : m_view);
     for (QAction* a : m_detectionKeys) {

@@ -14,6 +14,7 @@
 
 class QAction;
 class QComboBox;
+class QDockWidget;
 class QDoubleSpinBox;
 class QMenu;
 class QLabel;
@@ -190,6 +191,7 @@ private:
     QStackedWidget* m_modes = nullptr; ///< the detection view or the annotation editor
     AnnotationEditor* m_editor = nullptr;
     QList<QAction*> m_detectionKeys; ///< the detection view's plain-key actions, off in the editor
+    QList<QDockWidget*> m_liveDocksHidden; ///< the live run's docks the editor hid
     QTableWidget* m_table = nullptr;
     QComboBox* m_cascadeFilter = nullptr;
     QLabel* m_decisionLabel = nullptr;

@@ -513,6 +513,34 @@ private Q_SLOTS:
         QVERIFY(!DatasetDocument::hasRecoverableJournal(path));
     }
 
+    void newDatasetFromVideo()
+    {
+        QTemporaryDir dir;
+        Session s;
+        s.window.resize(1280, 800);
+        s.window.show();
+        QVERIFY(QTest::qWaitForWindowActive(&s.window));
+        AnnotationEditor* editor = s.window.annotationEditor();
+        QSignalSpy opened(editor, &AnnotationEditor::datasetOpened);
+        QVERIFY(editor->newDatasetFromVideo(
+            test::opencvData(QStringLiteral("vtest.avi")), dir.path(), 100));
+        QVERIFY(editor->isBusy());
+        QVERIFY(opened.wait(120000));
+        QVERIFY(s.window.isAnnotating());
+        const QString path = dir.filePath(QStringLiteral("dataset.xml"));
+        QCOMPARE(editor->document()->path(), path);
+        // 795 frames, every 100th: 0, 100, ..., 700.
+        QCOMPARE(editor->document()->imageCount(), 8);
+        QCOMPARE(editor->document()->image(1).file, QStringLiteral("frames/000100.png"));
+        QVERIFY(QFileInfo::exists(dir.filePath(QStringLiteral("frames/000700.png"))));
+        QString error;
+        const auto d = ImglabDataset::load(path, &error);
+        QVERIFY2(d, qPrintable(error));
+        QCOMPARE(int(d->images.size()), 8);
+        QTRY_VERIFY(!editor->view()->image().isNull());
+        QCOMPARE(editor->view()->image().size(), QSize(768, 576));
+    }
+
     void guiCreatesADatasetFromAnImageFolder()
     {
         // tandem --annotate NEW.xml --images DIR: the file is created with DIR's frames.
