@@ -9,3 +9,6 @@ target_link_libraries(bench_detection PRIVATE tandem_testsupport benchmark::benc
 
 add_executable(bench_render benchrender.cpp)
 target_link_libraries(bench_render PRIVATE tandem_core benchmark::benchmark)
+
+add_executable(bench_annotation benchannotation.cpp)
+target_link_libraries(bench_annotation PRIVATE tandem_gui benchmark::benchmark)
