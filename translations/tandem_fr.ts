@@ -2,6 +2,398 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="fr_FR">
 <context>
+    <name>tandem::AnnotationEditor</name>
+    <message>
+        <source>The dataset&apos;s images with their number of boxes</source>
+        <translation>Les images du jeu de données avec leur nombre de boîtes</translation>
+    </message>
+    <message>
+        <source>The label of new boxes and of the selected box: a view class or any text</source>
+        <translation>L&apos;étiquette des nouvelles boîtes et de la boîte sélectionnée : une classe de vue ou un texte libre</translation>
+    </message>
+    <message>
+        <source>Lock to the cascades&apos; 50:22</source>
+        <translation>Verrouiller sur le 50:22 des cascades</translation>
+    </message>
+    <message>
+        <source>Drawn and resized boxes keep the aspect of the cascades&apos; training window (A)</source>
+        <translation>Les boîtes dessinées et redimensionnées gardent les proportions de la fenêtre d&apos;apprentissage des cascades (A)</translation>
+    </message>
+    <message>
+        <source>How many of the following frames the tracker and the detector propagate a box through</source>
+        <translation>Sur combien d&apos;images suivantes le suiveur et le détecteur propagent une boîte</translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation>Étiquette</translation>
+    </message>
+    <message>
+        <source>Propagate through</source>
+        <translation>Propager sur</translation>
+    </message>
+    <message>
+        <source>Open &amp;Dataset...</source>
+        <translation>Ouvrir un &amp;jeu de données...</translation>
+    </message>
+    <message>
+        <source>An imglab XML dataset, to annotate its frames</source>
+        <translation>Un jeu de données XML imglab, pour en annoter les images</translation>
+    </message>
+    <message>
+        <source>New Dataset from &amp;Images...</source>
+        <translation>Nouveau jeu de données depuis des &amp;images...</translation>
+    </message>
+    <message>
+        <source>New Dataset from &amp;Video...</source>
+        <translation>Nouveau jeu de données depuis une &amp;vidéo...</translation>
+    </message>
+    <message>
+        <source>&amp;Save Dataset</source>
+        <translation>&amp;Enregistrer le jeu de données</translation>
+    </message>
+    <message>
+        <source>&amp;Close Dataset</source>
+        <translation>&amp;Fermer le jeu de données</translation>
+    </message>
+    <message>
+        <source>&amp;Annotation Editor</source>
+        <translation>Éditeur d&apos;&amp;annotations</translation>
+    </message>
+    <message>
+        <source>Annotate the frames of a dataset instead of detecting</source>
+        <translation>Annoter les images d&apos;un jeu de données au lieu de détecter</translation>
+    </message>
+    <message>
+        <source>&amp;Annotate</source>
+        <translation>&amp;Annoter</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Annuler</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Rétablir</translation>
+    </message>
+    <message>
+        <source>&amp;Previous Image</source>
+        <translation>Image &amp;précédente</translation>
+    </message>
+    <message>
+        <source>&amp;Next Image</source>
+        <translation>Image &amp;suivante</translation>
+    </message>
+    <message>
+        <source>&amp;Copy Boxes to Next Frame</source>
+        <translation>&amp;Copier les boîtes sur l&apos;image suivante</translation>
+    </message>
+    <message>
+        <source>&amp;Track Box Through Following Frames</source>
+        <translation>&amp;Suivre la boîte sur les images suivantes</translation>
+    </message>
+    <message>
+        <source>The %1 tracker carries the selected box on; each frame&apos;s box is a proposal</source>
+        <translation>Le suiveur %1 emporte la boîte sélectionnée ; la boîte de chaque image est une proposition</translation>
+    </message>
+    <message>
+        <source>Detector Through &amp;Following Frames</source>
+        <translation>Détecteur sur les images &amp;suivantes</translation>
+    </message>
+    <message>
+        <source>The detector&apos;s decided window in each following frame, as proposals</source>
+        <translation>La fenêtre décidée du détecteur dans chaque image suivante, comme propositions</translation>
+    </message>
+    <message>
+        <source>&amp;Detect on This Frame</source>
+        <translation>&amp;Détecter sur cette image</translation>
+    </message>
+    <message>
+        <source>Next &amp;Disagreement</source>
+        <translation>&amp;Désaccord suivant</translation>
+    </message>
+    <message>
+        <source>The next frame where annotation and detection disagree</source>
+        <translation>L&apos;image suivante où l&apos;annotation et la détection ne concordent pas</translation>
+    </message>
+    <message>
+        <source>&amp;Lock Aspect to 50:22</source>
+        <translation>&amp;Verrouiller les proportions sur 50:22</translation>
+    </message>
+    <message>
+        <source>Accept Proposal (Enter)</source>
+        <translation>Accepter la proposition (Entrée)</translation>
+    </message>
+    <message>
+        <source>Reject Proposal (Backspace)</source>
+        <translation>Rejeter la proposition (Retour arrière)</translation>
+    </message>
+    <message>
+        <source>Delete Box (Delete)</source>
+        <translation>Supprimer la boîte (Suppr)</translation>
+    </message>
+    <message>
+        <source>Toggle Ignore (I)</source>
+        <translation>Basculer l&apos;ignorance (I)</translation>
+    </message>
+    <message>
+        <source>Open Dataset</source>
+        <translation>Ouvrir un jeu de données</translation>
+    </message>
+    <message>
+        <source>Recover Edits</source>
+        <translation>Récupérer les modifications</translation>
+    </message>
+    <message>
+        <source>%1 has edits that were not saved (Tandem stopped before saving them). Recover them?</source>
+        <translation>%1 a des modifications non enregistrées (Tandem s&apos;est arrêté avant de les enregistrer). Les récupérer ?</translation>
+    </message>
+    <message>
+        <source>Part of the journal could not be read:
+%1</source>
+        <translation>Une partie du journal n&apos;a pas pu être lue :
+%1</translation>
+    </message>
+    <message>
+        <source>Recovered %1 unsaved edits of %2</source>
+        <translation>%1 modifications non enregistrées de %2 récupérées</translation>
+    </message>
+    <message>
+        <source>Opened %1: %2 images</source>
+        <translation>%1 ouvert : %2 images</translation>
+    </message>
+    <message>
+        <source>New Dataset</source>
+        <translation>Nouveau jeu de données</translation>
+    </message>
+    <message>
+        <source>Created %1: %2 images</source>
+        <translation>%1 créé : %2 images</translation>
+    </message>
+    <message>
+        <source>Save Dataset</source>
+        <translation>Enregistrer le jeu de données</translation>
+    </message>
+    <message>
+        <source>Could not save:
+%1</source>
+        <translation>Enregistrement impossible :
+%1</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 enregistré</translation>
+    </message>
+    <message>
+        <source>Unsaved Edits</source>
+        <translation>Modifications non enregistrées</translation>
+    </message>
+    <message>
+        <source>Save the edits of %1?</source>
+        <translation>Enregistrer les modifications de %1 ?</translation>
+    </message>
+    <message>
+        <source>This dataset has no images.</source>
+        <translation>Ce jeu de données n&apos;a pas d&apos;images.</translation>
+    </message>
+    <message>
+        <source>Reading %1...</source>
+        <translation>Lecture de %1...</translation>
+    </message>
+    <message>
+        <source>Image %1 of %2: %3
+%4 boxes, %5 ignored</source>
+        <translation>Image %1 sur %2 : %3
+%4 boîtes, %5 ignorées</translation>
+    </message>
+    <message>
+        <source>
+%1 proposals: Enter accepts, Backspace rejects</source>
+        <translation>
+%1 propositions : Entrée accepte, Retour arrière rejette</translation>
+    </message>
+    <message>
+        <source>
+Selected: %1x%2 at (%3, %4)</source>
+        <translation>
+Sélection : %1x%2 en (%3, %4)</translation>
+    </message>
+    <message>
+        <source>No evaluation to say where annotation and detection disagree (open the Evaluation dock)</source>
+        <translation>Aucune évaluation pour dire où l&apos;annotation et la détection divergent (ouvrez le panneau Évaluation)</translation>
+    </message>
+    <message>
+        <source>No frame after this one where annotation and detection disagree</source>
+        <translation>Aucune image après celle-ci où l&apos;annotation et la détection divergent</translation>
+    </message>
+    <message>
+        <source>No next frame to copy the boxes to</source>
+        <translation>Pas d&apos;image suivante où copier les boîtes</translation>
+    </message>
+    <message>
+        <source>This frame has no boxes to copy</source>
+        <translation>Cette image n&apos;a pas de boîtes à copier</translation>
+    </message>
+    <message>
+        <source>Copy boxes to next frame</source>
+        <translation>Copier les boîtes sur l&apos;image suivante</translation>
+    </message>
+    <message>
+        <source>Select the box to track first</source>
+        <translation>Sélectionnez d&apos;abord la boîte à suivre</translation>
+    </message>
+    <message>
+        <source>No following frames to track the box through</source>
+        <translation>Pas d&apos;images suivantes où suivre la boîte</translation>
+    </message>
+    <message>
+        <source>Tracking the box through %1 frames (%2)...</source>
+        <translation>Suivi de la boîte sur %1 images (%2)...</translation>
+    </message>
+    <message>
+        <source>Tracking failed: %1</source>
+        <translation>Échec du suivi : %1</translation>
+    </message>
+    <message>
+        <source>%1 proposed %2 boxes in %3 frames</source>
+        <translation>%1 a proposé %2 boîtes sur %3 images</translation>
+    </message>
+    <message>
+        <source>No cascades loaded to detect with</source>
+        <translation>Aucune cascade chargée pour détecter</translation>
+    </message>
+    <message>
+        <source>No following frames to detect in</source>
+        <translation>Pas d&apos;images suivantes où détecter</translation>
+    </message>
+    <message>
+        <source>Detecting in %1 frames...</source>
+        <translation>Détection sur %1 images...</translation>
+    </message>
+    <message>
+        <source>Detection failed: %1</source>
+        <translation>Échec de la détection : %1</translation>
+    </message>
+    <message>
+        <source>detector</source>
+        <translation>détecteur</translation>
+    </message>
+    <message>
+        <source>The detector proposed %1 boxes in %2 frames</source>
+        <translation>Le détecteur a proposé %1 boîtes sur %2 images</translation>
+    </message>
+    <message>
+        <source>Detecting...</source>
+        <translation>Détection...</translation>
+    </message>
+    <message>
+        <source>%1: cannot be read as an image</source>
+        <translation>%1 : illisible comme image</translation>
+    </message>
+    <message>
+        <source>The detector&apos;s window: %1x%2 at (%3, %4)</source>
+        <translation>Fenêtre du détecteur : %1x%2 en (%3, %4)</translation>
+    </message>
+    <message>
+        <source>The detector found nothing here</source>
+        <translation>Le détecteur n&apos;a rien trouvé ici</translation>
+    </message>
+    <message>
+        <source>Accept proposal</source>
+        <translation>Accepter la proposition</translation>
+    </message>
+    <message>
+        <source>No proposals left</source>
+        <translation>Plus aucune proposition</translation>
+    </message>
+    <message>
+        <source>imglab datasets (*.xml);;All files (*)</source>
+        <translation>Jeux de données imglab (*.xml);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <source>Image Folder</source>
+        <translation>Dossier d&apos;images</translation>
+    </message>
+    <message>
+        <source>imglab datasets (*.xml)</source>
+        <translation>Jeux de données imglab (*.xml)</translation>
+    </message>
+    <message>
+        <source>Video File</source>
+        <translation>Fichier vidéo</translation>
+    </message>
+    <message>
+        <source>Videos (*.avi *.mp4 *.mkv *.mov *.mjpeg *.webm);;All files (*)</source>
+        <translation>Vidéos (*.avi *.mp4 *.mkv *.mov *.mjpeg *.webm);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <source>Folder for the Frames and the Dataset</source>
+        <translation>Dossier pour les images et le jeu de données</translation>
+    </message>
+    <message>
+        <source>Writing the frames of %1...</source>
+        <translation>Écriture des images de %1...</translation>
+    </message>
+    <message>
+        <source>Reading the video failed: %1</source>
+        <translation>Échec de la lecture de la vidéo : %1</translation>
+    </message>
+    <message>
+        <source>New Dataset from Video</source>
+        <translation>Nouveau jeu de données depuis une vidéo</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::AnnotationView</name>
+    <message>
+        <source>Delete box</source>
+        <translation>Supprimer la boîte</translation>
+    </message>
+    <message>
+        <source>Ignore box</source>
+        <translation>Ignorer la boîte</translation>
+    </message>
+    <message>
+        <source>Stop ignoring box</source>
+        <translation>Ne plus ignorer la boîte</translation>
+    </message>
+    <message>
+        <source>Label box</source>
+        <translation>Étiqueter la boîte</translation>
+    </message>
+    <message>
+        <source>Draw box</source>
+        <translation>Dessiner une boîte</translation>
+    </message>
+    <message>
+        <source>Move box</source>
+        <translation>Déplacer la boîte</translation>
+    </message>
+    <message>
+        <source>Resize box</source>
+        <translation>Redimensionner la boîte</translation>
+    </message>
+    <message>
+        <source>Open a dataset to annotate its frames.</source>
+        <translation>Ouvrez un jeu de données pour en annoter les images.</translation>
+    </message>
+    <message>
+        <source>ignore</source>
+        <translation>ignorée</translation>
+    </message>
+    <message>
+        <source>%1 (ignore)</source>
+        <translation>%1 (ignorée)</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1 : %2</translation>
+    </message>
+    <message>
+        <source>%1 - Enter accepts, Backspace rejects</source>
+        <translation>%1 - Entrée accepte, Retour arrière rejette</translation>
+    </message>
+</context>
+<context>
     <name>tandem::ConnectDialog</name>
     <message>
         <source>Connect to Wifibot</source>
@@ -233,6 +625,13 @@ Commande gauche %3, droite %4 cm/s</translation>
     <message>
         <source>Leader speed %1 cm/s</source>
         <translation>Vitesse du meneur %1 cm/s</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::FrameCache</name>
+    <message>
+        <source>%1: cannot be read (%2)</source>
+        <translation>%1 : illisible (%2)</translation>
     </message>
 </context>
 <context>
@@ -831,6 +1230,18 @@ Commande gauche %3, droite %4 cm/s</translation>
     <message>
         <source>Following with %1</source>
         <translation>Suivi avec %1</translation>
+    </message>
+    <message>
+        <source>Annotation - Tandem</source>
+        <translation>Annotation - Tandem</translation>
+    </message>
+    <message>
+        <source>%1[*] - Tandem</source>
+        <translation>%1[*] - Tandem</translation>
+    </message>
+    <message>
+        <source>Open Dataset</source>
+        <translation>Ouvrir un jeu de données</translation>
     </message>
 </context>
 <context>

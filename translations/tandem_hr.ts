@@ -2,6 +2,398 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="hr_HR">
 <context>
+    <name>tandem::AnnotationEditor</name>
+    <message>
+        <source>The dataset&apos;s images with their number of boxes</source>
+        <translation>Slike skupa podataka s brojem okvira</translation>
+    </message>
+    <message>
+        <source>The label of new boxes and of the selected box: a view class or any text</source>
+        <translation>Oznaka novih okvira i odabranog okvira: klasa pogleda ili bilo koji tekst</translation>
+    </message>
+    <message>
+        <source>Lock to the cascades&apos; 50:22</source>
+        <translation>Zaključaj na omjer kaskada 50:22</translation>
+    </message>
+    <message>
+        <source>Drawn and resized boxes keep the aspect of the cascades&apos; training window (A)</source>
+        <translation>Nacrtani i promijenjeni okviri zadržavaju omjer prozora za učenje kaskada (A)</translation>
+    </message>
+    <message>
+        <source>How many of the following frames the tracker and the detector propagate a box through</source>
+        <translation>Kroz koliko sljedećih slika pratitelj i detektor prenose okvir</translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation>Oznaka</translation>
+    </message>
+    <message>
+        <source>Propagate through</source>
+        <translation>Prenesi kroz</translation>
+    </message>
+    <message>
+        <source>Open &amp;Dataset...</source>
+        <translation>Otvori &amp;skup podataka...</translation>
+    </message>
+    <message>
+        <source>An imglab XML dataset, to annotate its frames</source>
+        <translation>Skup podataka imglab XML, za označavanje njegovih slika</translation>
+    </message>
+    <message>
+        <source>New Dataset from &amp;Images...</source>
+        <translation>Novi skup podataka iz &amp;slika...</translation>
+    </message>
+    <message>
+        <source>New Dataset from &amp;Video...</source>
+        <translation>Novi skup podataka iz &amp;videa...</translation>
+    </message>
+    <message>
+        <source>&amp;Save Dataset</source>
+        <translation>&amp;Spremi skup podataka</translation>
+    </message>
+    <message>
+        <source>&amp;Close Dataset</source>
+        <translation>&amp;Zatvori skup podataka</translation>
+    </message>
+    <message>
+        <source>&amp;Annotation Editor</source>
+        <translation>&amp;Uređivač oznaka</translation>
+    </message>
+    <message>
+        <source>Annotate the frames of a dataset instead of detecting</source>
+        <translation>Označavanje slika skupa podataka umjesto detekcije</translation>
+    </message>
+    <message>
+        <source>&amp;Annotate</source>
+        <translation>&amp;Označavanje</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Poništi</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Ponovi</translation>
+    </message>
+    <message>
+        <source>&amp;Previous Image</source>
+        <translation>&amp;Prethodna slika</translation>
+    </message>
+    <message>
+        <source>&amp;Next Image</source>
+        <translation>&amp;Sljedeća slika</translation>
+    </message>
+    <message>
+        <source>&amp;Copy Boxes to Next Frame</source>
+        <translation>&amp;Kopiraj okvire na sljedeću sliku</translation>
+    </message>
+    <message>
+        <source>&amp;Track Box Through Following Frames</source>
+        <translation>&amp;Prati okvir kroz sljedeće slike</translation>
+    </message>
+    <message>
+        <source>The %1 tracker carries the selected box on; each frame&apos;s box is a proposal</source>
+        <translation>Pratitelj %1 prenosi odabrani okvir dalje; okvir svake slike je prijedlog</translation>
+    </message>
+    <message>
+        <source>Detector Through &amp;Following Frames</source>
+        <translation>Detektor kroz &amp;sljedeće slike</translation>
+    </message>
+    <message>
+        <source>The detector&apos;s decided window in each following frame, as proposals</source>
+        <translation>Odlučeni prozor detektora u svakoj sljedećoj slici, kao prijedlozi</translation>
+    </message>
+    <message>
+        <source>&amp;Detect on This Frame</source>
+        <translation>&amp;Detektiraj na ovoj slici</translation>
+    </message>
+    <message>
+        <source>Next &amp;Disagreement</source>
+        <translation>Sljedeće &amp;neslaganje</translation>
+    </message>
+    <message>
+        <source>The next frame where annotation and detection disagree</source>
+        <translation>Sljedeća slika na kojoj se oznaka i detekcija ne slažu</translation>
+    </message>
+    <message>
+        <source>&amp;Lock Aspect to 50:22</source>
+        <translation>&amp;Zaključaj omjer na 50:22</translation>
+    </message>
+    <message>
+        <source>Accept Proposal (Enter)</source>
+        <translation>Prihvati prijedlog (Enter)</translation>
+    </message>
+    <message>
+        <source>Reject Proposal (Backspace)</source>
+        <translation>Odbaci prijedlog (Backspace)</translation>
+    </message>
+    <message>
+        <source>Delete Box (Delete)</source>
+        <translation>Obriši okvir (Delete)</translation>
+    </message>
+    <message>
+        <source>Toggle Ignore (I)</source>
+        <translation>Uključi/isključi zanemarivanje (I)</translation>
+    </message>
+    <message>
+        <source>Open Dataset</source>
+        <translation>Otvori skup podataka</translation>
+    </message>
+    <message>
+        <source>Recover Edits</source>
+        <translation>Vrati izmjene</translation>
+    </message>
+    <message>
+        <source>%1 has edits that were not saved (Tandem stopped before saving them). Recover them?</source>
+        <translation>%1 ima izmjene koje nisu spremljene (Tandem se zaustavio prije spremanja). Vratiti ih?</translation>
+    </message>
+    <message>
+        <source>Part of the journal could not be read:
+%1</source>
+        <translation>Dio dnevnika nije moguće pročitati:
+%1</translation>
+    </message>
+    <message>
+        <source>Recovered %1 unsaved edits of %2</source>
+        <translation>Vraćeno %1 nespremljenih izmjena datoteke %2</translation>
+    </message>
+    <message>
+        <source>Opened %1: %2 images</source>
+        <translation>Otvoreno %1: %2 slika</translation>
+    </message>
+    <message>
+        <source>New Dataset</source>
+        <translation>Novi skup podataka</translation>
+    </message>
+    <message>
+        <source>Created %1: %2 images</source>
+        <translation>Stvoreno %1: %2 slika</translation>
+    </message>
+    <message>
+        <source>Save Dataset</source>
+        <translation>Spremi skup podataka</translation>
+    </message>
+    <message>
+        <source>Could not save:
+%1</source>
+        <translation>Spremanje nije uspjelo:
+%1</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>Spremljeno %1</translation>
+    </message>
+    <message>
+        <source>Unsaved Edits</source>
+        <translation>Nespremljene izmjene</translation>
+    </message>
+    <message>
+        <source>Save the edits of %1?</source>
+        <translation>Spremiti izmjene datoteke %1?</translation>
+    </message>
+    <message>
+        <source>This dataset has no images.</source>
+        <translation>Ovaj skup podataka nema slika.</translation>
+    </message>
+    <message>
+        <source>Reading %1...</source>
+        <translation>Čitanje %1...</translation>
+    </message>
+    <message>
+        <source>Image %1 of %2: %3
+%4 boxes, %5 ignored</source>
+        <translation>Slika %1 od %2: %3
+okvira: %4, zanemarenih: %5</translation>
+    </message>
+    <message>
+        <source>
+%1 proposals: Enter accepts, Backspace rejects</source>
+        <translation>
+prijedloga: %1; Enter prihvaća, Backspace odbacuje</translation>
+    </message>
+    <message>
+        <source>
+Selected: %1x%2 at (%3, %4)</source>
+        <translation>
+Odabran: %1x%2 na (%3, %4)</translation>
+    </message>
+    <message>
+        <source>No evaluation to say where annotation and detection disagree (open the Evaluation dock)</source>
+        <translation>Nema evaluacije koja bi pokazala gdje se oznaka i detekcija ne slažu (otvorite ploču Evaluacija)</translation>
+    </message>
+    <message>
+        <source>No frame after this one where annotation and detection disagree</source>
+        <translation>Nakon ove nema slike na kojoj se oznaka i detekcija ne slažu</translation>
+    </message>
+    <message>
+        <source>No next frame to copy the boxes to</source>
+        <translation>Nema sljedeće slike na koju bi se kopirali okviri</translation>
+    </message>
+    <message>
+        <source>This frame has no boxes to copy</source>
+        <translation>Ova slika nema okvira za kopiranje</translation>
+    </message>
+    <message>
+        <source>Copy boxes to next frame</source>
+        <translation>Kopiranje okvira na sljedeću sliku</translation>
+    </message>
+    <message>
+        <source>Select the box to track first</source>
+        <translation>Najprije odaberite okvir za praćenje</translation>
+    </message>
+    <message>
+        <source>No following frames to track the box through</source>
+        <translation>Nema sljedećih slika kroz koje bi se pratio okvir</translation>
+    </message>
+    <message>
+        <source>Tracking the box through %1 frames (%2)...</source>
+        <translation>Praćenje okvira kroz %1 slika (%2)...</translation>
+    </message>
+    <message>
+        <source>Tracking failed: %1</source>
+        <translation>Praćenje nije uspjelo: %1</translation>
+    </message>
+    <message>
+        <source>%1 proposed %2 boxes in %3 frames</source>
+        <translation>%1 je predložio %2 okvira u %3 slika</translation>
+    </message>
+    <message>
+        <source>No cascades loaded to detect with</source>
+        <translation>Nema učitanih kaskada za detekciju</translation>
+    </message>
+    <message>
+        <source>No following frames to detect in</source>
+        <translation>Nema sljedećih slika za detekciju</translation>
+    </message>
+    <message>
+        <source>Detecting in %1 frames...</source>
+        <translation>Detekcija u %1 slika...</translation>
+    </message>
+    <message>
+        <source>Detection failed: %1</source>
+        <translation>Detekcija nije uspjela: %1</translation>
+    </message>
+    <message>
+        <source>detector</source>
+        <translation>detektor</translation>
+    </message>
+    <message>
+        <source>The detector proposed %1 boxes in %2 frames</source>
+        <translation>Detektor je predložio %1 okvira u %2 slika</translation>
+    </message>
+    <message>
+        <source>Detecting...</source>
+        <translation>Detekcija...</translation>
+    </message>
+    <message>
+        <source>%1: cannot be read as an image</source>
+        <translation>%1: nije moguće pročitati kao sliku</translation>
+    </message>
+    <message>
+        <source>The detector&apos;s window: %1x%2 at (%3, %4)</source>
+        <translation>Prozor detektora: %1x%2 na (%3, %4)</translation>
+    </message>
+    <message>
+        <source>The detector found nothing here</source>
+        <translation>Detektor ovdje nije ništa pronašao</translation>
+    </message>
+    <message>
+        <source>Accept proposal</source>
+        <translation>Prihvaćanje prijedloga</translation>
+    </message>
+    <message>
+        <source>No proposals left</source>
+        <translation>Nema više prijedloga</translation>
+    </message>
+    <message>
+        <source>imglab datasets (*.xml);;All files (*)</source>
+        <translation>Skupovi podataka imglab (*.xml);;Sve datoteke (*)</translation>
+    </message>
+    <message>
+        <source>Image Folder</source>
+        <translation>Mapa slika</translation>
+    </message>
+    <message>
+        <source>imglab datasets (*.xml)</source>
+        <translation>Skupovi podataka imglab (*.xml)</translation>
+    </message>
+    <message>
+        <source>Video File</source>
+        <translation>Video datoteka</translation>
+    </message>
+    <message>
+        <source>Videos (*.avi *.mp4 *.mkv *.mov *.mjpeg *.webm);;All files (*)</source>
+        <translation>Video zapisi (*.avi *.mp4 *.mkv *.mov *.mjpeg *.webm);;Sve datoteke (*)</translation>
+    </message>
+    <message>
+        <source>Folder for the Frames and the Dataset</source>
+        <translation>Mapa za slike i skup podataka</translation>
+    </message>
+    <message>
+        <source>Writing the frames of %1...</source>
+        <translation>Zapisivanje slika iz %1...</translation>
+    </message>
+    <message>
+        <source>Reading the video failed: %1</source>
+        <translation>Čitanje videa nije uspjelo: %1</translation>
+    </message>
+    <message>
+        <source>New Dataset from Video</source>
+        <translation>Novi skup podataka iz videa</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::AnnotationView</name>
+    <message>
+        <source>Delete box</source>
+        <translation>Brisanje okvira</translation>
+    </message>
+    <message>
+        <source>Ignore box</source>
+        <translation>Zanemarivanje okvira</translation>
+    </message>
+    <message>
+        <source>Stop ignoring box</source>
+        <translation>Prestanak zanemarivanja okvira</translation>
+    </message>
+    <message>
+        <source>Label box</source>
+        <translation>Označavanje okvira</translation>
+    </message>
+    <message>
+        <source>Draw box</source>
+        <translation>Crtanje okvira</translation>
+    </message>
+    <message>
+        <source>Move box</source>
+        <translation>Pomicanje okvira</translation>
+    </message>
+    <message>
+        <source>Resize box</source>
+        <translation>Promjena veličine okvira</translation>
+    </message>
+    <message>
+        <source>Open a dataset to annotate its frames.</source>
+        <translation>Otvorite skup podataka za označavanje njegovih slika.</translation>
+    </message>
+    <message>
+        <source>ignore</source>
+        <translation>zanemari</translation>
+    </message>
+    <message>
+        <source>%1 (ignore)</source>
+        <translation>%1 (zanemari)</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1 - Enter accepts, Backspace rejects</source>
+        <translation>%1 - Enter prihvaća, Backspace odbacuje</translation>
+    </message>
+</context>
+<context>
     <name>tandem::ConnectDialog</name>
     <message>
         <source>Connect to Wifibot</source>
@@ -233,6 +625,13 @@ Naredba lijevo %3, desno %4 cm/s</translation>
     <message>
         <source>Leader speed %1 cm/s</source>
         <translation>Brzina vođe %1 cm/s</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::FrameCache</name>
+    <message>
+        <source>%1: cannot be read (%2)</source>
+        <translation>%1: nije moguće pročitati (%2)</translation>
     </message>
 </context>
 <context>
@@ -832,6 +1231,18 @@ Naredba lijevo %3, desno %4 cm/s</translation>
     <message>
         <source>Following with %1</source>
         <translation>Praćenje s %1</translation>
+    </message>
+    <message>
+        <source>Annotation - Tandem</source>
+        <translation>Označavanje - Tandem</translation>
+    </message>
+    <message>
+        <source>%1[*] - Tandem</source>
+        <translation>%1[*] - Tandem</translation>
+    </message>
+    <message>
+        <source>Open Dataset</source>
+        <translation>Otvori skup podataka</translation>
     </message>
 </context>
 <context>
