@@ -487,16 +487,27 @@ void AnnotationView::paintEvent(QPaintEvent*)
     font.setBold(true);
     painter.setFont(font);
     const QFontMetrics metrics(font);
-    // A tag with @p text at the top-left of the box, above it when there is room.
-    const auto tag = [&](const QRect& box, const QString& text, const QColor& colour) {
+    // A tag with @p text at the box's top-left corner, above it (or, @p below, under it) when
+    // there is room, kept inside the widget.
+    const auto tag = [&](const QRect& box, const QString& text, const QColor& colour,
+                         bool below = false) {
         if (text.isEmpty()) {
             return;
         }
         QRect r = metrics.boundingRect(text).adjusted(-4, -2, 4, 2);
-        r.moveBottomLeft(QPoint(box.left(), box.top() - 1));
-        if (r.top() < 0) {
-            r.moveTopLeft(QPoint(box.left(), box.top() + 1));
+        if (below) {
+            r.moveTopLeft(QPoint(box.left(), box.bottom() + 2));
+            if (r.bottom() >= height()) {
+                r.moveBottomLeft(QPoint(box.left(), box.bottom() - 1));
+            }
+        } else {
+            r.moveBottomLeft(QPoint(box.left(), box.top() - 1));
+            if (r.top() < 0) {
+                r.moveTopLeft(QPoint(box.left(), box.top() + 1));
+            }
         }
+        r.moveLeft(std::clamp(r.left(), 0, std::max(0, width() - r.width())));
+        r.moveTop(std::clamp(r.top(), 0, std::max(0, height() - r.height())));
         painter.fillRect(r, QColor(0, 0, 0, 170));
         painter.setPen(colour);
         painter.drawText(r, Qt::AlignCenter, text);
@@ -535,8 +546,9 @@ void AnnotationView::paintEvent(QPaintEvent*)
         painter.setPen(QPen(kProposalColour, i == 0 ? 3 : 1, Qt::DashLine));
         painter.drawRect(r);
         const QString what = p.label.isEmpty() ? p.source : tr("%1: %2").arg(p.source, p.label);
+        // Under the box: a proposal is often on a box already, whose label is above it.
         tag(r, i == 0 ? tr("%1 - Enter accepts, Backspace rejects").arg(what) : what,
-            kProposalColour);
+            kProposalColour, true);
     }
     if (m_drag == Drag::Draw) {
         painter.setPen(QPen(kDrawColour, 1, Qt::DashLine));
