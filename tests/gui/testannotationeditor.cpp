@@ -565,6 +565,18 @@ private Q_SLOTS:
         QVERIFY2(d, qPrintable(error));
         QCOMPARE(int(d->images.size()), 3);
         QCOMPARE(d->images[0].file, QStringLiteral("frames/0000.png"));
+        // A dataset that cannot be read is refused with its file and line.
+        const QString broken = dir.filePath(QStringLiteral("broken.xml"));
+        QFile f(broken);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("<dataset><images>\n<image file='a.png'><box left='1' width='2' height='3'/>"
+                "</image>\n</images></dataset>\n");
+        f.close();
+        const test::ProcessRun refused = test::runProcess(QStringLiteral(TANDEM_GUI),
+            {QStringLiteral("--annotate"), broken, QStringLiteral("--quit-after"),
+                QStringLiteral("1")});
+        QVERIFY2(test::refusalProblem(refused, broken + QStringLiteral(":2:")).isEmpty(),
+            qPrintable(refused.err));
         // --images without --annotate is refused.
         const test::ProcessRun bad = test::runProcess(QStringLiteral(TANDEM_GUI),
             {QStringLiteral("--images"), dir.path(), QStringLiteral("--quit-after"),
