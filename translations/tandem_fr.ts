@@ -341,6 +341,10 @@ Sélection : %1x%2 en (%3, %4)</translation>
         <source>New Dataset from Video</source>
         <translation>Nouveau jeu de données depuis une vidéo</translation>
     </message>
+    <message>
+        <source>Still busy with the last propagation or detection</source>
+        <translation>Encore occupé par la dernière propagation ou détection</translation>
+    </message>
 </context>
 <context>
     <name>tandem::AnnotationView</name>

@@ -341,6 +341,10 @@ Odabran: %1x%2 na (%3, %4)</translation>
         <source>New Dataset from Video</source>
         <translation>Novi skup podataka iz videa</translation>
     </message>
+    <message>
+        <source>Still busy with the last propagation or detection</source>
+        <translation>Još traje prethodno prenošenje ili detekcija</translation>
+    </message>
 </context>
 <context>
     <name>tandem::AnnotationView</name>

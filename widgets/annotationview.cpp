@@ -453,6 +453,9 @@ void AnnotationView::keyPressEvent(QKeyEvent* event)
             return;
         }
         break;
+    case Qt::Key_Escape:
+        setSelected(-1);
+        return;
     case Qt::Key_Plus:
     case Qt::Key_Equal:
         zoomAt(QPointF(width() / 2.0, height() / 2.0), ZoomPan::kZoomStep);
@@ -489,29 +492,29 @@ void AnnotationView::paintEvent(QPaintEvent*)
     const QFontMetrics metrics(font);
     // A tag with @p text at the box's top-left corner, above it (or, @p below, under it) when
     // there is room, kept inside the widget.
-    const auto tag = [&](const QRect& box, const QString& text, const QColor& colour,
-                         bool below = false) {
-        if (text.isEmpty()) {
-            return;
-        }
-        QRect r = metrics.boundingRect(text).adjusted(-4, -2, 4, 2);
-        if (below) {
-            r.moveTopLeft(QPoint(box.left(), box.bottom() + 2));
-            if (r.bottom() >= height()) {
-                r.moveBottomLeft(QPoint(box.left(), box.bottom() - 1));
-            }
-        } else {
-            r.moveBottomLeft(QPoint(box.left(), box.top() - 1));
-            if (r.top() < 0) {
-                r.moveTopLeft(QPoint(box.left(), box.top() + 1));
-            }
-        }
-        r.moveLeft(std::clamp(r.left(), 0, std::max(0, width() - r.width())));
-        r.moveTop(std::clamp(r.top(), 0, std::max(0, height() - r.height())));
-        painter.fillRect(r, QColor(0, 0, 0, 170));
-        painter.setPen(colour);
-        painter.drawText(r, Qt::AlignCenter, text);
-    };
+    const auto tag
+        = [&](const QRect& box, const QString& text, const QColor& colour, bool below = false) {
+              if (text.isEmpty()) {
+                  return;
+              }
+              QRect r = metrics.boundingRect(text).adjusted(-4, -2, 4, 2);
+              if (below) {
+                  r.moveTopLeft(QPoint(box.left(), box.bottom() + 2));
+                  if (r.bottom() >= height()) {
+                      r.moveBottomLeft(QPoint(box.left(), box.bottom() - 1));
+                  }
+              } else {
+                  r.moveBottomLeft(QPoint(box.left(), box.top() - 1));
+                  if (r.top() < 0) {
+                      r.moveTopLeft(QPoint(box.left(), box.top() + 1));
+                  }
+              }
+              r.moveLeft(std::clamp(r.left(), 0, std::max(0, width() - r.width())));
+              r.moveTop(std::clamp(r.top(), 0, std::max(0, height() - r.height())));
+              painter.fillRect(r, QColor(0, 0, 0, 170));
+              painter.setPen(colour);
+              painter.drawText(r, Qt::AlignCenter, text);
+          };
 
     for (int i = 0; i < int(m_boxes.size()); ++i) {
         const ImglabBox& box = m_boxes[size_t(i)];

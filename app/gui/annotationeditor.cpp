@@ -52,6 +52,27 @@ QStringList standardLabels()
     return labels;
 }
 
+/**
+ * On a worker thread: @p detector (built from @p setup's cascades when there is none yet) with
+ * @p search and @p setup's decision settings; throws with the bank's errors when no cascade
+ * loads.
+ */
+std::shared_ptr<Detector> prepareDetector(std::shared_ptr<Detector> detector,
+    const AnnotationEditor::DetectorSetup& setup, const SearchOptions& search)
+{
+    if (!detector) {
+        CascadeBank bank;
+        bank.load(setup.cascadeFiles);
+        if (bank.size() == 0) {
+            throw std::runtime_error(bank.errorString().toStdString());
+        }
+        detector = std::make_shared<Detector>(std::move(bank), search, setup.decision);
+    }
+    detector->setSearchOptions(search);
+    detector->setDecisionOptions(setup.decision);
+    return detector;
+}
+
 } // namespace
 
 AnnotationEditor::AnnotationEditor(QWidget* parent)
@@ -143,7 +164,10 @@ void AnnotationEditor::buildUi()
             const QString& what) { pushEdit(m_current, before, after, what); });
     connect(m_view, &AnnotationView::selectionChanged, this, [this](int index) {
         if (index >= 0 && index < int(m_view->boxes().size())) {
-            m_label->setCurrentText(m_view->boxes()[size_t(index)].label);
+            // What the Label box shows is what a new box gets.
+            const QString& label = m_view->boxes()[size_t(index)].label;
+            m_label->setCurrentText(label);
+            m_view->setNewBoxLabel(label);
         }
         refreshView();
     });
@@ -648,6 +672,14 @@ void AnnotationEditor::addProposals(int from, const std::vector<std::optional<cv
     }
 }
 
+bool AnnotationEditor::refuseWhileBusy()
+{
+    if (m_busy) {
+        say(tr("Still busy with the last propagation or detection"));
+    }
+    return m_busy;
+}
+
 void AnnotationEditor::startWork(const QString& what, std::function<void()> work)
 {
     m_busy = true;
@@ -657,7 +689,7 @@ void AnnotationEditor::startWork(const QString& what, std::function<void()> work
 
 void AnnotationEditor::propagateWithTracker()
 {
-    if (!m_document || m_busy) {
+    if (!m_document || refuseWhileBusy()) {
         return;
     }
     const int box = selectedOrOnlyBox();
@@ -713,7 +745,7 @@ void AnnotationEditor::propagateWithTracker()
 
 void AnnotationEditor::propagateWithDetector()
 {
-    if (!m_document || m_busy || m_current < 0) {
+    if (!m_document || m_current < 0 || refuseWhileBusy()) {
         return;
     }
     const DetectorSetup setup = m_detectorSetup ? m_detectorSetup() : DetectorSetup{};
@@ -739,17 +771,7 @@ void AnnotationEditor::propagateWithDetector()
         [self, cancel, generation, paths, setup, detector, from]() mutable {
             Propagation result;
             try {
-                if (!detector) {
-                    CascadeBank bank;
-                    bank.load(setup.cascadeFiles);
-                    if (bank.size() == 0) {
-                        throw std::runtime_error(bank.errorString().toStdString());
-                    }
-                    detector
-                        = std::make_shared<Detector>(std::move(bank), setup.search, setup.decision);
-                }
-                detector->setSearchOptions(setup.search);
-                detector->setDecisionOptions(setup.decision);
+                detector = prepareDetector(std::move(detector), setup, setup.search);
                 result = tandem::propagateWithDetector(*detector, paths, {}, cancel.get());
             } catch (const std::exception& e) {
                 result.error = tr("Detection failed: %1").arg(QString::fromLocal8Bit(e.what()));
@@ -783,7 +805,7 @@ void AnnotationEditor::propagateWithDetector()
 
 void AnnotationEditor::detectHere()
 {
-    if (!m_document || m_busy || m_current < 0) {
+    if (!m_document || m_current < 0 || refuseWhileBusy()) {
         return;
     }
     const DetectorSetup setup = m_detectorSetup ? m_detectorSetup() : DetectorSetup{};
@@ -804,19 +826,9 @@ void AnnotationEditor::detectHere()
         QString label;
         QString error;
         try {
-            if (!detector) {
-                CascadeBank bank;
-                bank.load(setup.cascadeFiles);
-                if (bank.size() == 0) {
-                    throw std::runtime_error(bank.errorString().toStdString());
-                }
-                detector
-                    = std::make_shared<Detector>(std::move(bank), setup.search, setup.decision);
-            }
             SearchOptions search = setup.search;
             search.tracking = false; // one frame: an acquisition
-            detector->setSearchOptions(search);
-            detector->setDecisionOptions(setup.decision);
+            detector = prepareDetector(std::move(detector), setup, search);
             detector->reset();
             const cv::Mat frame
                 = cv::imread(QFile::encodeName(path).toStdString(), cv::IMREAD_COLOR);
@@ -955,7 +967,7 @@ void AnnotationEditor::chooseNewFromVideo()
 
 bool AnnotationEditor::newDatasetFromVideo(const QString& video, const QString& outDir, int every)
 {
-    if (m_busy || !maybeClose()) {
+    if (refuseWhileBusy() || !maybeClose()) {
         return false;
     }
     QPointer<AnnotationEditor> self(this);

@@ -192,6 +192,8 @@ private:
     void chooseNewFromVideo();
     QStringList framePaths(int from, int count) const;
     void startWork(const QString& what, std::function<void()> work);
+    /** True (and says so) while a propagation or detection runs: one at a time. */
+    bool refuseWhileBusy();
 
     std::unique_ptr<DatasetDocument> m_document;
     DatasetImageModel* m_model = nullptr;
