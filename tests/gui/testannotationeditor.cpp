@@ -11,6 +11,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
+#include <QWheelEvent>
 
 #include "annotation/datasetdocument.h"
 #include "annotation/imglabdataset.h"
@@ -511,6 +512,72 @@ private Q_SLOTS:
         QVERIFY(s.open(path));
         QVERIFY(s.editor->document()->image(1).boxes.empty());
         QVERIFY(!DatasetDocument::hasRecoverableJournal(path));
+    }
+
+    void viewZoomsAboutTheCursorAndPans()
+    {
+        AnnotationView view;
+        view.resize(800, 600);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        view.setImage(QImage(test::opencvData(QStringLiteral("messi5.jpg"))));
+        QVERIFY(view.isFit());
+        const double fit = view.scale();
+        const QPointF at(300, 200);
+        const QPointF under = view.widgetToImage(at);
+        QWheelEvent wheel(at, view.mapToGlobal(at), QPoint(), QPoint(0, 240), Qt::NoButton,
+            Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(&view, &wheel);
+        QVERIFY(!view.isFit());
+        const double zoomed = view.scale();
+        QVERIFY(std::abs(zoomed / fit - 1.25 * 1.25) < 1e-6); // two notches
+        const QPointF still = view.imageToWidget(under);
+        QVERIFY(std::abs(still.x() - at.x()) < 0.5 && std::abs(still.y() - at.y()) < 0.5);
+        // A drag where no box is pans: the image point under the press follows the mouse.
+        QTest::mousePress(&view, Qt::LeftButton, Qt::NoModifier, QPoint(400, 300));
+        const QPointF grabbed = view.widgetToImage(QPointF(400, 300));
+        QTest::mouseMove(&view, QPoint(430, 320));
+        QTest::mouseRelease(&view, Qt::LeftButton, Qt::NoModifier, QPoint(430, 320));
+        const QPointF moved = view.imageToWidget(grabbed);
+        QVERIFY2(std::abs(moved.x() - 430) < 1 && std::abs(moved.y() - 320) < 1,
+            qPrintable(QStringLiteral("%1, %2").arg(moved.x()).arg(moved.y())));
+        QCOMPARE(view.scale(), zoomed);
+        QVERIFY(view.boxes().empty()); // a plain drag draws nothing
+        QTest::keyClick(&view, Qt::Key_0);
+        QVERIFY(view.isFit());
+    }
+
+    void scrollingReadsNoFrames()
+    {
+        // 3000 images (the same four frames over and over): the list scrolled end to end
+        // reads only the frames shown and the few around them.
+        QTemporaryDir dir;
+        const QString base = renderFrames(dir.path(), 4);
+        QString error;
+        auto dataset = ImglabDataset::load(base, &error);
+        QVERIFY2(dataset, qPrintable(error));
+        const std::vector<ImglabImage> four = dataset->images;
+        dataset->images.clear();
+        for (int i = 0; i < 3000; ++i) {
+            dataset->images.push_back(four[size_t(i % 4)]);
+        }
+        const QString path = dir.filePath(QStringLiteral("many.xml"));
+        QVERIFY(dataset->save(path, &error));
+        Session s;
+        QVERIFY(s.open(path));
+        QCOMPARE(s.editor->model()->rowCount(), 3000);
+        QListView* list = s.editor->imageList();
+        list->scrollToBottom();
+        QApplication::processEvents();
+        list->scrollToTop();
+        QApplication::processEvents();
+        QTest::qWait(300); // reads under way come in
+        QVERIFY2(s.editor->frameCache()->readCount() <= FrameCache::kAhead + 2,
+            qPrintable(QString::number(s.editor->frameCache()->readCount())));
+        // Stepping on finds the next frames read ahead.
+        QTRY_VERIFY(s.editor->frameCache()->contains(1) && s.editor->frameCache()->contains(3));
+        QTest::keyClick(s.view, Qt::Key_Down);
+        QVERIFY(!s.view->image().isNull()); // at once: no "Reading..." in between
     }
 
     void newDatasetFromVideo()
