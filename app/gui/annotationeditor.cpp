@@ -122,10 +122,12 @@ void AnnotationEditor::buildUi()
     m_label = new QComboBox(this);
     m_label->setEditable(true);
     m_label->addItems(standardLabels());
-    m_label->setItemText(0, QString());
     m_label->setToolTip(tr("The label of new boxes and of the selected box: a view class or any "
                            "text"));
-    connect(m_label, &QComboBox::textActivated, this, &AnnotationEditor::setLabel);
+    connect(m_label, &QComboBox::textActivated, this, [this](const QString& label) {
+        setLabel(label);
+        m_view->setFocus(); // the keys go back to the frame
+    });
     m_aspect = new QCheckBox(tr("Lock to the cascades' 50:22"), this);
     m_aspect->setToolTip(tr("Drawn and resized boxes keep the aspect of the cascades' training "
                             "window (A)"));
