@@ -247,6 +247,9 @@ void AnnotationEditor::buildActions()
 
 void AnnotationEditor::setActive(bool active)
 {
+    // Hidden behind the detection view, the editor must not widen the window's minimum.
+    setSizePolicy(active ? QSizePolicy::Preferred : QSizePolicy::Ignored,
+        active ? QSizePolicy::Preferred : QSizePolicy::Ignored);
     for (QAction* a : m_keyActions) {
         a->setEnabled(active);
     }
@@ -405,7 +408,9 @@ bool AnnotationEditor::maybeClose()
     if (answer == Answer::Yes) {
         return save();
     }
+    // Discarded: the journal goes and so does the document, so that nothing asks again.
     m_document->discardJournal();
+    install(nullptr);
     return true;
 }
 

@@ -90,7 +90,8 @@ public:
     /** @brief Saves the dataset (atomically; the journal goes). */
     bool save();
     /** @brief True when there is nothing unsaved, or the user saved or discarded it (asked
-     *         according to unsavedAnswer(): Yes saves, No discards). */
+     *         according to unsavedAnswer(): Yes saves, No discards the edits and closes the
+     *         dataset). */
     bool maybeClose();
     /** @brief Closes the dataset (after maybeClose()). */
     bool closeDataset();
