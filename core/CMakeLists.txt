@@ -1,6 +1,8 @@
 # tandem_core: the whole robotics core. Qt Core/Network, OpenCV and Eigen only: never Widgets or
 # Charts (the link line below is what enforces it).
 add_library(tandem_core STATIC
+    annotation/boxpropagator.cpp
+    annotation/boxpropagator.h
     annotation/datasetconvert.cpp
     annotation/datasetconvert.h
     annotation/datasetdocument.cpp
@@ -128,6 +130,10 @@ target_link_libraries(tandem_core
 )
 target_include_directories(tandem_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 set_target_properties(tandem_core PROPERTIES AUTOMOC ON)
+if(OpenCV_tracking_FOUND)
+    set_source_files_properties(annotation/boxpropagator.cpp
+        PROPERTIES COMPILE_DEFINITIONS TANDEM_HAVE_OPENCV_TRACKING)
+endif()
 
 # The shipped files relative to the executable (cmake/TandemInstallDirs.cmake): no absolute path.
 set_source_files_properties(install/datapaths.cpp

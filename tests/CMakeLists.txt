@@ -50,6 +50,7 @@ tandem_add_test(test_session SOURCES core/testsession.cpp LABELS core)
 tandem_add_test(test_datapaths SOURCES core/testdatapaths.cpp LABELS core)
 target_compile_definitions(test_datapaths PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_datapaths tandem_data)
+tandem_add_test(test_boxpropagator SOURCES core/testboxpropagator.cpp LABELS core)
 tandem_add_test(test_imglabdataset SOURCES core/testimglabdataset.cpp LABELS core)
 # Tandem's imglab files against dlib 19.24's own reader and writer (Debian: libdlib-dev).
 find_library(TANDEM_DLIB dlib)
@@ -116,6 +117,10 @@ tandem_add_test(test_evaluationpanel SOURCES gui/testevaluationpanel.cpp LABELS 
     LIBRARIES tandem_gui ENVIRONMENT ${TANDEM_GUI_TEST_ENVIRONMENT})
 tandem_add_test(test_decisiontext SOURCES gui/testdecisiontext.cpp LABELS gui
     LIBRARIES tandem_gui)
+tandem_add_test(test_annotationeditor SOURCES gui/testannotationeditor.cpp LABELS gui
+    LIBRARIES tandem_gui ENVIRONMENT ${TANDEM_GUI_TEST_ENVIRONMENT})
+target_compile_definitions(test_annotationeditor PRIVATE TANDEM_GUI="$<TARGET_FILE:tandem>")
+add_dependencies(test_annotationeditor tandem)
 tandem_add_test(test_gui_launch SOURCES gui/testguilaunch.cpp LABELS gui LIBRARIES Qt6::Gui
     ENVIRONMENT XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-test-config)
 target_compile_definitions(test_gui_launch PRIVATE TANDEM_GUI="$<TARGET_FILE:tandem>")
