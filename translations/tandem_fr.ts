@@ -2,6 +2,29 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="fr_FR">
 <context>
+    <name>DecisionText</name>
+    <message>
+        <source>No cascade found anything.</source>
+        <translation>Aucune cascade n&apos;a rien trouvé.</translation>
+    </message>
+    <message>
+        <source>Hit: %1 with %2 neighbours (class: %3)</source>
+        <translation>Détection : %1 avec %2 voisins (classe : %3)</translation>
+    </message>
+    <message>
+        <source>passed</source>
+        <translation>rempli</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>non rempli</translation>
+    </message>
+    <message>
+        <source>No hit: best is %1. Neighbours %2 &gt; %3: %4. Share of the recent frames %5 % &gt; %6 %: %7.</source>
+        <translation>Aucune détection : la meilleure est %1. Voisins %2 &gt; %3 : %4. Part des images récentes %5 % &gt; %6 % : %7.</translation>
+    </message>
+</context>
+<context>
     <name>tandem::AnnotationEditor</name>
     <message>
         <source>The dataset&apos;s images with their number of boxes</source>
@@ -218,10 +241,6 @@ Selected: %1x%2 at (%3, %4)</source>
 Sélection : %1x%2 en (%3, %4)</translation>
     </message>
     <message>
-        <source>No evaluation to say where annotation and detection disagree (open the Evaluation dock)</source>
-        <translation>Aucune évaluation pour dire où l&apos;annotation et la détection divergent (ouvrez le panneau Évaluation)</translation>
-    </message>
-    <message>
         <source>No frame after this one where annotation and detection disagree</source>
         <translation>Aucune image après celle-ci où l&apos;annotation et la détection divergent</translation>
     </message>
@@ -344,6 +363,10 @@ Sélection : %1x%2 en (%3, %4)</translation>
     <message>
         <source>Still busy with the last propagation or detection</source>
         <translation>Encore occupé par la dernière propagation ou détection</translation>
+    </message>
+    <message>
+        <source>No evaluation to say where annotation and detection disagree (Annotate &gt; Evaluate This Dataset)</source>
+        <translation>Aucune évaluation pour dire où l&apos;annotation et la détection divergent (Annoter &gt; Évaluer ce jeu de données)</translation>
     </message>
 </context>
 <context>
@@ -539,6 +562,144 @@ Sélection : %1x%2 en (%3, %4)</translation>
     </message>
 </context>
 <context>
+    <name>tandem::EvaluationPanel</name>
+    <message>
+        <source>Evaluate a dataset (File &gt; Evaluate Dataset...) to measure the cascades against its boxes.</source>
+        <translation>Évaluez un jeu de données (Fichier &gt; Évaluer un jeu de données...) pour mesurer les cascades face à ses boîtes.</translation>
+    </message>
+    <message>
+        <source>Run Again</source>
+        <translation>Relancer</translation>
+    </message>
+    <message>
+        <source>Detect again with the window&apos;s current cascades and search settings</source>
+        <translation>Détecter à nouveau avec les cascades et les réglages de recherche actuels de la fenêtre</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <source>Track across images</source>
+        <translation>Suivre d&apos;une image à l&apos;autre</translation>
+    </message>
+    <message>
+        <source>Search around the last hit as in a video (the next run); off, every image is searched whole and a threshold change is re-decided exactly</source>
+        <translation>Chercher autour de la dernière détection comme dans une vidéo (au prochain lancement) ; désactivé, chaque image est cherchée en entier et un changement de seuil est redécidé exactement</translation>
+    </message>
+    <message>
+        <source>Next Error</source>
+        <translation>Erreur suivante</translation>
+    </message>
+    <message>
+        <source>Cascade</source>
+        <translation>Cascade</translation>
+    </message>
+    <message>
+        <source>TP</source>
+        <translation>VP</translation>
+    </message>
+    <message>
+        <source>FP</source>
+        <translation>FP</translation>
+    </message>
+    <message>
+        <source>FN</source>
+        <translation>FN</translation>
+    </message>
+    <message>
+        <source>TN</source>
+        <translation>VN</translation>
+    </message>
+    <message>
+        <source>Precision</source>
+        <translation>Précision</translation>
+    </message>
+    <message>
+        <source>Recall</source>
+        <translation>Rappel</translation>
+    </message>
+    <message>
+        <source>F</source>
+        <translation>F</translation>
+    </message>
+    <message>
+        <source>Each cascade on its own: its representative window when its neighbours exceed min_neighbours</source>
+        <translation>Chaque cascade seule : sa fenêtre représentative quand ses voisins dépassent min_neighbours</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>N°</translation>
+    </message>
+    <message>
+        <source>Image</source>
+        <translation>Image</translation>
+    </message>
+    <message>
+        <source>Error</source>
+        <translation>Erreur</translation>
+    </message>
+    <message>
+        <source>Boxes</source>
+        <translation>Boîtes</translation>
+    </message>
+    <message>
+        <source>The frames in error at the current thresholds; click one to open it</source>
+        <translation>Les images en erreur aux seuils actuels ; cliquez sur l&apos;une pour l&apos;ouvrir</translation>
+    </message>
+    <message>
+        <source>Frames in error:</source>
+        <translation>Images en erreur :</translation>
+    </message>
+    <message>
+        <source>Load cascades first (File &gt; Open Cascade Folder...), then evaluate %1.</source>
+        <translation>Chargez d&apos;abord les cascades (Fichier &gt; Ouvrir un dossier de cascades...), puis évaluez %1.</translation>
+    </message>
+    <message>
+        <source>Evaluating %1...</source>
+        <translation>Évaluation de %1...</translation>
+    </message>
+    <message>
+        <source>Evaluation of %1 cancelled.</source>
+        <translation>Évaluation de %1 annulée.</translation>
+    </message>
+    <message>
+        <source>Evaluation of %1 failed: %2</source>
+        <translation>L&apos;évaluation de %1 a échoué : %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n image(s), %2 ms per frame</source>
+        <translation>
+            <numerusform>%1 : %n image, %2 ms par image</numerusform>
+            <numerusform>%1 : %n images, %2 ms par image</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Tracking was on: a threshold change is re-decided from this run&apos;s votes, which the search gathered around the first thresholds&apos; hits. Run again for exact figures.</source>
+        <translation>Le suivi était activé : un changement de seuil est redécidé à partir des votes de ce lancement, que la recherche a réunis autour des détections des premiers seuils. Relancez pour des chiffres exacts.</translation>
+    </message>
+    <message>
+        <source>TP %1, FP %2, FN %3, TN %4: precision %5, recall %6, F %7 (min_neighbours %8, min_percentage %9 %)</source>
+        <translation>VP %1, FP %2, FN %3, VN %4 : précision %5, rappel %6, F %7 (min_neighbours %8, min_percentage %9 %)</translation>
+    </message>
+    <message>
+        <source>miss and false alarm</source>
+        <translation>manqué et fausse alarme</translation>
+    </message>
+    <message>
+        <source>miss</source>
+        <translation>manqué</translation>
+    </message>
+    <message>
+        <source>false alarm</source>
+        <translation>fausse alarme</translation>
+    </message>
+    <message>
+        <source>%1 (+%2 ignored)</source>
+        <translation>%1 (+%2 ignorée(s))</translation>
+    </message>
+</context>
+<context>
     <name>tandem::FollowPanel</name>
     <message>
         <source> cm</source>
@@ -723,6 +884,10 @@ Commande gauche %3, droite %4 cm/s</translation>
         <source>Open several images (File &gt; Open Images into Table...) to compare the cascades on them.</source>
         <translation>Ouvrez plusieurs images (Fichier &gt; Ouvrir des images dans le tableau...) pour y comparer les cascades.</translation>
     </message>
+    <message>
+        <source>The image table</source>
+        <translation>La table d&apos;images</translation>
+    </message>
 </context>
 <context>
     <name>tandem::LiveRun</name>
@@ -876,18 +1041,6 @@ Commande gauche %3, droite %4 cm/s</translation>
     <message>
         <source>%1x%2 at (%3, %4)</source>
         <translation>%1x%2 en (%3, %4)</translation>
-    </message>
-    <message>
-        <source>Hit: %1 with %2 neighbours (class: %3)</source>
-        <translation>Détection : %1 avec %2 voisins (classe : %3)</translation>
-    </message>
-    <message>
-        <source>No hit: best is %1 with %2 neighbours, not more than %3</source>
-        <translation>Aucune détection : la meilleure est %1 avec %2 voisins, pas plus de %3</translation>
-    </message>
-    <message>
-        <source>No cascade found anything.</source>
-        <translation>Aucune cascade n&apos;a rien trouvé.</translation>
     </message>
     <message>
         <source>%1 cascades, detection %2 ms</source>
@@ -1247,6 +1400,38 @@ Commande gauche %3, droite %4 cm/s</translation>
         <source>Open Dataset</source>
         <translation>Ouvrir un jeu de données</translation>
     </message>
+    <message>
+        <source>camera stalled %1 s</source>
+        <translation>caméra bloquée depuis %1 s</translation>
+    </message>
+    <message>
+        <source>Evaluation</source>
+        <translation>Évaluation</translation>
+    </message>
+    <message>
+        <source>Evaluate &amp;Dataset...</source>
+        <translation>É&amp;valuer un jeu de données...</translation>
+    </message>
+    <message>
+        <source>Evaluate Dataset</source>
+        <translation>Évaluer un jeu de données</translation>
+    </message>
+    <message>
+        <source>imglab datasets (*.xml);;All files (*)</source>
+        <translation>Jeux de données imglab (*.xml);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <source>Detection</source>
+        <translation>La détection</translation>
+    </message>
+    <message>
+        <source>&amp;Evaluate This Dataset</source>
+        <translation>É&amp;valuer ce jeu de données</translation>
+    </message>
+    <message>
+        <source>Evaluate: no dataset is open</source>
+        <translation>Évaluer : aucun jeu de données ouvert</translation>
+    </message>
 </context>
 <context>
     <name>tandem::NeighbourPlot</name>
@@ -1261,6 +1446,25 @@ Commande gauche %3, droite %4 cm/s</translation>
     <message>
         <source>hit</source>
         <translation>détection</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::PrCurvePlot</name>
+    <message>
+        <source>Recall</source>
+        <translation>Rappel</translation>
+    </message>
+    <message>
+        <source>Precision</source>
+        <translation>Précision</translation>
+    </message>
+    <message>
+        <source>min_neighbours sweep</source>
+        <translation>balayage de min_neighbours</translation>
+    </message>
+    <message>
+        <source>current thresholds</source>
+        <translation>seuils actuels</translation>
     </message>
 </context>
 <context>

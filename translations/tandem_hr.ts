@@ -2,6 +2,29 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="hr_HR">
 <context>
+    <name>DecisionText</name>
+    <message>
+        <source>No cascade found anything.</source>
+        <translation>Nijedna kaskada nije ništa pronašla.</translation>
+    </message>
+    <message>
+        <source>Hit: %1 with %2 neighbours (class: %3)</source>
+        <translation>Pogodak: %1 s %2 susjeda (klasa: %3)</translation>
+    </message>
+    <message>
+        <source>passed</source>
+        <translation>zadovoljeno</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>nije zadovoljeno</translation>
+    </message>
+    <message>
+        <source>No hit: best is %1. Neighbours %2 &gt; %3: %4. Share of the recent frames %5 % &gt; %6 %: %7.</source>
+        <translation>Nema pogotka: najbolja je %1. Susjedi %2 &gt; %3: %4. Udio nedavnih slika %5 % &gt; %6 %: %7.</translation>
+    </message>
+</context>
+<context>
     <name>tandem::AnnotationEditor</name>
     <message>
         <source>The dataset&apos;s images with their number of boxes</source>
@@ -218,10 +241,6 @@ Selected: %1x%2 at (%3, %4)</source>
 Odabran: %1x%2 na (%3, %4)</translation>
     </message>
     <message>
-        <source>No evaluation to say where annotation and detection disagree (open the Evaluation dock)</source>
-        <translation>Nema evaluacije koja bi pokazala gdje se oznaka i detekcija ne slažu (otvorite ploču Evaluacija)</translation>
-    </message>
-    <message>
         <source>No frame after this one where annotation and detection disagree</source>
         <translation>Nakon ove nema slike na kojoj se oznaka i detekcija ne slažu</translation>
     </message>
@@ -344,6 +363,10 @@ Odabran: %1x%2 na (%3, %4)</translation>
     <message>
         <source>Still busy with the last propagation or detection</source>
         <translation>Još traje prethodno prenošenje ili detekcija</translation>
+    </message>
+    <message>
+        <source>No evaluation to say where annotation and detection disagree (Annotate &gt; Evaluate This Dataset)</source>
+        <translation>Nema evaluacije koja bi pokazala gdje se anotacija i detekcija ne slažu (Anotiraj &gt; Evaluiraj ovaj skup podataka)</translation>
     </message>
 </context>
 <context>
@@ -539,6 +562,145 @@ Odabran: %1x%2 na (%3, %4)</translation>
     </message>
 </context>
 <context>
+    <name>tandem::EvaluationPanel</name>
+    <message>
+        <source>Evaluate a dataset (File &gt; Evaluate Dataset...) to measure the cascades against its boxes.</source>
+        <translation>Vrednujte skup podataka (Datoteka &gt; Vrednuj skup podataka...) da biste izmjerili kaskade prema njegovim okvirima.</translation>
+    </message>
+    <message>
+        <source>Run Again</source>
+        <translation>Pokreni ponovno</translation>
+    </message>
+    <message>
+        <source>Detect again with the window&apos;s current cascades and search settings</source>
+        <translation>Detektiraj ponovno s trenutačnim kaskadama i postavkama pretrage prozora</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Odustani</translation>
+    </message>
+    <message>
+        <source>Track across images</source>
+        <translation>Prati kroz slike</translation>
+    </message>
+    <message>
+        <source>Search around the last hit as in a video (the next run); off, every image is searched whole and a threshold change is re-decided exactly</source>
+        <translation>Pretraži oko zadnjeg pogotka kao u videu (sljedeće pokretanje); isključeno, svaka se slika pretražuje cijela i promjena praga ponovno se točno odlučuje</translation>
+    </message>
+    <message>
+        <source>Next Error</source>
+        <translation>Sljedeća pogreška</translation>
+    </message>
+    <message>
+        <source>Cascade</source>
+        <translation>Kaskada</translation>
+    </message>
+    <message>
+        <source>TP</source>
+        <translation>TP</translation>
+    </message>
+    <message>
+        <source>FP</source>
+        <translation>FP</translation>
+    </message>
+    <message>
+        <source>FN</source>
+        <translation>FN</translation>
+    </message>
+    <message>
+        <source>TN</source>
+        <translation>TN</translation>
+    </message>
+    <message>
+        <source>Precision</source>
+        <translation>Preciznost</translation>
+    </message>
+    <message>
+        <source>Recall</source>
+        <translation>Odziv</translation>
+    </message>
+    <message>
+        <source>F</source>
+        <translation>F</translation>
+    </message>
+    <message>
+        <source>Each cascade on its own: its representative window when its neighbours exceed min_neighbours</source>
+        <translation>Svaka kaskada zasebno: njezin predstavnički prozor kad njezini susjedi premašuju min_neighbours</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <source>Image</source>
+        <translation>Slika</translation>
+    </message>
+    <message>
+        <source>Error</source>
+        <translation>Pogreška</translation>
+    </message>
+    <message>
+        <source>Boxes</source>
+        <translation>Okviri</translation>
+    </message>
+    <message>
+        <source>The frames in error at the current thresholds; click one to open it</source>
+        <translation>Slike s pogreškom pri trenutačnim pragovima; kliknite jednu da biste je otvorili</translation>
+    </message>
+    <message>
+        <source>Frames in error:</source>
+        <translation>Slike s pogreškom:</translation>
+    </message>
+    <message>
+        <source>Load cascades first (File &gt; Open Cascade Folder...), then evaluate %1.</source>
+        <translation>Najprije učitajte kaskade (Datoteka &gt; Otvori mapu kaskada...), zatim vrednujte %1.</translation>
+    </message>
+    <message>
+        <source>Evaluating %1...</source>
+        <translation>Vrednujem %1...</translation>
+    </message>
+    <message>
+        <source>Evaluation of %1 cancelled.</source>
+        <translation>Vrednovanje %1 otkazano.</translation>
+    </message>
+    <message>
+        <source>Evaluation of %1 failed: %2</source>
+        <translation>Vrednovanje %1 nije uspjelo: %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n image(s), %2 ms per frame</source>
+        <translation>
+            <numerusform>%1: %n slika, %2 ms po slici</numerusform>
+            <numerusform>%1: %n slike, %2 ms po slici</numerusform>
+            <numerusform>%1: %n slika, %2 ms po slici</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Tracking was on: a threshold change is re-decided from this run&apos;s votes, which the search gathered around the first thresholds&apos; hits. Run again for exact figures.</source>
+        <translation>Praćenje je bilo uključeno: promjena praga ponovno se odlučuje iz glasova ovog pokretanja, koje je pretraga skupila oko pogodaka prvih pragova. Pokrenite ponovno za točne brojke.</translation>
+    </message>
+    <message>
+        <source>TP %1, FP %2, FN %3, TN %4: precision %5, recall %6, F %7 (min_neighbours %8, min_percentage %9 %)</source>
+        <translation>TP %1, FP %2, FN %3, TN %4: preciznost %5, odziv %6, F %7 (min_neighbours %8, min_percentage %9 %)</translation>
+    </message>
+    <message>
+        <source>miss and false alarm</source>
+        <translation>promašaj i lažni alarm</translation>
+    </message>
+    <message>
+        <source>miss</source>
+        <translation>promašaj</translation>
+    </message>
+    <message>
+        <source>false alarm</source>
+        <translation>lažni alarm</translation>
+    </message>
+    <message>
+        <source>%1 (+%2 ignored)</source>
+        <translation>%1 (+%2 zanemareno)</translation>
+    </message>
+</context>
+<context>
     <name>tandem::FollowPanel</name>
     <message>
         <source> cm</source>
@@ -724,6 +886,10 @@ Naredba lijevo %3, desno %4 cm/s</translation>
         <source>Open several images (File &gt; Open Images into Table...) to compare the cascades on them.</source>
         <translation>Otvorite nekoliko slika (Datoteka &gt; Otvori slike u tablicu...) da na njima usporedite kaskade.</translation>
     </message>
+    <message>
+        <source>The image table</source>
+        <translation>Tablica slika</translation>
+    </message>
 </context>
 <context>
     <name>tandem::LiveRun</name>
@@ -877,18 +1043,6 @@ Naredba lijevo %3, desno %4 cm/s</translation>
     <message>
         <source>%1x%2 at (%3, %4)</source>
         <translation>%1x%2 na (%3, %4)</translation>
-    </message>
-    <message>
-        <source>Hit: %1 with %2 neighbours (class: %3)</source>
-        <translation>Pogodak: %1 s %2 susjeda (klasa: %3)</translation>
-    </message>
-    <message>
-        <source>No hit: best is %1 with %2 neighbours, not more than %3</source>
-        <translation>Nema pogotka: najbolja je %1 s %2 susjeda, ne više od %3</translation>
-    </message>
-    <message>
-        <source>No cascade found anything.</source>
-        <translation>Nijedna kaskada nije ništa pronašla.</translation>
     </message>
     <message>
         <source>%1 cascades, detection %2 ms</source>
@@ -1248,6 +1402,38 @@ Naredba lijevo %3, desno %4 cm/s</translation>
         <source>Open Dataset</source>
         <translation>Otvori skup podataka</translation>
     </message>
+    <message>
+        <source>camera stalled %1 s</source>
+        <translation>kamera stoji %1 s</translation>
+    </message>
+    <message>
+        <source>Evaluation</source>
+        <translation>Vrednovanje</translation>
+    </message>
+    <message>
+        <source>Evaluate &amp;Dataset...</source>
+        <translation>Vrednuj &amp;skup podataka...</translation>
+    </message>
+    <message>
+        <source>Evaluate Dataset</source>
+        <translation>Vrednuj skup podataka</translation>
+    </message>
+    <message>
+        <source>imglab datasets (*.xml);;All files (*)</source>
+        <translation>imglab skupovi podataka (*.xml);;Sve datoteke (*)</translation>
+    </message>
+    <message>
+        <source>Detection</source>
+        <translation>Detekcija</translation>
+    </message>
+    <message>
+        <source>&amp;Evaluate This Dataset</source>
+        <translation>&amp;Evaluiraj ovaj skup podataka</translation>
+    </message>
+    <message>
+        <source>Evaluate: no dataset is open</source>
+        <translation>Evaluacija: nijedan skup podataka nije otvoren</translation>
+    </message>
 </context>
 <context>
     <name>tandem::NeighbourPlot</name>
@@ -1262,6 +1448,25 @@ Naredba lijevo %3, desno %4 cm/s</translation>
     <message>
         <source>hit</source>
         <translation>pogodak</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::PrCurvePlot</name>
+    <message>
+        <source>Recall</source>
+        <translation>Odziv</translation>
+    </message>
+    <message>
+        <source>Precision</source>
+        <translation>Preciznost</translation>
+    </message>
+    <message>
+        <source>min_neighbours sweep</source>
+        <translation>raspon min_neighbours</translation>
+    </message>
+    <message>
+        <source>current thresholds</source>
+        <translation>trenutačni pragovi</translation>
     </message>
 </context>
 <context>

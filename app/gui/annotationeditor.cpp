@@ -569,12 +569,13 @@ void AnnotationEditor::nextError()
     if (!m_document || m_current < 0) {
         return;
     }
-    if (!m_nextError) {
-        say(tr("No evaluation to say where annotation and detection disagree (open the "
-               "Evaluation dock)"));
+    const std::optional<int> found = m_nextError ? m_nextError(m_current) : std::nullopt;
+    if (!found) {
+        say(tr("No evaluation to say where annotation and detection disagree (Annotate > "
+               "Evaluate This Dataset)"));
         return;
     }
-    const int next = m_nextError(m_current);
+    const int next = *found;
     if (next < 0 || next >= m_document->imageCount()) {
         say(tr("No frame after this one where annotation and detection disagree"));
         return;

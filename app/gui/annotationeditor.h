@@ -119,9 +119,10 @@ public:
     }
     /**
      * @brief The hook of "next frame where annotation and detection disagree" (key N): given
-     *        the current image, the next one in error, -1 when there is none. Unset, N says so.
+     *        the current image, the next one in error, -1 when there is none; none (or unset)
+     *        when nothing has evaluated this dataset, which N then says.
      */
-    void setNextErrorProvider(std::function<int(int)> provider)
+    void setNextErrorProvider(std::function<std::optional<int>(int)> provider)
     {
         m_nextError = std::move(provider);
     }
@@ -216,7 +217,7 @@ private:
     Answer m_recoverAnswer = Answer::Ask;
     Answer m_unsavedAnswer = Answer::Ask;
     std::function<DetectorSetup()> m_detectorSetup;
-    std::function<int(int)> m_nextError;
+    std::function<std::optional<int>(int)> m_nextError;
 
     bool m_busy = false;
     unsigned m_generation = 0; ///< a new dataset drops the work of the last one

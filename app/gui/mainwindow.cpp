@@ -393,9 +393,15 @@ void MainWindow::buildUi()
         search.tracking = false; // the dock's own check box chooses
         return EvaluationSetup{m_cascadeFiles, search, decisionOptions()};
     });
-    // A frame in error opens as the still image.
+    // A frame in error opens in the editor when it shows that dataset, else as the still image.
     connect(m_evaluation, &EvaluationPanel::frameActivated, this,
-        [this](int, const QString& path) { openImage(path); });
+        [this](int index, const QString& path) {
+            if (isAnnotating() && editorShowsEvaluatedDataset()) {
+                m_editor->showImage(index);
+            } else {
+                openImage(path);
+            }
+        });
     auto* evaluation = new QDockWidget(tr("Evaluation"), this);
     evaluation->setObjectName(QStringLiteral("evaluationDock"));
     evaluation->setWidget(m_evaluation);
@@ -531,6 +537,23 @@ void MainWindow::buildUi()
     }
 
     menuBar()->addMenu(m_editor->menu());
+    // The open dataset into the Evaluation dock: saved first, since the dock reads the file.
+    m_editor->menu()->addSeparator();
+    m_editor->menu()->addAction(tr("&Evaluate This Dataset"), this, [this, evaluation] {
+        DatasetDocument* doc = m_editor->document();
+        if (!doc) {
+            statusBar()->showMessage(tr("Evaluate: no dataset is open"));
+            return;
+        }
+        QString error;
+        if (doc->isModified() && !doc->save(&error)) {
+            statusBar()->showMessage(error);
+            return;
+        }
+        evaluation->show();
+        evaluation->raise();
+        m_evaluation->setDataset(doc->path());
+    });
     m_detectionKeys = m_view->overlayActions();
     m_detectionKeys << raw << reps << pause;
     wireEditor();
@@ -1210,8 +1233,23 @@ void MainWindow::showAbout()
 
 // --- the annotation editor ------------------------------------------------------------------
 
+bool MainWindow::editorShowsEvaluatedDataset() const
+{
+    const DatasetDocument* doc = m_editor->document();
+    return doc && m_evaluation->evaluation()
+        && QFileInfo(doc->path()).absoluteFilePath()
+        == QFileInfo(m_evaluation->datasetPath()).absoluteFilePath();
+}
+
 void MainWindow::wireEditor()
 {
+    // `n` in the editor: the next frame in error at the sliders' thresholds, from the dock.
+    m_editor->setNextErrorProvider([this](int from) -> std::optional<int> {
+        if (!editorShowsEvaluatedDataset()) {
+            return std::nullopt;
+        }
+        return m_evaluation->score().nextError(from);
+    });
     m_editor->setDetectorSetup([this] {
         return AnnotationEditor::DetectorSetup{m_cascadeFiles, searchOptions(), decisionOptions()};
     });

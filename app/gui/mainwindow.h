@@ -165,6 +165,8 @@ private:
     void showCaptureState();
     /** Connects the annotation editor to the window (title, status, mode, detector). */
     void wireEditor();
+    /** The Evaluation dock's last evaluation is of the dataset the editor has open. */
+    bool editorShowsEvaluatedDataset() const;
     void chooseImage();
     void chooseImages();
     void chooseImageFolder();

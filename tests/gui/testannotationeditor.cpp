@@ -418,7 +418,8 @@ private Q_SLOTS:
         QCOMPARE(s.editor->currentIndex(), 0);
         QVERIFY2(s.editor->statusText().contains(QStringLiteral("No evaluation")),
             qPrintable(s.editor->statusText()));
-        s.editor->setNextErrorProvider([](int from) { return from + 3 < 6 ? from + 3 : -1; });
+        s.editor->setNextErrorProvider(
+            [](int from) -> std::optional<int> { return from + 3 < 6 ? from + 3 : -1; });
         QTest::keyClick(s.view, Qt::Key_N);
         QCOMPARE(s.editor->currentIndex(), 3);
         QTest::keyClick(s.view, Qt::Key_N);

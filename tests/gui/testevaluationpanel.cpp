@@ -1,8 +1,11 @@
+#include <QAction>
 #include <QCheckBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QFile>
 #include <QFileInfo>
 #include <QLabel>
+#include <QMenu>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QTableWidget>
@@ -11,6 +14,7 @@
 
 #include "detection/cascadebank.h"
 #include "evaluation/datasetevaluation.h"
+#include "annotationeditor.h"
 #include "evaluationpanel.h"
 #include "mainwindow.h"
 #include "prcurveplot.h"
@@ -176,6 +180,63 @@ private Q_SLOTS:
         QVERIFY(curve.wait(60000));
         QCOMPARE(panel->detectionRuns(), 1);
         QVERIFY(panel->score().counts == core->score(window.decisionOptions()).counts);
+    }
+
+    void theEditorJumpsToTheDocksErrors()
+    {
+        // A copy of the set, annotated in the editor, evaluated from its Annotate menu.
+        QTemporaryDir dir;
+        const QString copy = dir.filePath(QStringLiteral("dataset.xml"));
+        QVERIFY(QFile::copy(m_dataset, copy));
+        QVERIFY(QFile::link(QFileInfo(m_dataset).absolutePath() + QStringLiteral("/images"),
+            dir.filePath(QStringLiteral("images"))));
+        MainWindow window;
+        window.resize(1200, 800);
+        window.show();
+        QVERIFY(window.setCascades(shippedCascades()));
+        window.minPercentageSlider()->setValue(0);
+        QVERIFY(window.openDataset(copy));
+        AnnotationEditor* editor = window.annotationEditor();
+        QVERIFY(window.isAnnotating());
+
+        // Before an evaluation, `n` says there is none.
+        editor->showImage(0);
+        QTest::keyClick(editor, Qt::Key_N);
+        QCOMPARE(editor->currentIndex(), 0);
+        QVERIFY2(editor->statusText().contains(QStringLiteral("No evaluation")),
+            qPrintable(editor->statusText()));
+
+        EvaluationPanel* panel = window.evaluationPanel();
+        QSignalSpy finished(panel, &EvaluationPanel::finished);
+        QAction* evaluate = nullptr;
+        for (QAction* a : editor->menu()->actions()) {
+            if (a->text() == QStringLiteral("&Evaluate This Dataset")) {
+                evaluate = a;
+            }
+        }
+        QVERIFY(evaluate);
+        evaluate->trigger();
+        QVERIFY(finished.wait(300000));
+        QCOMPARE(
+            QFileInfo(panel->datasetPath()).absoluteFilePath(), QFileInfo(copy).absoluteFilePath());
+        const std::vector<int> errors = panel->score().errorFrames();
+        QVERIFY2(!errors.empty(), "the set should have frames in error at min_neighbours 3");
+
+        // `n`: the first frame in error after the current one, at the sliders' thresholds.
+        editor->showImage(0);
+        const int expected = panel->score().nextError(0);
+        QTest::keyClick(editor, Qt::Key_N);
+        QCOMPARE(editor->currentIndex(), expected < 0 ? 0 : expected);
+
+        // A click in the dock's error list opens that frame in the editor, not as a still.
+        const int row = panel->errorList()->rowCount() - 1;
+        QVERIFY(row >= 0);
+        QSignalSpy activated(panel, &EvaluationPanel::frameActivated);
+        panel->errorList()->setCurrentCell(row, 0);
+        Q_EMIT panel->errorList()->cellClicked(row, 0);
+        QCOMPARE(activated.count(), 1);
+        QVERIFY(window.isAnnotating());
+        QCOMPARE(editor->currentIndex(), activated.first().first().toInt());
     }
 
     void trackingSaysTheReplayIsApproximate()
