@@ -366,7 +366,7 @@ Odabran: %1x%2 na (%3, %4)</translation>
     </message>
     <message>
         <source>No evaluation to say where annotation and detection disagree (Annotate &gt; Evaluate This Dataset)</source>
-        <translation>Nema evaluacije koja bi pokazala gdje se anotacija i detekcija ne slažu (Anotiraj &gt; Evaluiraj ovaj skup podataka)</translation>
+        <translation>Nema evaluacije koja bi pokazala gdje se anotacija i detekcija ne slažu (Označavanje &gt; Evaluiraj ovaj skup podataka)</translation>
     </message>
 </context>
 <context>
