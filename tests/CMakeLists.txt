@@ -121,7 +121,7 @@ tandem_add_test(test_annotationeditor SOURCES gui/testannotationeditor.cpp LABEL
     LIBRARIES tandem_gui ENVIRONMENT ${TANDEM_GUI_TEST_ENVIRONMENT})
 target_compile_definitions(test_annotationeditor PRIVATE TANDEM_GUI="$<TARGET_FILE:tandem>")
 add_dependencies(test_annotationeditor tandem)
-tandem_add_test(test_gui_launch SOURCES gui/testguilaunch.cpp LABELS gui LIBRARIES Qt6::Gui
+tandem_add_test(test_gui_launch SOURCES gui/testguilaunch.cpp LABELS gui CLI LIBRARIES Qt6::Gui
     ENVIRONMENT XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-test-config)
 target_compile_definitions(test_gui_launch PRIVATE TANDEM_GUI="$<TARGET_FILE:tandem>")
 add_dependencies(test_gui_launch tandem)

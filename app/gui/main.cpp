@@ -113,6 +113,14 @@ int main(int argc, char* argv[])
             QStringLiteral("With --annotate, recover the dataset's unsaved edits without asking.")},
         {QStringLiteral("no-recover"),
             QStringLiteral("With --annotate, drop the dataset's unsaved edits without asking.")},
+        {QStringLiteral("source"),
+            QStringLiteral("Run INPUT live through the cascades at start, as Sources opens it: an "
+                           "image folder, a video, a recording, camera:N or an MJPEG URL."),
+            QStringLiteral("INPUT")},
+        {QStringLiteral("record"),
+            QStringLiteral("Record the live run (the simulated world or --source) from the start "
+                           "into the session folder DIR."),
+            QStringLiteral("DIR")},
         {QStringLiteral("quit-after"),
             QStringLiteral("Quit after SECONDS, printing frames=N dropped=M detect_ms_p50=X "
                            "gui_ms_p95=Y."),
@@ -198,9 +206,21 @@ int main(int argc, char* argv[])
     // Without an image or cascades of one's own: the simulated world, live. Otherwise (or
     // without the shipped cascades) a still image: a render of the simulated leader for the
     // Wifibot cascades, a photo for OpenCV's face cascades.
+    const QString source = parser.value(QStringLiteral("source"));
     const bool live = images.isEmpty() && !parser.isSet(QStringLiteral("cascade"))
-        && !parser.isSet(QStringLiteral("cascades-dir")) && world && annotate.isEmpty();
-    if (!annotate.isEmpty()) {
+        && !parser.isSet(QStringLiteral("cascades-dir")) && world && annotate.isEmpty()
+        && source.isEmpty();
+    if (!source.isEmpty() && (!annotate.isEmpty() || !images.isEmpty())) {
+        std::fprintf(stderr, "tandem: --source goes with neither --annotate nor an IMAGE\n");
+        return 2;
+    }
+    if (!source.isEmpty()) {
+        if (!window.openSource(source)) {
+            std::fprintf(stderr, "tandem: --source: %s: no cascades to run it through\n",
+                qPrintable(source));
+            return 1;
+        }
+    } else if (!annotate.isEmpty()) {
         tandem::AnnotationEditor* editor = window.annotationEditor();
         if (parser.isSet(QStringLiteral("recover"))) {
             editor->setRecoverAnswer(tandem::AnnotationEditor::Answer::Yes);
@@ -222,6 +242,14 @@ int main(int argc, char* argv[])
         const QString fallback = wifibot ? tandem::dataPath(QStringLiteral("sim-leader.png"))
                                          : QStringLiteral(TANDEM_DEFAULT_IMAGE);
         window.openImage(images.isEmpty() ? fallback : images.first());
+    }
+
+    if (const QString record = parser.value(QStringLiteral("record")); !record.isEmpty()) {
+        QString error;
+        if (!window.recordInto(record, &error)) {
+            std::fprintf(stderr, "tandem: --record: %s\n", qPrintable(error));
+            return 1;
+        }
     }
 
     const QString screenshot = parser.value(QStringLiteral("screenshot"));

@@ -1151,6 +1151,21 @@ QString MainWindow::startRecording(const QString& parentDir)
     return dir;
 }
 
+bool MainWindow::recordInto(const QString& dir, QString* error)
+{
+    if (!isLive()) {
+        *error = tr("%1: nothing runs live to record").arg(dir);
+        return false;
+    }
+    if (!m_live->startRecording(dir, error)) {
+        return false;
+    }
+    m_recordingDir = dir;
+    const QSignalBlocker block(m_recordAction);
+    m_recordAction->setChecked(true); // File > Record shows it, and unticking it ends it
+    return true;
+}
+
 bool MainWindow::stopRecording()
 {
     if (!m_live || !m_live->isRecording()) {

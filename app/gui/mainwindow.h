@@ -96,6 +96,11 @@ public:
      * @return the folder, empty (with a message) when nothing runs or it cannot be written
      */
     QString startRecording(const QString& parentDir = {});
+    /**
+     * @brief Records the live run into the session folder @p dir itself (`tandem --record`).
+     * @return false with @p error naming the folder when nothing runs or it cannot be written
+     */
+    bool recordInto(const QString& dir, QString* error);
     /** @brief Ends the recording; false (with a message) when a write failed. */
     bool stopRecording();
     FollowPanel* followPanel() const { return m_followPanel; }

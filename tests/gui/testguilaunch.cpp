@@ -1,10 +1,18 @@
+#include <opencv2/imgcodecs.hpp>
+
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QHostAddress>
 #include <QImage>
 #include <QProcess>
 #include <QRegularExpression>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 
+#include "sim/mjpegserver.h"
 #include "testsupport.h"
 
 class TestGuiLaunch : public QObject
@@ -66,6 +74,51 @@ private Q_SLOTS:
         QVERIFY(m.captured(4).toDouble() > 0);
     }
 
+    void aSourceThatStallsRecordsAndQuitsOnTime()
+    {
+        // A camera that sends frames for a second, then nothing, the connection held open.
+        tandem::MjpegServer camera;
+        QVERIFY(camera.listen(QHostAddress::LocalHost, 0));
+        std::vector<uchar> jpeg;
+        QVERIFY(cv::imencode(".jpg",
+            cv::imread(QStringLiteral(TANDEM_CASCADES_DIR "/../docs/sim-leader.png").toStdString()),
+            jpeg));
+        const QByteArray frame(reinterpret_cast<const char*>(jpeg.data()), qsizetype(jpeg.size()));
+        QTimer publish;
+        QObject::connect(&publish, &QTimer::timeout, &camera, [&] { camera.publish(frame); });
+        publish.start(66);
+        QTimer::singleShot(1000, &publish, &QTimer::stop);
+
+        QTemporaryDir dir;
+        const QString session = dir.filePath(QStringLiteral("session"));
+        QProcess p;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+        p.setProcessEnvironment(env);
+        QElapsedTimer clock;
+        clock.start();
+        p.start(QStringLiteral(TANDEM_GUI),
+            {QStringLiteral("--source"),
+                QStringLiteral("http://127.0.0.1:%1/?action=stream").arg(camera.port()),
+                QStringLiteral("--record"), session, QStringLiteral("--quit-after"),
+                QStringLiteral("4")});
+        // The camera is served from this event loop: wait without blocking it.
+        QTRY_VERIFY_WITH_TIMEOUT(p.state() == QProcess::NotRunning, 60000);
+        const qint64 ranMs = clock.elapsed();
+        QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+        QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+        QVERIFY2(QString::fromUtf8(p.readAllStandardOutput()).startsWith(QStringLiteral("frames=")),
+            "the --quit-after line");
+        // The stream stalled after a second; the window still quits on time (start-up included).
+        QVERIFY2(ranMs < 4000 + 2500, qPrintable(QString::number(ranMs)));
+        // The recording is finished and replays frame for frame.
+        QVERIFY(QFile::exists(QDir(session).filePath(QStringLiteral("telemetry.csv"))));
+        const tandem::test::ProcessRun replay = tandem::test::runProcess(QStringLiteral(TANDEM_CLI),
+            {QStringLiteral("replay"), session, QStringLiteral("--check")});
+        QVERIFY2(replay.exitCode == 0, qPrintable(replay.err));
+        QVERIFY2(replay.out.contains(QStringLiteral("matched=")), qPrintable(replay.out));
+    }
+
     void quitAfterRefusesANonNumber()
     {
         QProcess p;
@@ -95,5 +148,5 @@ private Q_SLOTS:
     }
 };
 
-QTEST_APPLESS_MAIN(TestGuiLaunch)
+QTEST_GUILESS_MAIN(TestGuiLaunch)
 #include "testguilaunch.moc"
