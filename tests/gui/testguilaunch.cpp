@@ -80,9 +80,7 @@ private Q_SLOTS:
         tandem::MjpegServer camera;
         QVERIFY(camera.listen(QHostAddress::LocalHost, 0));
         std::vector<uchar> jpeg;
-        QVERIFY(cv::imencode(".jpg",
-            cv::imread(QStringLiteral(TANDEM_CASCADES_DIR "/../docs/sim-leader.png").toStdString()),
-            jpeg));
+        QVERIFY(cv::imencode(".jpg", tandem::test::readImage(QStringLiteral("messi5.jpg")), jpeg));
         const QByteArray frame(reinterpret_cast<const char*>(jpeg.data()), qsizetype(jpeg.size()));
         QTimer publish;
         QObject::connect(&publish, &QTimer::timeout, &camera, [&] { camera.publish(frame); });
