@@ -263,7 +263,7 @@ int main(int argc, char* argv[])
             QObject::disconnect(*once);
             QTimer::singleShot(live ? 3000 : 200, &app, [&] {
                 const bool saved = window.grab().save(screenshot);
-                window.stopSimulation();
+                window.stopLive();
                 QApplication::exit(saved ? 0 : 1);
             });
         });
@@ -272,7 +272,7 @@ int main(int argc, char* argv[])
         const double seconds = *quitAfterS;
         QTimer::singleShot(int(seconds * 1000), &app, [&] {
             const tandem::LiveStats s = window.liveStats();
-            window.stopSimulation();
+            window.stopLive();
             std::printf("frames=%d dropped=%d detect_ms_p50=%.2f gui_ms_p95=%.2f\n", s.frames,
                 s.dropped, s.detectMsP50, s.guiMsP95);
             std::fflush(stdout);

@@ -72,7 +72,7 @@ MainWindow::MainWindow(QWidget* parent)
 
 MainWindow::~MainWindow()
 {
-    stopSimulation();
+    stopLive();
     // A run whose thread is still held by its source (a stalled stream) is let go rather than
     // waited for: closing the window never waits on a source.
     for (LiveRun* run : findChildren<LiveRun*>()) {
@@ -111,7 +111,7 @@ void MainWindow::setSimulationOptions(const FollowSimulationOptions& options)
 
 void MainWindow::startLive(LiveRun* run, const QStringList& cascadeNames)
 {
-    stopSimulation();
+    stopLive();
     setCascadeNames(cascadeNames);
     m_guiMs.clear();
     m_framesShown = 0;
@@ -186,7 +186,7 @@ bool MainWindow::openSource(const QString& input)
     return true;
 }
 
-void MainWindow::stopSimulation()
+void MainWindow::stopLive()
 {
     if (!m_live) {
         return;
@@ -770,7 +770,7 @@ bool MainWindow::setCascades(const QStringList& files)
 
 bool MainWindow::openImage(const QString& path)
 {
-    stopSimulation();
+    stopLive();
     cv::Mat image = cv::imread(QFile::encodeName(path).toStdString(), cv::IMREAD_COLOR);
     if (image.empty()) {
         QMessageBox::warning(
@@ -1025,7 +1025,7 @@ void MainWindow::buildSourcesMenu(QMenu* menu)
         tr("A session folder recorded with Record or tandem-cli follow --record"));
     menu->addSeparator();
     QAction* stop = menu->addAction(tr("S&top"), this, [this] {
-        stopSimulation();
+        stopLive();
         statusBar()->showMessage(tr("Stopped"));
     });
     stop->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F5));
@@ -1225,7 +1225,7 @@ void MainWindow::closeEvent(QCloseEvent* event)
         return;
     }
     setAnnotating(false); // the live docks the editor hid are saved as the user had them
-    stopSimulation();     // the recording is closed, nothing left running
+    stopLive();           // the recording is closed, nothing left running
     saveSettings();
     QMainWindow::closeEvent(event);
 }
@@ -1291,7 +1291,7 @@ bool MainWindow::isAnnotating() const
 void MainWindow::setAnnotating(bool on)
 {
     if (on) {
-        stopSimulation(); // nothing runs behind the editor
+        stopLive(); // nothing runs behind the editor
     }
     if (on != isAnnotating()) {
         // The live run's docks make room for the frames; they come back with the detection view.

@@ -78,8 +78,11 @@ public:
      * @return false without simulation options
      */
     bool startSimulation();
-    /** @brief Ends the live run (simulation or source), if one runs; a recording is closed. */
-    void stopSimulation();
+    /**
+     * @brief Ends the live run, whatever it is (the simulation or a source), if one runs; a
+     *        recording is closed. Returns at once: the run's thread ends on its own.
+     */
+    void stopLive();
     /**
      * @brief Runs a source live through the cascades: an image folder, a video, a recorded
      *        session (replayed), `camera:N`, `/dev/videoN` or an MJPEG URL.

@@ -383,7 +383,7 @@ private Q_SLOTS:
         sendMouse(view, QEvent::MouseMove, view->imageToWidget(QPointF(10.5, 20.5)), Qt::NoButton);
         QVERIFY2(
             readout->text().startsWith(QStringLiteral("x 10, y 20")), qPrintable(readout->text()));
-        window.stopSimulation();
+        window.stopLive();
 
         // The View menu holds the view's toggles and zoom actions.
         QList<QAction*> menu;

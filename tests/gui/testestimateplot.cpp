@@ -161,7 +161,7 @@ private Q_SLOTS:
         pause->setChecked(false);
         QVERIFY(distance->shownValues(Path::Truth).last().x() > lastS);
         QVERIFY(offset->shownValues(Path::Truth).last().x() > lastOffsetS);
-        window.stopSimulation();
+        window.stopLive();
     }
 };
 

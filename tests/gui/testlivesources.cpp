@@ -250,7 +250,7 @@ private Q_SLOTS:
         window.setSimulationOptions(simulatedWorld());
         QVERIFY(window.startSimulation());
         QTRY_VERIFY_WITH_TIMEOUT(window.liveStats().frames >= 3, 60000);
-        window.stopSimulation();
+        window.stopLive();
         window.minNeighboursSlider()->setValue(7);
         window.minPercentageSlider()->setValue(20);
         QVERIFY(!window.lastDetection());
@@ -279,7 +279,7 @@ private Q_SLOTS:
             hits += f.detection.decision.hit ? 1 : 0;
         }
         QVERIFY2(hits >= 5, qPrintable(QString::number(hits)));
-        window.stopSimulation();
+        window.stopLive();
         QVERIFY(!window.isLive());
         server.kill();
         server.waitForFinished();
@@ -327,7 +327,7 @@ private Q_SLOTS:
                            .arg(after.rightOdometry)));
 
         // The camera gone, the robot stops.
-        window.stopSimulation();
+        window.stopLive();
         QVERIFY(!window.robotFollower()->isFollowing());
         replies.clear();
         QTRY_VERIFY_WITH_TIMEOUT(replies.size() >= 4, 5000);
@@ -369,7 +369,7 @@ private Q_SLOTS:
         // Stop returns at once although the source's thread is held by the stalled stream.
         QElapsedTimer clock;
         clock.start();
-        window.stopSimulation();
+        window.stopLive();
         const qint64 stopMs = clock.elapsed();
         QVERIFY2(stopMs < 100, qPrintable(QString::number(stopMs)));
         QVERIFY(!window.isLive());
