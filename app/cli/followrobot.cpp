@@ -240,6 +240,8 @@ int runFollowRobot(const FollowRobotOptions& o)
         frames.clear();
         last = tick;
     };
+    // Frames taken from the mailbox that no period has recorded yet.
+    std::vector<DetectedFrame> pending;
     QTimer control;
     control.setInterval(int(periodS * 1000));
     control.setTimerType(Qt::PreciseTimer);
@@ -265,14 +267,15 @@ int runFollowRobot(const FollowRobotOptions& o)
                      .arg(link.lastError()));
             return;
         }
-        std::vector<DetectedFrame> frames = mailbox.take();
-        for (const DetectedFrame& f : frames) {
+        for (DetectedFrame& f : mailbox.take()) {
             if (f.measurement) {
                 loop.addMeasurement(*f.measurement);
             }
+            pending.push_back(std::move(f));
         }
         // The period nearest to now (the timer's jitter either way), and any it fell behind.
-        loop.advanceTo(nowS + 0.5 * periodS, [&](const FollowTick& tick) { period(tick, frames); });
+        loop.advanceTo(
+            nowS + 0.5 * periodS, [&](const FollowTick& tick) { period(tick, pending); });
     });
     QTimer report;
     report.setInterval(1000);

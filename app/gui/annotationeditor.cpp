@@ -34,6 +34,7 @@
 #include "detection/detector.h"
 #include "detection/viewclass.h"
 #include "framecache.h"
+#include "workerguard.h"
 #include "sim/datasetrenderer.h"
 
 namespace tandem {
@@ -719,10 +720,11 @@ void AnnotationEditor::propagateWithTracker()
     startWork(tr("Tracking the box through %1 frames (%2)...").arg(paths.size() - 1).arg(tracker),
         [self, cancel, generation, paths, source, from, tracker] {
             Propagation result;
-            try {
+            const QString thrown = runGuarded(tr("Tracking"), [&] {
                 result = tandem::propagateWithTracker(paths, source.rect, {}, cancel.get());
-            } catch (const std::exception& e) {
-                result.error = tr("Tracking failed: %1").arg(QString::fromLocal8Bit(e.what()));
+            });
+            if (!thrown.isEmpty()) {
+                result.error = thrown;
             }
             QMetaObject::invokeMethod(
                 qApp,
@@ -778,11 +780,12 @@ void AnnotationEditor::propagateWithDetector()
     startWork(tr("Detecting in %1 frames...").arg(paths.size() - 1),
         [self, cancel, generation, paths, setup, detector, from]() mutable {
             Propagation result;
-            try {
+            const QString thrown = runGuarded(tr("Detection"), [&] {
                 detector = prepareDetector(std::move(detector), setup, setup.search);
                 result = tandem::propagateWithDetector(*detector, paths, {}, cancel.get());
-            } catch (const std::exception& e) {
-                result.error = tr("Detection failed: %1").arg(QString::fromLocal8Bit(e.what()));
+            });
+            if (!thrown.isEmpty()) {
+                result.error = thrown;
             }
             QMetaObject::invokeMethod(
                 qApp,
@@ -853,6 +856,8 @@ void AnnotationEditor::detectHere()
             }
         } catch (const std::exception& e) {
             error = tr("Detection failed: %1").arg(QString::fromLocal8Bit(e.what()));
+        } catch (...) {
+            error = tr("Detection failed: %1").arg(QStringLiteral("an unknown exception"));
         }
         QMetaObject::invokeMethod(
             qApp,
@@ -950,13 +955,42 @@ void AnnotationEditor::chooseNewFromImages()
     if (path.isEmpty()) {
         return;
     }
-    QString error;
-    if (QFileInfo::exists(path)) {
-        QFile::remove(path); // the dialog asked before overwriting
+    if (refuseWhileBusy() || !maybeClose()) {
+        return;
     }
-    if (!openOrCreate(path, dir, &error)) {
-        QMessageBox::warning(this, tr("New Dataset"), error);
-    }
+    // Every image's size is read from its file: off the GUI thread, for folders of thousands.
+    // The file the dialog agreed to replace is replaced only once the new dataset is saved
+    // (create() sets an old journal aside, save() writes through a temporary file).
+    QPointer<AnnotationEditor> self(this);
+    const unsigned generation = m_generation;
+    startWork(tr("Reading the images of %1...").arg(dir), [self, generation, dir, path] {
+        QString error;
+        std::optional<ImglabDataset> dataset;
+        const QString thrown = runGuarded(tr("Reading the images of %1").arg(dir),
+            [&] { dataset = datasetFromImageFolder(dir, path, &error); });
+        if (!thrown.isEmpty()) {
+            dataset.reset();
+            error = thrown;
+        }
+        QMetaObject::invokeMethod(
+            qApp,
+            [self, generation, dataset, error, path]() mutable {
+                if (!self || generation != self->m_generation) {
+                    return;
+                }
+                self->m_busy = false;
+                if (!dataset) {
+                    self->say(error);
+                    QMessageBox::warning(self, tr("New Dataset"), error);
+                    return;
+                }
+                if (dataset->name.isEmpty()) {
+                    dataset->name = QFileInfo(path).completeBaseName();
+                }
+                self->createDataset(path, std::move(*dataset), nullptr);
+            },
+            Qt::QueuedConnection);
+    });
 }
 
 void AnnotationEditor::chooseNewFromVideo()
@@ -968,9 +1002,20 @@ void AnnotationEditor::chooseNewFromVideo()
     }
     const QString outDir = QFileDialog::getExistingDirectory(
         this, tr("Folder for the Frames and the Dataset"), QFileInfo(video).absolutePath());
-    if (!outDir.isEmpty()) {
-        newDatasetFromVideo(video, outDir);
+    if (outDir.isEmpty()) {
+        return;
     }
+    // The folder dialog never asks about what is there: a dataset made before is not replaced
+    // without a word.
+    if (QFileInfo::exists(videoDatasetPath(outDir))
+        && QMessageBox::question(this, tr("New Dataset from Video"),
+               tr("%1 holds a dataset already. Replace it and its frames?")
+                   .arg(QDir::toNativeSeparators(outDir)),
+               QMessageBox::Yes | QMessageBox::No, QMessageBox::No)
+            != QMessageBox::Yes) {
+        return;
+    }
+    newDatasetFromVideo(video, outDir);
 }
 
 bool AnnotationEditor::newDatasetFromVideo(const QString& video, const QString& outDir, int every)
@@ -985,13 +1030,15 @@ bool AnnotationEditor::newDatasetFromVideo(const QString& video, const QString& 
         [self, cancel, generation, video, outDir, every] {
             QString error;
             std::optional<ImglabDataset> dataset;
-            try {
+            const QString thrown = runGuarded(tr("Reading the video %1").arg(video), [&] {
                 VideoImportOptions options;
                 options.every = every;
                 dataset = datasetFromVideo(
                     video, outDir, options, &error, [cancel](int) { return !cancel->load(); });
-            } catch (const std::exception& e) {
-                error = tr("Reading the video failed: %1").arg(QString::fromLocal8Bit(e.what()));
+            });
+            if (!thrown.isEmpty()) {
+                dataset.reset();
+                error = thrown;
             }
             QMetaObject::invokeMethod(
                 qApp,

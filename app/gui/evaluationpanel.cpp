@@ -20,6 +20,7 @@
 
 #include "detection/cascadebank.h"
 #include "prcurveplot.h"
+#include "workerguard.h"
 
 namespace tandem {
 
@@ -313,8 +314,10 @@ void EvaluationPanel::showScore()
         const DecisionOptions base = m_decision;
         QPointer<EvaluationPanel> self(this);
         QThreadPool::globalInstance()->start([self, sweep, top, evaluation, base] {
-            auto points = std::make_shared<std::vector<SweepPoint>>(
-                evaluation->sweepMinNeighbours(0, top, base));
+            auto points = std::make_shared<std::vector<SweepPoint>>();
+            // A failed sweep leaves the curve empty; the counts beside it are the score's.
+            runGuarded(tr("The PR curve"),
+                [&] { *points = evaluation->sweepMinNeighbours(0, top, base); });
             QMetaObject::invokeMethod(
                 qApp,
                 [self, sweep, points] {

@@ -88,7 +88,8 @@ void FrameCache::startReads()
         const QString path = m_pathOf(index);
         const unsigned generation = m_generation;
         QPointer<FrameCache> self(this);
-        QThreadPool::globalInstance()->start([self, generation, index, path] {
+        m_pool.setMaxThreadCount(kParallelReads);
+        m_pool.start([self, generation, index, path] {
             QImageReader reader(path);
             QImage image = reader.read();
             const QString error = image.isNull()

@@ -9,6 +9,7 @@
 #include <QImage>
 #include <QObject>
 #include <QString>
+#include <QThreadPool>
 
 namespace tandem {
 
@@ -60,6 +61,8 @@ private:
     std::list<int> m_recent; ///< most recently used first
     std::deque<int> m_queue;
     std::set<int> m_reading;
+    /** Reads of its own: never queued behind a long job (an evaluation) of the global pool. */
+    QThreadPool m_pool;
     int m_reads = 0;
 };
 

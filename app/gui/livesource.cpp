@@ -41,7 +41,6 @@ bool LiveSource::start(LiveSourceOptions options)
 
 QString LiveSource::run(const LiveSourceOptions& o)
 {
-    m_startedAt = Clock::now().time_since_epoch().count();
     QString error;
     const std::unique_ptr<FrameSource> source = openFrameSource(o.input, &error);
     if (!source) {
@@ -61,13 +60,24 @@ QString LiveSource::run(const LiveSourceOptions& o)
     const double nominalFps = source->nominalFps();
     m_fps = nominalFps > 0 ? nominalFps : live ? 0.0 : std::max(0.1, o.stillsPerSecond);
     double firstLiveS = -1;
-    // The last period stepped: a frame that no period took yet is shown with it.
+    // The last period stepped; and a frame no period has taken yet (the period it fell in had
+    // a frame already), recorded with the next one.
     FollowTick last;
+    std::optional<LiveFrame> untaken;
     const auto period = [&](const FollowTick& tick) {
         sendTick(tick);
-        recordPeriod(tick);
+        if (untaken) {
+            recordFrame(*untaken, tick);
+            untaken.reset();
+        } else {
+            recordPeriod(tick);
+        }
         last = tick;
     };
+    // The loop's clock starts with the frames, not with opening the source (a stream may take
+    // seconds to connect); a file's time stamps count from its first frame.
+    m_startedAt = Clock::now().time_since_epoch().count();
+    std::optional<double> firstStampS;
     QElapsedTimer clock;
     clock.start();
     Frame frame;
@@ -95,9 +105,15 @@ QString LiveSource::run(const LiveSourceOptions& o)
             }
         } else {
             if (!source->read(frame)) {
+                if (untaken) {
+                    recordFrame(*untaken, last); // the end: nothing shown goes unrecorded
+                }
                 return source->errorString();
             }
-            nowS = frame.timestampS > 0 ? frame.timestampS
+            if (!firstStampS) {
+                firstStampS = std::max(0.0, frame.timestampS); // a recording's may start at 300 s
+            }
+            nowS = frame.timestampS > 0 ? frame.timestampS - *firstStampS
                                         : index / std::max(0.1, o.stillsPerSecond);
             // Shown at the file's own pace.
             while (!stopRequested() && clock.elapsed() < nowS * 1000.0) {
@@ -127,6 +143,12 @@ QString LiveSource::run(const LiveSourceOptions& o)
                 m_fps = index / (nowS - firstLiveS);
             }
         }
+        if (untaken) {
+            // A frame no period took before this one came: superseded, it goes on record with
+            // the last period.
+            recordFrame(*untaken, last);
+            untaken.reset();
+        }
         out.measurement = measureDecision(image, out.detection.decision);
         if (out.measurement) {
             out.estimatedYawDeg = out.measurement->yawDeg;
@@ -140,14 +162,18 @@ QString LiveSource::run(const LiveSourceOptions& o)
             taken = tick;
             last = tick;
         });
-        out.step = last.step;
+        out.step = taken ? taken->step : last.step;
         if (replay && replay->row() && replay->row()->trueDistanceCm) {
             out.hasTruth = true;
             out.trueDistanceCm = *replay->row()->trueDistanceCm;
             out.trueOffsetCm = replay->row()->trueOffsetCm.value_or(0.0);
         }
         out.image = image;
-        recordFrame(out, last);
+        if (taken) {
+            recordFrame(out, *taken);
+        } else {
+            untaken = out; // its period had taken an earlier frame: the next one takes it
+        }
         post(std::move(out));
         ++index;
     }

@@ -1,5 +1,6 @@
 // tandem: the desktop workbench.
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <optional>
 
@@ -279,5 +280,14 @@ int main(int argc, char* argv[])
             QApplication::exit(0);
         });
     }
-    return app.exec();
+    const int code = app.exec();
+    window.stopLive();
+    if (window.hasRunsEnding()) {
+        // A source's thread is still held (a stalled stream's read): the recording is closed and
+        // nothing is left to save, so leave without waiting for it or tearing down under it.
+        std::fflush(stdout);
+        std::fflush(stderr);
+        std::_Exit(code);
+    }
+    return code;
 }

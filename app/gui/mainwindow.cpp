@@ -96,6 +96,12 @@ void MainWindow::showCaptureState()
     m_captureLabel->show();
 }
 
+bool MainWindow::hasRunsEnding() const
+{
+    const QList<LiveRun*> runs = findChildren<LiveRun*>();
+    return std::any_of(runs.begin(), runs.end(), [](const LiveRun* r) { return !r->hasEnded(); });
+}
+
 bool MainWindow::isLive() const
 {
     return m_live && m_live->isRunning();
@@ -911,6 +917,15 @@ void MainWindow::runDetection()
                     if (self) {
                         self->m_busy = false;
                         self->m_rerun = false;
+                        // Settings moved meanwhile still reach the detector.
+                        if (self->m_thresholdsPending && self->m_detector) {
+                            self->m_detector->setDecisionOptions(self->decisionOptions());
+                        }
+                        if (self->m_searchPending && self->m_detector) {
+                            self->m_detector->setSearchOptions(self->searchOptions());
+                        }
+                        self->m_thresholdsPending = false;
+                        self->m_searchPending = false;
                         self->statusBar()->showMessage(error);
                     }
                 },
@@ -1089,7 +1104,8 @@ bool MainWindow::startRobotFollowing()
 {
     RobotLink* link = m_robot->link();
     auto* source = qobject_cast<LiveSource*>(m_live);
-    if (!source || !isLive()) {
+    // A camera or a stream: a file's clock is its time stamps, the robot's the wall's.
+    if (!source || !isLive() || !source->captureStatus()) {
         statusBar()->showMessage(
             tr("Follow with the robot: open its camera first (Sources > MJPEG Stream...)"));
         return false;

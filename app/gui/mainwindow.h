@@ -91,6 +91,8 @@ public:
      */
     bool openSource(const QString& input);
     bool isLive() const;
+    /** @brief A stopped run's thread has not ended yet (a stalled stream holds it). */
+    bool hasRunsEnding() const;
     /** @brief The live run, if any (a LiveSimulation or a LiveSource). */
     LiveRun* liveRun() const { return m_live; }
     /**

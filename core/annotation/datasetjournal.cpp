@@ -262,8 +262,13 @@ bool DatasetJournal::append(const QByteArray& text, QString* error)
         }
     }
     // On the disk before the edit shows: a crash after this returns loses nothing.
+    const qint64 before = m_file.size();
     if (m_file.write(text) != text.size() || !m_file.flush() || ::fsync(m_file.handle()) != 0) {
         *error = QStringLiteral("%1: write failed: %2").arg(m_path, m_file.errorString());
+        // The refused edit must not stay in the journal, whole or in part: a later line would
+        // stick to its fragment, or recovery would replay an edit that was never applied.
+        m_file.close();
+        QFile::resize(m_path, before);
         return false;
     }
     return true;

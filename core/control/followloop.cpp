@@ -30,6 +30,7 @@ void FollowLoop::addReply(const wifibot::Reply& reply, double measuredS)
 {
     m_leftOdometry = reply.leftOdometry;
     m_rightOdometry = reply.rightOdometry;
+    m_lastReplyS = measuredS;
     if (const auto motion = m_odometry.add(reply, measuredS)) {
         m_wheels = motion;
     }
@@ -41,6 +42,10 @@ FollowTick FollowLoop::step()
     tick.period = m_period;
     tick.tS = nextStepS();
     tick.measurement = std::exchange(m_measurement, std::nullopt);
+    if (m_wheels && nextStepS() - m_lastReplyS > kStaleOdometryS) {
+        m_wheels.reset(); // no reply for a while: nothing says the robot still moves
+        m_odometry.reset();
+    }
     tick.wheels = m_wheels;
     tick.leftOdometryTicks = m_leftOdometry;
     tick.rightOdometryTicks = m_rightOdometry;

@@ -75,6 +75,10 @@ public:
      */
     void addReply(const wifibot::Reply& reply, double measuredS);
 
+    /** @brief Wheel motion older than this (s) is no longer the robot's: the wheels count as 0
+     *         (replies stopped: following ended, the link went). */
+    static constexpr double kStaleOdometryS = 0.25;
+
     /** @brief One control period: the controller on the newest measurement and odometry. */
     FollowTick step();
 
@@ -102,6 +106,7 @@ private:
     OdometryTracker m_odometry;
     std::optional<FollowMeasurement> m_measurement;
     std::optional<WheelMotion> m_wheels;
+    double m_lastReplyS = 0; ///< when the newest reply's state was measured
     std::int32_t m_leftOdometry = 0;
     std::int32_t m_rightOdometry = 0;
     int m_period = 0;
