@@ -269,10 +269,6 @@ Sélection : %1x%2 en (%3, %4)</translation>
         <translation>Suivi de la boîte sur %1 images (%2)...</translation>
     </message>
     <message>
-        <source>Tracking failed: %1</source>
-        <translation>Échec du suivi : %1</translation>
-    </message>
-    <message>
         <source>%1 proposed %2 boxes in %3 frames</source>
         <translation>%1 a proposé %2 boîtes sur %3 images</translation>
     </message>
@@ -295,10 +291,6 @@ Sélection : %1x%2 en (%3, %4)</translation>
     <message>
         <source>detector</source>
         <translation>détecteur</translation>
-    </message>
-    <message>
-        <source>The detector proposed %1 boxes in %2 frames</source>
-        <translation>Le détecteur a proposé %1 boîtes sur %2 images</translation>
     </message>
     <message>
         <source>Detecting...</source>
@@ -353,10 +345,6 @@ Sélection : %1x%2 en (%3, %4)</translation>
         <translation>Écriture des images de %1...</translation>
     </message>
     <message>
-        <source>Reading the video failed: %1</source>
-        <translation>Échec de la lecture de la vidéo : %1</translation>
-    </message>
-    <message>
         <source>New Dataset from Video</source>
         <translation>Nouveau jeu de données depuis une vidéo</translation>
     </message>
@@ -367,6 +355,30 @@ Sélection : %1x%2 en (%3, %4)</translation>
     <message>
         <source>No evaluation to say where annotation and detection disagree (Annotate &gt; Evaluate This Dataset)</source>
         <translation>Aucune évaluation pour dire où l&apos;annotation et la détection divergent (Annoter &gt; Évaluer ce jeu de données)</translation>
+    </message>
+    <message>
+        <source>Tracking</source>
+        <translation>Le suivi</translation>
+    </message>
+    <message>
+        <source>Detection</source>
+        <translation>La détection</translation>
+    </message>
+    <message>
+        <source>Reading the images of %1...</source>
+        <translation>Lecture des images de %1...</translation>
+    </message>
+    <message>
+        <source>Reading the images of %1</source>
+        <translation>La lecture des images de %1</translation>
+    </message>
+    <message>
+        <source>%1 holds a dataset already. Replace it and its frames?</source>
+        <translation>%1 contient déjà un jeu de données. Le remplacer avec ses images ?</translation>
+    </message>
+    <message>
+        <source>Reading the video %1</source>
+        <translation>La lecture de la vidéo %1</translation>
     </message>
 </context>
 <context>
@@ -697,6 +709,10 @@ Sélection : %1x%2 en (%3, %4)</translation>
     <message>
         <source>%1 (+%2 ignored)</source>
         <translation>%1 (+%2 ignorée(s))</translation>
+    </message>
+    <message>
+        <source>The PR curve</source>
+        <translation>La courbe PR</translation>
     </message>
 </context>
 <context>
@@ -1431,6 +1447,10 @@ Commande gauche %3, droite %4 cm/s</translation>
     <message>
         <source>Evaluate: no dataset is open</source>
         <translation>Évaluer : aucun jeu de données ouvert</translation>
+    </message>
+    <message>
+        <source>%1: nothing runs live to record</source>
+        <translation>%1 : rien ne tourne en direct à enregistrer</translation>
     </message>
 </context>
 <context>

@@ -269,10 +269,6 @@ Odabran: %1x%2 na (%3, %4)</translation>
         <translation>Praćenje okvira kroz %1 slika (%2)...</translation>
     </message>
     <message>
-        <source>Tracking failed: %1</source>
-        <translation>Praćenje nije uspjelo: %1</translation>
-    </message>
-    <message>
         <source>%1 proposed %2 boxes in %3 frames</source>
         <translation>%1 je predložio %2 okvira u %3 slika</translation>
     </message>
@@ -295,10 +291,6 @@ Odabran: %1x%2 na (%3, %4)</translation>
     <message>
         <source>detector</source>
         <translation>detektor</translation>
-    </message>
-    <message>
-        <source>The detector proposed %1 boxes in %2 frames</source>
-        <translation>Detektor je predložio %1 okvira u %2 slika</translation>
     </message>
     <message>
         <source>Detecting...</source>
@@ -353,10 +345,6 @@ Odabran: %1x%2 na (%3, %4)</translation>
         <translation>Zapisivanje slika iz %1...</translation>
     </message>
     <message>
-        <source>Reading the video failed: %1</source>
-        <translation>Čitanje videa nije uspjelo: %1</translation>
-    </message>
-    <message>
         <source>New Dataset from Video</source>
         <translation>Novi skup podataka iz videa</translation>
     </message>
@@ -367,6 +355,30 @@ Odabran: %1x%2 na (%3, %4)</translation>
     <message>
         <source>No evaluation to say where annotation and detection disagree (Annotate &gt; Evaluate This Dataset)</source>
         <translation>Nema evaluacije koja bi pokazala gdje se anotacija i detekcija ne slažu (Označavanje &gt; Evaluiraj ovaj skup podataka)</translation>
+    </message>
+    <message>
+        <source>Tracking</source>
+        <translation>Praćenje</translation>
+    </message>
+    <message>
+        <source>Detection</source>
+        <translation>Detekcija</translation>
+    </message>
+    <message>
+        <source>Reading the images of %1...</source>
+        <translation>Čitanje slika iz %1...</translation>
+    </message>
+    <message>
+        <source>Reading the images of %1</source>
+        <translation>Čitanje slika iz %1</translation>
+    </message>
+    <message>
+        <source>%1 holds a dataset already. Replace it and its frames?</source>
+        <translation>%1 već sadrži skup podataka. Zamijeniti ga i njegove slike?</translation>
+    </message>
+    <message>
+        <source>Reading the video %1</source>
+        <translation>Čitanje videa %1</translation>
     </message>
 </context>
 <context>
@@ -698,6 +710,10 @@ Odabran: %1x%2 na (%3, %4)</translation>
     <message>
         <source>%1 (+%2 ignored)</source>
         <translation>%1 (+%2 zanemareno)</translation>
+    </message>
+    <message>
+        <source>The PR curve</source>
+        <translation>PR krivulja</translation>
     </message>
 </context>
 <context>
@@ -1433,6 +1449,10 @@ Naredba lijevo %3, desno %4 cm/s</translation>
     <message>
         <source>Evaluate: no dataset is open</source>
         <translation>Evaluacija: nijedan skup podataka nije otvoren</translation>
+    </message>
+    <message>
+        <source>%1: nothing runs live to record</source>
+        <translation>%1: ništa se ne izvodi uživo za snimanje</translation>
     </message>
 </context>
 <context>

@@ -733,24 +733,28 @@ void AnnotationEditor::propagateWithTracker()
                         return;
                     }
                     self->m_busy = false;
-                    self->addProposals(from, result.boxes, source.label, tracker);
-                    const auto found = std::count_if(result.boxes.begin(), result.boxes.end(),
-                        [](const auto& b) { return b.has_value(); });
-                    QString message = tr("%1 proposed %2 boxes in %3 frames")
-                                          .arg(tracker)
-                                          .arg(found)
-                                          .arg(result.boxes.size());
-                    if (!result.error.isEmpty()) {
-                        message += QStringLiteral(": ") + result.error;
-                    }
-                    if (found > 0) {
-                        self->showImage(from);
-                    }
-                    self->say(message);
-                    Q_EMIT self->proposalsReady();
+                    self->showPropagation(from, result, source.label, tracker);
                 },
                 Qt::QueuedConnection);
         });
+}
+
+void AnnotationEditor::showPropagation(
+    int from, const Propagation& result, const QString& label, const QString& who)
+{
+    addProposals(from, result.boxes, label, who);
+    const auto found = std::count_if(
+        result.boxes.begin(), result.boxes.end(), [](const auto& b) { return b.has_value(); });
+    QString message
+        = tr("%1 proposed %2 boxes in %3 frames").arg(who).arg(found).arg(result.boxes.size());
+    if (!result.error.isEmpty()) {
+        message += QStringLiteral(": ") + result.error;
+    }
+    if (found > 0) {
+        showImage(from);
+    }
+    say(message);
+    Q_EMIT proposalsReady();
 }
 
 void AnnotationEditor::propagateWithDetector()
@@ -795,20 +799,7 @@ void AnnotationEditor::propagateWithDetector()
                     }
                     self->m_busy = false;
                     self->m_detector = detector;
-                    self->addProposals(from, result.boxes, QString(), tr("detector"));
-                    const auto found = std::count_if(result.boxes.begin(), result.boxes.end(),
-                        [](const auto& b) { return b.has_value(); });
-                    QString message = tr("The detector proposed %1 boxes in %2 frames")
-                                          .arg(found)
-                                          .arg(result.boxes.size());
-                    if (!result.error.isEmpty()) {
-                        message += QStringLiteral(": ") + result.error;
-                    }
-                    if (found > 0) {
-                        self->showImage(from);
-                    }
-                    self->say(message);
-                    Q_EMIT self->proposalsReady();
+                    self->showPropagation(from, result, QString(), tr("detector"));
                 },
                 Qt::QueuedConnection);
         });

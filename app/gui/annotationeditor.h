@@ -12,6 +12,7 @@
 #include <QStringList>
 #include <QWidget>
 
+#include "annotation/boxpropagator.h"
 #include "annotation/imglabdataset.h"
 #include "annotationview.h"
 #include "detection/decision.h"
@@ -184,6 +185,9 @@ private:
     void refreshView();
     void refreshTitle();
     void say(const QString& message);
+    /** A propagation's boxes as proposals, what was found said, its first frame shown. */
+    void showPropagation(
+        int from, const Propagation& result, const QString& label, const QString& who);
     void addProposals(int from, const std::vector<std::optional<cv::Rect>>& boxes,
         const QString& label, const QString& source);
     /** After an accepted or rejected proposal: the next frame with one, when this has none. */

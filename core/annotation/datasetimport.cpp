@@ -122,7 +122,9 @@ std::optional<cv::Size> headerSize(const QString& path)
     return std::nullopt;
 }
 
-bool writePng(const QString& path, const cv::Mat& image, QString* error)
+} // namespace
+
+bool writeImageFile(const QString& path, const cv::Mat& image, QString* error)
 {
     const QString temporary = path + QStringLiteral(".part.png");
     if (!cv::imwrite(QFile::encodeName(temporary).toStdString(), image)) {
@@ -136,8 +138,6 @@ bool writePng(const QString& path, const cv::Mat& image, QString* error)
     }
     return true;
 }
-
-} // namespace
 
 std::optional<cv::Size> readImageSize(const QString& path)
 {
@@ -221,7 +221,7 @@ std::optional<ImglabDataset> datasetFromVideo(const QString& video, const QStrin
         image.file = QStringLiteral("frames/%1.png").arg(index, 6, 10, QLatin1Char('0'));
         image.width = frame.image.cols;
         image.height = frame.image.rows;
-        if (!writePng(out.filePath(image.file), frame.image, error)) {
+        if (!writeImageFile(out.filePath(image.file), frame.image, error)) {
             return std::nullopt;
         }
         dataset.images.push_back(std::move(image));

@@ -3,6 +3,7 @@
 #include <functional>
 #include <optional>
 
+#include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
 #include <QString>
@@ -47,6 +48,13 @@ std::optional<ImglabDataset> datasetFromVideo(const QString& video, const QStrin
 
 /** @brief `dataset.xml` in @p outDir: where `tandem-cli dataset from-video` writes the file. */
 QString videoDatasetPath(const QString& outDir);
+
+/**
+ * @brief Writes @p image to @p path (the format from its extension, PNG for the frames) through
+ *        a temporary name renamed into place, so no half-written frame is ever there.
+ * @param error names the file on failure
+ */
+bool writeImageFile(const QString& path, const cv::Mat& image, QString* error);
 
 /** @brief @p file as an imglab `file` attribute for a dataset at @p datasetPath: relative to
  *         its folder when under it or near it, else absolute. */

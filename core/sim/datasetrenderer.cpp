@@ -11,6 +11,7 @@
 #include <QSaveFile>
 #include <QTextStream>
 
+#include "annotation/datasetimport.h"
 #include "annotation/imglabdataset.h"
 #include "detection/viewclass.h"
 #include "sim/simworld.h"
@@ -59,22 +60,6 @@ bool loadBackdrops(const QString& dir, std::vector<cv::Mat>* out, QString* error
     }
     if (!source->errorString().isEmpty()) {
         *error = QStringLiteral("--backgrounds: %1").arg(source->errorString());
-        return false;
-    }
-    return true;
-}
-
-/** PNG through a temporary name, renamed into place. */
-bool writeImage(const QString& path, const cv::Mat& image, QString* error)
-{
-    const QString temporary = path + QStringLiteral(".part.png");
-    if (!cv::imwrite(QFile::encodeName(temporary).toStdString(), image)) {
-        *error = QStringLiteral("%1: cannot be written").arg(temporary);
-        return false;
-    }
-    QFile::remove(path);
-    if (!QFile::rename(temporary, path)) {
-        *error = QStringLiteral("%1: cannot be renamed to %2").arg(temporary, path);
         return false;
     }
     return true;
@@ -183,7 +168,7 @@ bool renderDataset(
             frame = world.renderRandom(o.leaderFree);
         }
         const QString file = QStringLiteral("images/%1.png").arg(i, 6, 10, QLatin1Char('0'));
-        if (!writeImage(out.filePath(file), frame.image, error)) {
+        if (!writeImageFile(out.filePath(file), frame.image, error)) {
             return false;
         }
         const bool visible = frame.leaderInScene && frame.truth.visible;
