@@ -514,7 +514,8 @@ private:
     bool m_failed = false;
 };
 
-QString escapeText(const QString& s)
+/** @p s escaped for XML: text keeps newlines and tabs, an attribute (single-quoted) does not. */
+QString escape(const QString& s, bool attribute)
 {
     QString out;
     out.reserve(s.size());
@@ -531,6 +532,15 @@ QString escapeText(const QString& s)
             break;
         case '\r':
             out += QLatin1String("&#13;");
+            break;
+        case '\'':
+            out += attribute ? QLatin1String("&apos;") : QLatin1String("'");
+            break;
+        case '\n':
+            out += attribute ? QLatin1String("&#10;") : QLatin1String("\n");
+            break;
+        case '\t':
+            out += attribute ? QLatin1String("&#9;") : QLatin1String("\t");
             break;
         default:
             out += c;
@@ -539,38 +549,14 @@ QString escapeText(const QString& s)
     return out;
 }
 
+QString escapeText(const QString& s)
+{
+    return escape(s, false);
+}
+
 QString escapeAttribute(const QString& s)
 {
-    QString out;
-    out.reserve(s.size());
-    for (const QChar c : s) {
-        switch (c.unicode()) {
-        case '&':
-            out += QLatin1String("&amp;");
-            break;
-        case '<':
-            out += QLatin1String("&lt;");
-            break;
-        case '>':
-            out += QLatin1String("&gt;");
-            break;
-        case '\'':
-            out += QLatin1String("&apos;");
-            break;
-        case '\n':
-            out += QLatin1String("&#10;");
-            break;
-        case '\r':
-            out += QLatin1String("&#13;");
-            break;
-        case '\t':
-            out += QLatin1String("&#9;");
-            break;
-        default:
-            out += c;
-        }
-    }
-    return out;
+    return escape(s, true);
 }
 
 /** A double as dlib writes it (`ostream`, 6 significant digits), more only when 6 lose it. */
