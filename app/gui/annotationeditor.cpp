@@ -757,16 +757,26 @@ void AnnotationEditor::showPropagation(
     Q_EMIT proposalsReady();
 }
 
-void AnnotationEditor::propagateWithDetector()
+std::optional<AnnotationEditor::DetectorSetup> AnnotationEditor::detectionSetup()
 {
     if (!m_document || m_current < 0 || refuseWhileBusy()) {
-        return;
+        return std::nullopt;
     }
-    const DetectorSetup setup = m_detectorSetup ? m_detectorSetup() : DetectorSetup{};
+    DetectorSetup setup = m_detectorSetup ? m_detectorSetup() : DetectorSetup{};
     if (setup.cascadeFiles.isEmpty()) {
         say(tr("No cascades loaded to detect with"));
+        return std::nullopt;
+    }
+    return setup;
+}
+
+void AnnotationEditor::propagateWithDetector()
+{
+    const std::optional<DetectorSetup> found = detectionSetup();
+    if (!found) {
         return;
     }
+    const DetectorSetup& setup = *found;
     // The list starts at this frame: the detector runs from here, proposing from the next.
     const int from = m_current + 1;
     if (from >= m_document->imageCount()) {
@@ -807,14 +817,11 @@ void AnnotationEditor::propagateWithDetector()
 
 void AnnotationEditor::detectHere()
 {
-    if (!m_document || m_current < 0 || refuseWhileBusy()) {
+    const std::optional<DetectorSetup> found = detectionSetup();
+    if (!found) {
         return;
     }
-    const DetectorSetup setup = m_detectorSetup ? m_detectorSetup() : DetectorSetup{};
-    if (setup.cascadeFiles.isEmpty()) {
-        say(tr("No cascades loaded to detect with"));
-        return;
-    }
+    const DetectorSetup& setup = *found;
     const int index = m_current;
     const QString path = m_document->imagePath(index);
     std::shared_ptr<Detector> detector

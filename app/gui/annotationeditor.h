@@ -185,6 +185,9 @@ private:
     void refreshView();
     void refreshTitle();
     void say(const QString& message);
+    /** The window's cascades and settings for a detection here, if one can run now (else
+     *  the status says why). */
+    std::optional<DetectorSetup> detectionSetup();
     /** A propagation's boxes as proposals, what was found said, its first frame shown. */
     void showPropagation(
         int from, const Propagation& result, const QString& label, const QString& who);

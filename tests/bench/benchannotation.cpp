@@ -27,6 +27,7 @@
 #include "datasetimagemodel.h"
 #include "framecache.h"
 #include "sim/simworld.h"
+#include "ratioreporter.h"
 
 using namespace tandem;
 
@@ -169,21 +170,6 @@ BENCHMARK(editorScroll)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(naiveReadEverySize)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(decodeOneFrame)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
-class RatioReporter : public benchmark::ConsoleReporter
-{
-public:
-    void ReportRuns(const std::vector<Run>& runs) override
-    {
-        ConsoleReporter::ReportRuns(runs);
-        for (const Run& r : runs) {
-            if (!r.error_occurred) {
-                ms[r.run_name.function_name] = r.GetAdjustedRealTime();
-            }
-        }
-    }
-    std::map<std::string, double> ms;
-};
-
 } // namespace
 
 int main(int argc, char** argv)
@@ -192,9 +178,9 @@ int main(int argc, char** argv)
     QApplication app(argc, argv);
     benchmark::Initialize(&argc, argv);
     dataset();
-    RatioReporter reporter;
+    bench::RatioReporter reporter;
     benchmark::RunSpecifiedBenchmarks(&reporter);
-    const auto& t = reporter.ms;
+    const auto& t = reporter.times;
     if (t.count("editorOpen")) {
         std::printf("open %d images to the first frame shown: %.0f ms (target < 2000)\n", kImages,
             t.at("editorOpen"));

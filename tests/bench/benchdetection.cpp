@@ -14,6 +14,7 @@
 #include "detection/detector.h"
 #include "sim/simworld.h"
 #include "testsupport.h"
+#include "ratioreporter.h"
 
 using namespace tandem;
 
@@ -120,30 +121,15 @@ BENCHMARK(naive)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(tandemFullSearch)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(tandemTracking)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
-class RatioReporter : public benchmark::ConsoleReporter
-{
-public:
-    void ReportRuns(const std::vector<Run>& runs) override
-    {
-        ConsoleReporter::ReportRuns(runs);
-        for (const Run& r : runs) {
-            if (!r.error_occurred) {
-                msPerFrame[r.run_name.function_name] = r.GetAdjustedRealTime();
-            }
-        }
-    }
-    std::map<std::string, double> msPerFrame;
-};
-
 } // namespace
 
 int main(int argc, char** argv)
 {
     benchmark::Initialize(&argc, argv);
     std::printf("cascades: %s\n", qPrintable(cascadeFiles().join(QStringLiteral(", "))));
-    RatioReporter reporter;
+    bench::RatioReporter reporter;
     benchmark::RunSpecifiedBenchmarks(&reporter);
-    const auto& t = reporter.msPerFrame;
+    const auto& t = reporter.times;
     if (t.count("naive") && t.count("tandemFullSearch")) {
         std::printf(
             "full_search/naive = %.3f (target <= 0.6)\n", t.at("tandemFullSearch") / t.at("naive"));
