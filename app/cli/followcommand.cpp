@@ -67,9 +67,9 @@ int runFollow(const QStringList& arguments)
                            "and the run (500)."),
             QStringLiteral("MS")},
         {QStringLiteral("offset-rotation-gain"),
-            QStringLiteral("The offset EKF's rotation gain c, 1/cm: the paper's d/R^2 for a "
-                           "Wifibot by default (--host), 1/track for the simulated follower "
-                           "(--sim)."),
+            QStringLiteral("The offset EKF's rotation gain c, 1/cm: 1/track (0.0333, an ideal "
+                           "differential drive, as the window uses) by default; the paper's "
+                           "d/R^2 for its skid-steer Wifibot is 0.104."),
             QStringLiteral("C")},
         {QStringLiteral("trajectory"),
             QStringLiteral("The leader's: circle (default), line, figure8, stopgo, random."),
@@ -219,10 +219,10 @@ int runFollow(const QStringList& arguments)
         return ExitFailure;
     }
     o.follow.calibration = *calibration;
-    // The simulated follower is an ideal differential drive: c = 1/track; a Wifibot turns as
-    // the paper says.
-    o.follow.offsetRotationGain = read.number(QStringLiteral("offset-rotation-gain"),
-        robot ? OffsetEkf::paperRotationGain() : 1.0 / o.follow.trackCm, 0, 100);
+    // c = 1/track, an ideal differential drive, as the window follows a robot; the paper's d/R²
+    // (0.104) models its skid-steer Wifibot and is one option away.
+    o.follow.offsetRotationGain
+        = read.number(QStringLiteral("offset-rotation-gain"), 1.0 / o.follow.trackCm, 0, 100);
     if (parser.isSet(QStringLiteral("no-gate"))) {
         o.follow.tuning.gateSigma = 0;
     }
