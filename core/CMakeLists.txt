@@ -111,6 +111,8 @@ add_library(tandem_core STATIC
     video/replaysource.cpp
     video/replaysource.h
     video/sessionformat.cpp
+    video/sessiondetector.cpp
+    video/sessiondetector.h
     video/sessionformat.h
     video/sessionrecorder.cpp
     video/sessionrecorder.h

@@ -1,13 +1,11 @@
 #include "replaycommand.h"
 
 #include <QCommandLineParser>
-#include <QDir>
-#include <QFileInfo>
 
 #include "cliutil.h"
-#include "detection/cascadebank.h"
 #include "detection/detector.h"
 #include "video/replaysource.h"
+#include "video/sessiondetector.h"
 
 namespace tandem::cli {
 
@@ -65,26 +63,16 @@ int runReplay(const QStringList& arguments)
         return ExitFailure;
     }
     // The detector as it was recorded: the same cascade files, in the same order, and options.
-    const SessionSettings& settings = replay->settings();
-    CascadeBank bank;
-    for (qsizetype i = 0; i < settings.cascadeFiles.size(); ++i) {
-        const QString recorded = settings.cascadeFiles[i];
-        const QString path = parser.isSet(QStringLiteral("cascades"))
-            ? QDir(parser.value(QStringLiteral("cascades")))
-                  .filePath(QFileInfo(recorded).fileName())
-            : recorded;
-        if (!bank.load(path)) {
-            err() << "tandem-cli replay: " << bank.errors().back().message << "\n";
-            return ExitFailure;
-        }
-        const QString sha = fileSha256(path);
-        if (sha != settings.cascadeSha256.value(i)) {
-            err() << "tandem-cli replay: warning: " << path
-                  << ": not the file the session was recorded with (sha256 " << sha << ", recorded "
-                  << settings.cascadeSha256.value(i) << ")\n";
-        }
+    QStringList warnings;
+    const std::unique_ptr<Detector> detector = sessionDetector(
+        replay->settings(), parser.value(QStringLiteral("cascades")), &warnings, &error);
+    if (!detector) {
+        err() << "tandem-cli replay: " << error << "\n";
+        return ExitFailure;
     }
-    Detector detector(std::move(bank), settings.search, settings.decision);
+    for (const QString& warning : warnings) {
+        err() << "tandem-cli replay: warning: " << warning << "\n";
+    }
 
     if (!check) {
         out() << "frame,t_s,search,selected,hit,view_class,x,y,width,height,cascade_hits\n";
@@ -94,8 +82,9 @@ int runReplay(const QStringList& arguments)
     Frame frame;
     while (replay->read(frame)) {
         ++frames;
-        const TelemetryDetection replayed = telemetryDetection(detector.detect(frame.image));
         const TelemetryRow& row = *replay->row();
+        applySettingsChange(*detector, row); // as the recording changed them, at this frame
+        const TelemetryDetection replayed = telemetryDetection(detector->detect(frame.image));
         if (!check) {
             const auto& w = replayed.window;
             QStringList hits;

@@ -83,6 +83,8 @@ bool LiveRun::startRecording(const QString& dir, QString* error)
     m_recording = SessionRecorder::create(dir, settings, error);
     m_recordingError.clear();
     m_recordedSteps = 0;
+    m_recordingArmed = true;
+    m_recordedOptions = {settings.search, settings.decision};
     m_recordingOn = m_recording != nullptr;
     return m_recordingOn;
 }
@@ -110,7 +112,8 @@ bool LiveRun::isRecording() const
 void LiveRun::record(const std::function<bool(SessionRecorder&, int step)>& write)
 {
     const std::lock_guard lock(m_recordingMutex);
-    if (m_recording && m_recordingError.isEmpty() && !write(*m_recording, m_recordedSteps++)) {
+    if (m_recording && !m_recordingArmed && m_recordingError.isEmpty()
+        && !write(*m_recording, m_recordedSteps++)) {
         m_recordingError = m_recording->errorString();
     }
 }
@@ -183,6 +186,26 @@ void LiveRun::applyPendingOptions(Detector& detector)
     if (search) {
         detector.setSearchOptions(*search);
     }
+    const std::lock_guard lock(m_recordingMutex);
+    if (!m_recording) {
+        return;
+    }
+    if (m_recordingArmed) {
+        // The recording's first frame: the detector as a replay starts it.
+        detector.reset();
+        m_recordingArmed = false;
+    }
+    const DetectionOptions inForce{detector.searchOptions(), detector.decisionOptions()};
+    if (inForce != m_recordedOptions) {
+        m_recording->noteSettingsChange(inForce);
+        m_recordedOptions = inForce;
+    }
+}
+
+void LiveRun::postNotice(const QString& message)
+{
+    QMetaObject::invokeMethod(
+        this, [this, message] { Q_EMIT notice(message); }, Qt::QueuedConnection);
 }
 
 std::vector<double> LiveRun::detectMs() const

@@ -98,7 +98,10 @@ public:
 
     /**
      * @brief Records from the next frame on into the session folder @p dir (frames.avi,
-     *        telemetry.csv, settings.json; see SessionRecorder).
+     *        telemetry.csv, settings.json; see SessionRecorder). The detector starts afresh
+     *        at the first recorded frame (full search, empty history) and every later change
+     *        of its settings goes into the telemetry at the frame it takes effect, so
+     *        `tandem-cli replay DIR --check` detects every frame as the run did.
      * @return false with @p error naming the folder when it cannot be written
      */
     bool startRecording(const QString& dir, QString* error);
@@ -111,6 +114,8 @@ public:
 
 Q_SIGNALS:
     void frameReady(const tandem::LiveFrame& frame);
+    /** Something the user should read that does not end the run (a replay's other cascade). */
+    void notice(const QString& message);
     /** Emitted when the run ends (the source's end, stop(), or an error). */
     void finished();
 
@@ -128,8 +133,14 @@ protected:
     void post(LiveFrame frame);
     /** @brief The settings the run starts with (before launch()). */
     void setInitialOptions(const SearchOptions& search, const DecisionOptions& decision);
-    /** @brief Applies settings the GUI changed since the last call (from the run's thread). */
+    /**
+     * @brief Before each detection (from the run's thread): applies the settings the GUI
+     *        changed since the last call; starts a requested recording at this frame (the
+     *        detector reset) and notes settings that changed while recording.
+     */
     void applyPendingOptions(Detector& detector);
+    /** @brief Emits notice() on the GUI thread (from any thread). */
+    void postNotice(const QString& message);
     /** @brief Follow settings the GUI changed since the last call, if any (run's thread). */
     std::optional<FollowOptions> takePendingFollowOptions();
     /** @brief The follow settings the GUI gave last (for a recording's settings). */
@@ -166,6 +177,9 @@ private:
     mutable std::mutex m_recordingMutex;
     std::unique_ptr<SessionRecorder> m_recording;
     std::atomic<bool> m_recordingOn{false}; ///< for isRecording() without the writer's lock
+    /** Created, waiting for the next detection to start (nothing written before). */
+    bool m_recordingArmed = false;
+    DetectionOptions m_recordedOptions; ///< the settings the recording says are in force
     QString m_recordingError;
     int m_recordedSteps = 0;
 };

@@ -12,6 +12,7 @@
 #include "detection/detector.h"
 #include "video/framesource.h"
 #include "video/replaysource.h"
+#include "video/sessiondetector.h"
 #include "video/sessionrecorder.h"
 #include "video/threadedcapture.h"
 
@@ -46,17 +47,34 @@ QString LiveSource::run(const LiveSourceOptions& o)
     if (!source) {
         return error;
     }
-    CascadeBank bank;
-    bank.load(o.cascadeFiles);
-    if (bank.size() == 0) {
-        return bank.errorString().isEmpty() ? tr("no cascades") : bank.errorString();
-    }
-    Detector detector(std::move(bank), o.search, o.decision);
-    FollowLoop loop(o.follow);
-    const double periodS = loop.model().controlPeriodS;
     auto* const capture = dynamic_cast<ThreadedCapture*>(source.get());
     const bool live = capture != nullptr;
     const auto* replay = dynamic_cast<ReplaySource*>(source.get());
+    // A recording replays through the cascades and settings it was recorded with, as
+    // `tandem-cli replay` does; other sources through the window's.
+    std::unique_ptr<Detector> detector;
+    if (replay) {
+        QStringList warnings;
+        detector = sessionDetector(replay->settings(), {}, &warnings, &error);
+        if (!detector) {
+            return error;
+        }
+        for (const QString& warning : warnings) {
+            postNotice(warning);
+        }
+        setInitialOptions(detector->searchOptions(), detector->decisionOptions());
+        const std::lock_guard lock(m_mutex);
+        m_options.cascadeFiles = replay->settings().cascadeFiles; // what a re-recording names
+    } else {
+        CascadeBank bank;
+        bank.load(o.cascadeFiles);
+        if (bank.size() == 0) {
+            return bank.errorString().isEmpty() ? tr("no cascades") : bank.errorString();
+        }
+        detector = std::make_unique<Detector>(std::move(bank), o.search, o.decision);
+    }
+    FollowLoop loop(o.follow);
+    const double periodS = loop.model().controlPeriodS;
     const double nominalFps = source->nominalFps();
     m_fps = nominalFps > 0 ? nominalFps : live ? 0.0 : std::max(0.1, o.stillsPerSecond);
     double firstLiveS = -1;
@@ -131,9 +149,18 @@ QString LiveSource::run(const LiveSourceOptions& o)
         if (image.channels() == 1) {
             cv::cvtColor(image, image, cv::COLOR_GRAY2BGR);
         }
-        applyPendingOptions(detector);
+        if (untaken) {
+            // A frame no period took before this one came: superseded, it goes on record with
+            // the last period (before this frame's settings change or a recording's start).
+            recordFrame(*untaken, last);
+            untaken.reset();
+        }
+        if (replay) {
+            applySettingsChange(*detector, *replay->row());
+        }
+        applyPendingOptions(*detector);
         LiveFrame out;
-        out.detection = detector.detect(image);
+        out.detection = detector->detect(image);
         out.tS = nowS;
         if (live && nominalFps <= 0) {
             // A stream states no rate: the one it has kept since its first frame.
@@ -142,12 +169,6 @@ QString LiveSource::run(const LiveSourceOptions& o)
             } else if (nowS > firstLiveS) {
                 m_fps = index / (nowS - firstLiveS);
             }
-        }
-        if (untaken) {
-            // A frame no period took before this one came: superseded, it goes on record with
-            // the last period.
-            recordFrame(*untaken, last);
-            untaken.reset();
         }
         out.measurement = measureDecision(image, out.detection.decision);
         if (out.measurement) {

@@ -36,6 +36,8 @@ struct SearchOptions
      * `cv::CascadeClassifier` (same raw hits, faster); other cascades always use OpenCV.
      */
     bool ownEvaluator = true;
+
+    bool operator==(const SearchOptions&) const = default;
 };
 
 /**
@@ -49,6 +51,8 @@ struct DecisionOptions
     double minPercentage = 50.0;
     /** How many recent frames the percentage looks at (the paper: ten). */
     int historyLength = 10;
+
+    bool operator==(const DecisionOptions&) const = default;
 };
 
 } // namespace tandem

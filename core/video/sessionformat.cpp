@@ -43,13 +43,14 @@ enum Column
     ColEkfOffset,
     ColTrueDistance,
     ColTrueOffset,
+    ColSettingsChange,
     ColumnCount
 };
 
 const char* const columnNames[ColumnCount] = {"t_s", "step", "frame", "frame_time_s", "frame_hash",
     "left_command", "right_command", "left_odometry", "right_odometry", "search", "selected", "hit",
     "view_class", "x", "y", "width", "height", "cascade_hits", "raw_distance_cm", "raw_offset_cm",
-    "ekf_distance_cm", "ekf_offset_cm", "true_distance_cm", "true_offset_cm"};
+    "ekf_distance_cm", "ekf_offset_cm", "true_distance_cm", "true_offset_cm", "settings_change"};
 
 QString number(double v)
 {
@@ -238,6 +239,124 @@ QJsonArray sizeJson(const cv::Size& s)
     return QJsonArray{s.width, s.height};
 }
 
+// settings.json's `search` and `decision`; telemetry's settings_change holds the same fields.
+QJsonObject searchJson(const SearchOptions& so)
+{
+    return {{QStringLiteral("scale_factor"), so.scaleFactor},
+        {QStringLiteral("min_size"), sizeJson(so.minSize)},
+        {QStringLiteral("max_size"), sizeJson(so.maxSize)},
+        {QStringLiteral("equalize_histogram"), so.equalizeHistogram},
+        {QStringLiteral("group_eps"), so.groupEps}, {QStringLiteral("tracking"), so.tracking},
+        {QStringLiteral("tracking_size_tolerance"), so.trackingSizeTolerance},
+        {QStringLiteral("tracking_margin"), so.trackingMargin},
+        {QStringLiteral("frames_to_reacquire"), so.framesToReacquire},
+        {QStringLiteral("concurrent"), so.concurrent},
+        {QStringLiteral("own_evaluator"), so.ownEvaluator}};
+}
+
+QJsonObject decisionJson(const DecisionOptions& d)
+{
+    return {{QStringLiteral("min_neighbours"), d.minNeighbours},
+        {QStringLiteral("min_percentage"), d.minPercentage},
+        {QStringLiteral("history_length"), d.historyLength}};
+}
+
+SearchOptions readSearch(JsonReader& r, const QJsonObject& search)
+{
+    const QString sp = QStringLiteral("search.");
+    SearchOptions so;
+    so.scaleFactor = r.real(search, sp, "scale_factor", 1.0, 10.0, true);
+    so.minSize = r.size(search, sp, "min_size");
+    so.maxSize = r.size(search, sp, "max_size");
+    so.equalizeHistogram = r.boolean(search, sp, "equalize_histogram");
+    so.groupEps = r.real(search, sp, "group_eps", 0.0, 10.0);
+    so.tracking = r.boolean(search, sp, "tracking");
+    so.trackingSizeTolerance = r.real(search, sp, "tracking_size_tolerance", 0.0, 10.0);
+    so.trackingMargin = r.real(search, sp, "tracking_margin", 0.0, 100.0);
+    so.framesToReacquire = r.whole(search, sp, "frames_to_reacquire", 0, 1000000);
+    so.concurrent = r.boolean(search, sp, "concurrent");
+    so.ownEvaluator = r.boolean(search, sp, "own_evaluator");
+    return so;
+}
+
+DecisionOptions readDecision(JsonReader& r, const QJsonObject& decision)
+{
+    const QString dp = QStringLiteral("decision.");
+    DecisionOptions d;
+    d.minNeighbours = r.whole(decision, dp, "min_neighbours", 0, 1000000);
+    d.minPercentage = r.real(decision, dp, "min_percentage", 0.0, 100.0);
+    d.historyLength = r.whole(decision, dp, "history_length", 1, 1000);
+    return d;
+}
+
+// settings_change: `search.KEY=VALUE ... decision.KEY=VALUE ...`, settings.json's fields with
+// sizes as WxH, numbers exact (17 digits) so a replay searches with the very same values.
+QString formatSettingsChange(const DetectionOptions& options)
+{
+    QStringList pairs;
+    const auto add = [&pairs](const char* prefix, const QJsonObject& o) {
+        for (auto it = o.begin(); it != o.end(); ++it) {
+            QString value;
+            if (it->isBool()) {
+                value = it->toBool() ? QStringLiteral("true") : QStringLiteral("false");
+            } else if (it->isArray()) {
+                const QJsonArray a = it->toArray();
+                value = QStringLiteral("%1x%2").arg(a[0].toInt()).arg(a[1].toInt());
+            } else {
+                value = QString::number(it->toDouble(), 'g', 17);
+            }
+            pairs << QStringLiteral("%1.%2=%3").arg(QLatin1String(prefix), it.key(), value);
+        }
+    };
+    add("search", searchJson(options.search));
+    add("decision", decisionJson(options.decision));
+    return pairs.join(QLatin1Char(' '));
+}
+
+std::optional<DetectionOptions> parseSettingsChange(const QString& text, QString* error)
+{
+    QJsonObject search;
+    QJsonObject decision;
+    for (const QString& pair : text.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
+        const qsizetype eq = pair.indexOf(QLatin1Char('='));
+        const QString key = pair.left(eq);
+        const QString value = pair.mid(eq + 1);
+        QJsonObject* target = key.startsWith(QLatin1String("search.")) ? &search
+            : key.startsWith(QLatin1String("decision."))               ? &decision
+                                                                       : nullptr;
+        if (eq < 0 || !target) {
+            *error = QStringLiteral("'%1' is not search.KEY=VALUE or decision.KEY=VALUE").arg(pair);
+            return std::nullopt;
+        }
+        const QString name = key.mid(key.indexOf(QLatin1Char('.')) + 1);
+        const QStringList wh = value.split(QLatin1Char('x'));
+        bool ok = false;
+        const double number = value.toDouble(&ok);
+        if (value == QLatin1String("true") || value == QLatin1String("false")) {
+            target->insert(name, value == QLatin1String("true"));
+        } else if (ok) {
+            target->insert(name, number);
+        } else if (wh.size() == 2) {
+            bool okW = false;
+            bool okH = false;
+            const int w = wh[0].toInt(&okW);
+            const int h = wh[1].toInt(&okH);
+            target->insert(name, okW && okH ? QJsonValue(QJsonArray{w, h}) : QJsonValue(value));
+        } else {
+            target->insert(name, value); // refused by the reader as not a number
+        }
+    }
+    JsonReader r;
+    DetectionOptions options;
+    options.search = readSearch(r, search);
+    options.decision = readDecision(r, decision);
+    if (!r.error().isEmpty()) {
+        *error = r.error();
+        return std::nullopt;
+    }
+    return options;
+}
+
 } // namespace
 
 TelemetryDetection telemetryDetection(const FrameDetection& detection)
@@ -263,6 +382,13 @@ QString telemetryHeader()
     for (const char* name : columnNames) {
         names << QLatin1String(name);
     }
+    return names.join(QLatin1Char(','));
+}
+
+QString telemetryHeaderWithoutSettings()
+{
+    QStringList names = telemetryHeader().split(QLatin1Char(','));
+    names.removeLast();
     return names.join(QLatin1Char(','));
 }
 
@@ -303,15 +429,23 @@ QString formatTelemetryRow(const TelemetryRow& row)
     f[ColEkfOffset] = optionalNumber(row.ekfOffsetCm);
     f[ColTrueDistance] = optionalNumber(row.trueDistanceCm);
     f[ColTrueOffset] = optionalNumber(row.trueOffsetCm);
+    if (row.settingsChange) {
+        f[ColSettingsChange] = formatSettingsChange(*row.settingsChange);
+    }
     return f.join(QLatin1Char(','));
 }
 
-std::optional<TelemetryRow> parseTelemetryRow(const QString& line, QString* error)
+std::optional<TelemetryRow> parseTelemetryRow(
+    const QString& line, QString* error, bool withSettings)
 {
-    const QStringList fields = line.split(QLatin1Char(','));
-    if (fields.size() != ColumnCount) {
-        *error = QStringLiteral("%1 fields, the header has %2").arg(fields.size()).arg(ColumnCount);
+    QStringList fields = line.split(QLatin1Char(','));
+    const int expected = withSettings ? ColumnCount : ColumnCount - 1;
+    if (fields.size() != expected) {
+        *error = QStringLiteral("%1 fields, the header has %2").arg(fields.size()).arg(expected);
         return std::nullopt;
+    }
+    if (!withSettings) {
+        fields << QString();
     }
     FieldReader r(fields);
     TelemetryRow row;
@@ -371,6 +505,13 @@ std::optional<TelemetryRow> parseTelemetryRow(const QString& line, QString* erro
     row.ekfOffsetCm = r.optionalReal(ColEkfOffset);
     row.trueDistanceCm = r.optionalReal(ColTrueDistance);
     row.trueOffsetCm = r.optionalReal(ColTrueOffset);
+    if (!r.text(ColSettingsChange).isEmpty()) {
+        QString why;
+        row.settingsChange = parseSettingsChange(r.text(ColSettingsChange), &why);
+        if (!row.settingsChange) {
+            r.fail(ColSettingsChange, QStringLiteral("the detector's settings (%1)").arg(why));
+        }
+    }
     if (!r.error().isEmpty()) {
         *error = r.error();
         return std::nullopt;
@@ -387,6 +528,7 @@ bool readTelemetry(const QString& path, std::vector<TelemetryRow>* rows, QString
     }
     rows->clear();
     int lineNumber = 0;
+    bool withSettings = true;
     while (!file.atEnd()) {
         QString line = QString::fromUtf8(file.readLine());
         ++lineNumber;
@@ -395,7 +537,8 @@ bool readTelemetry(const QString& path, std::vector<TelemetryRow>* rows, QString
             line.chop(1);
         }
         if (lineNumber == 1) {
-            if (line != telemetryHeader()) {
+            withSettings = line == telemetryHeader();
+            if (!withSettings && line != telemetryHeaderWithoutSettings()) {
                 *error = QStringLiteral("%1 line 1: not the telemetry header (expected '%2')")
                              .arg(path, telemetryHeader());
                 return false;
@@ -410,7 +553,7 @@ bool readTelemetry(const QString& path, std::vector<TelemetryRow>* rows, QString
             return false;
         }
         QString why;
-        const auto row = parseTelemetryRow(line, &why);
+        const auto row = parseTelemetryRow(line, &why, withSettings);
         if (!row) {
             *error = QStringLiteral("%1 line %2: %3").arg(path).arg(lineNumber).arg(why);
             return false;
@@ -455,20 +598,8 @@ bool saveSessionSettings(const QString& path, const SessionSettings& s, QString*
         cascades.append(QJsonObject{{QStringLiteral("file"), s.cascadeFiles[i]},
             {QStringLiteral("sha256"), s.cascadeSha256.value(i)}});
     }
-    const SearchOptions& so = s.search;
-    const QJsonObject search{{QStringLiteral("scale_factor"), so.scaleFactor},
-        {QStringLiteral("min_size"), sizeJson(so.minSize)},
-        {QStringLiteral("max_size"), sizeJson(so.maxSize)},
-        {QStringLiteral("equalize_histogram"), so.equalizeHistogram},
-        {QStringLiteral("group_eps"), so.groupEps}, {QStringLiteral("tracking"), so.tracking},
-        {QStringLiteral("tracking_size_tolerance"), so.trackingSizeTolerance},
-        {QStringLiteral("tracking_margin"), so.trackingMargin},
-        {QStringLiteral("frames_to_reacquire"), so.framesToReacquire},
-        {QStringLiteral("concurrent"), so.concurrent},
-        {QStringLiteral("own_evaluator"), so.ownEvaluator}};
-    const QJsonObject decision{{QStringLiteral("min_neighbours"), s.decision.minNeighbours},
-        {QStringLiteral("min_percentage"), s.decision.minPercentage},
-        {QStringLiteral("history_length"), s.decision.historyLength}};
+    const QJsonObject search = searchJson(s.search);
+    const QJsonObject decision = decisionJson(s.decision);
     const QJsonObject root{{QStringLiteral("format"), s.format},
         {QStringLiteral("source"), s.source}, {QStringLiteral("fps"), s.fps},
         {QStringLiteral("frames_codec"), QLatin1String(session::kFramesFourcc)},
@@ -532,25 +663,8 @@ std::optional<SessionSettings> loadSessionSettings(const QString& path, QString*
         s.cascadeFiles << r.string(c, prefix, "file");
         s.cascadeSha256 << r.string(c, prefix, "sha256");
     }
-    const QString sp = QStringLiteral("search.");
-    const QJsonObject search = r.object(root, {}, "search");
-    SearchOptions& so = s.search;
-    so.scaleFactor = r.real(search, sp, "scale_factor", 1.0, 10.0, true);
-    so.minSize = r.size(search, sp, "min_size");
-    so.maxSize = r.size(search, sp, "max_size");
-    so.equalizeHistogram = r.boolean(search, sp, "equalize_histogram");
-    so.groupEps = r.real(search, sp, "group_eps", 0.0, 10.0);
-    so.tracking = r.boolean(search, sp, "tracking");
-    so.trackingSizeTolerance = r.real(search, sp, "tracking_size_tolerance", 0.0, 10.0);
-    so.trackingMargin = r.real(search, sp, "tracking_margin", 0.0, 100.0);
-    so.framesToReacquire = r.whole(search, sp, "frames_to_reacquire", 0, 1000000);
-    so.concurrent = r.boolean(search, sp, "concurrent");
-    so.ownEvaluator = r.boolean(search, sp, "own_evaluator");
-    const QString dp = QStringLiteral("decision.");
-    const QJsonObject decision = r.object(root, {}, "decision");
-    s.decision.minNeighbours = r.whole(decision, dp, "min_neighbours", 0, 1000000);
-    s.decision.minPercentage = r.real(decision, dp, "min_percentage", 0.0, 100.0);
-    s.decision.historyLength = r.whole(decision, dp, "history_length", 1, 1000);
+    s.search = readSearch(r, r.object(root, {}, "search"));
+    s.decision = readDecision(r, r.object(root, {}, "decision"));
     s.run = root.value(QLatin1String("run")).toObject();
     if (!r.error().isEmpty()) {
         *error = QStringLiteral("%1: %2").arg(path, r.error());

@@ -55,6 +55,16 @@ struct TelemetryDetection
     bool operator==(const TelemetryDetection&) const = default;
 };
 
+/** @brief The detector's settings that decide what it finds (settings.json's `search` and
+ *         `decision`). */
+struct DetectionOptions
+{
+    SearchOptions search;
+    DecisionOptions decision;
+
+    bool operator==(const DetectionOptions&) const = default;
+};
+
 /** @brief The telemetry fields of @p detection. */
 TelemetryDetection telemetryDetection(const FrameDetection& detection);
 
@@ -77,19 +87,29 @@ struct TelemetryRow
     std::optional<double> ekfOffsetCm;
     std::optional<double> trueDistanceCm; ///< simulated runs only
     std::optional<double> trueOffsetCm;
+    /**
+     * The detector's settings changed while recording: in force from this frame on (before it
+     * was detected). `settings_change`, written on a frame's row only.
+     */
+    std::optional<DetectionOptions> settingsChange;
 };
 
 /** @brief telemetry.csv's first line (no newline). */
 QString telemetryHeader();
+/** @brief The first line of recordings made before `settings_change` existed (still read). */
+QString telemetryHeaderWithoutSettings();
 
 /** @brief @p row as one CSV line (no newline), in telemetryHeader()'s columns. */
 QString formatTelemetryRow(const TelemetryRow& row);
 
 /**
  * @brief Parses one line of telemetry.csv.
+ * @param withSettings the line has the `settings_change` column (telemetryHeader()), not
+ *        telemetryHeaderWithoutSettings()'s columns
  * @param error set to `field 'NAME': 'VALUE' is not ...` (or the field count) on failure
  */
-std::optional<TelemetryRow> parseTelemetryRow(const QString& line, QString* error);
+std::optional<TelemetryRow> parseTelemetryRow(
+    const QString& line, QString* error, bool withSettings = true);
 
 /**
  * @brief Reads a whole telemetry.csv.

@@ -1,5 +1,7 @@
 #include "video/sessionrecorder.h"
 
+#include <utility>
+
 #include <QDir>
 #include <QFileInfo>
 
@@ -126,6 +128,9 @@ bool SessionRecorder::addFrame(const cv::Mat& image, TelemetryRow row)
     m_writer.write(image);
     row.frame = m_frames++;
     row.frameHash = frameHash(image);
+    if (m_settingsChange) {
+        row.settingsChange = std::exchange(m_settingsChange, std::nullopt);
+    }
     return writeRow(row);
 }
 
@@ -135,6 +140,7 @@ bool SessionRecorder::addRow(const TelemetryRow& row)
     withoutFrame.frame = -1;
     withoutFrame.frameHash = 0;
     withoutFrame.detection.reset();
+    withoutFrame.settingsChange.reset();
     return writeRow(withoutFrame);
 }
 

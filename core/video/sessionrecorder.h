@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include <opencv2/videoio.hpp>
 
@@ -43,6 +44,11 @@ public:
     bool addFrame(const cv::Mat& image, TelemetryRow row);
     /** @brief Appends a row without a frame (a control step in which none arrived). */
     bool addRow(const TelemetryRow& row);
+    /**
+     * @brief The detector's settings changed: the next frame's row carries them
+     *        (`settings_change`), so a replay applies them at that frame.
+     */
+    void noteSettingsChange(const DetectionOptions& options) { m_settingsChange = options; }
 
     /** @brief Finishes both files and gives them their final names. */
     bool close();
@@ -62,6 +68,7 @@ private:
     int m_frameType = -1;
     int m_frames = 0;
     bool m_closed = false;
+    std::optional<DetectionOptions> m_settingsChange; ///< for the next frame's row
     QString m_error;
 };
 

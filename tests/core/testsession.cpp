@@ -201,6 +201,53 @@ private Q_SLOTS:
         QCOMPARE(s.cascadeSha256.first().size(), 64);
     }
 
+    void settingsChangesRoundTrip()
+    {
+        QTemporaryDir dir;
+        const auto frames = simFrames(3);
+        QString error;
+        auto recorder = SessionRecorder::create(dir.path(), someSettings(), &error);
+        QVERIFY2(recorder, qPrintable(error));
+        DetectionOptions changed{someSettings().search, someSettings().decision};
+        changed.search.scaleFactor = 1.0 / 0.9; // not short in decimal: must come back exact
+        changed.search.tracking = false;
+        changed.search.maxSize = {400, 176};
+        changed.decision.minNeighbours = 7;
+        QVERIFY(recorder->addFrame(frames[0], someRow(0)));
+        recorder->noteSettingsChange(changed);
+        QVERIFY(recorder->addRow(someRow(1))); // a frameless row does not take it
+        QVERIFY(recorder->addFrame(frames[1], someRow(2)));
+        QVERIFY(recorder->addFrame(frames[2], someRow(3)));
+        QVERIFY(recorder->close());
+        auto replay = ReplaySource::open(dir.path(), &error);
+        QVERIFY2(replay, qPrintable(error));
+        QVERIFY(!replay->rowOfFrame(0).settingsChange);
+        QVERIFY(!replay->rows()[1].settingsChange);
+        QVERIFY(replay->rowOfFrame(1).settingsChange);
+        QVERIFY(*replay->rowOfFrame(1).settingsChange == changed);
+        QVERIFY(!replay->rowOfFrame(2).settingsChange);
+
+        // A recording made before the column existed is still read.
+        const QString telemetry = dir.filePath(QStringLiteral("telemetry.csv"));
+        QFile file(telemetry);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QStringList lines = QString::fromUtf8(file.readAll()).split(QLatin1Char('\n'));
+        file.close();
+        for (QString& line : lines) {
+            if (!line.isEmpty()) {
+                line.truncate(line.lastIndexOf(QLatin1Char(',')));
+            }
+        }
+        QCOMPARE(lines.first(), telemetryHeaderWithoutSettings());
+        QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        file.write(lines.join(QLatin1Char('\n')).toUtf8());
+        file.close();
+        replay = ReplaySource::open(dir.path(), &error);
+        QVERIFY2(replay, qPrintable(error));
+        QCOMPARE(replay->frameCount(), 3);
+        QVERIFY(!replay->rowOfFrame(1).settingsChange);
+    }
+
     void seekStepAndPause()
     {
         QTemporaryDir dir;
@@ -318,7 +365,7 @@ private Q_SLOTS:
                                       << "telemetry.csv line 4: field 'left_command': 'abc' is "
                                          "not a whole number";
         QTest::newRow("cut field") << "telemetry.csv" << 3 << "CHOP"
-                                   << "telemetry.csv line 3: 23 fields, the header has 24";
+                                   << "telemetry.csv line 3: 24 fields, the header has 25";
         QTest::newRow("bad hash") << "telemetry.csv" << 2 << "SECTION:4:xyz"
                                   << "telemetry.csv line 2: field 'frame_hash': 'xyz' is not 16 "
                                      "hex digits";
@@ -352,6 +399,14 @@ private Q_SLOTS:
         QTest::newRow("step out of int range")
             << "telemetry.csv" << 3 << "SECTION:1:99999999999"
             << "telemetry.csv line 3: field 'step': '99999999999' is not a whole number in range";
+        QTest::newRow("settings change")
+            << "telemetry.csv" << 3 << "SECTION:24:search.scale_factor=0.5"
+            << "telemetry.csv line 3: field 'settings_change': "
+               "'search.scale_factor=0.5' is not the detector's "
+               "settings (field 'search.scale_factor': 0.5 is not "
+               "above 1 and at most 10)";
+        QTest::newRow("settings change pair") << "telemetry.csv" << 3 << "SECTION:24:tracking"
+                                              << "'tracking' is not search.KEY=VALUE";
         QTest::newRow("time not finite") << "telemetry.csv" << 3 << "SECTION:0:nan"
                                          << "telemetry.csv line 3: field 't_s': 'nan' is not";
     }

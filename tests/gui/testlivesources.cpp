@@ -406,13 +406,24 @@ private Q_SLOTS:
         window.setCascades(shippedCascades());
         window.setSimulationOptions(simulatedWorld());
         QVERIFY(window.startSimulation());
-        QTRY_VERIFY_WITH_TIMEOUT(window.liveStats().frames >= 2, 60000);
+        // Recording starts in mid-run, with the detector tracking and a history behind it.
+        QTRY_VERIFY_WITH_TIMEOUT(window.liveStats().frames >= 8, 60000);
         const QString dir = window.startRecording(parent.path());
         QVERIFY(!dir.isEmpty());
         QVERIFY(window.liveRun()->isRecording());
         const int produced = window.liveRun()->produced();
         QTRY_VERIFY_WITH_TIMEOUT(window.liveRun()->produced() >= produced + 10, 60000);
+        // Thresholds and search changed while recording: the replay applies them where they
+        // took effect.
+        window.minNeighboursSlider()->setValue(window.minNeighboursSlider()->value() + 4);
+        QTRY_VERIFY_WITH_TIMEOUT(window.liveRun()->produced() >= produced + 15, 60000);
+        window.scaleStepSpin()->setValue(0.9);
+        QTRY_VERIFY_WITH_TIMEOUT(window.liveRun()->produced() >= produced + 20, 60000);
         QVERIFY(window.stopRecording());
+        checkReplay(dir, 2);
+        if (QTest::currentTestFailed()) {
+            return;
+        }
         QVERIFY(!window.liveRun()->isRecording());
         for (const char* name : {"frames.avi", "telemetry.csv", "settings.json"}) {
             QVERIFY2(QFile::exists(QDir(dir).filePath(QString::fromLatin1(name))), name);
@@ -424,7 +435,10 @@ private Q_SLOTS:
         QVERIFY(recorded >= 10);
         QVERIFY(replay->frameCount() >= 10);
 
-        // The recording plays back in the window, with the simulation's truth.
+        // The recording plays back in the window, with the simulation's truth, through the
+        // recorded cascades whatever the window has loaded.
+        window.setCascades(
+            {test::stockCascade(QStringLiteral("haarcascade_frontalface_alt2.xml"))});
         QVERIFY(window.openSource(dir));
         FrameLog log(window);
         QSignalSpy finished(window.liveRun(), &LiveRun::finished);
@@ -433,6 +447,27 @@ private Q_SLOTS:
         QVERIFY(!log.frames.empty());
         QVERIFY(log.frames.back().hasTruth);
         QVERIFY(log.frames.back().trueDistanceCm > 50);
+        QCOMPARE(int(log.frames.back().detection.cascades.size()), 5);
+    }
+
+    void sourceRecordingReplaysWithCheck()
+    {
+        // A video through the window, recorded in mid-run with a threshold changed on the way.
+        QTemporaryDir parent;
+        MainWindow window;
+        window.show();
+        window.setCascades(
+            {test::stockCascade(QStringLiteral("haarcascade_frontalface_alt2.xml"))});
+        QVERIFY(window.openSource(test::opencvData(QStringLiteral("vtest.avi"))));
+        QTRY_VERIFY_WITH_TIMEOUT(window.liveRun()->produced() >= 5, 60000);
+        const QString dir = window.startRecording(parent.path());
+        QVERIFY(!dir.isEmpty());
+        const int produced = window.liveRun()->produced();
+        QTRY_VERIFY_WITH_TIMEOUT(window.liveRun()->produced() >= produced + 6, 60000);
+        window.minNeighboursSlider()->setValue(0);
+        QTRY_VERIFY_WITH_TIMEOUT(window.liveRun()->produced() >= produced + 12, 60000);
+        QVERIFY(window.stopRecording());
+        checkReplay(dir, 1);
     }
 
     void recordingKeepsTheSourcesFrameRate()
@@ -466,6 +501,23 @@ private Q_SLOTS:
     }
 
 private:
+    /** `tandem-cli replay DIR --check` passes, and the telemetry holds the settings changes. */
+    static void checkReplay(const QString& dir, int minChanges)
+    {
+        QString error;
+        const auto replay = ReplaySource::open(dir, &error);
+        QVERIFY2(replay, qPrintable(error));
+        int changes = 0;
+        for (const TelemetryRow& row : replay->rows()) {
+            changes += row.settingsChange ? 1 : 0;
+        }
+        QVERIFY2(changes >= minChanges, qPrintable(QString::number(changes)));
+        const test::ProcessRun run = test::runProcess(
+            QStringLiteral(TANDEM_CLI), {QStringLiteral("replay"), dir, QStringLiteral("--check")});
+        QVERIFY2(run.exitCode == 0, qPrintable(run.err + run.out));
+        QVERIFY2(run.out.contains(QStringLiteral("matched=")), qPrintable(run.out));
+    }
+
     QTemporaryDir m_config;
 };
 
