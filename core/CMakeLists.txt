@@ -47,6 +47,10 @@ add_library(tandem_core STATIC
     detection/detectionformat.h
     detection/detectionresult.h
     detection/detector.cpp
+    detection/detectorfactory.cpp
+    detection/detectorfactory.h
+    detection/detectorkind.cpp
+    detection/detectorkind.h
     detection/detector.h
     detection/stumpcascade.cpp
     detection/stumpcascade.h

@@ -8,7 +8,7 @@
 #include <QJsonDocument>
 
 #include "cliutil.h"
-#include "detection/cascadebank.h"
+#include "detection/detectorfactory.h"
 #include "detection/detectionformat.h"
 #include "detection/detector.h"
 #include "estimation/orderstatistics.h"
@@ -120,17 +120,15 @@ int runDetect(const QStringList& arguments)
 
     const QStringList cascadeFiles = parser.values(QStringLiteral("cascade"));
     const QString cascadesDir = parser.value(QStringLiteral("cascades-dir"));
-    const bool shipped = cascadeFiles.isEmpty() && cascadesDir.isEmpty();
-    CascadeBank bank;
+    DetectorSpec spec{cascadeFiles, cascadesDir};
+    const bool shipped = spec.isEmpty();
     if (shipped) {
-        bank.loadDirectory(dataPath(QStringLiteral("cascades")));
+        spec.cascadesDir = dataPath(QStringLiteral("cascades"));
     }
-    if (!cascadesDir.isEmpty()) {
-        bank.loadDirectory(cascadesDir);
-    }
-    bank.load(cascadeFiles);
-    if (!bank.errors().empty()) {
-        err() << "tandem-cli detect: " << bank.errorString()
+    QStringList errors;
+    std::unique_ptr<DetectorKind> kind = loadDetectorKind(spec, &errors);
+    if (!kind || !errors.isEmpty()) {
+        err() << "tandem-cli detect: " << errors.join(QLatin1Char('\n'))
               << (shipped ? " (the shipped cascades; --cascade FILE or --cascades-dir DIR "
                             "names others)"
                           : "")
@@ -145,8 +143,8 @@ int runDetect(const QStringList& arguments)
         return ExitFailure;
     }
 
-    const QStringList names = bank.names();
-    Detector detector(std::move(bank), search, decision);
+    const QStringList names = kind->names();
+    Detector detector(std::move(kind), search, decision);
     if (format == QLatin1String("csv")) {
         out() << detectionCsvHeader() << "\n";
     }

@@ -7,6 +7,7 @@
 
 #include "cliutil.h"
 #include "detection/cascadebank.h"
+#include "detection/detectorfactory.h"
 #include "detection/viewclass.h"
 #include "evaluation/cascadeevaluation.h"
 #include "evaluation/datasetevaluation.h"
@@ -107,30 +108,23 @@ int runEvaluateDataset(const QCommandLineParser& parser)
         return ExitUsage;
     }
     const QString datasetPath = parser.value(QStringLiteral("dataset"));
-    const auto loadBank = [&](CascadeBank* bank) {
-        if (!cascadesDir.isEmpty()) {
-            bank->loadDirectory(cascadesDir);
-        }
-        bank->load(cascadeFiles);
-        return bank->errors().empty();
-    };
+    const DetectorSpec spec{cascadeFiles, cascadesDir};
     {
-        CascadeBank check;
-        if (!loadBank(&check)) {
-            err() << "tandem-cli evaluate: " << check.errorString() << "\n";
+        QStringList errors;
+        if (!loadDetectorKind(spec, &errors) || !errors.isEmpty()) {
+            err() << "tandem-cli evaluate: " << errors.join(QLatin1Char('\n')) << "\n";
             return ExitFailure;
         }
     }
     // One detection run; with tracking on the search follows the decisions, so every threshold
     // of a sweep needs a run of its own.
     const auto evaluate = [&](const DecisionOptions& decision) -> std::optional<DatasetEvaluation> {
-        CascadeBank bank;
-        loadBank(&bank);
+        QStringList errors;
         DatasetEvaluationOptions run = o;
         run.decision = decision;
         QString error;
         auto result = DatasetEvaluation::run(
-            datasetPath, std::move(bank), run, &error, [](int done, int total) {
+            datasetPath, loadDetectorKind(spec, &errors), run, &error, [](int done, int total) {
                 if (done % 100 == 0 || done == total) {
                     err() << "evaluated " << done << "/" << total << "\n";
                     err().flush();

@@ -17,7 +17,7 @@
 
 #include "cliutil.h"
 #include "control/followloop.h"
-#include "detection/cascadebank.h"
+#include "detection/detectorfactory.h"
 #include "detection/detector.h"
 #include "detection/viewclass.h"
 #include "followcsv.h"
@@ -104,19 +104,14 @@ SessionSettings robotSessionSettings(
 
 int runFollowRobot(const FollowRobotOptions& o)
 {
-    QStringList files;
-    CascadeBank bank;
-    for (const QString& name : wifiCascadeNames()) {
-        const QString file
-            = QFileInfo(o.cascadeDir + QLatin1Char('/') + name + QStringLiteral(".xml"))
-                  .absoluteFilePath();
-        if (!bank.load(file)) {
-            err() << "tandem-cli follow: " << bank.errors().back().message << "\n";
-            return ExitFailure;
-        }
-        files << file;
-    }
+    const DetectorSpec spec = DetectorSpec::wifiCascades(o.cascadeDir);
+    const QStringList& files = spec.cascadeFiles;
     QString error;
+    std::unique_ptr<Detector> detector = makeDetector(spec, o.search, o.decision, &error);
+    if (!detector) {
+        err() << "tandem-cli follow: " << error << "\n";
+        return ExitFailure;
+    }
     std::unique_ptr<FrameSource> source = openFrameSource(o.camera, &error);
     auto* capture = dynamic_cast<ThreadedCapture*>(source.get());
     if (!source || !capture) {
@@ -150,38 +145,37 @@ int runFollowRobot(const FollowRobotOptions& o)
     // Detection on a thread of its own: a full search can take longer than a period.
     DetectionMailbox mailbox;
     std::atomic<bool> stopDetecting{false};
-    std::thread detecting(
-        [&, detector = Detector(std::move(bank), o.search, o.decision)]() mutable {
-            try {
-                Frame frame;
-                while (!stopDetecting.load()) {
-                    if (!capture->waitForNext(frame, 100)) {
-                        const CaptureState state = capture->status().state;
-                        if (state == CaptureState::Ended || state == CaptureState::Failed) {
-                            mailbox.fail(QStringLiteral("the camera %1: %2")
-                                             .arg(QLatin1String(captureStateName(state)),
-                                                 capture->errorString()));
-                            return;
-                        }
-                        continue;
+    std::thread detecting([&, detector = std::move(detector)]() mutable {
+        try {
+            Frame frame;
+            while (!stopDetecting.load()) {
+                if (!capture->waitForNext(frame, 100)) {
+                    const CaptureState state = capture->status().state;
+                    if (state == CaptureState::Ended || state == CaptureState::Failed) {
+                        mailbox.fail(QStringLiteral("the camera %1: %2")
+                                         .arg(QLatin1String(captureStateName(state)),
+                                             capture->errorString()));
+                        return;
                     }
-                    DetectedFrame d;
-                    d.frameS = clockS();
-                    d.image = frame.image;
-                    if (d.image.channels() == 1) {
-                        cv::cvtColor(d.image, d.image, cv::COLOR_GRAY2BGR);
-                    }
-                    d.detection = detector.detect(d.image);
-                    d.measurement = measureDecision(d.image, d.detection.decision);
-                    mailbox.put(std::move(d));
+                    continue;
                 }
-            } catch (const cv::Exception& e) {
-                mailbox.fail(
-                    QStringLiteral("detection: OpenCV: %1").arg(QString::fromStdString(e.err)));
-            } catch (const std::exception& e) {
-                mailbox.fail(QStringLiteral("detection: %1").arg(QString::fromUtf8(e.what())));
+                DetectedFrame d;
+                d.frameS = clockS();
+                d.image = frame.image;
+                if (d.image.channels() == 1) {
+                    cv::cvtColor(d.image, d.image, cv::COLOR_GRAY2BGR);
+                }
+                d.detection = detector->detect(d.image);
+                d.measurement = measureDecision(d.image, d.detection.decision);
+                mailbox.put(std::move(d));
             }
-        });
+        } catch (const cv::Exception& e) {
+            mailbox.fail(
+                QStringLiteral("detection: OpenCV: %1").arg(QString::fromStdString(e.err)));
+        } catch (const std::exception& e) {
+            mailbox.fail(QStringLiteral("detection: %1").arg(QString::fromUtf8(e.what())));
+        }
+    });
 
     TcpRobotLink::Options linkOptions;
     linkOptions.host = o.host;

@@ -184,7 +184,7 @@ bool MainWindow::openSource(const QString& input)
     options.decision = decisionOptions();
     options.follow = sourceFollowOptions();
     auto* source = new LiveSource(this);
-    startLive(source, m_detector->bank().names());
+    startLive(source, m_detector->names());
     source->start(options);
     QSettings().setValue(QString::fromLatin1(appsettings::kLastSource), input);
     setWindowTitle(tr("%1 - Tandem").arg(input));
@@ -217,7 +217,7 @@ void MainWindow::stopLive()
     }
     m_captureLabel->hide();
     if (m_detector) {
-        setCascadeNames(m_detector->bank().names()); // the still view's cascades again
+        setCascadeNames(m_detector->names()); // the still view's cascades again
     }
 }
 

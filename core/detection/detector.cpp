@@ -3,14 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <future>
-#include <tuple>
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
-
-#include "detection/stumpcascade.h"
-#include "detection/neighbours.h"
 
 namespace tandem {
 
@@ -20,11 +15,6 @@ const char* searchModeName(SearchMode mode)
 }
 
 namespace {
-
-bool rectLess(const cv::Rect& a, const cv::Rect& b)
-{
-    return std::tie(a.y, a.x, a.width, a.height) < std::tie(b.y, b.x, b.width, b.height);
-}
 
 cv::Mat toGrey(const cv::Mat& frame, bool equalize)
 {
@@ -50,7 +40,12 @@ cv::Mat toGrey(const cv::Mat& frame, bool equalize)
 } // namespace
 
 Detector::Detector(CascadeBank bank, SearchOptions search, DecisionOptions decision)
-    : m_bank(std::move(bank))
+    : Detector(std::make_unique<CascadeKind>(std::move(bank)), search, decision)
+{ }
+
+Detector::Detector(
+    std::unique_ptr<DetectorKind> kind, SearchOptions search, DecisionOptions decision)
+    : m_kind(std::move(kind))
     , m_search(search)
     , m_decider(decision)
 { }
@@ -58,48 +53,7 @@ Detector::Detector(CascadeBank bank, SearchOptions search, DecisionOptions decis
 std::vector<CascadeDetection> Detector::runCascades(
     const cv::Mat& grey, const cv::Rect& region, cv::Size minSize, cv::Size maxSize)
 {
-    const cv::Rect roi = region & cv::Rect(0, 0, grey.cols, grey.rows);
-    std::vector<CascadeDetection> out(size_t(m_bank.size()));
-    if (roi.empty()) {
-        return out;
-    }
-    const cv::Mat view = grey(roi);
-    auto runOne = [&](int i) {
-        CascadeDetection& result = out[size_t(i)];
-        const StumpCascade* own = m_search.ownEvaluator ? m_bank.ownEvaluator(i) : nullptr;
-        if (own) {
-            result.rawHits = own->detectRaw(view, m_search.scaleFactor, minSize, maxSize);
-        } else {
-            m_bank.classifier(i).detectMultiScale(
-                view, result.rawHits, m_search.scaleFactor, 0, 0, minSize, maxSize);
-        }
-        for (cv::Rect& r : result.rawHits) {
-            r.x += roi.x;
-            r.y += roi.y;
-        }
-        // OpenCV collects hits from parallel strips; sort them so every run reads the same.
-        std::sort(result.rawHits.begin(), result.rawHits.end(), rectLess);
-        const NeighbourGroup group = groupNeighbours(result.rawHits, m_search.groupEps);
-        result.neighbours = group.neighbours;
-        result.representative = group.representative;
-    };
-
-    if (m_search.concurrent && m_bank.size() > 1) {
-        std::vector<std::future<void>> pending;
-        pending.reserve(size_t(m_bank.size() - 1));
-        for (int i = 1; i < m_bank.size(); ++i) {
-            pending.push_back(std::async(std::launch::async, runOne, i));
-        }
-        runOne(0);
-        for (auto& f : pending) {
-            f.get();
-        }
-    } else {
-        for (int i = 0; i < m_bank.size(); ++i) {
-            runOne(i);
-        }
-    }
-    return out;
+    return m_kind->scan(grey, region, minSize, maxSize, m_search);
 }
 
 FrameDetection Detector::detect(const cv::Mat& frame)
@@ -158,7 +112,7 @@ std::vector<CascadeVote> Detector::votesOf(const std::vector<CascadeDetection>& 
     votes.reserve(cascades.size());
     for (size_t i = 0; i < cascades.size(); ++i) {
         votes.push_back(
-            {cascades[i].neighbours, cascades[i].representative, m_bank.info(int(i)).role});
+            {cascades[i].neighbours, cascades[i].representative, m_kind->info(int(i)).role});
     }
     return votes;
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
@@ -7,16 +8,18 @@
 #include "detection/cascadebank.h"
 #include "detection/decision.h"
 #include "detection/detectionresult.h"
+#include "detection/detectorkind.h"
 #include "detection/searchoptions.h"
 
 namespace tandem {
 
 /**
- * @brief Runs a cascade bank on a sequence of frames: full search to acquire, then tracking.
+ * @brief Runs a detector kind (a cascade bank, or the BoW detector) on a sequence of frames:
+ *        full search to acquire, then tracking.
  *
- * Each frame: BGR to grey (histogram equalisation optional), every cascade's
- * `detectMultiScale` with `minNeighbors = 0` over the search region, neighbour grouping,
- * the decision. After a hit the next frames search only window sizes within
+ * Each frame: BGR to grey (histogram equalisation optional), the kind's scan over the search
+ * region (for cascades every cascade's `detectMultiScale` with `minNeighbors = 0` and neighbour
+ * grouping), the decision. After a hit the next frames search only window sizes within
  * ±`trackingSizeTolerance` of the decided location and only a region around it; after
  * `framesToReacquire` frames without a hit the full search resumes (paper §3.3).
  *
@@ -26,13 +29,18 @@ namespace tandem {
 class Detector
 {
 public:
+    /** @brief A cascade bank's detector (CascadeKind). */
     Detector(CascadeBank bank, SearchOptions search = {}, DecisionOptions decision = {});
+    /** @brief Any kind's detector: the same search strategy and decision around its scan. */
+    Detector(std::unique_ptr<DetectorKind> kind, SearchOptions search = {},
+        DecisionOptions decision = {});
 
     /** @brief Detects in the next frame of the sequence (8-bit BGR or grey). */
     FrameDetection detect(const cv::Mat& frame);
 
     /**
-     * @brief Runs the cascades on one region with one size range, no tracking, no decision.
+     * @brief Runs the kind's models (the cascades) on one region with one size range, no
+     *        tracking, no decision.
      * @param grey 8-bit single-channel frame
      * @param region part of @p grey to search (clipped to it)
      */
@@ -50,14 +58,17 @@ public:
     const SearchOptions& searchOptions() const { return m_search; }
     const DecisionOptions& decisionOptions() const { return m_decider.options(); }
 
-    const CascadeBank& bank() const { return m_bank; }
+    /** @brief What scans the frames: the cascade bank or another kind. */
+    const DetectorKind& kind() const { return *m_kind; }
+    /** @brief The models' names in order (the cascades' base names). */
+    QStringList names() const { return m_kind->names(); }
     SearchMode mode() const { return m_mode; }
 
 private:
     std::vector<CascadeVote> votesOf(const std::vector<CascadeDetection>& cascades) const;
     void updateTracking(const Decision& decision, const cv::Size& frameSize);
 
-    CascadeBank m_bank;
+    std::unique_ptr<DetectorKind> m_kind;
     SearchOptions m_search;
     DecisionMaker m_decider;
 

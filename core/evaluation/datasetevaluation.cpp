@@ -121,14 +121,25 @@ std::optional<DatasetEvaluation> DatasetEvaluation::run(const QString& datasetPa
     CascadeBank bank, const DatasetEvaluationOptions& options, QString* error,
     const Progress& progress, const std::atomic<bool>* cancel)
 {
+    if (bank.isEmpty() && !bank.errors().empty()) {
+        *error = bank.errorString();
+        return std::nullopt;
+    }
+    return run(datasetPath, std::make_unique<CascadeKind>(std::move(bank)), options, error,
+        progress, cancel);
+}
+
+std::optional<DatasetEvaluation> DatasetEvaluation::run(const QString& datasetPath,
+    std::unique_ptr<DetectorKind> kind, const DatasetEvaluationOptions& options, QString* error,
+    const Progress& progress, const std::atomic<bool>* cancel)
+{
     error->clear();
     const std::optional<ImglabDataset> dataset = ImglabDataset::load(datasetPath, error);
     if (!dataset) {
         return std::nullopt;
     }
-    if (bank.isEmpty()) {
-        *error
-            = bank.errors().empty() ? QStringLiteral("no cascade to evaluate") : bank.errorString();
+    if (!kind || kind->size() == 0) {
+        *error = QStringLiteral("no cascade to evaluate");
         return std::nullopt;
     }
     std::vector<TruthFrame> truth;
@@ -142,13 +153,13 @@ std::optional<DatasetEvaluation> DatasetEvaluation::run(const QString& datasetPa
         }
         truth.push_back(std::move(t));
     }
-    const QStringList names = bank.names();
+    const QStringList names = kind->names();
     std::vector<CascadeRole> roles;
-    for (int i = 0; i < bank.size(); ++i) {
-        roles.push_back(bank.info(i).role);
+    for (int i = 0; i < kind->size(); ++i) {
+        roles.push_back(kind->info(i).role);
     }
 
-    Detector detector(std::move(bank), options.search, options.decision);
+    Detector detector(std::move(kind), options.search, options.decision);
     detector.reset();
     std::vector<FrameDetection> detections;
     detections.reserve(truth.size());

@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include <QStringList>
 
 #include "detection/cascadebank.h"
+#include "detection/detectorkind.h"
 #include "detection/decision.h"
 #include "detection/detectionresult.h"
 #include "detection/searchoptions.h"
@@ -159,12 +161,16 @@ public:
 
     /**
      * @brief Loads the dataset at @p datasetPath and runs a `Detector` over its images.
-     * @param bank the cascades (loaded; an empty bank is an error)
+     * @param kind the detector kind, e.g. the cascades (loaded; null or empty is an error)
      * @param error names the dataset (file:line:column) or the image that cannot be read;
      *        empty when cancelled
      * @param cancel when set (from any thread) the run stops after the current image
      * @return empty on an error or when cancelled
      */
+    static std::optional<DatasetEvaluation> run(const QString& datasetPath,
+        std::unique_ptr<DetectorKind> kind, const DatasetEvaluationOptions& options, QString* error,
+        const Progress& progress = {}, const std::atomic<bool>* cancel = nullptr);
+    /** @brief run() with a cascade bank (CascadeKind). */
     static std::optional<DatasetEvaluation> run(const QString& datasetPath, CascadeBank bank,
         const DatasetEvaluationOptions& options, QString* error, const Progress& progress = {},
         const std::atomic<bool>* cancel = nullptr);

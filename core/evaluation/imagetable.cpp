@@ -1,6 +1,6 @@
 #include "evaluation/imagetable.h"
 
-#include "detection/cascadebank.h"
+#include "detection/detectorfactory.h"
 #include "detection/detectionformat.h"
 #include "detection/detector.h"
 #include "video/imagefoldersource.h"
@@ -13,13 +13,14 @@ bool runImageTable(const QStringList& cascadeFiles, const QStringList& images,
 {
     table->cascades.clear();
     table->rows.clear();
-    CascadeBank bank;
-    if (bank.load(cascadeFiles) == 0) {
-        *error = bank.errors().empty() ? QStringLiteral("no cascade given") : bank.errorString();
+    QStringList errors;
+    std::unique_ptr<DetectorKind> kind = loadDetectorKind({cascadeFiles, {}}, &errors);
+    if (!kind) {
+        *error = errors.join(QLatin1Char('\n'));
         return false;
     }
-    table->cascades = bank.names();
-    Detector detector(std::move(bank), search, decision);
+    table->cascades = kind->names();
+    Detector detector(std::move(kind), search, decision);
     const int total = int(images.size());
     for (int i = 0; i < total; ++i) {
         if (cancel && cancel->load()) {

@@ -7,6 +7,7 @@
 #include "control/followloop.h"
 #include "detection/cascadebank.h"
 #include "detection/detector.h"
+#include "detection/detectorfactory.h"
 #include "detection/orientation.h"
 #include "estimation/orderstatistics.h"
 #include "robot/wifibotprotocol.h"
@@ -48,14 +49,11 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
     const std::function<void(const FollowSimulationRow&)>& onRow, FollowSimulationSummary* summary,
     QString* error)
 {
-    CascadeBank bank;
-    for (const QString& name : wifiCascadeNames()) {
-        if (!bank.load(o.cascadeDir + QLatin1Char('/') + name + QStringLiteral(".xml"))) {
-            *error = bank.errors().back().message;
-            return false;
-        }
+    const std::unique_ptr<Detector> detector
+        = makeDetector(DetectorSpec::wifiCascades(o.cascadeDir), o.search, o.decision, error);
+    if (!detector) {
+        return false;
     }
-    Detector detector(std::move(bank), o.search, o.decision);
     SimSession::Options sessionOptions;
     sessionOptions.robots.trajectory = o.trajectory;
     sessionOptions.robots.seed = o.seed;
@@ -95,10 +93,10 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
             std::int64_t captureMs = 0;
             const SimFrame frame = session.cameraFrame(&captureMs);
             if (o.beforeDetection) {
-                o.beforeDetection(detector);
+                o.beforeDetection(*detector);
             }
             const FrameDetection detection
-                = o.idealDetections ? FrameDetection{} : detector.detect(frame.image);
+                = o.idealDetections ? FrameDetection{} : detector->detect(frame.image);
             std::optional<cv::Rect> trueBox;
             if (frame.leaderInScene && frame.truth.visible) {
                 trueBox = frame.truth.windowBox;

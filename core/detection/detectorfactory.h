@@ -1,0 +1,45 @@
+#pragma once
+
+#include <memory>
+
+#include <QString>
+#include <QStringList>
+
+#include "detection/detectorkind.h"
+#include "detection/searchoptions.h"
+
+namespace tandem {
+
+class Detector;
+
+/**
+ * @brief What the user named to detect with: cascade files, a cascade folder (every `*.xml`,
+ *        sorted by name), or both (the folder's first).
+ */
+struct DetectorSpec
+{
+    QStringList cascadeFiles;
+    QString cascadesDir;
+
+    /** @brief The five Wifibot cascades of @p dir in the paper's order (wifiCascadeNames()). */
+    static DetectorSpec wifiCascades(const QString& dir);
+    bool isEmpty() const { return cascadeFiles.isEmpty() && cascadesDir.isEmpty(); }
+};
+
+/**
+ * @brief The one place a detector kind is built from what the user named, for every caller
+ *        (the CLI's commands, the window, the follow loops, evaluation, replay).
+ * @param errors gets one line per file that does not load (naming it and why); the files that
+ *        load are kept
+ * @return null when nothing loads (@p errors says why)
+ */
+std::unique_ptr<DetectorKind> loadDetectorKind(const DetectorSpec& spec, QStringList* errors);
+
+/**
+ * @brief A detector of what @p spec names, all of it or nothing.
+ * @return null with @p error (every file that does not load, one per line) on failure
+ */
+std::unique_ptr<Detector> makeDetector(const DetectorSpec& spec, const SearchOptions& search,
+    const DecisionOptions& decision, QString* error);
+
+} // namespace tandem

@@ -1,0 +1,77 @@
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
+
+#include <QString>
+#include <QStringList>
+
+#include "detection/cascadebank.h"
+#include "detection/detectionresult.h"
+#include "detection/searchoptions.h"
+
+namespace tandem {
+
+/** @brief One model of a detector kind: a cascade of the bank, or a BoW model. */
+struct DetectorModelInfo
+{
+    QString name;        ///< e.g. `wifi_side`, or the BoW model's base name
+    QString path;        ///< the file it was loaded from
+    cv::Size windowSize; ///< the smallest window it scores
+    CascadeRole role = CascadeRole::Other;
+};
+
+/**
+ * @brief What finds candidate windows in a frame: a cascade bank, or the SIFT + Bag-of-Words +
+ *        SVM detector.
+ *
+ * A kind only scans: for one region and one window-size range it gives, per model, the
+ * candidate windows (with scores where the kind has them), their largest cluster and its
+ * representative. The search strategy (full search to acquire, tracking around the last hit,
+ * reacquisition) and the decision are Detector's, the same for every kind.
+ */
+class DetectorKind
+{
+public:
+    virtual ~DetectorKind() = default;
+
+    /** @brief `cascades` or `bow`, as `--detector` names it. */
+    virtual QString kindName() const = 0;
+    /** @brief Models scanned per frame (the bank's cascades; one BoW model). */
+    virtual int size() const = 0;
+    virtual DetectorModelInfo info(int index) const = 0;
+    QStringList names() const;
+
+    /**
+     * @brief Scans @p region of @p grey for windows from @p minSize to @p maxSize (0x0: the
+     *        model's own limits), one entry per model in order; rawHits in frame pixels,
+     *        sorted, so the same frame gives the same result on every run.
+     * @param grey 8-bit single-channel frame
+     */
+    virtual std::vector<CascadeDetection> scan(const cv::Mat& grey, const cv::Rect& region,
+        cv::Size minSize, cv::Size maxSize, const SearchOptions& search)
+        = 0;
+};
+
+/** @brief The cascade bank as a detector kind (OpenCV's or Tandem's evaluator per cascade). */
+class CascadeKind final : public DetectorKind
+{
+public:
+    explicit CascadeKind(CascadeBank bank);
+
+    QString kindName() const override { return QStringLiteral("cascades"); }
+    int size() const override { return m_bank.size(); }
+    DetectorModelInfo info(int index) const override;
+    std::vector<CascadeDetection> scan(const cv::Mat& grey, const cv::Rect& region,
+        cv::Size minSize, cv::Size maxSize, const SearchOptions& search) override;
+
+    const CascadeBank& bank() const { return m_bank; }
+
+private:
+    CascadeBank m_bank;
+};
+
+} // namespace tandem
