@@ -11,6 +11,8 @@ add_library(tandem_gui STATIC
     gui/annotationeditor.h
     gui/boxescommand.cpp
     gui/boxescommand.h
+    gui/capturestatelabel.cpp
+    gui/capturestatelabel.h
     gui/datasetimagemodel.cpp
     gui/datasetimagemodel.h
     gui/framecache.cpp
@@ -28,15 +30,27 @@ add_library(tandem_gui STATIC
     gui/liverun.cpp
     gui/liverun.h
     gui/livesimulation.cpp
+    gui/livesession.cpp
+    gui/livesession.h
     gui/livesimulation.h
     gui/livesource.cpp
     gui/livesource.h
     gui/mainwindow.cpp
     gui/mainwindow.h
+    gui/plotscheduler.cpp
+    gui/plotscheduler.h
+    gui/recordingcontrol.cpp
+    gui/recordingcontrol.h
     gui/robotconnection.cpp
     gui/robotconnection.h
     gui/robotfollower.cpp
     gui/robotfollower.h
+    gui/robotfollowing.cpp
+    gui/robotfollowing.h
+    gui/stilldetection.cpp
+    gui/stilldetection.h
+    gui/thresholdspanel.cpp
+    gui/thresholdspanel.h
     gui/workerguard.h
 )
 target_include_directories(tandem_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
@@ -56,18 +70,24 @@ qt_add_translations(tandem
         gui/main.cpp
         gui/annotationeditor.cpp
         gui/appsettings.cpp
+        gui/capturestatelabel.cpp
         gui/connectdialog.cpp
         gui/decisiontext.cpp
         gui/evaluationpanel.cpp
         gui/framecache.cpp
         gui/imagetablepanel.cpp
         gui/liverun.cpp
+        gui/livesession.cpp
         gui/livesimulation.cpp
         gui/livesource.cpp
         gui/mainwindow.cpp
         gui/mainwindow.h
+        gui/recordingcontrol.cpp
         gui/robotconnection.cpp
         gui/robotfollower.cpp
+        gui/robotfollowing.cpp
+        gui/stilldetection.cpp
+        gui/thresholdspanel.cpp
         ${PROJECT_SOURCE_DIR}/widgets/annotationview.cpp
         ${PROJECT_SOURCE_DIR}/widgets/detectionview.cpp
         ${PROJECT_SOURCE_DIR}/widgets/estimateplot.cpp

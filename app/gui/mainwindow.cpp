@@ -1,8 +1,5 @@
 #include "mainwindow.h"
 
-#include <algorithm>
-#include <cmath>
-
 #include <opencv2/imgcodecs.hpp>
 
 #include <QAction>
@@ -10,13 +7,8 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
-#include <QDateTime>
-#include <QDir>
 #include <QDockWidget>
-#include <QDoubleSpinBox>
 #include <QElapsedTimer>
-#include <QFormLayout>
-#include <QHBoxLayout>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -26,40 +18,36 @@
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QPointer>
 #include <QSettings>
-#include <QSignalBlocker>
-#include <QSlider>
-#include <QSpinBox>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QTableWidget>
-#include <QThreadPool>
-#include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
 
 #include "annotation/datasetdocument.h"
 #include "annotationeditor.h"
 #include "appsettings.h"
+#include "capturestatelabel.h"
 #include "decisiontext.h"
-#include "evaluationpanel.h"
 #include "detection/detector.h"
-#include "estimation/orderstatistics.h"
-#include "followpanel.h"
-#include "video/imagefoldersource.h"
-#include "livesimulation.h"
-#include "livesource.h"
-#include "video/replaysource.h"
-#include "workerguard.h"
 #include "detectionview.h"
 #include "estimateplot.h"
-#include "imagetablepanel.h"
+#include "evaluationpanel.h"
+#include "followpanel.h"
 #include "imageconvert.h"
+#include "imagetablepanel.h"
+#include "livesimulation.h"
+#include "livesource.h"
 #include "neighbourplot.h"
+#include "plotscheduler.h"
+#include "recordingcontrol.h"
 #include "robotconnection.h"
-#include "robotfollower.h"
-#include "teleoppanel.h"
+#include "robotfollowing.h"
+#include "stilldetection.h"
+#include "thresholdspanel.h"
+#include "video/imagefoldersource.h"
+#include "video/replaysource.h"
 
 namespace tandem {
 
@@ -73,97 +61,57 @@ MainWindow::MainWindow(QWidget* parent)
 MainWindow::~MainWindow()
 {
     stopLive();
-    // A run whose thread is still held by its source (a stalled stream) is let go rather than
-    // waited for: closing the window never waits on a source.
-    for (LiveRun* run : findChildren<LiveRun*>()) {
-        if (!run->hasEnded()) {
-            run->abandon();
-        }
-    }
-}
-
-void MainWindow::showCaptureState()
-{
-    const auto* source = qobject_cast<LiveSource*>(m_live);
-    const std::optional<CaptureStatus> status
-        = source ? source->captureStatus() : std::optional<CaptureStatus>();
-    if (!status || status->state != CaptureState::Stalled) {
-        m_captureLabel->hide();
-        return;
-    }
-    m_captureLabel->setText(
-        tr("camera stalled %1 s").arg(status->msSinceLastFrame / 1000.0, 0, 'f', 1));
-    m_captureLabel->show();
+    m_session->abandonEnding(); // closing the window never waits on a source
 }
 
 bool MainWindow::hasRunsEnding() const
 {
-    const QList<LiveRun*> runs = findChildren<LiveRun*>();
-    return std::any_of(runs.begin(), runs.end(), [](const LiveRun* r) { return !r->hasEnded(); });
+    return m_session->hasRunsEnding();
 }
 
 bool MainWindow::isLive() const
 {
-    return m_live && m_live->isRunning();
+    return m_session->isLive();
+}
+
+LiveRun* MainWindow::liveRun() const
+{
+    return m_session->run();
 }
 
 void MainWindow::setSimulationOptions(const FollowSimulationOptions& options)
 {
-    m_liveOptions = options;
-    // The calibration and tuning come with the world; set point, gains and filter are the
-    // user's (saved).
-    m_followPanel->setOptions(m_followPanel->applyTo(options.follow));
+    m_session->setSimulationOptions(options);
 }
 
 void MainWindow::startLive(LiveRun* run, const QStringList& cascadeNames)
 {
     stopLive();
     setCascadeNames(cascadeNames);
-    m_guiMs.clear();
-    m_framesShown = 0;
-    m_last.reset();
+    m_still->forget();
     m_plot->setMinNeighbours(decisionOptions().minNeighbours);
-    m_distancePlot->clear();
-    m_offsetPlot->clear();
-    m_plotRedrawn.start();
-    m_live = run;
-    connect(run, &LiveRun::frameReady, this, &MainWindow::showLiveFrame);
-    connect(run, &LiveRun::finished, this, [this, run] {
-        if (run != m_live) {
-            return;
-        }
-        if (m_recordAction->isChecked()) {
-            m_recordAction->setChecked(false); // closes the recording and says where it is
-        }
-        m_recordAction->setEnabled(false); // nothing left to record
-        stopRobotFollowing();
-        m_last.reset(); // a live detection: the still detector must never redecide it
-        const QString why = run->errorString();
-        if (why.isEmpty()) {
-            statusBar()->showMessage(tr("%1 ended").arg(run->description()));
-        } else {
-            statusBar()->showMessage(tr("%1 stopped: %2").arg(run->description(), why));
-            // Not modal: the window goes on (and a test or a long run is not held up).
-            auto* box = new QMessageBox(QMessageBox::Warning, tr("Live"),
-                tr("%1 stopped:\n%2").arg(run->description(), why), QMessageBox::Ok, this);
-            box->setAttribute(Qt::WA_DeleteOnClose);
-            box->open();
-        }
-    });
-    m_liveStartedMs = QDateTime::currentMSecsSinceEpoch();
-    m_recordAction->setEnabled(true);
+    m_plots->restart();
+    m_session->start(run);
+    m_recording->setAvailable();
+}
+
+void MainWindow::liveRunEnded()
+{
+    m_recording->end();
+    stopRobotFollowing();
+    m_still->forget(); // a live detection: the still detector must never redecide it
 }
 
 bool MainWindow::startSimulation()
 {
-    if (m_liveOptions.cascadeDir.isEmpty()) {
+    if (m_session->simulationOptions().cascadeDir.isEmpty()) {
         return false;
     }
-    FollowSimulationOptions options = m_liveOptions;
+    FollowSimulationOptions options = m_session->simulationOptions();
     options.search = searchOptions();
     options.decision = decisionOptions();
     options.follow = m_followPanel->options();
-    auto* sim = new LiveSimulation(this);
+    auto* sim = new LiveSimulation(m_session);
     startLive(sim, wifiCascadeNames());
     sim->start(options);
     setWindowTitle(tr("Simulated world - Tandem"));
@@ -173,7 +121,7 @@ bool MainWindow::startSimulation()
 
 bool MainWindow::openSource(const QString& input)
 {
-    if (m_cascadeFiles.isEmpty() || !m_detector) {
+    if (m_cascadeFiles.isEmpty() || !m_still->detector()) {
         QMessageBox::warning(this, tr("Open Source"), tr("Load cascades first."));
         return false;
     }
@@ -182,9 +130,9 @@ bool MainWindow::openSource(const QString& input)
     options.cascadeFiles = m_cascadeFiles;
     options.search = searchOptions();
     options.decision = decisionOptions();
-    options.follow = sourceFollowOptions();
-    auto* source = new LiveSource(this);
-    startLive(source, m_detector->bank().names());
+    options.follow = m_session->sourceFollowOptions();
+    auto* source = new LiveSource(m_session);
+    startLive(source, m_still->detector()->bank().names());
     source->start(options);
     QSettings().setValue(QString::fromLatin1(appsettings::kLastSource), input);
     setWindowTitle(tr("%1 - Tandem").arg(input));
@@ -194,30 +142,17 @@ bool MainWindow::openSource(const QString& input)
 
 void MainWindow::stopLive()
 {
-    if (!m_live) {
+    if (!m_session->run()) {
         return;
     }
-    if (m_recordAction->isChecked()) {
-        m_recordAction->setChecked(false);
-    }
-    m_recordAction->setEnabled(false);
+    m_recording->end();
     m_followPanel->clearStep();
-    m_last.reset();       // a live detection: the still detector must never redecide it
+    m_still->forget();    // a live detection: the still detector must never redecide it
     stopRobotFollowing(); // no camera, no following: the robot stops
-    // Never waits for the run's thread: it ends on its own and the run goes when it has.
-    LiveRun* run = m_live;
-    m_live = nullptr;
-    run->requestStop();
-    // A frame it queued before stopping must not reach the window any more.
-    disconnect(run, nullptr, this, nullptr);
-    if (run->hasEnded()) {
-        run->deleteLater();
-    } else {
-        connect(run, &LiveRun::finished, run, &QObject::deleteLater);
-    }
-    m_captureLabel->hide();
-    if (m_detector) {
-        setCascadeNames(m_detector->bank().names()); // the still view's cascades again
+    m_session->stop();    // never waits for the run's thread
+    m_captureState->hide();
+    if (m_still->detector()) {
+        setCascadeNames(m_still->detector()->bank().names()); // the still view's cascades again
     }
 }
 
@@ -232,103 +167,39 @@ void MainWindow::setCascadeNames(const QStringList& names)
     m_plot->setCascadeNames(names);
 }
 
+const std::optional<FrameDetection>& MainWindow::lastDetection() const
+{
+    return m_still->lastDetection();
+}
+
+bool MainWindow::isBusy() const
+{
+    return m_still->isBusy();
+}
+
 LiveStats MainWindow::liveStats() const
 {
-    LiveStats s;
-    s.frames = m_framesShown;
-    if (m_live) {
-        s.dropped = m_live->dropped();
-        s.detectMsP50 = quantile(m_live->detectMs(), 0.5);
-    }
-    s.guiMsP95 = quantile(m_guiMs, 0.95);
-    return s;
+    return m_session->stats();
 }
 
 void MainWindow::showLiveFrame(const LiveFrame& frame)
 {
     QElapsedTimer timer;
     timer.start();
-    m_image = frame.image;
+    m_still->setImage(frame.image);
     m_view->setImage(toQImage(frame.image));
     m_view->setTrueBox(frame.trueBox);
     m_view->setEstimatedYaw(frame.estimatedYawDeg);
     showDetection(frame.detection);
-    const FollowStep& f = frame.step;
-    const auto cm = [](const std::optional<double>& v) {
-        return v ? QString::number(*v, 'f', 0) : QStringLiteral("-");
-    };
-    const auto truth = [&frame](double v) {
-        return frame.hasTruth ? QString::number(v, 'f', 0) : QStringLiteral("-");
-    };
-    const double seconds
-        = std::max(1e-3, (QDateTime::currentMSecsSinceEpoch() - m_liveStartedMs) / 1000.0);
-    statusBar()->showMessage(
-        tr("t %1 s | distance true %2, raw %3, EKF %4 cm | offset true %5, EKF %6 cm | yaw true "
-           "%7°, seen %8° | %9 fps, detection %10 ms, %11 dropped%12")
-            .arg(frame.tS, 0, 'f', 1)
-            .arg(truth(frame.trueDistanceCm))
-            .arg(cm(f.rawDistanceCm))
-            .arg(f.ekfDistanceCm, 0, 'f', 0)
-            .arg(truth(frame.trueOffsetCm))
-            .arg(f.ekfOffsetCm, 0, 'f', 0)
-            .arg(truth(frame.trueYawDeg))
-            .arg(cm(frame.estimatedYawDeg))
-            .arg(m_framesShown / seconds, 0, 'f', 1)
-            .arg(frame.detection.detectMs, 0, 'f', 1)
-            .arg(m_live ? m_live->dropped() : 0)
-            .arg(m_live && m_live->isRecording() ? tr(" | recording") : QString()));
-    if (!m_follower->isFollowing()) {
-        m_followPanel->showStep(f); // else each period of the robot's goes there
+    statusBar()->showMessage(m_session->statusLine(frame));
+    if (!m_following->isFollowing()) {
+        m_followPanel->showStep(frame.step); // else each period of the robot's goes there
     }
-    std::vector<int> neighbours;
-    for (const CascadeDetection& c : frame.detection.cascades) {
-        neighbours.push_back(c.neighbours);
-    }
-    m_plot->addFrame(
-        frame.tS, neighbours, frame.detection.decision.selected, frame.detection.decision.hit);
-    const auto known
-        = [&frame](double v) { return frame.hasTruth ? std::optional<double>(v) : std::nullopt; };
-    m_distancePlot->addFrame(frame.tS, f.rawDistanceCm, f.medianDistanceCm, f.ekfDistanceCm,
-        known(frame.trueDistanceCm));
-    m_offsetPlot->addFrame(
-        frame.tS, f.rawOffsetCm, f.medianOffsetCm, f.ekfOffsetCm, known(frame.trueOffsetCm));
+    m_plots->addFrame(frame);
     // The paints are part of the GUI's cost of a frame: do them now, inside the measurement.
-    // The plots are redrawn in batches of about 200 ms, one chart a frame: at 15 fps the
-    // three charts of a batch take three frames, and no frame pays for two.
     m_view->repaint();
-    // Frames 200 ms or more apart (stills, a slow source): the whole batch at once.
-    const bool slow = m_sinceLastFrame.isValid() && m_sinceLastFrame.elapsed() >= 200;
-    m_sinceLastFrame.restart();
-    if (m_plot->isPaused()) {
-        m_plotsDue.clear(); // paused: not even the rest of a batch begun before
-    } else if (m_plotsDue.empty() && m_plotRedrawn.elapsed() >= 200) {
-        m_plotsDue = {0, 1, 2};
-        m_plotRedrawn.restart();
-    }
-    bool drawn = false;
-    while (!m_plotsDue.empty() && (!drawn || slow)) {
-        const int which = m_plotsDue.front();
-        m_plotsDue.erase(m_plotsDue.begin());
-        if (which == 0) {
-            if (m_plot->isVisible()) { // a hidden dock: nothing to draw
-                m_plot->redraw();
-                m_plot->paintNow();
-                drawn = true;
-            }
-            continue;
-        }
-        EstimatePlot* p = which == 1 ? m_distancePlot : m_offsetPlot;
-        if (p->isVisible()) {
-            p->redraw();
-            p->paintNow();
-            drawn = true;
-        }
-    }
-    ++m_framesShown;
-    if (m_guiMs.size() >= 20000) {
-        m_guiMs.erase(m_guiMs.begin(), m_guiMs.begin() + 10000); // the last 10-20 minutes
-    }
-    m_guiMs.push_back(double(timer.nsecsElapsed()) / 1e6);
+    m_plots->redrawDue();
+    m_session->countFrame(double(timer.nsecsElapsed()) / 1e6);
 }
 
 void MainWindow::buildUi()
@@ -348,8 +219,8 @@ void MainWindow::buildUi()
     m_cascadeFilter = new QComboBox(panel);
     m_cascadeFilter->setToolTip(tr("Draw the windows of one cascade or of all"));
     connect(m_cascadeFilter, &QComboBox::currentIndexChanged, this, [this] {
-        if (m_last) {
-            m_view->setDetection(*m_last, m_cascadeFilter->currentIndex() - 1);
+        if (m_still->lastDetection()) {
+            m_view->setDetection(*m_still->lastDetection(), m_cascadeFilter->currentIndex() - 1);
         }
     });
     m_table = new QTableWidget(0, 4, panel);
@@ -379,7 +250,10 @@ void MainWindow::buildUi()
     addDockWidget(Qt::BottomDockWidgetArea, neighbours);
     auto* thresholds = new QDockWidget(tr("Thresholds"), this);
     thresholds->setObjectName(QStringLiteral("thresholdsDock"));
-    thresholds->setWidget(buildThresholds());
+    m_thresholds = new ThresholdsPanel(this);
+    connect(m_thresholds, &ThresholdsPanel::decisionChanged, this, &MainWindow::applyThresholds);
+    connect(m_thresholds, &ThresholdsPanel::searchChanged, this, &MainWindow::applySearch);
+    thresholds->setWidget(m_thresholds);
     addDockWidget(Qt::RightDockWidgetArea, thresholds);
     auto* estimates = new QDockWidget(tr("Estimates"), this);
     estimates->setObjectName(QStringLiteral("estimatesDock"));
@@ -417,6 +291,16 @@ void MainWindow::buildUi()
 
     m_followPanel = new FollowPanel(this);
     connect(m_followPanel, &FollowPanel::optionsChanged, this, &MainWindow::applyFollow);
+    m_session = new LiveSession(m_followPanel, this);
+    connect(m_session, &LiveSession::frameReady, this, &MainWindow::showLiveFrame);
+    connect(m_session, &LiveSession::ended, this, &MainWindow::liveRunEnded);
+    connect(m_session, &LiveSession::statusMessage, this, &MainWindow::showStatus);
+    m_still = new StillDetection(m_thresholds, m_session, this);
+    connect(m_still, &StillDetection::detected, this, &MainWindow::showDetection);
+    connect(m_still, &StillDetection::statusMessage, this, &MainWindow::showStatus);
+    m_plots = new PlotScheduler(m_plot, m_distancePlot, m_offsetPlot, this);
+    m_recording = new RecordingControl(m_session, this);
+    connect(m_recording, &RecordingControl::statusMessage, this, &MainWindow::showStatus);
     auto* follow = new QDockWidget(tr("Follow"), this);
     follow->setObjectName(QStringLiteral("followDock"));
     follow->setWidget(m_followPanel);
@@ -449,14 +333,7 @@ void MainWindow::buildUi()
     file->addSeparator();
     file->addActions(m_editor->fileActions());
     file->addSeparator();
-    m_recordAction = file->addAction(tr("&Record"));
-    m_recordAction->setCheckable(true);
-    m_recordAction->setEnabled(false);
-    m_recordAction->setShortcut(QKeySequence(Qt::Key_F9));
-    m_recordAction->setIcon(QIcon(QStringLiteral(":/icons/record.png")));
-    m_recordAction->setToolTip(
-        tr("Record the live run as a session folder (frames, telemetry, settings) to replay"));
-    connect(m_recordAction, &QAction::toggled, this, &MainWindow::toggleRecording);
+    file->addAction(m_recording->action());
     file->addAction(tr("Recordings &Folder..."), this, [this] {
         QSettings settings;
         const QString dir = QFileDialog::getExistingDirectory(
@@ -510,23 +387,10 @@ void MainWindow::buildUi()
 
     m_robot = new RobotConnection(this); // the Robot menu, the Teleoperation dock
     viewMenu->addAction(m_robot->dock()->toggleViewAction());
-    m_follower = new RobotFollower(this);
-    m_follower->setYield([this] { return m_robot->panel() && m_robot->panel()->isDriving(); });
-    connect(m_follower, &RobotFollower::stepped, m_followPanel, &FollowPanel::showStep);
+    m_following = new RobotFollowing(m_robot, m_session, m_followPanel, this);
+    connect(m_following, &RobotFollowing::statusMessage, this, &MainWindow::showStatus);
     m_robot->menu()->addSeparator();
-    m_followRobotAction = m_robot->menu()->addAction(tr("&Follow with the Robot"));
-    m_followRobotAction->setCheckable(true);
-    m_followRobotAction->setShortcut(QKeySequence(Qt::Key_F6));
-    m_followRobotAction->setToolTip(tr("The connected Wifibot follows the leader its camera "
-                                       "(the live source) sees, with the Follow dock's settings"));
-    connect(m_followRobotAction, &QAction::toggled, this, [this](bool on) {
-        if (on && !startRobotFollowing()) {
-            const QSignalBlocker block(m_followRobotAction);
-            m_followRobotAction->setChecked(false);
-        } else if (!on) {
-            stopRobotFollowing();
-        }
-    });
+    m_robot->menu()->addAction(m_following->action());
 
     QMenu* settingsMenu = menuBar()->addMenu(tr("Se&ttings"));
     QMenu* language = settingsMenu->addMenu(tr("&Language"));
@@ -573,7 +437,7 @@ void MainWindow::buildUi()
     tools->addAction(openImage);
     tools->addAction(raw);
     tools->addAction(reps);
-    tools->addAction(m_recordAction);
+    tools->addAction(m_recording->action());
 
     auto* readout = new QLabel(this);
     readout->setObjectName(QStringLiteral("pixelReadout"));
@@ -582,149 +446,46 @@ void MainWindow::buildUi()
     connect(m_view, &DetectionView::pixelHovered, readout,
         [readout](const PixelReadout& r) { readout->setText(DetectionView::describe(r)); });
     // A live source's stall, as its capture sees it: no frame comes, so no frame can say so.
-    m_captureLabel = new QLabel(this);
-    m_captureLabel->setObjectName(QStringLiteral("captureState"));
-    m_captureLabel->setStyleSheet(QStringLiteral("color: #c00000; font-weight: bold"));
-    m_captureLabel->hide();
-    statusBar()->addPermanentWidget(m_captureLabel);
-    auto* captureWatch = new QTimer(this);
-    captureWatch->setInterval(200);
-    connect(captureWatch, &QTimer::timeout, this, &MainWindow::showCaptureState);
-    captureWatch->start();
+    m_captureState = new CaptureStateLabel(m_session, this);
+    statusBar()->addPermanentWidget(m_captureState);
     statusBar()->showMessage(tr("Ready"));
-}
-
-QWidget* MainWindow::buildThresholds()
-{
-    auto* panel = new QWidget(this);
-    auto* form = new QFormLayout(panel);
-    const DecisionOptions defaults;
-    // A slider and a spin box that move together.
-    const auto pair
-        = [&](int lo, int hi, int value, const QString& tip, QSlider** slider, QSpinBox** spin) {
-              auto* row = new QWidget(panel);
-              auto* layout = new QHBoxLayout(row);
-              layout->setContentsMargins(0, 0, 0, 0);
-              *slider = new QSlider(Qt::Horizontal, row);
-              *spin = new QSpinBox(row);
-              for (auto* w : {static_cast<QWidget*>(*slider), static_cast<QWidget*>(*spin)}) {
-                  w->setToolTip(tip);
-              }
-              (*slider)->setRange(lo, hi);
-              (*spin)->setRange(lo, hi);
-              (*slider)->setValue(value);
-              (*spin)->setValue(value);
-              connect(*slider, &QSlider::valueChanged, *spin, &QSpinBox::setValue);
-              connect(*spin, &QSpinBox::valueChanged, *slider, &QSlider::setValue);
-              connect(*spin, &QSpinBox::valueChanged, this, &MainWindow::applyThresholds);
-              layout->addWidget(*slider, 1);
-              layout->addWidget(*spin);
-              return row;
-          };
-    form->addRow(tr("Min neighbours"),
-        pair(0, 200, defaults.minNeighbours,
-            tr("A cascade detects when its neighbours are more than this"), &m_minNeighboursSlider,
-            &m_minNeighboursSpin));
-    form->addRow(tr("Min percentage"),
-        pair(0, 100, int(defaults.minPercentage),
-            tr("Share of the recent frames in which the cascade must have been the candidate"),
-            &m_minPercentageSlider, &m_minPercentageSpin));
-    m_historySpin = new QSpinBox(panel);
-    m_historySpin->setRange(1, 100);
-    m_historySpin->setValue(defaults.historyLength);
-    m_historySpin->setToolTip(tr("How many recent frames the percentage looks at"));
-    connect(m_historySpin, &QSpinBox::valueChanged, this, &MainWindow::applyThresholds);
-    form->addRow(tr("History (frames)"), m_historySpin);
-
-    // How the cascades search: a new detection (live from the next frame, a still image at once).
-    const SearchOptions search;
-    const auto doublePair = [&](double lo, double hi, int decimals, double value,
-                                const QString& tip, QDoubleSpinBox** spin) {
-        auto* row = new QWidget(panel);
-        auto* layout = new QHBoxLayout(row);
-        layout->setContentsMargins(0, 0, 0, 0);
-        auto* slider = new QSlider(Qt::Horizontal, row);
-        *spin = new QDoubleSpinBox(row);
-        const double unit = std::pow(10.0, decimals);
-        slider->setRange(int(std::lround(lo * unit)), int(std::lround(hi * unit)));
-        (*spin)->setRange(lo, hi);
-        (*spin)->setDecimals(decimals);
-        (*spin)->setSingleStep(1.0 / unit);
-        (*spin)->setValue(value);
-        slider->setValue(int(std::lround(value * unit)));
-        slider->setToolTip(tip);
-        (*spin)->setToolTip(tip);
-        QDoubleSpinBox* s = *spin;
-        connect(slider, &QSlider::valueChanged, s, [s, unit](int v) {
-            if (std::lround(s->value() * unit) != v) {
-                s->setValue(v / unit);
-            }
-        });
-        connect(s, &QDoubleSpinBox::valueChanged, slider,
-            [slider, unit](double v) { slider->setValue(int(std::lround(v * unit))); });
-        connect(s, &QDoubleSpinBox::valueChanged, this, &MainWindow::applySearch);
-        layout->addWidget(slider, 1);
-        layout->addWidget(s);
-        return row;
-    };
-    // As the paper gives it, the image shrinking by 0.95 per step: 1/0.95 is then the exact
-    // default scale factor (a spin box of scale factors would round it).
-    form->addRow(tr("Scale step"),
-        doublePair(0.67, 0.99, 3, 1.0 / search.scaleFactor,
-            tr("The image shrinks by this per scale step (the paper's 0.95; the scale factor is "
-               "its inverse)"),
-            &m_scaleStepSpin));
-    m_minWidthSpin = new QSpinBox(panel);
-    m_minWidthSpin->setRange(0, 640);
-    m_minWidthSpin->setSuffix(tr(" px"));
-    m_minWidthSpin->setSpecialValueText(tr("cascade's window"));
-    m_minWidthSpin->setToolTip(tr("Smallest window width searched"));
-    connect(m_minWidthSpin, &QSpinBox::valueChanged, this, &MainWindow::applySearch);
-    form->addRow(tr("Min width"), m_minWidthSpin);
-    form->addRow(tr("Tracking margin"),
-        doublePair(0.0, 3.0, 2, search.trackingMargin,
-            tr("Tracking searches the last window grown on each side by this many of its sizes"),
-            &m_trackingMarginSpin));
-    return panel;
 }
 
 SearchOptions MainWindow::searchOptions() const
 {
-    SearchOptions o;
-    o.scaleFactor = 1.0 / m_scaleStepSpin->value();
-    o.minSize = cv::Size(m_minWidthSpin->value(), 0);
-    o.trackingMargin = m_trackingMarginSpin->value();
-    return o;
+    return m_thresholds->searchOptions();
 }
 
 void MainWindow::applySearch()
 {
     const SearchOptions o = searchOptions();
-    if (m_live) {
-        m_live->setSearchOptions(o); // from the next frame
-    }
-    if (!m_detector) {
-        return;
-    }
-    if (m_busy) {
-        m_searchPending = true; // the detector is in use: applied (and run) when it is done
-        return;
-    }
-    SearchOptions still = o;
-    still.tracking = false; // still images: every run is an acquisition
-    m_detector->setSearchOptions(still);
-    if (!isLive()) {
-        runDetection();
-    }
+    m_session->setSearchOptions(o); // from the next frame
+    m_still->applySearch(o);
 }
 
 DecisionOptions MainWindow::decisionOptions() const
 {
-    DecisionOptions o;
-    o.minNeighbours = m_minNeighboursSpin->value();
-    o.minPercentage = m_minPercentageSpin->value();
-    o.historyLength = m_historySpin->value();
-    return o;
+    return m_thresholds->decisionOptions();
+}
+
+QSpinBox* MainWindow::minWidthSpin() const
+{
+    return m_thresholds->minWidthSpin();
+}
+
+QDoubleSpinBox* MainWindow::scaleStepSpin() const
+{
+    return m_thresholds->scaleStepSpin();
+}
+
+QSlider* MainWindow::minNeighboursSlider() const
+{
+    return m_thresholds->minNeighboursSlider();
+}
+
+QSlider* MainWindow::minPercentageSlider() const
+{
+    return m_thresholds->minPercentageSlider();
 }
 
 void MainWindow::applyThresholds()
@@ -734,23 +495,8 @@ void MainWindow::applyThresholds()
     if (m_evaluation) {
         m_evaluation->setDecisionOptions(o); // re-decided from its kept votes
     }
-    if (m_live) {
-        m_live->setDecisionOptions(o); // from the next frame
-    }
-    if (!m_detector) {
-        return;
-    }
-    if (m_busy) {
-        m_thresholdsPending = true; // the detector is in use: applied when it is done
-        return;
-    }
-    m_detector->setDecisionOptions(o);
-    // A still image: decide again at once from the cached raw hits.
-    if (!isLive() && m_last) {
-        FrameDetection again = *m_last;
-        again.decision = m_detector->redecide(again);
-        showDetection(again);
-    }
+    m_session->setDecisionOptions(o); // from the next frame
+    m_still->applyDecision(o);
 }
 
 bool MainWindow::setCascades(const QStringList& files)
@@ -769,8 +515,8 @@ bool MainWindow::setCascades(const QStringList& files)
 
     SearchOptions search = searchOptions();
     search.tracking = false; // still images: every run is an acquisition
-    m_detector = std::make_shared<Detector>(std::move(bank), search, decisionOptions());
-    runDetection();
+    m_still->setDetector(std::make_shared<Detector>(std::move(bank), search, decisionOptions()));
+    m_still->run();
     return !m_cascadeFiles.isEmpty();
 }
 
@@ -783,13 +529,13 @@ bool MainWindow::openImage(const QString& path)
             this, tr("Open Image"), tr("'%1' is not an image Tandem can read.").arg(path));
         return false;
     }
-    m_image = image;
+    m_still->setImage(image);
     m_imagePath = path;
-    m_last.reset();
-    m_view->setImage(toQImage(m_image));
+    m_still->forget();
+    m_view->setImage(toQImage(image));
     m_view->fitToWindow(); // a new picture is shown whole
     setWindowTitle(tr("%1 - Tandem").arg(QFileInfo(path).fileName()));
-    runDetection();
+    m_still->run();
     return true;
 }
 
@@ -888,97 +634,9 @@ void MainWindow::chooseCascadeFiles()
     }
 }
 
-void MainWindow::runDetection()
-{
-    if (!m_detector || m_image.empty()) {
-        return;
-    }
-    if (m_busy) {
-        m_rerun = true; // the newest request wins; it starts when the running one ends
-        return;
-    }
-    m_busy = true;
-    statusBar()->showMessage(tr("Detecting..."));
-    // Detection runs off the GUI thread; the result comes back through the event loop.
-    QPointer<MainWindow> self(this);
-    auto detector = m_detector;
-    cv::Mat image = m_image;
-    QThreadPool::globalInstance()->start([self, detector, image] {
-        FrameDetection result;
-        const QString error = runGuarded(tr("Detection"), [&] {
-            detector->reset();
-            result = detector->detect(image);
-        });
-        if (!error.isEmpty()) {
-            // The detection ends with its message; the window goes on.
-            QMetaObject::invokeMethod(
-                qApp,
-                [self, error] {
-                    if (self) {
-                        self->m_busy = false;
-                        self->m_rerun = false;
-                        // Settings moved meanwhile still reach the detector.
-                        if (self->m_thresholdsPending && self->m_detector) {
-                            self->m_detector->setDecisionOptions(self->decisionOptions());
-                        }
-                        if (self->m_searchPending && self->m_detector) {
-                            self->m_detector->setSearchOptions(self->searchOptions());
-                        }
-                        self->m_thresholdsPending = false;
-                        self->m_searchPending = false;
-                        self->statusBar()->showMessage(error);
-                    }
-                },
-                Qt::QueuedConnection);
-            return;
-        }
-        QMetaObject::invokeMethod(
-            qApp,
-            [self, detector, result]() mutable {
-                if (!self) {
-                    return;
-                }
-                self->m_busy = false;
-                const bool moved = self->m_thresholdsPending;
-                if (moved) {
-                    self->m_thresholdsPending = false;
-                    // The detector now in use (setCascades() may have replaced this one).
-                    self->m_detector->setDecisionOptions(self->decisionOptions());
-                    if (detector != self->m_detector) {
-                        detector->setDecisionOptions(self->decisionOptions());
-                    }
-                }
-                if (self->isLive()) {
-                    // A live run started meanwhile: the still result and reruns are moot.
-                    self->m_searchPending = false;
-                    self->m_rerun = false;
-                    return;
-                }
-                if (self->m_searchPending) {
-                    self->m_searchPending = false;
-                    self->m_rerun = false;
-                    self->applySearch(); // a new detection with the new search settings
-                    return;
-                }
-                if (self->m_rerun) {
-                    self->m_rerun = false;
-                    self->runDetection();
-                    return;
-                }
-                if (detector == self->m_detector) {
-                    if (moved) {
-                        result.decision = detector->redecide(result);
-                    }
-                    self->showDetection(result);
-                }
-            },
-            Qt::QueuedConnection);
-    });
-}
-
 void MainWindow::showDetection(const FrameDetection& detection)
 {
-    m_last = detection;
+    m_still->keep(detection);
     m_view->setDetection(detection, m_cascadeFilter->currentIndex() - 1);
     const auto name = [this](int i) {
         return i >= 0 && i < m_cascadeNames.size() ? m_cascadeNames[i] : QString::number(i);
@@ -1088,137 +746,56 @@ void MainWindow::chooseSource(const QString& kind)
 
 void MainWindow::setSourceCalibration(const DistanceCalibration& calibration)
 {
-    m_sourceCalibration = calibration;
-}
-
-FollowOptions MainWindow::sourceFollowOptions() const
-{
-    FollowOptions o = m_followPanel->applyTo(m_liveOptions.follow);
-    if (m_sourceCalibration) {
-        o.calibration = *m_sourceCalibration;
-    }
-    return o;
+    m_session->setSourceCalibration(calibration);
 }
 
 bool MainWindow::startRobotFollowing()
 {
-    RobotLink* link = m_robot->link();
-    auto* source = qobject_cast<LiveSource*>(m_live);
-    // A camera or a stream: a file's clock is its time stamps, the robot's the wall's.
-    if (!source || !isLive() || !source->captureStatus()) {
-        statusBar()->showMessage(
-            tr("Follow with the robot: open its camera first (Sources > MJPEG Stream...)"));
-        return false;
-    }
-    if (!link || link->state() != RobotLink::State::Connected) {
-        statusBar()->showMessage(tr("Follow with the robot: connect to it first (Robot menu)"));
-        return false;
-    }
-    m_follower->start(link, source, sourceFollowOptions());
-    if (m_followRobotAction && !m_followRobotAction->isChecked()) {
-        const QSignalBlocker block(m_followRobotAction);
-        m_followRobotAction->setChecked(true);
-    }
-    statusBar()->showMessage(tr("Following with %1").arg(link->description()));
-    return true;
+    return m_following->start();
 }
 
 void MainWindow::stopRobotFollowing()
 {
-    if (!m_follower || !m_follower->isFollowing()) {
-        return;
-    }
-    m_follower->stop();
-    if (m_followRobotAction) {
-        const QSignalBlocker block(m_followRobotAction);
-        m_followRobotAction->setChecked(false);
-    }
+    m_following->stop();
+}
+
+RobotFollower* MainWindow::robotFollower() const
+{
+    return m_following->follower();
 }
 
 void MainWindow::applyFollow()
 {
-    m_liveOptions.follow = m_followPanel->applyTo(m_liveOptions.follow);
-    // From the next control period: the simulation's with its world's profile, a source's with
-    // the camera's.
-    if (qobject_cast<LiveSimulation*>(m_live)) {
-        m_live->setFollowOptions(m_liveOptions.follow);
-    } else if (m_live) {
-        m_live->setFollowOptions(sourceFollowOptions());
-    }
-    m_follower->setOptions(sourceFollowOptions());
+    m_session->applyFollow();
+    m_following->applyFollow();
 }
 
 QString MainWindow::startRecording(const QString& parentDir)
 {
-    if (!isLive()) {
-        return {};
-    }
-    const QString parent
-        = parentDir.isEmpty() ? appsettings::recordingsDir(QSettings()) : parentDir;
-    const QString dir = QDir(parent).filePath(
-        QStringLiteral("session-%1")
-            .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz"))));
-    QString error;
-    if (!m_live->startRecording(dir, &error)) {
-        QMessageBox::warning(this, tr("Record"), tr("Cannot record:\n%1").arg(error));
-        return {};
-    }
-    m_recordingDir = dir;
-    return dir;
+    return m_recording->start(parentDir);
 }
 
 bool MainWindow::recordInto(const QString& dir, QString* error)
 {
-    if (!isLive()) {
-        *error = tr("%1: nothing runs live to record").arg(dir);
-        return false;
-    }
-    if (!m_live->startRecording(dir, error)) {
-        return false;
-    }
-    m_recordingDir = dir;
-    const QSignalBlocker block(m_recordAction);
-    m_recordAction->setChecked(true); // File > Record shows it, and unticking it ends it
-    return true;
+    return m_recording->recordInto(dir, error);
 }
 
 bool MainWindow::stopRecording()
 {
-    if (!m_live || !m_live->isRecording()) {
-        return true;
-    }
-    QString error;
-    if (!m_live->stopRecording(&error)) {
-        QMessageBox::warning(this, tr("Record"), tr("The recording failed:\n%1").arg(error));
-        return false;
-    }
-    statusBar()->showMessage(tr("Recorded to %1").arg(m_recordingDir));
-    return true;
+    return m_recording->stop();
 }
 
-void MainWindow::toggleRecording(bool on)
+void MainWindow::showStatus(const QString& message)
 {
-    if (on) {
-        if (startRecording().isEmpty()) {
-            const QSignalBlocker block(m_recordAction);
-            m_recordAction->setChecked(false);
-        }
-    } else {
-        stopRecording();
-    }
+    statusBar()->showMessage(message);
 }
 
 void MainWindow::restoreSettings()
 {
     const QSettings s;
     const DecisionOptions d = appsettings::loadDecision(s);
-    m_minNeighboursSpin->setValue(d.minNeighbours);
-    m_minPercentageSpin->setValue(int(d.minPercentage));
-    m_historySpin->setValue(d.historyLength);
-    const SearchOptions search = appsettings::loadSearch(s);
-    m_scaleStepSpin->setValue(1.0 / search.scaleFactor);
-    m_minWidthSpin->setValue(search.minSize.width);
-    m_trackingMarginSpin->setValue(search.trackingMargin);
+    m_thresholds->setDecisionOptions(d);
+    m_thresholds->setSearchOptions(appsettings::loadSearch(s));
     m_followPanel->setOptions(appsettings::loadFollow(s, m_followPanel->options()));
     restoreGeometry(s.value(QString::fromLatin1(appsettings::kGeometry)).toByteArray());
     restoreState(s.value(QString::fromLatin1(appsettings::kState)).toByteArray());

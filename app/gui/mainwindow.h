@@ -10,6 +10,7 @@
 #include <QStringList>
 
 #include "detection/detectionresult.h"
+#include "livesession.h"
 #include "sim/followsimulation.h"
 
 class QAction;
@@ -36,16 +37,13 @@ class FollowPanel;
 class LiveRun;
 class RobotConnection;
 class RobotFollower;
+class CaptureStateLabel;
+class PlotScheduler;
+class RecordingControl;
+class RobotFollowing;
+class StillDetection;
+class ThresholdsPanel;
 struct LiveFrame;
-
-/** @brief What the live view did so far, for the status bar and `tandem --quit-after`. */
-struct LiveStats
-{
-    int frames = 0;         ///< frames shown
-    int dropped = 0;        ///< frames the simulation made that the GUI never showed
-    double detectMsP50 = 0; ///< median detection time of the frames made
-    double guiMsP95 = 0;    ///< 95th percentile of the GUI thread's time per frame shown
-};
 
 /**
  * @brief Tandem's window: the simulated world live (the follower's camera with the cascades'
@@ -94,7 +92,7 @@ public:
     /** @brief A stopped run's thread has not ended yet (a stalled stream holds it). */
     bool hasRunsEnding() const;
     /** @brief The live run, if any (a LiveSimulation or a LiveSource). */
-    LiveRun* liveRun() const { return m_live; }
+    LiveRun* liveRun() const;
     /**
      * @brief Records the live run into a new session folder under @p parentDir (the saved
      *        recordings folder when empty).
@@ -118,7 +116,7 @@ public:
     /** @brief The camera profile of live sources and robot following (else the world's). */
     void setSourceCalibration(const DistanceCalibration& calibration);
     void stopRobotFollowing();
-    RobotFollower* robotFollower() const { return m_follower; }
+    RobotFollower* robotFollower() const;
     LiveStats liveStats() const;
 
     /** @brief The thresholds the sliders set, applied from the next frame (live) or at once to
@@ -128,10 +126,10 @@ public:
      *         margin; the rest the defaults), applied from the next frame or, on a still
      *         image, with a new detection at once. */
     SearchOptions searchOptions() const;
-    QSpinBox* minWidthSpin() const { return m_minWidthSpin; }
+    QSpinBox* minWidthSpin() const;
     /** @brief The scale step: the image's shrink per step, 1 / SearchOptions::scaleFactor. */
-    QDoubleSpinBox* scaleStepSpin() const { return m_scaleStepSpin; }
-    QSlider* minNeighboursSlider() const { return m_minNeighboursSlider; }
+    QDoubleSpinBox* scaleStepSpin() const;
+    QSlider* minNeighboursSlider() const;
     NeighbourPlot* neighbourPlot() const { return m_plot; }
     /** @brief The Estimates dock's plots (the paper's Figs. 16-17), cm. */
     EstimatePlot* distancePlot() const { return m_distancePlot; }
@@ -139,12 +137,12 @@ public:
     ImageTablePanel* imageTable() const { return m_imageTable; }
     /** @brief The Evaluation dock's panel (a dataset against the window's detector). */
     EvaluationPanel* evaluationPanel() const { return m_evaluation; }
-    QSlider* minPercentageSlider() const { return m_minPercentageSlider; }
+    QSlider* minPercentageSlider() const;
 
     /** @brief The last detection shown, if any. */
-    const std::optional<FrameDetection>& lastDetection() const { return m_last; }
+    const std::optional<FrameDetection>& lastDetection() const;
     DetectionView* view() const { return m_view; }
-    bool isBusy() const { return m_busy; }
+    bool isBusy() const;
     /** @brief The Robot menu, the Teleoperation dock and the link's status label. */
     RobotConnection* robot() const { return m_robot; }
 
@@ -171,8 +169,6 @@ protected:
 
 private:
     void buildUi();
-    /** Shows a live source's stall in the status bar (polled: a stall sends no frame). */
-    void showCaptureState();
     /** Connects the annotation editor to the window (title, status, mode, detector). */
     void wireEditor();
     /** The Evaluation dock's last evaluation is of the dataset the editor has open. */
@@ -183,22 +179,20 @@ private:
     QWidget* buildEstimates();
     void chooseCascadeFolder();
     void chooseCascadeFiles();
-    void runDetection();
     void showDetection(const FrameDetection& detection);
     void showAbout();
     void showLiveFrame(const LiveFrame& frame);
     /** Starts @p run's frames flowing into the window (after stopping the last run). */
     void startLive(LiveRun* run, const QStringList& cascadeNames);
+    /** The live run ended on its own: its recording closed, the robot stopped. */
+    void liveRunEnded();
+    void showStatus(const QString& message);
     void buildSourcesMenu(QMenu* menu);
     void chooseSource(const QString& kind);
     void applyFollow();
-    /** The follow options of live sources and the robot: the panel's, with their profile. */
-    FollowOptions sourceFollowOptions() const;
-    void toggleRecording(bool on);
     void restoreSettings();
     void saveSettings() const;
     void chooseLanguage(const QString& code);
-    QWidget* buildThresholds();
     void applyThresholds();
     void applySearch();
     /** Fills the cascade filter, the table's row names and the plot's series. */
@@ -213,48 +207,25 @@ private:
     QComboBox* m_cascadeFilter = nullptr;
     QLabel* m_decisionLabel = nullptr;
 
-    std::shared_ptr<Detector> m_detector;
     QStringList m_cascadeFiles;
-    cv::Mat m_image;
     QString m_imagePath;
-    std::optional<FrameDetection> m_last;
-    bool m_busy = false;
-    bool m_rerun = false;
-    bool m_thresholdsPending = false;
-    bool m_searchPending = false;
+    ThresholdsPanel* m_thresholds = nullptr;
+    StillDetection* m_still = nullptr;
+    LiveSession* m_session = nullptr;
+    PlotScheduler* m_plots = nullptr;
+    RecordingControl* m_recording = nullptr;
+    RobotFollowing* m_following = nullptr;
+    CaptureStateLabel* m_captureState = nullptr;
 
     NeighbourPlot* m_plot = nullptr;
-    QElapsedTimer m_plotRedrawn;
-    QElapsedTimer m_sinceLastFrame;
-    std::vector<int>
-        m_plotsDue; ///< charts of this batch still to draw: 0 neighbours, 1-2 estimates
     EstimatePlot* m_distancePlot = nullptr;
     EstimatePlot* m_offsetPlot = nullptr;
     ImageTablePanel* m_imageTable = nullptr;
     EvaluationPanel* m_evaluation = nullptr;
-    QSlider* m_minNeighboursSlider = nullptr;
-    QSpinBox* m_minNeighboursSpin = nullptr;
-    QSlider* m_minPercentageSlider = nullptr;
-    QSpinBox* m_minPercentageSpin = nullptr;
-    QSpinBox* m_historySpin = nullptr;
-    QDoubleSpinBox* m_scaleStepSpin = nullptr;
-    QSpinBox* m_minWidthSpin = nullptr;
-    QDoubleSpinBox* m_trackingMarginSpin = nullptr;
 
     QStringList m_cascadeNames; ///< of the table's rows
-    LiveRun* m_live = nullptr;
     FollowPanel* m_followPanel = nullptr;
-    RobotFollower* m_follower = nullptr;
-    std::optional<DistanceCalibration> m_sourceCalibration;
-    QAction* m_followRobotAction = nullptr;
-    QAction* m_recordAction = nullptr;
-    QString m_recordingDir;
-    FollowSimulationOptions m_liveOptions;
-    std::vector<double> m_guiMs;
-    int m_framesShown = 0;
-    qint64 m_liveStartedMs = 0;
     RobotConnection* m_robot = nullptr;
-    QLabel* m_captureLabel = nullptr; ///< a live source's stall, shown while it lasts
 };
 
 } // namespace tandem
