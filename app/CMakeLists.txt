@@ -13,6 +13,8 @@ add_library(tandem_gui STATIC
     gui/boxescommand.h
     gui/capturestatelabel.cpp
     gui/capturestatelabel.h
+    gui/cascadespanel.cpp
+    gui/cascadespanel.h
     gui/datasetimagemodel.cpp
     gui/datasetimagemodel.h
     gui/framecache.cpp
@@ -71,6 +73,7 @@ qt_add_translations(tandem
         gui/annotationeditor.cpp
         gui/appsettings.cpp
         gui/capturestatelabel.cpp
+        gui/cascadespanel.cpp
         gui/connectdialog.cpp
         gui/decisiontext.cpp
         gui/evaluationpanel.cpp

@@ -12,7 +12,6 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QHeaderView>
 #include <QInputDialog>
 #include <QLabel>
 #include <QLineEdit>
@@ -21,7 +20,6 @@
 #include <QSettings>
 #include <QStackedWidget>
 #include <QStatusBar>
-#include <QTableWidget>
 #include <QToolBar>
 #include <QVBoxLayout>
 
@@ -29,7 +27,7 @@
 #include "annotationeditor.h"
 #include "appsettings.h"
 #include "capturestatelabel.h"
-#include "decisiontext.h"
+#include "cascadespanel.h"
 #include "detection/detector.h"
 #include "detectionview.h"
 #include "estimateplot.h"
@@ -158,12 +156,7 @@ void MainWindow::stopLive()
 
 void MainWindow::setCascadeNames(const QStringList& names)
 {
-    m_cascadeNames = names;
-    m_cascadeFilter->blockSignals(true);
-    m_cascadeFilter->clear();
-    m_cascadeFilter->addItem(tr("All cascades"));
-    m_cascadeFilter->addItems(names);
-    m_cascadeFilter->blockSignals(false);
+    m_cascades->setCascadeNames(names);
     m_plot->setCascadeNames(names);
 }
 
@@ -214,33 +207,15 @@ void MainWindow::buildUi()
     m_modes->addWidget(m_editor);
     setCentralWidget(m_modes);
 
-    auto* panel = new QWidget(this);
-    auto* layout = new QVBoxLayout(panel);
-    m_cascadeFilter = new QComboBox(panel);
-    m_cascadeFilter->setToolTip(tr("Draw the windows of one cascade or of all"));
-    connect(m_cascadeFilter, &QComboBox::currentIndexChanged, this, [this] {
+    m_cascades = new CascadesPanel(this);
+    connect(m_cascades, &CascadesPanel::shownCascadeChanged, this, [this] {
         if (m_still->lastDetection()) {
-            m_view->setDetection(*m_still->lastDetection(), m_cascadeFilter->currentIndex() - 1);
+            m_view->setDetection(*m_still->lastDetection(), m_cascades->shownCascade());
         }
     });
-    m_table = new QTableWidget(0, 4, panel);
-    m_table->setHorizontalHeaderLabels(
-        {tr("Cascade"), tr("Raw hits"), tr("Neighbours"), tr("Representative")});
-    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    m_table->horizontalHeader()->setStretchLastSection(true);
-    m_table->verticalHeader()->hide();
-    m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
-    m_decisionLabel = new QLabel(panel);
-    m_decisionLabel->setWordWrap(true);
-    layout->addWidget(new QLabel(tr("Show:"), panel));
-    layout->addWidget(m_cascadeFilter);
-    layout->addWidget(m_table, 1);
-    layout->addWidget(m_decisionLabel);
-    panel->setMinimumWidth(480);
     auto* dock = new QDockWidget(tr("Cascades"), this);
     dock->setObjectName(QStringLiteral("cascadesDock"));
-    dock->setWidget(panel);
+    dock->setWidget(m_cascades);
     addDockWidget(Qt::RightDockWidgetArea, dock);
     m_plot = new NeighbourPlot(this);
     m_plot->setAutoRedraw(false); // the live view redraws it, inside a frame's measured time
@@ -637,42 +612,8 @@ void MainWindow::chooseCascadeFiles()
 void MainWindow::showDetection(const FrameDetection& detection)
 {
     m_still->keep(detection);
-    m_view->setDetection(detection, m_cascadeFilter->currentIndex() - 1);
-    const auto name = [this](int i) {
-        return i >= 0 && i < m_cascadeNames.size() ? m_cascadeNames[i] : QString::number(i);
-    };
-    m_table->setRowCount(int(detection.cascades.size()));
-    for (int i = 0; i < int(detection.cascades.size()); ++i) {
-        const CascadeDetection& c = detection.cascades[size_t(i)];
-        QString rep = QStringLiteral("-");
-        if (c.representative) {
-            const cv::Rect& r = *c.representative;
-            rep = tr("%1x%2 at (%3, %4)").arg(r.width).arg(r.height).arg(r.x).arg(r.y);
-        }
-        const QStringList cells{
-            name(i), QString::number(c.rawHits.size()), QString::number(c.neighbours), rep};
-        for (int col = 0; col < cells.size(); ++col) {
-            // Items are kept and refilled: the live view updates the table at camera rate.
-            QTableWidgetItem* item = m_table->item(i, col);
-            if (!item) {
-                item = new QTableWidgetItem;
-                if (col == 1 || col == 2) {
-                    item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-                }
-                m_table->setItem(i, col, item);
-            }
-            if (item->text() != cells[col]) {
-                item->setText(cells[col]);
-            }
-            const bool bold = detection.decision.selected == i;
-            if (item->font().bold() != bold) {
-                QFont font = item->font();
-                font.setBold(bold);
-                item->setFont(font);
-            }
-        }
-    }
-    m_decisionLabel->setText(decisionText(detection, m_cascadeNames, decisionOptions()));
+    m_view->setDetection(detection, m_cascades->shownCascade());
+    m_cascades->showDetection(detection, decisionOptions());
     if (!isLive()) {
         statusBar()->showMessage(tr("%1 cascades, detection %2 ms")
                                      .arg(detection.cascades.size())

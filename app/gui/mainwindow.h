@@ -38,6 +38,7 @@ class LiveRun;
 class RobotConnection;
 class RobotFollower;
 class CaptureStateLabel;
+class CascadesPanel;
 class PlotScheduler;
 class RecordingControl;
 class RobotFollowing;
@@ -195,7 +196,7 @@ private:
     void chooseLanguage(const QString& code);
     void applyThresholds();
     void applySearch();
-    /** Fills the cascade filter, the table's row names and the plot's series. */
+    /** Fills the Cascades dock's filter and row names and the plot's series. */
     void setCascadeNames(const QStringList& names);
 
     DetectionView* m_view = nullptr;
@@ -203,9 +204,7 @@ private:
     AnnotationEditor* m_editor = nullptr;
     QList<QAction*> m_detectionKeys; ///< the detection view's plain-key actions, off in the editor
     QList<QDockWidget*> m_liveDocksHidden; ///< the live run's docks the editor hid
-    QTableWidget* m_table = nullptr;
-    QComboBox* m_cascadeFilter = nullptr;
-    QLabel* m_decisionLabel = nullptr;
+    CascadesPanel* m_cascades = nullptr;
 
     QStringList m_cascadeFiles;
     QString m_imagePath;
@@ -223,7 +222,6 @@ private:
     ImageTablePanel* m_imageTable = nullptr;
     EvaluationPanel* m_evaluation = nullptr;
 
-    QStringList m_cascadeNames; ///< of the table's rows
     FollowPanel* m_followPanel = nullptr;
     RobotConnection* m_robot = nullptr;
 };
