@@ -433,6 +433,48 @@ Sélection : %1x%2 en (%3, %4)</translation>
     </message>
 </context>
 <context>
+    <name>tandem::CaptureStateLabel</name>
+    <message>
+        <source>camera stalled %1 s</source>
+        <translation>caméra bloquée depuis %1 s</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::CascadesPanel</name>
+    <message>
+        <source>Draw the windows of one cascade or of all</source>
+        <translation>Dessiner les fenêtres d&apos;une cascade ou de toutes</translation>
+    </message>
+    <message>
+        <source>Cascade</source>
+        <translation>Cascade</translation>
+    </message>
+    <message>
+        <source>Raw hits</source>
+        <translation>Détections brutes</translation>
+    </message>
+    <message>
+        <source>Neighbours</source>
+        <translation>Voisins</translation>
+    </message>
+    <message>
+        <source>Representative</source>
+        <translation>Représentant</translation>
+    </message>
+    <message>
+        <source>Show:</source>
+        <translation>Afficher :</translation>
+    </message>
+    <message>
+        <source>All cascades</source>
+        <translation>Toutes les cascades</translation>
+    </message>
+    <message>
+        <source>%1x%2 at (%3, %4)</source>
+        <translation>%1x%2 en (%3, %4)</translation>
+    </message>
+</context>
+<context>
     <name>tandem::ConnectDialog</name>
     <message>
         <source>Connect to Wifibot</source>
@@ -917,6 +959,35 @@ Commande gauche %3, droite %4 cm/s</translation>
     </message>
 </context>
 <context>
+    <name>tandem::LiveSession</name>
+    <message>
+        <source>%1 ended</source>
+        <translation>%1 terminé</translation>
+    </message>
+    <message>
+        <source>%1 stopped: %2</source>
+        <translation>%1 arrêté : %2</translation>
+    </message>
+    <message>
+        <source>Live</source>
+        <translation>Direct</translation>
+    </message>
+    <message>
+        <source>%1 stopped:
+%2</source>
+        <translation>%1 arrêté :
+%2</translation>
+    </message>
+    <message>
+        <source>t %1 s | distance true %2, raw %3, EKF %4 cm | offset true %5, EKF %6 cm | yaw true %7°, seen %8° | %9 fps, detection %10 ms, %11 dropped%12</source>
+        <translation>t %1 s | distance vraie %2, brute %3, EKF %4 cm | décalage vrai %5, EKF %6 cm | lacet vrai %7°, vu %8° | %9 i/s, détection %10 ms, %11 perdues%12</translation>
+    </message>
+    <message>
+        <source> | recording</source>
+        <translation> | enregistrement</translation>
+    </message>
+</context>
+<context>
     <name>tandem::LiveSimulation</name>
     <message>
         <source>Simulated world (%1)</source>
@@ -937,28 +1008,8 @@ Commande gauche %3, droite %4 cm/s</translation>
         <translation>Tandem</translation>
     </message>
     <message>
-        <source>Draw the windows of one cascade or of all</source>
-        <translation>Dessiner les fenêtres d&apos;une cascade ou de toutes</translation>
-    </message>
-    <message>
-        <source>Cascade</source>
-        <translation>Cascade</translation>
-    </message>
-    <message>
-        <source>Raw hits</source>
-        <translation>Détections brutes</translation>
-    </message>
-    <message>
         <source>Neighbours</source>
         <translation>Voisins</translation>
-    </message>
-    <message>
-        <source>Representative</source>
-        <translation>Représentant</translation>
-    </message>
-    <message>
-        <source>Show:</source>
-        <translation>Afficher :</translation>
     </message>
     <message>
         <source>Cascades</source>
@@ -1019,10 +1070,6 @@ Commande gauche %3, droite %4 cm/s</translation>
 %1</translation>
     </message>
     <message>
-        <source>All cascades</source>
-        <translation>Toutes les cascades</translation>
-    </message>
-    <message>
         <source>Open Image</source>
         <translation>Ouvrir une image</translation>
     </message>
@@ -1049,14 +1096,6 @@ Commande gauche %3, droite %4 cm/s</translation>
     <message>
         <source>OpenCV cascades (*.xml)</source>
         <translation>Cascades OpenCV (*.xml)</translation>
-    </message>
-    <message>
-        <source>Detecting...</source>
-        <translation>Détection...</translation>
-    </message>
-    <message>
-        <source>%1x%2 at (%3, %4)</source>
-        <translation>%1x%2 en (%3, %4)</translation>
     </message>
     <message>
         <source>%1 cascades, detection %2 ms</source>
@@ -1091,50 +1130,8 @@ Commande gauche %3, droite %4 cm/s</translation>
         <translation>Seuils</translation>
     </message>
     <message>
-        <source>Min neighbours</source>
-        <translation>Voisins min.</translation>
-    </message>
-    <message>
-        <source>A cascade detects when its neighbours are more than this</source>
-        <translation>Une cascade détecte quand ses voisins sont plus nombreux que cela</translation>
-    </message>
-    <message>
-        <source>Min percentage</source>
-        <translation>Pourcentage min.</translation>
-    </message>
-    <message>
-        <source>Share of the recent frames in which the cascade must have been the candidate</source>
-        <translation>Part des images récentes où la cascade doit avoir été la candidate</translation>
-    </message>
-    <message>
-        <source>How many recent frames the percentage looks at</source>
-        <translation>Nombre d&apos;images récentes sur lesquelles porte le pourcentage</translation>
-    </message>
-    <message>
-        <source>History (frames)</source>
-        <translation>Historique (images)</translation>
-    </message>
-    <message>
         <source>&amp;Pause Plots</source>
         <translation>&amp;Figer les courbes</translation>
-    </message>
-    <message>
-        <source>%1 ended</source>
-        <translation>%1 terminé</translation>
-    </message>
-    <message>
-        <source>%1 stopped: %2</source>
-        <translation>%1 arrêté : %2</translation>
-    </message>
-    <message>
-        <source>Live</source>
-        <translation>Direct</translation>
-    </message>
-    <message>
-        <source>%1 stopped:
-%2</source>
-        <translation>%1 arrêté :
-%2</translation>
     </message>
     <message>
         <source>Open Source</source>
@@ -1149,24 +1146,8 @@ Commande gauche %3, droite %4 cm/s</translation>
         <translation>Ouverture de %1...</translation>
     </message>
     <message>
-        <source>t %1 s | distance true %2, raw %3, EKF %4 cm | offset true %5, EKF %6 cm | yaw true %7°, seen %8° | %9 fps, detection %10 ms, %11 dropped%12</source>
-        <translation>t %1 s | distance vraie %2, brute %3, EKF %4 cm | décalage vrai %5, EKF %6 cm | lacet vrai %7°, vu %8° | %9 i/s, détection %10 ms, %11 perdues%12</translation>
-    </message>
-    <message>
-        <source> | recording</source>
-        <translation> | enregistrement</translation>
-    </message>
-    <message>
         <source>Follow</source>
         <translation>Suivi</translation>
-    </message>
-    <message>
-        <source>&amp;Record</source>
-        <translation>&amp;Enregistrer</translation>
-    </message>
-    <message>
-        <source>Record the live run as a session folder (frames, telemetry, settings) to replay</source>
-        <translation>Enregistrer la session en direct dans un dossier (images, télémesure, réglages) à rejouer</translation>
     </message>
     <message>
         <source>Recordings &amp;Folder...</source>
@@ -1273,56 +1254,12 @@ Commande gauche %3, droite %4 cm/s</translation>
         <translation>URL du flux (caméra d&apos;un Wifibot : http://ROBOT:8080/?action=stream) :</translation>
     </message>
     <message>
-        <source>Record</source>
-        <translation>Enregistrer</translation>
-    </message>
-    <message>
-        <source>Cannot record:
-%1</source>
-        <translation>Impossible d&apos;enregistrer :
-%1</translation>
-    </message>
-    <message>
-        <source>The recording failed:
-%1</source>
-        <translation>L&apos;enregistrement a échoué :
-%1</translation>
-    </message>
-    <message>
-        <source>Recorded to %1</source>
-        <translation>Enregistré dans %1</translation>
-    </message>
-    <message>
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
         <source>Tandem will speak %1 from its next start.</source>
         <translation>Tandem parlera %1 dès son prochain démarrage.</translation>
-    </message>
-    <message>
-        <source> px</source>
-        <translation> px</translation>
-    </message>
-    <message>
-        <source>cascade&apos;s window</source>
-        <translation>fenêtre de la cascade</translation>
-    </message>
-    <message>
-        <source>Smallest window width searched</source>
-        <translation>Plus petite largeur de fenêtre cherchée</translation>
-    </message>
-    <message>
-        <source>Min width</source>
-        <translation>Largeur min.</translation>
-    </message>
-    <message>
-        <source>Tracking margin</source>
-        <translation>Marge de suivi</translation>
-    </message>
-    <message>
-        <source>Tracking searches the last window grown on each side by this many of its sizes</source>
-        <translation>Le suivi cherche dans la dernière fenêtre agrandie de chaque côté de ce nombre de ses tailles</translation>
     </message>
     <message>
         <source>The image pixel under the mouse, its colour and the window there</source>
@@ -1353,14 +1290,6 @@ Commande gauche %3, droite %4 cm/s</translation>
         <translation>&amp;Exporter le tableau en CSV...</translation>
     </message>
     <message>
-        <source>Scale step</source>
-        <translation>Pas d&apos;échelle</translation>
-    </message>
-    <message>
-        <source>The image shrinks by this per scale step (the paper&apos;s 0.95; the scale factor is its inverse)</source>
-        <translation>L&apos;image est réduite de ce facteur à chaque pas d&apos;échelle (0,95 dans l&apos;article ; le facteur d&apos;échelle est son inverse)</translation>
-    </message>
-    <message>
         <source>Distance</source>
         <translation>Distance</translation>
     </message>
@@ -1385,26 +1314,6 @@ Commande gauche %3, droite %4 cm/s</translation>
         <translation>Ouvrir un dossier d&apos;images</translation>
     </message>
     <message>
-        <source>&amp;Follow with the Robot</source>
-        <translation>&amp;Suivre avec le robot</translation>
-    </message>
-    <message>
-        <source>The connected Wifibot follows the leader its camera (the live source) sees, with the Follow dock&apos;s settings</source>
-        <translation>Le Wifibot connecté suit le meneur que voit sa caméra (la source en direct), avec les réglages du panneau Suivi</translation>
-    </message>
-    <message>
-        <source>Follow with the robot: open its camera first (Sources &gt; MJPEG Stream...)</source>
-        <translation>Suivre avec le robot : ouvrez d&apos;abord sa caméra (Sources &gt; Flux MJPEG...)</translation>
-    </message>
-    <message>
-        <source>Follow with the robot: connect to it first (Robot menu)</source>
-        <translation>Suivre avec le robot : connectez-vous d&apos;abord à lui (menu Robot)</translation>
-    </message>
-    <message>
-        <source>Following with %1</source>
-        <translation>Suivi avec %1</translation>
-    </message>
-    <message>
         <source>Annotation - Tandem</source>
         <translation>Annotation - Tandem</translation>
     </message>
@@ -1415,10 +1324,6 @@ Commande gauche %3, droite %4 cm/s</translation>
     <message>
         <source>Open Dataset</source>
         <translation>Ouvrir un jeu de données</translation>
-    </message>
-    <message>
-        <source>camera stalled %1 s</source>
-        <translation>caméra bloquée depuis %1 s</translation>
     </message>
     <message>
         <source>Evaluation</source>
@@ -1437,20 +1342,12 @@ Commande gauche %3, droite %4 cm/s</translation>
         <translation>Jeux de données imglab (*.xml);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <source>Detection</source>
-        <translation>La détection</translation>
-    </message>
-    <message>
         <source>&amp;Evaluate This Dataset</source>
         <translation>É&amp;valuer ce jeu de données</translation>
     </message>
     <message>
         <source>Evaluate: no dataset is open</source>
         <translation>Évaluer : aucun jeu de données ouvert</translation>
-    </message>
-    <message>
-        <source>%1: nothing runs live to record</source>
-        <translation>%1 : rien ne tourne en direct à enregistrer</translation>
     </message>
 </context>
 <context>
@@ -1488,6 +1385,41 @@ Commande gauche %3, droite %4 cm/s</translation>
     </message>
 </context>
 <context>
+    <name>tandem::RecordingControl</name>
+    <message>
+        <source>&amp;Record</source>
+        <translation>&amp;Enregistrer</translation>
+    </message>
+    <message>
+        <source>Record the live run as a session folder (frames, telemetry, settings) to replay</source>
+        <translation>Enregistrer la session en direct dans un dossier (images, télémesure, réglages) à rejouer</translation>
+    </message>
+    <message>
+        <source>Record</source>
+        <translation>Enregistrer</translation>
+    </message>
+    <message>
+        <source>Cannot record:
+%1</source>
+        <translation>Impossible d&apos;enregistrer :
+%1</translation>
+    </message>
+    <message>
+        <source>%1: nothing runs live to record</source>
+        <translation>%1 : rien ne tourne en direct à enregistrer</translation>
+    </message>
+    <message>
+        <source>The recording failed:
+%1</source>
+        <translation>L&apos;enregistrement a échoué :
+%1</translation>
+    </message>
+    <message>
+        <source>Recorded to %1</source>
+        <translation>Enregistré dans %1</translation>
+    </message>
+</context>
+<context>
     <name>tandem::RobotConnection</name>
     <message>
         <source>Teleoperation</source>
@@ -1520,6 +1452,40 @@ Commande gauche %3, droite %4 cm/s</translation>
     <message>
         <source>%1: %2</source>
         <translation>%1 : %2</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::RobotFollowing</name>
+    <message>
+        <source>&amp;Follow with the Robot</source>
+        <translation>&amp;Suivre avec le robot</translation>
+    </message>
+    <message>
+        <source>The connected Wifibot follows the leader its camera (the live source) sees, with the Follow dock&apos;s settings</source>
+        <translation>Le Wifibot connecté suit le meneur que voit sa caméra (la source en direct), avec les réglages du panneau Suivi</translation>
+    </message>
+    <message>
+        <source>Follow with the robot: open its camera first (Sources &gt; MJPEG Stream...)</source>
+        <translation>Suivre avec le robot : ouvrez d&apos;abord sa caméra (Sources &gt; Flux MJPEG...)</translation>
+    </message>
+    <message>
+        <source>Follow with the robot: connect to it first (Robot menu)</source>
+        <translation>Suivre avec le robot : connectez-vous d&apos;abord à lui (menu Robot)</translation>
+    </message>
+    <message>
+        <source>Following with %1</source>
+        <translation>Suivi avec %1</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::StillDetection</name>
+    <message>
+        <source>Detecting...</source>
+        <translation>Détection...</translation>
+    </message>
+    <message>
+        <source>Detection</source>
+        <translation>La détection</translation>
     </message>
 </context>
 <context>
@@ -1631,6 +1597,65 @@ Commande gauche %3, droite %4 cm/s</translation>
     <message>
         <source>Hold W/↑ S/↓ to drive, A/← D/→ to turn; release or Space stops.</source>
         <translation>Maintenez W/↑ S/↓ pour rouler, A/← D/→ pour tourner ; relâcher ou Espace arrête.</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::ThresholdsPanel</name>
+    <message>
+        <source>Min neighbours</source>
+        <translation>Voisins min.</translation>
+    </message>
+    <message>
+        <source>A cascade detects when its neighbours are more than this</source>
+        <translation>Une cascade détecte quand ses voisins sont plus nombreux que cela</translation>
+    </message>
+    <message>
+        <source>Min percentage</source>
+        <translation>Pourcentage min.</translation>
+    </message>
+    <message>
+        <source>Share of the recent frames in which the cascade must have been the candidate</source>
+        <translation>Part des images récentes où la cascade doit avoir été la candidate</translation>
+    </message>
+    <message>
+        <source>How many recent frames the percentage looks at</source>
+        <translation>Nombre d&apos;images récentes sur lesquelles porte le pourcentage</translation>
+    </message>
+    <message>
+        <source>History (frames)</source>
+        <translation>Historique (images)</translation>
+    </message>
+    <message>
+        <source>Scale step</source>
+        <translation>Pas d&apos;échelle</translation>
+    </message>
+    <message>
+        <source>The image shrinks by this per scale step (the paper&apos;s 0.95; the scale factor is its inverse)</source>
+        <translation>L&apos;image est réduite de ce facteur à chaque pas d&apos;échelle (0,95 dans l&apos;article ; le facteur d&apos;échelle est son inverse)</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source>cascade&apos;s window</source>
+        <translation>fenêtre de la cascade</translation>
+    </message>
+    <message>
+        <source>Smallest window width searched</source>
+        <translation>Plus petite largeur de fenêtre cherchée</translation>
+    </message>
+    <message>
+        <source>Min width</source>
+        <translation>Largeur min.</translation>
+    </message>
+    <message>
+        <source>Tracking margin</source>
+        <translation>Marge de suivi</translation>
+    </message>
+    <message>
+        <source>Tracking searches the last window grown on each side by this many of its sizes</source>
+        <translation>Le suivi cherche dans la dernière fenêtre agrandie de chaque côté de ce nombre de ses tailles</translation>
     </message>
 </context>
 <context>

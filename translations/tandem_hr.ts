@@ -433,6 +433,48 @@ Odabran: %1x%2 na (%3, %4)</translation>
     </message>
 </context>
 <context>
+    <name>tandem::CaptureStateLabel</name>
+    <message>
+        <source>camera stalled %1 s</source>
+        <translation>kamera stoji %1 s</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::CascadesPanel</name>
+    <message>
+        <source>Draw the windows of one cascade or of all</source>
+        <translation>Crtaj prozore jedne kaskade ili svih</translation>
+    </message>
+    <message>
+        <source>Cascade</source>
+        <translation>Kaskada</translation>
+    </message>
+    <message>
+        <source>Raw hits</source>
+        <translation>Sirovi pogoci</translation>
+    </message>
+    <message>
+        <source>Neighbours</source>
+        <translation>Susjedi</translation>
+    </message>
+    <message>
+        <source>Representative</source>
+        <translation>Predstavnik</translation>
+    </message>
+    <message>
+        <source>Show:</source>
+        <translation>Prikaži:</translation>
+    </message>
+    <message>
+        <source>All cascades</source>
+        <translation>Sve kaskade</translation>
+    </message>
+    <message>
+        <source>%1x%2 at (%3, %4)</source>
+        <translation>%1x%2 na (%3, %4)</translation>
+    </message>
+</context>
+<context>
     <name>tandem::ConnectDialog</name>
     <message>
         <source>Connect to Wifibot</source>
@@ -919,6 +961,35 @@ Naredba lijevo %3, desno %4 cm/s</translation>
     </message>
 </context>
 <context>
+    <name>tandem::LiveSession</name>
+    <message>
+        <source>%1 ended</source>
+        <translation>%1 je završeno</translation>
+    </message>
+    <message>
+        <source>%1 stopped: %2</source>
+        <translation>%1 je zaustavljeno: %2</translation>
+    </message>
+    <message>
+        <source>Live</source>
+        <translation>Uživo</translation>
+    </message>
+    <message>
+        <source>%1 stopped:
+%2</source>
+        <translation>%1 je zaustavljeno:
+%2</translation>
+    </message>
+    <message>
+        <source>t %1 s | distance true %2, raw %3, EKF %4 cm | offset true %5, EKF %6 cm | yaw true %7°, seen %8° | %9 fps, detection %10 ms, %11 dropped%12</source>
+        <translation>t %1 s | udaljenost stvarna %2, izmjerena %3, EKF %4 cm | pomak stvarni %5, EKF %6 cm | zakret stvarni %7°, viđen %8° | %9 sl/s, detekcija %10 ms, %11 odbačeno%12</translation>
+    </message>
+    <message>
+        <source> | recording</source>
+        <translation> | snimanje</translation>
+    </message>
+</context>
+<context>
     <name>tandem::LiveSimulation</name>
     <message>
         <source>Simulated world (%1)</source>
@@ -939,28 +1010,8 @@ Naredba lijevo %3, desno %4 cm/s</translation>
         <translation>Tandem</translation>
     </message>
     <message>
-        <source>Draw the windows of one cascade or of all</source>
-        <translation>Crtaj prozore jedne kaskade ili svih</translation>
-    </message>
-    <message>
-        <source>Cascade</source>
-        <translation>Kaskada</translation>
-    </message>
-    <message>
-        <source>Raw hits</source>
-        <translation>Sirovi pogoci</translation>
-    </message>
-    <message>
         <source>Neighbours</source>
         <translation>Susjedi</translation>
-    </message>
-    <message>
-        <source>Representative</source>
-        <translation>Predstavnik</translation>
-    </message>
-    <message>
-        <source>Show:</source>
-        <translation>Prikaži:</translation>
     </message>
     <message>
         <source>Cascades</source>
@@ -1021,10 +1072,6 @@ Naredba lijevo %3, desno %4 cm/s</translation>
 %1</translation>
     </message>
     <message>
-        <source>All cascades</source>
-        <translation>Sve kaskade</translation>
-    </message>
-    <message>
         <source>Open Image</source>
         <translation>Otvori sliku</translation>
     </message>
@@ -1051,14 +1098,6 @@ Naredba lijevo %3, desno %4 cm/s</translation>
     <message>
         <source>OpenCV cascades (*.xml)</source>
         <translation>OpenCV kaskade (*.xml)</translation>
-    </message>
-    <message>
-        <source>Detecting...</source>
-        <translation>Detekcija...</translation>
-    </message>
-    <message>
-        <source>%1x%2 at (%3, %4)</source>
-        <translation>%1x%2 na (%3, %4)</translation>
     </message>
     <message>
         <source>%1 cascades, detection %2 ms</source>
@@ -1093,50 +1132,8 @@ Naredba lijevo %3, desno %4 cm/s</translation>
         <translation>Pragovi</translation>
     </message>
     <message>
-        <source>Min neighbours</source>
-        <translation>Min. susjeda</translation>
-    </message>
-    <message>
-        <source>A cascade detects when its neighbours are more than this</source>
-        <translation>Kaskada detektira kad ima više susjeda od ovoga</translation>
-    </message>
-    <message>
-        <source>Min percentage</source>
-        <translation>Min. postotak</translation>
-    </message>
-    <message>
-        <source>Share of the recent frames in which the cascade must have been the candidate</source>
-        <translation>Udio nedavnih slika u kojima je kaskada morala biti kandidat</translation>
-    </message>
-    <message>
-        <source>How many recent frames the percentage looks at</source>
-        <translation>Na koliko nedavnih slika se postotak odnosi</translation>
-    </message>
-    <message>
-        <source>History (frames)</source>
-        <translation>Povijest (slike)</translation>
-    </message>
-    <message>
         <source>&amp;Pause Plots</source>
         <translation>&amp;Zaustavi grafove</translation>
-    </message>
-    <message>
-        <source>%1 ended</source>
-        <translation>%1 je završeno</translation>
-    </message>
-    <message>
-        <source>%1 stopped: %2</source>
-        <translation>%1 je zaustavljeno: %2</translation>
-    </message>
-    <message>
-        <source>Live</source>
-        <translation>Uživo</translation>
-    </message>
-    <message>
-        <source>%1 stopped:
-%2</source>
-        <translation>%1 je zaustavljeno:
-%2</translation>
     </message>
     <message>
         <source>Open Source</source>
@@ -1151,24 +1148,8 @@ Naredba lijevo %3, desno %4 cm/s</translation>
         <translation>Otvaram %1...</translation>
     </message>
     <message>
-        <source>t %1 s | distance true %2, raw %3, EKF %4 cm | offset true %5, EKF %6 cm | yaw true %7°, seen %8° | %9 fps, detection %10 ms, %11 dropped%12</source>
-        <translation>t %1 s | udaljenost stvarna %2, izmjerena %3, EKF %4 cm | pomak stvarni %5, EKF %6 cm | zakret stvarni %7°, viđen %8° | %9 sl/s, detekcija %10 ms, %11 odbačeno%12</translation>
-    </message>
-    <message>
-        <source> | recording</source>
-        <translation> | snimanje</translation>
-    </message>
-    <message>
         <source>Follow</source>
         <translation>Praćenje</translation>
-    </message>
-    <message>
-        <source>&amp;Record</source>
-        <translation>&amp;Snimaj</translation>
-    </message>
-    <message>
-        <source>Record the live run as a session folder (frames, telemetry, settings) to replay</source>
-        <translation>Snimi rad uživo u mapu sesije (slike, telemetrija, postavke) za ponovno reproduciranje</translation>
     </message>
     <message>
         <source>Recordings &amp;Folder...</source>
@@ -1275,56 +1256,12 @@ Naredba lijevo %3, desno %4 cm/s</translation>
         <translation>URL toka (kamera Wifibota: http://ROBOT:8080/?action=stream):</translation>
     </message>
     <message>
-        <source>Record</source>
-        <translation>Snimanje</translation>
-    </message>
-    <message>
-        <source>Cannot record:
-%1</source>
-        <translation>Snimanje nije moguće:
-%1</translation>
-    </message>
-    <message>
-        <source>The recording failed:
-%1</source>
-        <translation>Snimanje nije uspjelo:
-%1</translation>
-    </message>
-    <message>
-        <source>Recorded to %1</source>
-        <translation>Snimljeno u %1</translation>
-    </message>
-    <message>
         <source>Language</source>
         <translation>Jezik</translation>
     </message>
     <message>
         <source>Tandem will speak %1 from its next start.</source>
         <translation>Tandem će govoriti %1 od sljedećeg pokretanja.</translation>
-    </message>
-    <message>
-        <source> px</source>
-        <translation> px</translation>
-    </message>
-    <message>
-        <source>cascade&apos;s window</source>
-        <translation>prozor kaskade</translation>
-    </message>
-    <message>
-        <source>Smallest window width searched</source>
-        <translation>Najmanja pretraživana širina prozora</translation>
-    </message>
-    <message>
-        <source>Min width</source>
-        <translation>Min. širina</translation>
-    </message>
-    <message>
-        <source>Tracking margin</source>
-        <translation>Rub praćenja</translation>
-    </message>
-    <message>
-        <source>Tracking searches the last window grown on each side by this many of its sizes</source>
-        <translation>Praćenje pretražuje zadnji prozor proširen sa svake strane za ovoliko njegovih veličina</translation>
     </message>
     <message>
         <source>The image pixel under the mouse, its colour and the window there</source>
@@ -1355,14 +1292,6 @@ Naredba lijevo %3, desno %4 cm/s</translation>
         <translation>&amp;Izvezi tablicu kao CSV...</translation>
     </message>
     <message>
-        <source>Scale step</source>
-        <translation>Korak skale</translation>
-    </message>
-    <message>
-        <source>The image shrinks by this per scale step (the paper&apos;s 0.95; the scale factor is its inverse)</source>
-        <translation>Slika se smanjuje ovoliko po koraku skale (u članku 0,95; faktor skale je njegova recipročna vrijednost)</translation>
-    </message>
-    <message>
         <source>Distance</source>
         <translation>Udaljenost</translation>
     </message>
@@ -1387,26 +1316,6 @@ Naredba lijevo %3, desno %4 cm/s</translation>
         <translation>Otvori mapu slika</translation>
     </message>
     <message>
-        <source>&amp;Follow with the Robot</source>
-        <translation>&amp;Prati s robotom</translation>
-    </message>
-    <message>
-        <source>The connected Wifibot follows the leader its camera (the live source) sees, with the Follow dock&apos;s settings</source>
-        <translation>Spojeni Wifibot prati vođu kojeg vidi njegova kamera (izvor uživo), s postavkama ploče Praćenje</translation>
-    </message>
-    <message>
-        <source>Follow with the robot: open its camera first (Sources &gt; MJPEG Stream...)</source>
-        <translation>Praćenje s robotom: najprije otvorite njegovu kameru (Izvori &gt; MJPEG tok...)</translation>
-    </message>
-    <message>
-        <source>Follow with the robot: connect to it first (Robot menu)</source>
-        <translation>Praćenje s robotom: najprije se spojite na njega (izbornik Robot)</translation>
-    </message>
-    <message>
-        <source>Following with %1</source>
-        <translation>Praćenje s %1</translation>
-    </message>
-    <message>
         <source>Annotation - Tandem</source>
         <translation>Označavanje - Tandem</translation>
     </message>
@@ -1417,10 +1326,6 @@ Naredba lijevo %3, desno %4 cm/s</translation>
     <message>
         <source>Open Dataset</source>
         <translation>Otvori skup podataka</translation>
-    </message>
-    <message>
-        <source>camera stalled %1 s</source>
-        <translation>kamera stoji %1 s</translation>
     </message>
     <message>
         <source>Evaluation</source>
@@ -1439,20 +1344,12 @@ Naredba lijevo %3, desno %4 cm/s</translation>
         <translation>imglab skupovi podataka (*.xml);;Sve datoteke (*)</translation>
     </message>
     <message>
-        <source>Detection</source>
-        <translation>Detekcija</translation>
-    </message>
-    <message>
         <source>&amp;Evaluate This Dataset</source>
         <translation>&amp;Evaluiraj ovaj skup podataka</translation>
     </message>
     <message>
         <source>Evaluate: no dataset is open</source>
         <translation>Evaluacija: nijedan skup podataka nije otvoren</translation>
-    </message>
-    <message>
-        <source>%1: nothing runs live to record</source>
-        <translation>%1: ništa se ne izvodi uživo za snimanje</translation>
     </message>
 </context>
 <context>
@@ -1490,6 +1387,41 @@ Naredba lijevo %3, desno %4 cm/s</translation>
     </message>
 </context>
 <context>
+    <name>tandem::RecordingControl</name>
+    <message>
+        <source>&amp;Record</source>
+        <translation>&amp;Snimaj</translation>
+    </message>
+    <message>
+        <source>Record the live run as a session folder (frames, telemetry, settings) to replay</source>
+        <translation>Snimi rad uživo u mapu sesije (slike, telemetrija, postavke) za ponovno reproduciranje</translation>
+    </message>
+    <message>
+        <source>Record</source>
+        <translation>Snimanje</translation>
+    </message>
+    <message>
+        <source>Cannot record:
+%1</source>
+        <translation>Snimanje nije moguće:
+%1</translation>
+    </message>
+    <message>
+        <source>%1: nothing runs live to record</source>
+        <translation>%1: ništa se ne izvodi uživo za snimanje</translation>
+    </message>
+    <message>
+        <source>The recording failed:
+%1</source>
+        <translation>Snimanje nije uspjelo:
+%1</translation>
+    </message>
+    <message>
+        <source>Recorded to %1</source>
+        <translation>Snimljeno u %1</translation>
+    </message>
+</context>
+<context>
     <name>tandem::RobotConnection</name>
     <message>
         <source>Teleoperation</source>
@@ -1522,6 +1454,40 @@ Naredba lijevo %3, desno %4 cm/s</translation>
     <message>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::RobotFollowing</name>
+    <message>
+        <source>&amp;Follow with the Robot</source>
+        <translation>&amp;Prati s robotom</translation>
+    </message>
+    <message>
+        <source>The connected Wifibot follows the leader its camera (the live source) sees, with the Follow dock&apos;s settings</source>
+        <translation>Spojeni Wifibot prati vođu kojeg vidi njegova kamera (izvor uživo), s postavkama ploče Praćenje</translation>
+    </message>
+    <message>
+        <source>Follow with the robot: open its camera first (Sources &gt; MJPEG Stream...)</source>
+        <translation>Praćenje s robotom: najprije otvorite njegovu kameru (Izvori &gt; MJPEG tok...)</translation>
+    </message>
+    <message>
+        <source>Follow with the robot: connect to it first (Robot menu)</source>
+        <translation>Praćenje s robotom: najprije se spojite na njega (izbornik Robot)</translation>
+    </message>
+    <message>
+        <source>Following with %1</source>
+        <translation>Praćenje s %1</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::StillDetection</name>
+    <message>
+        <source>Detecting...</source>
+        <translation>Detekcija...</translation>
+    </message>
+    <message>
+        <source>Detection</source>
+        <translation>Detekcija</translation>
     </message>
 </context>
 <context>
@@ -1633,6 +1599,65 @@ Naredba lijevo %3, desno %4 cm/s</translation>
     <message>
         <source>Hold W/↑ S/↓ to drive, A/← D/→ to turn; release or Space stops.</source>
         <translation>Držite W/↑ S/↓ za vožnju, A/← D/→ za skretanje; otpuštanje ili razmaknica zaustavlja.</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::ThresholdsPanel</name>
+    <message>
+        <source>Min neighbours</source>
+        <translation>Min. susjeda</translation>
+    </message>
+    <message>
+        <source>A cascade detects when its neighbours are more than this</source>
+        <translation>Kaskada detektira kad ima više susjeda od ovoga</translation>
+    </message>
+    <message>
+        <source>Min percentage</source>
+        <translation>Min. postotak</translation>
+    </message>
+    <message>
+        <source>Share of the recent frames in which the cascade must have been the candidate</source>
+        <translation>Udio nedavnih slika u kojima je kaskada morala biti kandidat</translation>
+    </message>
+    <message>
+        <source>How many recent frames the percentage looks at</source>
+        <translation>Na koliko nedavnih slika se postotak odnosi</translation>
+    </message>
+    <message>
+        <source>History (frames)</source>
+        <translation>Povijest (slike)</translation>
+    </message>
+    <message>
+        <source>Scale step</source>
+        <translation>Korak skale</translation>
+    </message>
+    <message>
+        <source>The image shrinks by this per scale step (the paper&apos;s 0.95; the scale factor is its inverse)</source>
+        <translation>Slika se smanjuje ovoliko po koraku skale (u članku 0,95; faktor skale je njegova recipročna vrijednost)</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source>cascade&apos;s window</source>
+        <translation>prozor kaskade</translation>
+    </message>
+    <message>
+        <source>Smallest window width searched</source>
+        <translation>Najmanja pretraživana širina prozora</translation>
+    </message>
+    <message>
+        <source>Min width</source>
+        <translation>Min. širina</translation>
+    </message>
+    <message>
+        <source>Tracking margin</source>
+        <translation>Rub praćenja</translation>
+    </message>
+    <message>
+        <source>Tracking searches the last window grown on each side by this many of its sizes</source>
+        <translation>Praćenje pretražuje zadnji prozor proširen sa svake strane za ovoliko njegovih veličina</translation>
     </message>
 </context>
 <context>

@@ -6,7 +6,6 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
-#include <QComboBox>
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFile>
@@ -266,6 +265,15 @@ void MainWindow::buildUi()
 
     m_followPanel = new FollowPanel(this);
     connect(m_followPanel, &FollowPanel::optionsChanged, this, &MainWindow::applyFollow);
+    auto* follow = new QDockWidget(tr("Follow"), this);
+    follow->setObjectName(QStringLiteral("followDock"));
+    follow->setWidget(m_followPanel);
+    addDockWidget(Qt::RightDockWidgetArea, follow);
+    tabifyDockWidget(thresholds, follow); // the cascade table keeps its room
+    thresholds->raise();
+
+    // The window's jobs, each a class of its own: the live run, the still image's detection,
+    // the live charts' redraws, recording (robot following comes with the Robot menu below).
     m_session = new LiveSession(m_followPanel, this);
     connect(m_session, &LiveSession::frameReady, this, &MainWindow::showLiveFrame);
     connect(m_session, &LiveSession::ended, this, &MainWindow::liveRunEnded);
@@ -276,12 +284,6 @@ void MainWindow::buildUi()
     m_plots = new PlotScheduler(m_plot, m_distancePlot, m_offsetPlot, this);
     m_recording = new RecordingControl(m_session, this);
     connect(m_recording, &RecordingControl::statusMessage, this, &MainWindow::showStatus);
-    auto* follow = new QDockWidget(tr("Follow"), this);
-    follow->setObjectName(QStringLiteral("followDock"));
-    follow->setWidget(m_followPanel);
-    addDockWidget(Qt::RightDockWidgetArea, follow);
-    tabifyDockWidget(thresholds, follow); // the cascade table keeps its room
-    thresholds->raise();
 
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QAction* openImage = file->addAction(tr("&Open Image..."), this, &MainWindow::chooseImage);

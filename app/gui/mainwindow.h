@@ -1,11 +1,7 @@
 #pragma once
 
-#include <memory>
 #include <optional>
 
-#include <opencv2/core/mat.hpp>
-
-#include <QElapsedTimer>
 #include <QMainWindow>
 #include <QStringList>
 
@@ -14,33 +10,29 @@
 #include "sim/followsimulation.h"
 
 class QAction;
-class QComboBox;
 class QDockWidget;
 class QDoubleSpinBox;
 class QMenu;
-class QLabel;
 class QSlider;
 class QSpinBox;
 class QStackedWidget;
-class QTableWidget;
 
 namespace tandem {
 
 class AnnotationEditor;
-class Detector;
+class CaptureStateLabel;
+class CascadesPanel;
 class DetectionView;
 class EstimatePlot;
 class EvaluationPanel;
-class ImageTablePanel;
-class NeighbourPlot;
 class FollowPanel;
+class ImageTablePanel;
 class LiveRun;
-class RobotConnection;
-class RobotFollower;
-class CaptureStateLabel;
-class CascadesPanel;
+class NeighbourPlot;
 class PlotScheduler;
 class RecordingControl;
+class RobotConnection;
+class RobotFollower;
 class RobotFollowing;
 class StillDetection;
 class ThresholdsPanel;
