@@ -2,6 +2,7 @@
 #include <QMenuBar>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QStatusBar>
 #include <QTableWidget>
 #include <QTimer>
 #include <QApplication>
@@ -218,6 +219,48 @@ private Q_SLOTS:
         auto* table = window.findChild<QTableWidget*>();
         QVERIFY(table && table->rowCount() == 1);
         QCOMPARE(table->item(0, 0)->text(), QStringLiteral("haarcascade_frontalface_alt2"));
+    }
+
+    void recordAndFollowActionsKeepTheirMenusAndStates()
+    {
+        // File > Record and Robot > Follow with the Robot belong to their own classes now;
+        // the window still puts them in its menus, and they follow the live run.
+        QString error;
+        const auto world = test::simulatedWorld(60, &error);
+        QVERIFY2(world, qPrintable(error));
+        MainWindow window;
+        window.show();
+        const auto menuAction = [&window](const QString& menu, const QString& text) {
+            for (QAction* m : window.menuBar()->actions()) {
+                if (m->menu() && m->text() == menu) {
+                    for (QAction* a : m->menu()->actions()) {
+                        if (a->text() == text) {
+                            return a;
+                        }
+                    }
+                }
+            }
+            return static_cast<QAction*>(nullptr);
+        };
+        QAction* record = menuAction(QStringLiteral("&File"), QStringLiteral("&Record"));
+        QAction* follow
+            = menuAction(QStringLiteral("&Robot"), QStringLiteral("&Follow with the Robot"));
+        QVERIFY(record && follow);
+        QCOMPARE(record->shortcut(), QKeySequence(Qt::Key_F9));
+        QCOMPARE(follow->shortcut(), QKeySequence(Qt::Key_F6));
+        QVERIFY(record->isCheckable() && follow->isCheckable());
+        QVERIFY(!record->isEnabled()); // nothing runs live
+
+        // The simulation is no camera: following refuses, says why and unticks itself.
+        window.setSimulationOptions(*world);
+        QVERIFY(window.startSimulation());
+        QVERIFY(record->isEnabled());
+        follow->trigger();
+        QVERIFY(!follow->isChecked());
+        QVERIFY2(window.statusBar()->currentMessage().contains(QStringLiteral("open its camera")),
+            qPrintable(window.statusBar()->currentMessage()));
+        window.stopLive();
+        QVERIFY(!record->isEnabled() && !record->isChecked());
     }
 };
 
