@@ -38,6 +38,7 @@ void LiveSession::start(LiveRun* run)
     m_framesShown = 0;
     m_run = run;
     connect(run, &LiveRun::frameReady, this, &LiveSession::frameReady);
+    connect(run, &LiveRun::notice, this, &LiveSession::statusMessage);
     connect(run, &LiveRun::finished, this, [this, run] {
         if (run != m_run) {
             return;

@@ -10,6 +10,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileDialog>
+#include <QDir>
 #include <QFileInfo>
 #include <QInputDialog>
 #include <QLabel>
@@ -122,6 +123,22 @@ bool MainWindow::openSource(const QString& input)
         QMessageBox::warning(this, tr("Open Source"), tr("Load cascades first."));
         return false;
     }
+    QStringList names = m_still->detector()->names();
+    if (ReplaySource::isSessionFolder(input)) {
+        // A recording replays through its own cascades and settings (LiveSource loads them):
+        // the Thresholds dock and the table show those.
+        QString why;
+        const auto recorded = loadSessionSettings(
+            QDir(input).filePath(QLatin1String(session::kSettingsFile)), &why);
+        if (recorded) {
+            m_thresholds->setDecisionOptions(recorded->decision);
+            m_thresholds->setSearchOptions(recorded->search);
+            names.clear();
+            for (const QString& file : recorded->cascadeFiles) {
+                names << QFileInfo(file).completeBaseName();
+            }
+        } // else the run ends at once with the reason
+    }
     LiveSourceOptions options;
     options.input = input;
     options.cascadeFiles = m_cascadeFiles;
@@ -129,7 +146,7 @@ bool MainWindow::openSource(const QString& input)
     options.decision = decisionOptions();
     options.follow = m_session->sourceFollowOptions();
     auto* source = new LiveSource(m_session);
-    startLive(source, m_still->detector()->names());
+    startLive(source, names);
     source->start(options);
     QSettings().setValue(QString::fromLatin1(appsettings::kLastSource), input);
     setWindowTitle(tr("%1 - Tandem").arg(input));

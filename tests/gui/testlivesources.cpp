@@ -1,4 +1,5 @@
 #include <cmath>
+#include <stdexcept>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
@@ -61,6 +62,26 @@ QStringList shippedCascades()
     }
     return files;
 }
+
+/** A run whose work throws, as a cascade or a decoder may deep inside OpenCV. */
+class ThrowingRun final : public LiveRun
+{
+public:
+    ~ThrowingRun() override { stop(); }
+    bool start(bool openCv)
+    {
+        return launch([openCv]() -> QString {
+            if (openCv) {
+                CV_Error(cv::Error::StsBadArg, "bad frame");
+            }
+            throw std::runtime_error("index out of range");
+        });
+    }
+    QString description() const override { return QStringLiteral("Throwing run"); }
+
+protected:
+    SessionSettings recordingSettings() const override { return {}; }
+};
 
 /** The frames @p window shows from now on. */
 struct FrameLog
@@ -448,6 +469,20 @@ private Q_SLOTS:
         QVERIFY(log.frames.back().hasTruth);
         QVERIFY(log.frames.back().trueDistanceCm > 50);
         QCOMPARE(int(log.frames.back().detection.cascades.size()), 5);
+    }
+
+    void anExceptionOnTheWorkerEndsTheRunWithItsName()
+    {
+        for (const bool openCv : {true, false}) {
+            ThrowingRun run;
+            QSignalSpy finished(&run, &LiveRun::finished);
+            QVERIFY(run.start(openCv));
+            QTRY_COMPARE(finished.count(), 1);
+            QVERIFY(run.hasEnded());
+            QCOMPARE(run.errorString(),
+                openCv ? QStringLiteral("Throwing run failed: OpenCV: bad frame")
+                       : QStringLiteral("Throwing run failed: index out of range"));
+        }
     }
 
     void sourceRecordingReplaysWithCheck()
