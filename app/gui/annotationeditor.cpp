@@ -32,6 +32,7 @@
 #include "boxescommand.h"
 #include "datasetimagemodel.h"
 #include "detection/detector.h"
+#include "detection/detectorfactory.h"
 #include "detection/viewclass.h"
 #include "framecache.h"
 #include "workerguard.h"
@@ -62,12 +63,12 @@ std::shared_ptr<Detector> prepareDetector(std::shared_ptr<Detector> detector,
     const AnnotationEditor::DetectorSetup& setup, const SearchOptions& search)
 {
     if (!detector) {
-        CascadeBank bank;
-        bank.load(setup.cascadeFiles);
-        if (bank.size() == 0) {
-            throw std::runtime_error(bank.errorString().toStdString());
+        QStringList errors;
+        std::unique_ptr<DetectorKind> kind = loadDetectorKind({setup.cascadeFiles, {}}, &errors);
+        if (!kind) {
+            throw std::runtime_error(errors.join(QLatin1Char('\n')).toStdString());
         }
-        detector = std::make_shared<Detector>(std::move(bank), search, setup.decision);
+        detector = std::make_shared<Detector>(std::move(kind), search, setup.decision);
     }
     detector->setSearchOptions(search);
     detector->setDecisionOptions(setup.decision);

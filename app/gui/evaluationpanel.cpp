@@ -18,7 +18,7 @@
 #include <QThreadPool>
 #include <QVBoxLayout>
 
-#include "detection/cascadebank.h"
+#include "detection/detectorfactory.h"
 #include "prcurveplot.h"
 #include "workerguard.h"
 
@@ -185,10 +185,10 @@ void EvaluationPanel::start()
         std::shared_ptr<DatasetEvaluation> result;
         QString error;
         try {
-            CascadeBank bank;
-            bank.load(files);
-            if (!bank.errors().empty()) {
-                error = bank.errorString();
+            QStringList errors;
+            std::unique_ptr<DetectorKind> kind = loadDetectorKind({files, {}}, &errors);
+            if (!kind || !errors.isEmpty()) {
+                error = errors.join(QLatin1Char('\n'));
             } else {
                 const auto progress = [self, run](int done, int total) {
                     QMetaObject::invokeMethod(
@@ -202,7 +202,7 @@ void EvaluationPanel::start()
                         Qt::QueuedConnection);
                 };
                 auto evaluation = DatasetEvaluation::run(
-                    path, std::move(bank), options, &error, progress, cancelFlag.get());
+                    path, std::move(kind), options, &error, progress, cancelFlag.get());
                 if (evaluation) {
                     result = std::make_shared<DatasetEvaluation>(std::move(*evaluation));
                 }

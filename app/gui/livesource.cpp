@@ -8,7 +8,7 @@
 
 #include <QElapsedTimer>
 
-#include "detection/cascadebank.h"
+#include "detection/detectorfactory.h"
 #include "detection/detector.h"
 #include "video/framesource.h"
 #include "video/replaysource.h"
@@ -66,12 +66,12 @@ QString LiveSource::run(const LiveSourceOptions& o)
         const std::lock_guard lock(m_mutex);
         m_options.cascadeFiles = replay->settings().cascadeFiles; // what a re-recording names
     } else {
-        CascadeBank bank;
-        bank.load(o.cascadeFiles);
-        if (bank.size() == 0) {
-            return bank.errorString().isEmpty() ? tr("no cascades") : bank.errorString();
+        QStringList errors;
+        std::unique_ptr<DetectorKind> kind = loadDetectorKind({o.cascadeFiles, {}}, &errors);
+        if (!kind) {
+            return errors.join(QLatin1Char('\n'));
         }
-        detector = std::make_unique<Detector>(std::move(bank), o.search, o.decision);
+        detector = std::make_unique<Detector>(std::move(kind), o.search, o.decision);
     }
     FollowLoop loop(o.follow);
     const double periodS = loop.model().controlPeriodS;

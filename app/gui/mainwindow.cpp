@@ -29,6 +29,7 @@
 #include "capturestatelabel.h"
 #include "cascadespanel.h"
 #include "detection/detector.h"
+#include "detection/detectorfactory.h"
 #include "detectionview.h"
 #include "estimateplot.h"
 #include "evaluationpanel.h"
@@ -495,21 +496,26 @@ void MainWindow::applyThresholds()
 
 bool MainWindow::setCascades(const QStringList& files)
 {
-    CascadeBank bank;
-    bank.load(files);
-    if (!bank.errors().empty()) {
+    QStringList errors;
+    std::unique_ptr<DetectorKind> kind = loadDetectorKind({files, {}}, &errors);
+    if (!errors.isEmpty()) {
         QMessageBox::warning(this, tr("Cascades"),
-            tr("Some cascades could not be loaded:\n%1").arg(bank.errorString()));
+            tr("Some cascades could not be loaded:\n%1").arg(errors.join(QLatin1Char('\n'))));
     }
     m_cascadeFiles.clear();
-    for (int i = 0; i < bank.size(); ++i) {
-        m_cascadeFiles << bank.info(i).path;
+    if (!kind) {
+        setCascadeNames({});
+        m_still->setDetector(nullptr);
+        return false;
     }
-    setCascadeNames(bank.names());
+    for (int i = 0; i < kind->size(); ++i) {
+        m_cascadeFiles << kind->info(i).path;
+    }
+    setCascadeNames(kind->names());
 
     SearchOptions search = searchOptions();
     search.tracking = false; // still images: every run is an acquisition
-    m_still->setDetector(std::make_shared<Detector>(std::move(bank), search, decisionOptions()));
+    m_still->setDetector(std::make_shared<Detector>(std::move(kind), search, decisionOptions()));
     m_still->run();
     return !m_cascadeFiles.isEmpty();
 }
@@ -606,15 +612,15 @@ void MainWindow::chooseCascadeFolder()
     if (dir.isEmpty()) {
         return;
     }
-    CascadeBank probe;
-    probe.loadDirectory(dir);
-    QStringList files;
-    for (int i = 0; i < probe.size(); ++i) {
-        files << probe.info(i).path;
-    }
-    if (files.isEmpty()) {
-        QMessageBox::warning(this, tr("Cascades"), probe.errorString());
+    QStringList errors;
+    const std::unique_ptr<DetectorKind> probe = loadDetectorKind({{}, dir}, &errors);
+    if (!probe) {
+        QMessageBox::warning(this, tr("Cascades"), errors.join(QLatin1Char('\n')));
         return;
+    }
+    QStringList files;
+    for (int i = 0; i < probe->size(); ++i) {
+        files << probe->info(i).path;
     }
     setCascades(files);
 }
