@@ -105,6 +105,8 @@ qt_add_translations(tandem
 add_executable(tandem-cli
     cli/cliutil.cpp
     cli/cliutil.h
+    cli/progressbar.cpp
+    cli/progressbar.h
     cli/datasetcommand.cpp
     cli/datasetcommand.h
     cli/detectcommand.cpp

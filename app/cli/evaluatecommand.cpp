@@ -6,6 +6,7 @@
 #include <QSaveFile>
 
 #include "cliutil.h"
+#include "progressbar.h"
 #include "detection/cascadebank.h"
 #include "detection/detectorfactory.h"
 #include "detection/viewclass.h"
@@ -123,13 +124,15 @@ int runEvaluateDataset(const QCommandLineParser& parser)
         DatasetEvaluationOptions run = o;
         run.decision = decision;
         QString error;
-        auto result = DatasetEvaluation::run(
-            datasetPath, loadDetectorKind(spec, &errors), run, &error, [](int done, int total) {
-                if (done % 100 == 0 || done == total) {
-                    err() << "evaluated " << done << "/" << total << "\n";
-                    err().flush();
-                }
-            });
+        ProgressBar bar(QStringLiteral("evaluate"), [](int done, int total) {
+            if (done % 100 == 0 || done == total) {
+                err() << "evaluated " << done << "/" << total << "\n";
+                err().flush();
+            }
+        });
+        auto result = DatasetEvaluation::run(datasetPath, loadDetectorKind(spec, &errors), run,
+            &error, [&bar](int done, int total) { bar.update(done, total); });
+        bar.finish();
         if (!result) {
             err() << "tandem-cli evaluate: " << error << "\n";
         }
@@ -268,9 +271,19 @@ int runEvaluate(const QStringList& arguments)
         return ExitUsage;
     }
     QString error;
+    // A bar per run over the data set on a terminal; nothing otherwise (as before).
+    const auto withBar = [](CascadeEvaluationOptions options, const QString& label,
+                             const std::function<bool(const CascadeEvaluationOptions&)>& run) {
+        ProgressBar bar(label);
+        options.progress = [&bar](int done, int total) { bar.update(done, total); };
+        return run(options);
+    };
     if (!cascade.isEmpty()) {
         CascadeEvaluation r;
-        if (!evaluateCascade(cascade, data, o, &r, &error)) {
+        if (!withBar(o, QFileInfo(cascade).completeBaseName(),
+                [&](const CascadeEvaluationOptions& with) {
+                    return evaluateCascade(cascade, data, with, &r, &error);
+                })) {
             err() << "tandem-cli evaluate: " << error << "\n";
             return ExitFailure;
         }
@@ -294,14 +307,19 @@ int runEvaluate(const QStringList& arguments)
             own.viewClasses = datasetLabelsForRole(role);
         }
         CascadeEvaluation r;
-        if (!evaluateCascade(dir.filePath(name + QStringLiteral(".xml")), data, own, &r, &error)) {
+        if (!withBar(own, name, [&](const CascadeEvaluationOptions& with) {
+                return evaluateCascade(
+                    dir.filePath(name + QStringLiteral(".xml")), data, with, &r, &error);
+            })) {
             err() << "tandem-cli evaluate: " << error << "\n";
             return ExitFailure;
         }
         out() << "cascade=" << name << " " << evaluationLine(r) << "\n";
     }
     OrientationEvaluation orientation;
-    if (!evaluateOrientation(cascades, data, o, &orientation, &error)) {
+    if (!withBar(o, QStringLiteral("orientation"), [&](const CascadeEvaluationOptions& with) {
+            return evaluateOrientation(cascades, data, with, &orientation, &error);
+        })) {
         err() << "tandem-cli evaluate: " << error << "\n";
         return ExitFailure;
     }

@@ -9,6 +9,7 @@
 #include <QTextStream>
 
 #include "cliutil.h"
+#include "progressbar.h"
 #include "followcsv.h"
 #include "followrobot.h"
 #include "detection/viewclass.h"
@@ -375,8 +376,12 @@ int runCalibrate(const QStringList& arguments)
     }
     std::vector<CalibrationPair> pairs;
     QString error;
-    if (!collectCalibrationPairs(
-            parser.value(QStringLiteral("cascade")), data, o, &pairs, &error)) {
+    ProgressBar bar(QStringLiteral("calibrate"));
+    o.progress = [&bar](int done, int total) { bar.update(done, total); };
+    const bool collected
+        = collectCalibrationPairs(parser.value(QStringLiteral("cascade")), data, o, &pairs, &error);
+    bar.finish();
+    if (!collected) {
         err() << "tandem-cli calibrate: " << error << "\n";
         return ExitFailure;
     }

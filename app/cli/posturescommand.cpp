@@ -4,6 +4,7 @@
 #include <QSaveFile>
 
 #include "cliutil.h"
+#include "progressbar.h"
 #include "evaluation/posturetable.h"
 
 namespace tandem::cli {
@@ -87,8 +88,11 @@ int runPostures(const QStringList& arguments)
         return ExitUsage;
     }
     PostureTable table;
-    const bool ran = runPostureTable(o, &table, &error,
+    ProgressBar bar(QStringLiteral("postures"),
         [](int done, int total) { err() << "case " << done << "/" << total << "\n"; });
+    const bool ran = runPostureTable(
+        o, &table, &error, [&bar](int done, int total) { bar.update(done, total); });
+    bar.finish();
     if (!ran) {
         err() << "tandem-cli postures: " << error << "\n";
         return ExitFailure;

@@ -8,6 +8,7 @@
 #include <QFile>
 
 #include "cliutil.h"
+#include "progressbar.h"
 #include "detection/viewclass.h"
 #include "sim/datasetrenderer.h"
 
@@ -119,12 +120,15 @@ int runRender(const QStringList& arguments)
 
     const auto start = std::chrono::steady_clock::now();
     QString error;
-    const bool ok = renderDataset(o, &error, [](int done, int total) {
+    ProgressBar bar(QStringLiteral("render"), [](int done, int total) {
         if (done % 100 == 0 || done == total) {
             err() << "rendered " << done << "/" << total << "\n";
             err().flush();
         }
     });
+    const bool ok
+        = renderDataset(o, &error, [&bar](int done, int total) { bar.update(done, total); });
+    bar.finish();
     if (!ok) {
         err() << "tandem-cli render: " << error << "\n";
         return ExitFailure;

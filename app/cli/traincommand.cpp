@@ -7,6 +7,7 @@
 #include <QFile>
 
 #include "cliutil.h"
+#include "progressbar.h"
 #include "detection/viewclass.h"
 #include "sim/datasetrenderer.h"
 #include "training/cascadetrainer.h"
@@ -186,14 +187,19 @@ int runTrain(const QStringList& arguments)
           << "\n";
     out().flush();
     const auto start = std::chrono::steady_clock::now();
+    // The stages' lines go to stdout as they are; on a terminal a bar on stderr counts them.
+    ProgressBar bar(QStringLiteral("train"));
+    bar.update(0, o.numStages);
     const auto cascade = trainer.train(
-        [](const StageReport& r) {
+        [&bar, &o](const StageReport& r) {
+            bar.finish(); // the stage's line below the bar, the bar again after it
             if (r.resumed) {
                 // The checkpoint keeps the stages, not the figures they were trained with.
                 out() << QStringLiteral("stage %1: %2 weak, resumed from the checkpoint")
                              .arg(r.stage)
                              .arg(r.weakCount)
                       << "\n";
+                bar.update(r.stage + 1, o.numStages);
                 return;
             }
             out() << QStringLiteral("stage %1: %2 weak, hit rate %3, false alarm %4, "
@@ -206,8 +212,10 @@ int runTrain(const QStringList& arguments)
                          .arg(r.elapsedS, 0, 'f', 1)
                   << "\n";
             out().flush();
+            bar.update(r.stage + 1, o.numStages);
         },
         &error);
+    bar.finish();
     if (!cascade) {
         err() << "tandem-cli train: " << error << "\n";
         return ExitFailure;

@@ -100,6 +100,15 @@ bool counted(const TruthRow& row, const cv::Size& image, const CascadeEvaluation
         && (o.viewClasses.isEmpty() || o.viewClasses.contains(row.viewClass));
 }
 
+// options.progress with the frame @p index (1-based) taken up of @p rows, maxFrames at most.
+void reportRow(const CascadeEvaluationOptions& o, int index, std::size_t rows)
+{
+    if (o.progress) {
+        const int total = o.maxFrames >= 0 ? std::min(int(rows), o.maxFrames) : int(rows);
+        o.progress(std::min(index, total), total);
+    }
+}
+
 } // namespace
 
 bool readTruthTable(const QString& dirPath, std::vector<TruthRow>* rows, QString* error)
@@ -175,7 +184,9 @@ bool evaluateCascade(const QString& cascadePath, const QString& dirPath,
     }
     *r = {};
     double iouSum = 0;
+    int taken = 0;
     for (const TruthRow& row : rows) {
+        reportRow(o, ++taken, rows.size());
         if (o.maxFrames >= 0 && r->frames >= o.maxFrames) {
             break;
         }
@@ -220,7 +231,9 @@ bool collectCalibrationPairs(const QString& cascadePath, const QString& dirPath,
     }
     pairs->clear();
     cv::Size frame; // the data set's frame size, read off its first image
+    int taken = 0;
     for (const TruthRow& row : rows) {
+        reportRow(o, ++taken, rows.size());
         if (!row.visible) {
             continue;
         }
@@ -294,7 +307,9 @@ bool evaluateOrientation(const QString& cascadeDir, const QString& dirPath,
     }
     *r = {};
     std::vector<double> yawErrors;
+    int taken = 0;
     for (const TruthRow& row : rows) {
+        reportRow(o, ++taken, rows.size());
         if (o.maxFrames >= 0 && r->frames >= o.maxFrames) {
             break;
         }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include <opencv2/core/types.hpp>
@@ -55,6 +56,8 @@ struct CascadeEvaluationOptions
     double minVisibleFraction = 0.9;
     /** Count only leaders of these view classes (truth.csv names); empty for all. */
     QStringList viewClasses;
+    /** Called as each frame of the data set is taken up: (frame, frames to read). */
+    std::function<void(int, int)> progress;
 };
 
 struct CascadeEvaluation

@@ -42,6 +42,31 @@ class TestRenderCli : public QObject
     Q_OBJECT
 
 private Q_SLOTS:
+    void progressBarOnATerminalPlainLinesElsewhere()
+    {
+        QTemporaryDir dir;
+        // Not a terminal: the plain lines, as scripts read them.
+        const test::ProcessRun plain = cli({QStringLiteral("render"), QStringLiteral("--out"),
+            dir.filePath(QStringLiteral("plain")), QStringLiteral("--count"), QStringLiteral("30"),
+            QStringLiteral("--seed"), QStringLiteral("4")});
+        QCOMPARE(plain.exitCode, 0);
+        QVERIFY2(plain.err.contains(QStringLiteral("rendered 30/30\n")), qPrintable(plain.err));
+        QVERIFY(!plain.err.contains(QLatin1Char('\r')));
+        QVERIFY(!plain.err.contains(QLatin1Char('[')));
+        // On a terminal (util-linux's script gives the command a pseudo-terminal): one bar
+        // redrawn in place, with the time left, then done.
+        const QString command
+            = QStringLiteral("'%1' render --out '%2' --count 30 --seed 4")
+                  .arg(QStringLiteral(TANDEM_CLI), dir.filePath(QStringLiteral("tty")));
+        const test::ProcessRun tty = test::runProcess(QStringLiteral("script"),
+            {QStringLiteral("-qec"), command, QStringLiteral("/dev/null")}, 300000);
+        QCOMPARE(tty.exitCode, 0);
+        QVERIFY2(tty.out.contains(QStringLiteral("\rrender [")), qPrintable(tty.out));
+        QVERIFY2(tty.out.contains(QStringLiteral("30/30 100% done in")), qPrintable(tty.out));
+        QVERIFY2(!tty.out.contains(QStringLiteral("rendered 30/30")), qPrintable(tty.out));
+        QVERIFY2(tty.out.contains(QStringLiteral("frames=30")), qPrintable(tty.out));
+    }
+
     void randomPoses()
     {
         QTemporaryDir dir;
