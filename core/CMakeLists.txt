@@ -102,6 +102,8 @@ add_library(tandem_core STATIC
     training/cascadetrainer.cpp
     training/cascadetrainer.h
     training/splitmix.h
+    training/trainingjob.cpp
+    training/trainingjob.h
     training/samplegenerator.cpp
     training/samplegenerator.h
     training/haarfeature.cpp

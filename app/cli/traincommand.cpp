@@ -1,17 +1,13 @@
 #include "traincommand.h"
 
-#include <chrono>
-#include <iterator>
-
 #include <QCommandLineParser>
-#include <QFile>
 
 #include "cliutil.h"
 #include "progressbar.h"
 #include "detection/viewclass.h"
 #include "sim/datasetrenderer.h"
 #include "training/cascadetrainer.h"
-#include "training/samplegenerator.h"
+#include "training/trainingjob.h"
 
 namespace tandem::cli {
 
@@ -23,7 +19,7 @@ const char* const usage
       "                        [--num-pos N] [--num-neg N] [--num-stages N] [--min-hit-rate R]\n"
       "                        [--max-false-alarm-rate R] [--mode BASIC|CORE|ALL] [-w W] [-h H]\n"
       "                        [--feature-type HAAR|LBP] [--max-weak-count N]\n"
-      "                        [--features-per-round N] [--seed S] [--no-resume]\n";
+      "                        [--features-per-round N] [--seed S] [--held-out F] [--no-resume]\n";
 
 } // namespace
 
@@ -73,6 +69,10 @@ int runTrain(const QStringList& arguments)
             QStringLiteral("Features drawn from the pool per boosting round (default 2000)."),
             QStringLiteral("N")},
         {QStringLiteral("seed"), QStringLiteral("Seed (default 1)."), QStringLiteral("S")},
+        {QStringLiteral("held-out"),
+            QStringLiteral("Keep this share (0-0.9) of --data's images out of training, written "
+                           "to OUT.heldout.xml to measure the cascade on (default 0)."),
+            QStringLiteral("F")},
         {QStringLiteral("no-resume"),
             QStringLiteral("Start afresh even when OUT.checkpoint.xml holds earlier stages.")},
         {QStringLiteral("help"), QStringLiteral("Show this help.")},
@@ -95,6 +95,7 @@ int runTrain(const QStringList& arguments)
     o.featuresPerRound
         = read.integer(QStringLiteral("features-per-round"), o.featuresPerRound, 1, 10000000);
     o.seed = std::uint32_t(read.number(QStringLiteral("seed"), 1, 0, 4294967295.0));
+    const double heldOutFraction = read.number(QStringLiteral("held-out"), 0.0, 0.0, 0.9);
     const QString mode = read.choice(QStringLiteral("mode"), QStringLiteral("ALL"),
         {QStringLiteral("BASIC"), QStringLiteral("CORE"), QStringLiteral("ALL")});
     const QString featureType = read.choice(QStringLiteral("feature-type"), QStringLiteral("HAAR"),
@@ -128,80 +129,48 @@ int runTrain(const QStringList& arguments)
         return ExitUsage;
     }
 
-    // Positives, augmented up to what the stages will need.
-    SampleGenerator samples(o.window, o.seed);
-    QString error;
-    int sources = 0;
-    if (!data.isEmpty()) {
-        // --role all takes the dataset whole, whatever its labels (a user's own, `person`,
-        // `robot_a`, or the renders' view classes); the others pick view-class labels.
-        QStringList labels;
-        if (parser.isSet(QStringLiteral("labels"))) {
-            labels = parser.value(QStringLiteral("labels"))
-                         .split(QLatin1Char(','), Qt::SkipEmptyParts);
-        } else if (role != QLatin1String("all")) {
-            labels = datasetLabelsForRole(cascadeRoleFromName(QStringLiteral("wifi_") + role));
-        }
-        sources = samples.addDataset(data, labels, &error);
-    } else {
-        sources = samples.addCrops(crops, &error);
+    TrainingJob job;
+    job.dataset = data;
+    job.crops = crops;
+    job.out = outFile;
+    job.backgrounds = parser.values(QStringLiteral("bg"));
+    job.resume = !parser.isSet(QStringLiteral("no-resume"));
+    job.heldOutFraction = heldOutFraction;
+    // --role all takes the dataset whole, whatever its labels (a user's own, `person`,
+    // `robot_a`, or the renders' view classes); the others pick view-class labels.
+    if (parser.isSet(QStringLiteral("labels"))) {
+        job.labels
+            = parser.value(QStringLiteral("labels")).split(QLatin1Char(','), Qt::SkipEmptyParts);
+    } else if (!data.isEmpty() && role != QLatin1String("all")) {
+        job.labels = datasetLabelsForRole(cascadeRoleFromName(QStringLiteral("wifi_") + role));
     }
-    if (sources < 0) {
-        err() << "tandem-cli train: " << error << "\n";
-        return ExitFailure;
-    }
-    if (sources == 0) {
-        err() << "tandem-cli train: no positives: no box of " << (data.isEmpty() ? crops : data)
-              << " matches and is at least " << o.window.width << "x" << o.window.height << "\n";
-        return ExitFailure;
-    }
-    // Stages drop up to 1 - minHitRate of the positives each; keep enough in reserve.
-    const int needed = int(o.numPos * (1.0 + (1.0 - o.minHitRate) * o.numStages) + 0.5) + 10;
-    // --bg may be given more than once: leader-free renders, and for an oriented cascade the
-    // renders of the views it must not take for its own.
-    std::vector<cv::Mat> backgrounds;
-    for (const QString& path : parser.values(QStringLiteral("bg"))) {
-        std::vector<cv::Mat> more = loadBackgrounds(path, &error);
-        if (more.empty()) {
-            err() << "tandem-cli train: " << error << "\n";
-            return ExitFailure;
-        }
-        std::move(more.begin(), more.end(), std::back_inserter(backgrounds));
-    }
+    job.trainer = o;
 
-    o.checkpointPath = outFile + QStringLiteral(".checkpoint.xml");
-    if (parser.isSet(QStringLiteral("no-resume"))) {
-        QFile::remove(o.checkpointPath);
-    }
-    CascadeTrainer trainer(o);
-    trainer.setPositives(samples.generate(needed));
-    trainer.setBackgrounds(std::move(backgrounds));
-    if (const QString problem = trainer.check(); !problem.isEmpty()) {
-        err() << "tandem-cli train: " << problem << "\n";
-        return ExitFailure;
-    }
-    out() << "training " << outFile << ": " << sources << " positive boxes, " << needed
-          << " samples, window " << o.window.width << "x" << o.window.height << ", "
-          << (o.featureType == FeatureType::Lbp ? QStringLiteral("LBP features")
-                                                : QStringLiteral("HAAR mode ") + mode)
-          << "\n";
-    out().flush();
-    const auto start = std::chrono::steady_clock::now();
     // The stages' lines go to stdout as they are; on a terminal a bar on stderr counts them.
     ProgressBar bar(QStringLiteral("train"));
-    bar.update(0, o.numStages);
-    const auto cascade = trainer.train(
-        [&bar, &o](const StageReport& r) {
-            bar.finish(); // the stage's line below the bar, the bar again after it
-            if (r.resumed) {
-                // The checkpoint keeps the stages, not the figures they were trained with.
-                out() << QStringLiteral("stage %1: %2 weak, resumed from the checkpoint")
-                             .arg(r.stage)
-                             .arg(r.weakCount)
-                      << "\n";
-                bar.update(r.stage + 1, o.numStages);
-                return;
-            }
+    const auto planned = [&](const TrainingPlan& plan) {
+        out() << "training " << outFile << ": " << plan.positiveBoxes << " positive boxes, "
+              << plan.samples << " samples, window " << o.window.width << "x" << o.window.height
+              << ", "
+              << (o.featureType == FeatureType::Lbp ? QStringLiteral("LBP features")
+                                                    : QStringLiteral("HAAR mode ") + mode)
+              << "\n";
+        if (!plan.heldOutDataset.isEmpty()) {
+            out() << "held out " << plan.heldOutImages << " images: " << plan.heldOutDataset
+                  << " (trained on " << plan.trainDataset << ")\n";
+        }
+        out().flush();
+        bar.update(0, o.numStages);
+    };
+    const auto stage = [&bar, &o](const StageReport& r) {
+        bar.finish(); // the stage's line below the bar, the bar again after it
+        if (r.resumed) {
+            // The checkpoint keeps the stages, not the figures they were trained with.
+            out() << QStringLiteral("stage %1: %2 weak, resumed from the checkpoint")
+                         .arg(r.stage)
+                         .arg(r.weakCount)
+                  << "\n";
+        } else {
             out() << QStringLiteral("stage %1: %2 weak, hit rate %3, false alarm %4, "
                                     "negatives accepted %5, %6 s")
                          .arg(r.stage)
@@ -211,29 +180,26 @@ int runTrain(const QStringList& arguments)
                          .arg(r.negativeAcceptance, 0, 'g', 3)
                          .arg(r.elapsedS, 0, 'f', 1)
                   << "\n";
-            out().flush();
-            bar.update(r.stage + 1, o.numStages);
-        },
-        &error);
+        }
+        out().flush();
+        bar.update(r.stage + 1, o.numStages);
+    };
+    TrainingOutcome outcome;
+    QString error;
+    const bool trained = runTrainingJob(job, planned, stage, &outcome, &error);
     bar.finish();
-    if (!cascade) {
+    if (!trained) {
         err() << "tandem-cli train: " << error << "\n";
         return ExitFailure;
     }
-    if (!trainer.stopReason().isEmpty()) {
-        out() << trainer.stopReason() << "\n";
+    if (!outcome.stopReason.isEmpty()) {
+        out() << outcome.stopReason << "\n";
     }
-    if (!cascade->save(outFile, &error)) {
-        err() << "tandem-cli train: " << error << "\n";
-        return ExitFailure;
-    }
-    QFile::remove(o.checkpointPath);
-    const double seconds
-        = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    out() << "wrote " << outFile << ": " << cascade->stages.size() << " stages, "
-          << (cascade->featureType == FeatureType::Lbp ? cascade->lbpFeatures.size()
-                                                       : cascade->features.size())
-          << " features, " << QString::number(seconds, 'f', 1) << " s\n";
+    const TrainedCascade& cascade = *outcome.cascade;
+    out() << "wrote " << outFile << ": " << cascade.stages.size() << " stages, "
+          << (cascade.featureType == FeatureType::Lbp ? cascade.lbpFeatures.size()
+                                                      : cascade.features.size())
+          << " features, " << QString::number(outcome.seconds, 'f', 1) << " s\n";
     return ExitOk;
 }
 

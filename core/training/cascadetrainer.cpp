@@ -298,7 +298,7 @@ bool CascadeTrainer::mineNegatives(
         // Stage 0: random windows at random scales, skipping those OpenCV would call flat
         // (HAAR; its LBP evaluator looks at every window).
         int tries = 0;
-        while (out.size() < want && tries++ < 100 * want) {
+        while (out.size() < want && tries++ < 100 * want && !cancelRequested()) {
             const cv::Mat& bg = m_backgrounds[size_t(m_rng.next() % m_backgrounds.size())];
             const double maxScale
                 = std::min(double(bg.cols) / win.width, double(bg.rows) / win.height);
@@ -353,7 +353,8 @@ bool CascadeTrainer::mineNegatives(
         for (size_t i = order.size(); i > 1; --i) {
             std::swap(order[i - 1], order[size_t(m_rng.next() % i)]);
         }
-        for (size_t k = 0; k < order.size() && (out.size() < want || imagesScanned < minImages);
+        for (size_t k = 0; k < order.size() && (out.size() < want || imagesScanned < minImages)
+             && !cancelRequested();
              ++k) {
             ++imagesScanned;
             const cv::Mat& bg = m_backgrounds[order[k]];
@@ -432,7 +433,7 @@ TrainedStage CascadeTrainer::trainStage(
     TrainedStage stage;
     const int perRound = std::min<int>(m_options.featuresPerRound, int(poolSize));
 
-    for (int round = 0; round < m_options.maxWeakCount; ++round) {
+    for (int round = 0; round < m_options.maxWeakCount && !cancelRequested(); ++round) {
         std::vector<int> candidates(static_cast<size_t>(perRound));
         for (int& c : candidates) {
             c = int(m_rng.next() % poolSize);
@@ -490,6 +491,7 @@ std::optional<TrainedCascade> CascadeTrainer::train(
     const std::function<void(const StageReport&)>& progress, QString* error)
 {
     m_stopReason.clear();
+    m_cancelled = false;
     if (const QString problem = check(); !problem.isEmpty()) {
         *error = problem;
         return std::nullopt;
@@ -549,7 +551,11 @@ std::optional<TrainedCascade> CascadeTrainer::train(
         SampleSet neg(m_options.window);
         double acceptance = 1.0;
         QString why;
-        if (!mineNegatives(cascade, neg, &acceptance, &why)) {
+        const bool mined = mineNegatives(cascade, neg, &acceptance, &why);
+        if (cancelRequested()) {
+            break;
+        }
+        if (!mined) {
             if (cascade.stages.empty()) {
                 *error = why;
                 return std::nullopt;
@@ -558,6 +564,9 @@ std::optional<TrainedCascade> CascadeTrainer::train(
             break;
         }
         TrainedStage stage = trainStage(cascade, pos, neg);
+        if (cancelRequested()) {
+            break; // half a stage: the checkpoint keeps the ones before
+        }
         cascade.stages.push_back(stage);
         if (!checkpoint.isEmpty() && !cascade.save(checkpoint, error)) {
             return std::nullopt;
@@ -568,6 +577,13 @@ std::optional<TrainedCascade> CascadeTrainer::train(
             progress({s, int(stage.weaks.size()), stage.hitRate, stage.falseAlarm, acceptance,
                 elapsed, false});
         }
+    }
+    if (cancelRequested()) {
+        m_cancelled = true;
+        *error = QStringLiteral("cancelled after %1 stages (kept in %2)")
+                     .arg(cascade.stages.size())
+                     .arg(checkpoint.isEmpty() ? QStringLiteral("no checkpoint") : checkpoint);
+        return std::nullopt;
     }
     return cascade;
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -38,6 +39,11 @@ struct TrainerOptions
     std::uint32_t seed = 1;
     /** Where the stages so far are kept after each stage; empty: no resuming. */
     QString checkpointPath;
+    /**
+     * Set (from any thread) to stop at once: train() returns nothing with cancelled() true;
+     * the checkpoint keeps the stages finished before.
+     */
+    const std::atomic<bool>* cancel = nullptr;
 };
 
 /** @brief What a finished stage reports (stdout and the GUI). */
@@ -98,6 +104,8 @@ public:
 
     /** @brief Why the last train() stopped before numStages, empty if it did not. */
     const QString& stopReason() const { return m_stopReason; }
+    /** @brief The last train() was stopped by TrainerOptions::cancel. */
+    bool cancelled() const { return m_cancelled; }
 
 private:
     bool mineNegatives(
@@ -114,6 +122,8 @@ private:
     std::vector<LbpFeature> m_lbpPool;
     SplitMix64 m_rng;
     QString m_stopReason;
+    bool m_cancelled = false;
+    bool cancelRequested() const { return m_options.cancel && m_options.cancel->load(); }
 };
 
 } // namespace tandem

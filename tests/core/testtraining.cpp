@@ -1,13 +1,20 @@
+#include <atomic>
+
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QTemporaryDir>
 #include <QTest>
 
 #include "detection/stumpcascade.h"
 #include "testsupport.h"
+#include "annotation/imglabdataset.h"
 #include "training/cascadetrainer.h"
+#include "training/trainingjob.h"
 
 using namespace tandem;
 
@@ -77,6 +84,36 @@ TrainerOptions smallRun(int stages)
     o.featuresPerRound = 400;
     o.seed = 3;
     return o;
+}
+
+/** A dataset of @p count images under @p dir, the pattern boxed in each; the backgrounds as an
+ *  image folder `bg`. */
+QString writeJobInputs(const QString& dir, int count)
+{
+    cv::RNG rng(5);
+    ImglabDataset dataset;
+    QDir().mkpath(dir + QStringLiteral("/bg"));
+    for (int i = 0; i < count; ++i) {
+        cv::Mat image(96, 160, CV_8U, cv::Scalar(rng.uniform(90, 200)));
+        const cv::Rect box(rng.uniform(0, 160 - 72), rng.uniform(0, 96 - 36), 72, 36);
+        pattern(box.size(), rng).copyTo(image(box));
+        const QString name = QStringLiteral("image%1.png").arg(i, 3, 10, QLatin1Char('0'));
+        cv::imwrite((dir + QLatin1Char('/') + name).toStdString(), image);
+        ImglabImage entry;
+        entry.file = name;
+        ImglabBox b;
+        b.rect = box;
+        b.label = QStringLiteral("plate");
+        entry.boxes.push_back(b);
+        dataset.images.push_back(entry);
+    }
+    int n = 0;
+    for (const cv::Mat& bg : backgrounds()) {
+        cv::imwrite(QStringLiteral("%1/bg/%2.png").arg(dir).arg(n++).toStdString(), bg);
+    }
+    const QString path = dir + QStringLiteral("/dataset.xml");
+    QString error;
+    return dataset.save(path, &error) ? path : QString();
 }
 
 } // namespace
@@ -335,6 +372,69 @@ private Q_SLOTS:
             QCOMPARE(runs[0].stages[s].threshold, runs[1].stages[s].threshold);
             QCOMPARE(runs[0].stages[s].weaks.size(), runs[1].stages[s].weaks.size());
         }
+    }
+
+    void aJobHoldsOutAFixedPartAndResumesAfterACancel()
+    {
+        QTemporaryDir dir;
+        const QString dataset = writeJobInputs(dir.path(), 40);
+        QVERIFY(!dataset.isEmpty());
+        TrainingJob job;
+        job.dataset = dataset;
+        job.backgrounds = {dir.filePath(QStringLiteral("bg"))};
+        job.heldOutFraction = 0.25;
+        job.trainer = smallRun(4);
+        job.out = dir.filePath(QStringLiteral("plate.xml"));
+
+        // Cancelled in the third stage: nothing written but the checkpoint of two stages.
+        std::atomic<bool> cancel{false};
+        TrainingOutcome outcome;
+        QString error;
+        int reports = 0;
+        QVERIFY(!runTrainingJob(
+            job, {},
+            [&](const StageReport& r) {
+                ++reports;
+                if (r.stage == 1) {
+                    cancel = true;
+                }
+            },
+            &outcome, &error, &cancel));
+        QVERIFY(outcome.cancelled);
+        QVERIFY2(error.startsWith(QStringLiteral("cancelled after 2 stages")), qPrintable(error));
+        QCOMPARE(reports, 2);
+        QVERIFY(!QFile::exists(job.out));
+        QVERIFY(QFile::exists(trainingCheckpointPath(job.out)));
+
+        // The split: disjoint, whole, a share out (a draw per image: 3 of 40 for seed 3), on
+        // absolute paths.
+        const auto train = ImglabDataset::load(outcome.plan.trainDataset, &error);
+        const auto held = ImglabDataset::load(outcome.plan.heldOutDataset, &error);
+        QVERIFY2(train && held, qPrintable(error));
+        QCOMPARE(int(train->images.size() + held->images.size()), 40);
+        QVERIFY2(held->images.size() >= 2 && held->images.size() <= 18,
+            qPrintable(QString::number(held->images.size())));
+        QCOMPARE(outcome.plan.heldOutImages, int(held->images.size()));
+        for (const ImglabImage& h : held->images) {
+            QVERIFY(QFileInfo(h.file).isAbsolute());
+            for (const ImglabImage& t : train->images) {
+                QVERIFY(h.file != t.file);
+            }
+        }
+
+        // Resumed: the two stages come from the checkpoint, the same images are held out.
+        int resumed = 0;
+        TrainingOutcome done;
+        QVERIFY2(runTrainingJob(
+                     job, {}, [&](const StageReport& r) { resumed += r.resumed ? 1 : 0; }, &done,
+                     &error),
+            qPrintable(error));
+        QCOMPARE(resumed, 2);
+        QVERIFY(done.cascade && done.cascade->stages.size() == 4);
+        QVERIFY(QFile::exists(job.out));
+        QVERIFY(!QFile::exists(trainingCheckpointPath(job.out)));
+        const auto heldAgain = ImglabDataset::load(done.plan.heldOutDataset, &error);
+        QVERIFY(heldAgain && heldAgain->images == held->images);
     }
 
     void refusesBadInputs()
