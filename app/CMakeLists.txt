@@ -53,6 +53,8 @@ add_library(tandem_gui STATIC
     gui/stilldetection.h
     gui/thresholdspanel.cpp
     gui/thresholdspanel.h
+    gui/traincascadepanel.cpp
+    gui/traincascadepanel.h
     gui/workerguard.h
 )
 target_include_directories(tandem_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
@@ -91,6 +93,7 @@ qt_add_translations(tandem
         gui/robotfollowing.cpp
         gui/stilldetection.cpp
         gui/thresholdspanel.cpp
+        gui/traincascadepanel.cpp
         ${PROJECT_SOURCE_DIR}/widgets/annotationview.cpp
         ${PROJECT_SOURCE_DIR}/widgets/detectionview.cpp
         ${PROJECT_SOURCE_DIR}/widgets/estimateplot.cpp

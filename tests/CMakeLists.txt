@@ -115,6 +115,8 @@ tandem_add_test(test_imagetable SOURCES gui/testimagetable.cpp LABELS gui
     LIBRARIES tandem_gui ENVIRONMENT ${TANDEM_GUI_TEST_ENVIRONMENT})
 tandem_add_test(test_evaluationpanel SOURCES gui/testevaluationpanel.cpp LABELS gui
     LIBRARIES tandem_gui ENVIRONMENT ${TANDEM_GUI_TEST_ENVIRONMENT})
+tandem_add_test(test_traincascade SOURCES gui/testtraincascade.cpp LABELS gui
+    LIBRARIES tandem_gui ENVIRONMENT ${TANDEM_GUI_TEST_ENVIRONMENT})
 tandem_add_test(test_decisiontext SOURCES gui/testdecisiontext.cpp LABELS gui
     LIBRARIES tandem_gui)
 tandem_add_test(test_annotationeditor SOURCES gui/testannotationeditor.cpp LABELS gui

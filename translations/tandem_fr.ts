@@ -25,6 +25,17 @@
     </message>
 </context>
 <context>
+    <name>QObject</name>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation>%1 min %2 s</translation>
+    </message>
+</context>
+<context>
     <name>tandem::AnnotationEditor</name>
     <message>
         <source>The dataset&apos;s images with their number of boxes</source>
@@ -995,13 +1006,6 @@ Commande gauche %3, droite %4 cm/s</translation>
     </message>
 </context>
 <context>
-    <name>tandem::LiveSource</name>
-    <message>
-        <source>no cascades</source>
-        <translation>aucune cascade</translation>
-    </message>
-</context>
-<context>
     <name>tandem::MainWindow</name>
     <message>
         <source>Tandem</source>
@@ -1349,6 +1353,22 @@ Commande gauche %3, droite %4 cm/s</translation>
         <source>Evaluate: no dataset is open</source>
         <translation>Évaluer : aucun jeu de données ouvert</translation>
     </message>
+    <message>
+        <source>%1 loaded into the bank</source>
+        <translation>%1 chargée dans la banque</translation>
+    </message>
+    <message>
+        <source>Train Cascade</source>
+        <translation>Entraîner une cascade</translation>
+    </message>
+    <message>
+        <source>T&amp;ools</source>
+        <translation>&amp;Outils</translation>
+    </message>
+    <message>
+        <source>&amp;Train Cascade...</source>
+        <translation>&amp;Entraîner une cascade...</translation>
+    </message>
 </context>
 <context>
     <name>tandem::NeighbourPlot</name>
@@ -1663,6 +1683,273 @@ Commande gauche %3, droite %4 cm/s</translation>
     <message>
         <source>Time (s)</source>
         <translation>Temps (s)</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::TrainCascadePanel</name>
+    <message>
+        <source>an imglab dataset (.xml)</source>
+        <translation>un jeu de données imglab (.xml)</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>Parcourir...</translation>
+    </message>
+    <message>
+        <source>Dataset</source>
+        <translation>Jeu de données</translation>
+    </message>
+    <message>
+        <source>Every box, any label</source>
+        <translation>Toutes les boîtes, toute étiquette</translation>
+    </message>
+    <message>
+        <source>Boxes with these labels:</source>
+        <translation>Boîtes portant ces étiquettes :</translation>
+    </message>
+    <message>
+        <source>Wifibot %1 (its view classes)</source>
+        <translation>Wifibot %1 (ses classes de vue)</translation>
+    </message>
+    <message>
+        <source>person, robot_a</source>
+        <translation>person, robot_a</translation>
+    </message>
+    <message>
+        <source>Positives</source>
+        <translation>Positifs</translation>
+    </message>
+    <message>
+        <source>Window (px)</source>
+        <translation>Fenêtre (px)</translation>
+    </message>
+    <message>
+        <source>Haar</source>
+        <translation>Haar</translation>
+    </message>
+    <message>
+        <source>LBP</source>
+        <translation>LBP</translation>
+    </message>
+    <message>
+        <source>stages</source>
+        <translation>étages</translation>
+    </message>
+    <message>
+        <source>positives</source>
+        <translation>positifs</translation>
+    </message>
+    <message>
+        <source>negatives per stage</source>
+        <translation>négatifs par étage</translation>
+    </message>
+    <message>
+        <source>Training</source>
+        <translation>Entraînement</translation>
+    </message>
+    <message>
+        <source>the dataset&apos;s frames without boxes</source>
+        <translation>les images du jeu sans boîte</translation>
+    </message>
+    <message>
+        <source>Add Folder...</source>
+        <translation>Ajouter un dossier...</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Retirer</translation>
+    </message>
+    <message>
+        <source>Negatives</source>
+        <translation>Négatifs</translation>
+    </message>
+    <message>
+        <source>Images of the dataset kept out of training, chosen before it starts, to measure the cascade on</source>
+        <translation>Images du jeu tenues hors de l&apos;entraînement, choisies avant qu&apos;il commence, pour mesurer la cascade</translation>
+    </message>
+    <message>
+        <source>Held out</source>
+        <translation>Tenu à part</translation>
+    </message>
+    <message>
+        <source>the cascade to write (.xml)</source>
+        <translation>la cascade à écrire (.xml)</translation>
+    </message>
+    <message>
+        <source>Cascade</source>
+        <translation>Cascade</translation>
+    </message>
+    <message>
+        <source>Train</source>
+        <translation>Entraîner</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Reprendre</translation>
+    </message>
+    <message>
+        <source>Continue from the checkpoint of the stages trained so far</source>
+        <translation>Reprendre au point de reprise des étages déjà entraînés</translation>
+    </message>
+    <message>
+        <source>Load into Bank</source>
+        <translation>Charger dans la banque</translation>
+    </message>
+    <message>
+        <source>not started</source>
+        <translation>pas commencé</translation>
+    </message>
+    <message>
+        <source>Stage</source>
+        <translation>Étage</translation>
+    </message>
+    <message>
+        <source>Weak</source>
+        <translation>Faibles</translation>
+    </message>
+    <message>
+        <source>Hit rate</source>
+        <translation>Taux de réussite</translation>
+    </message>
+    <message>
+        <source>False alarm</source>
+        <translation>Fausse alarme</translation>
+    </message>
+    <message>
+        <source>Negatives accepted</source>
+        <translation>Négatifs acceptés</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>Temps (s)</translation>
+    </message>
+    <message>
+        <source>Name the dataset to train from.</source>
+        <translation>Indiquez le jeu de données d&apos;entraînement.</translation>
+    </message>
+    <message>
+        <source>Name the cascade file to write.</source>
+        <translation>Indiquez le fichier de cascade à écrire.</translation>
+    </message>
+    <message>
+        <source>Name the labels of the boxes to train on.</source>
+        <translation>Indiquez les étiquettes des boîtes à entraîner.</translation>
+    </message>
+    <message>
+        <source>The window may cover at most 2500 pixels (50x50).</source>
+        <translation>La fenêtre peut couvrir au plus 2500 pixels (50x50).</translation>
+    </message>
+    <message>
+        <source>reading the dataset...</source>
+        <translation>lecture du jeu de données...</translation>
+    </message>
+    <message>
+        <source>Resuming %1 from its checkpoint</source>
+        <translation>Reprise de %1 depuis son point de reprise</translation>
+    </message>
+    <message>
+        <source>Training %1 from %2</source>
+        <translation>Entraînement de %1 depuis %2</translation>
+    </message>
+    <message>
+        <source>%1 positive boxes, %2 samples, %3 background images</source>
+        <translation>%1 boîtes positives, %2 échantillons, %3 images de fond</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n image(s) held out: %1</source>
+        <translation>
+            <numerusform>%n image tenue à part : %1</numerusform>
+            <numerusform>%n images tenues à part : %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>stage 1...</source>
+        <translation>étage 1...</translation>
+    </message>
+    <message>
+        <source>cancelling...</source>
+        <translation>annulation...</translation>
+    </message>
+    <message>
+        <source>Cancelled: the stages finished so far stay in the checkpoint.</source>
+        <translation>Annulé : les étages terminés restent dans le point de reprise.</translation>
+    </message>
+    <message>
+        <source>resumed</source>
+        <translation>repris</translation>
+    </message>
+    <message>
+        <source>, about %1 left</source>
+        <translation>, encore environ %1</translation>
+    </message>
+    <message>
+        <source>%1 / %2 stages%3</source>
+        <translation>%1 / %2 étages%3</translation>
+    </message>
+    <message>
+        <source>Training cancelled: %1. Resume continues from the checkpoint.</source>
+        <translation>Entraînement annulé : %1. Reprendre repart du point de reprise.</translation>
+    </message>
+    <message>
+        <source>Training failed: %1</source>
+        <translation>L&apos;entraînement a échoué : %1</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>annulé</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>échec</translation>
+    </message>
+    <message numerus="yes">
+        <source>done: %n stage(s) in %1</source>
+        <translation>
+            <numerusform>terminé : %n étage en %1</numerusform>
+            <numerusform>terminé : %n étages en %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Wrote %1: %n stage(s).</source>
+        <translation>
+            <numerusform>%1 écrite : %n étage.</numerusform>
+            <numerusform>%1 écrite : %n étages.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>On the %n held-out image(s): TP %1, FP %2, FN %3, TN %4: precision %5, recall %6, F %7 (min_neighbours 3, min_percentage 50 %).</source>
+        <translation>
+            <numerusform>Sur %n image tenue à part : TP %1, FP %2, FN %3, TN %4 : précision %5, rappel %6, F %7 (min_neighbours 3, min_percentage 50 %).</numerusform>
+            <numerusform>Sur les %n images tenues à part : TP %1, FP %2, FN %3, TN %4 : précision %5, rappel %6, F %7 (min_neighbours 3, min_percentage 50 %).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The held-out evaluation failed: %1</source>
+        <translation>La mesure sur les images tenues à part a échoué : %1</translation>
+    </message>
+    <message>
+        <source>Train from Dataset</source>
+        <translation>Entraîner depuis un jeu de données</translation>
+    </message>
+    <message>
+        <source>imglab datasets (*.xml)</source>
+        <translation>Jeux de données imglab (*.xml)</translation>
+    </message>
+    <message>
+        <source>Cascade to Write</source>
+        <translation>Cascade à écrire</translation>
+    </message>
+    <message>
+        <source>OpenCV cascades (*.xml)</source>
+        <translation>Cascades OpenCV (*.xml)</translation>
+    </message>
+    <message>
+        <source>Negatives: Image Folder</source>
+        <translation>Négatifs : dossier d&apos;images</translation>
     </message>
 </context>
 </TS>

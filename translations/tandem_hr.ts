@@ -25,6 +25,17 @@
     </message>
 </context>
 <context>
+    <name>QObject</name>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation>%1 min %2 s</translation>
+    </message>
+</context>
+<context>
     <name>tandem::AnnotationEditor</name>
     <message>
         <source>The dataset&apos;s images with their number of boxes</source>
@@ -997,13 +1008,6 @@ Naredba lijevo %3, desno %4 cm/s</translation>
     </message>
 </context>
 <context>
-    <name>tandem::LiveSource</name>
-    <message>
-        <source>no cascades</source>
-        <translation>nema kaskada</translation>
-    </message>
-</context>
-<context>
     <name>tandem::MainWindow</name>
     <message>
         <source>Tandem</source>
@@ -1351,6 +1355,22 @@ Naredba lijevo %3, desno %4 cm/s</translation>
         <source>Evaluate: no dataset is open</source>
         <translation>Evaluacija: nijedan skup podataka nije otvoren</translation>
     </message>
+    <message>
+        <source>%1 loaded into the bank</source>
+        <translation>%1 učitana u skup kaskada</translation>
+    </message>
+    <message>
+        <source>Train Cascade</source>
+        <translation>Treniranje kaskade</translation>
+    </message>
+    <message>
+        <source>T&amp;ools</source>
+        <translation>&amp;Alati</translation>
+    </message>
+    <message>
+        <source>&amp;Train Cascade...</source>
+        <translation>&amp;Treniraj kaskadu...</translation>
+    </message>
 </context>
 <context>
     <name>tandem::NeighbourPlot</name>
@@ -1665,6 +1685,277 @@ Naredba lijevo %3, desno %4 cm/s</translation>
     <message>
         <source>Time (s)</source>
         <translation>Vrijeme (s)</translation>
+    </message>
+</context>
+<context>
+    <name>tandem::TrainCascadePanel</name>
+    <message>
+        <source>an imglab dataset (.xml)</source>
+        <translation>skup podataka imglab (.xml)</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>Pregledaj...</translation>
+    </message>
+    <message>
+        <source>Dataset</source>
+        <translation>Skup podataka</translation>
+    </message>
+    <message>
+        <source>Every box, any label</source>
+        <translation>Svaki okvir, bilo koja oznaka</translation>
+    </message>
+    <message>
+        <source>Boxes with these labels:</source>
+        <translation>Okviri s ovim oznakama:</translation>
+    </message>
+    <message>
+        <source>Wifibot %1 (its view classes)</source>
+        <translation>Wifibot %1 (njegove klase pogleda)</translation>
+    </message>
+    <message>
+        <source>person, robot_a</source>
+        <translation>person, robot_a</translation>
+    </message>
+    <message>
+        <source>Positives</source>
+        <translation>Pozitivni uzorci</translation>
+    </message>
+    <message>
+        <source>Window (px)</source>
+        <translation>Prozor (px)</translation>
+    </message>
+    <message>
+        <source>Haar</source>
+        <translation>Haar</translation>
+    </message>
+    <message>
+        <source>LBP</source>
+        <translation>LBP</translation>
+    </message>
+    <message>
+        <source>stages</source>
+        <translation>stupnjevi</translation>
+    </message>
+    <message>
+        <source>positives</source>
+        <translation>pozitivni</translation>
+    </message>
+    <message>
+        <source>negatives per stage</source>
+        <translation>negativnih po stupnju</translation>
+    </message>
+    <message>
+        <source>Training</source>
+        <translation>Treniranje</translation>
+    </message>
+    <message>
+        <source>the dataset&apos;s frames without boxes</source>
+        <translation>slike skupa podataka bez okvira</translation>
+    </message>
+    <message>
+        <source>Add Folder...</source>
+        <translation>Dodaj mapu...</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Ukloni</translation>
+    </message>
+    <message>
+        <source>Negatives</source>
+        <translation>Negativni uzorci</translation>
+    </message>
+    <message>
+        <source>Images of the dataset kept out of training, chosen before it starts, to measure the cascade on</source>
+        <translation>Slike skupa podataka izostavljene iz treniranja, odabrane prije početka, na kojima se kaskada mjeri</translation>
+    </message>
+    <message>
+        <source>Held out</source>
+        <translation>Izostavljeno</translation>
+    </message>
+    <message>
+        <source>the cascade to write (.xml)</source>
+        <translation>kaskada koja se zapisuje (.xml)</translation>
+    </message>
+    <message>
+        <source>Cascade</source>
+        <translation>Kaskada</translation>
+    </message>
+    <message>
+        <source>Train</source>
+        <translation>Treniraj</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Odustani</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Nastavi</translation>
+    </message>
+    <message>
+        <source>Continue from the checkpoint of the stages trained so far</source>
+        <translation>Nastavi od kontrolne točke dosad treniranih stupnjeva</translation>
+    </message>
+    <message>
+        <source>Load into Bank</source>
+        <translation>Učitaj u skup kaskada</translation>
+    </message>
+    <message>
+        <source>not started</source>
+        <translation>nije pokrenuto</translation>
+    </message>
+    <message>
+        <source>Stage</source>
+        <translation>Stupanj</translation>
+    </message>
+    <message>
+        <source>Weak</source>
+        <translation>Slabi</translation>
+    </message>
+    <message>
+        <source>Hit rate</source>
+        <translation>Stopa pogodaka</translation>
+    </message>
+    <message>
+        <source>False alarm</source>
+        <translation>Lažni alarm</translation>
+    </message>
+    <message>
+        <source>Negatives accepted</source>
+        <translation>Prihvaćeni negativni</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>Vrijeme (s)</translation>
+    </message>
+    <message>
+        <source>Name the dataset to train from.</source>
+        <translation>Navedite skup podataka za treniranje.</translation>
+    </message>
+    <message>
+        <source>Name the cascade file to write.</source>
+        <translation>Navedite datoteku kaskade koja se zapisuje.</translation>
+    </message>
+    <message>
+        <source>Name the labels of the boxes to train on.</source>
+        <translation>Navedite oznake okvira za treniranje.</translation>
+    </message>
+    <message>
+        <source>The window may cover at most 2500 pixels (50x50).</source>
+        <translation>Prozor smije pokrivati najviše 2500 piksela (50x50).</translation>
+    </message>
+    <message>
+        <source>reading the dataset...</source>
+        <translation>čitanje skupa podataka...</translation>
+    </message>
+    <message>
+        <source>Resuming %1 from its checkpoint</source>
+        <translation>Nastavlja se %1 od kontrolne točke</translation>
+    </message>
+    <message>
+        <source>Training %1 from %2</source>
+        <translation>Treniranje %1 iz %2</translation>
+    </message>
+    <message>
+        <source>%1 positive boxes, %2 samples, %3 background images</source>
+        <translation>%1 pozitivnih okvira, %2 uzoraka, %3 slika pozadine</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n image(s) held out: %1</source>
+        <translation>
+            <numerusform>%n slika izostavljena: %1</numerusform>
+            <numerusform>%n slike izostavljene: %1</numerusform>
+            <numerusform>%n slika izostavljeno: %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>stage 1...</source>
+        <translation>stupanj 1...</translation>
+    </message>
+    <message>
+        <source>cancelling...</source>
+        <translation>prekidanje...</translation>
+    </message>
+    <message>
+        <source>Cancelled: the stages finished so far stay in the checkpoint.</source>
+        <translation>Prekinuto: dovršeni stupnjevi ostaju u kontrolnoj točki.</translation>
+    </message>
+    <message>
+        <source>resumed</source>
+        <translation>nastavljeno</translation>
+    </message>
+    <message>
+        <source>, about %1 left</source>
+        <translation>, još oko %1</translation>
+    </message>
+    <message>
+        <source>%1 / %2 stages%3</source>
+        <translation>%1 / %2 stupnjeva%3</translation>
+    </message>
+    <message>
+        <source>Training cancelled: %1. Resume continues from the checkpoint.</source>
+        <translation>Treniranje prekinuto: %1. Nastavi kreće od kontrolne točke.</translation>
+    </message>
+    <message>
+        <source>Training failed: %1</source>
+        <translation>Treniranje nije uspjelo: %1</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>prekinuto</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>nije uspjelo</translation>
+    </message>
+    <message numerus="yes">
+        <source>done: %n stage(s) in %1</source>
+        <translation>
+            <numerusform>gotovo: %n stupanj za %1</numerusform>
+            <numerusform>gotovo: %n stupnja za %1</numerusform>
+            <numerusform>gotovo: %n stupnjeva za %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Wrote %1: %n stage(s).</source>
+        <translation>
+            <numerusform>Zapisano %1: %n stupanj.</numerusform>
+            <numerusform>Zapisano %1: %n stupnja.</numerusform>
+            <numerusform>Zapisano %1: %n stupnjeva.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>On the %n held-out image(s): TP %1, FP %2, FN %3, TN %4: precision %5, recall %6, F %7 (min_neighbours 3, min_percentage 50 %).</source>
+        <translation>
+            <numerusform>Na %n izostavljenoj slici: TP %1, FP %2, FN %3, TN %4: preciznost %5, odziv %6, F %7 (min_neighbours 3, min_percentage 50 %).</numerusform>
+            <numerusform>Na %n izostavljene slike: TP %1, FP %2, FN %3, TN %4: preciznost %5, odziv %6, F %7 (min_neighbours 3, min_percentage 50 %).</numerusform>
+            <numerusform>Na %n izostavljenih slika: TP %1, FP %2, FN %3, TN %4: preciznost %5, odziv %6, F %7 (min_neighbours 3, min_percentage 50 %).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The held-out evaluation failed: %1</source>
+        <translation>Mjerenje na izostavljenim slikama nije uspjelo: %1</translation>
+    </message>
+    <message>
+        <source>Train from Dataset</source>
+        <translation>Treniranje iz skupa podataka</translation>
+    </message>
+    <message>
+        <source>imglab datasets (*.xml)</source>
+        <translation>Skupovi podataka imglab (*.xml)</translation>
+    </message>
+    <message>
+        <source>Cascade to Write</source>
+        <translation>Kaskada koja se zapisuje</translation>
+    </message>
+    <message>
+        <source>OpenCV cascades (*.xml)</source>
+        <translation>OpenCV kaskade (*.xml)</translation>
+    </message>
+    <message>
+        <source>Negatives: Image Folder</source>
+        <translation>Negativni uzorci: mapa slika</translation>
     </message>
 </context>
 </TS>

@@ -45,6 +45,7 @@
 #include "robotfollowing.h"
 #include "stilldetection.h"
 #include "thresholdspanel.h"
+#include "traincascadepanel.h"
 #include "video/imagefoldersource.h"
 #include "video/replaysource.h"
 
@@ -279,6 +280,26 @@ void MainWindow::buildUi()
     evaluation->setWidget(m_evaluation);
     addDockWidget(Qt::BottomDockWidgetArea, evaluation);
     tabifyDockWidget(neighbours, evaluation);
+    m_train = new TrainCascadePanel(this);
+    connect(m_train, &TrainCascadePanel::loadCascade, this, [this](const QString& cascade) {
+        // Into the bank beside the others; a cascade of the same name gives way to it.
+        QStringList files;
+        const QString name = QFileInfo(cascade).completeBaseName();
+        for (const QString& f : m_cascadeFiles) {
+            if (QFileInfo(f).completeBaseName() != name) {
+                files << f;
+            }
+        }
+        files << QFileInfo(cascade).absoluteFilePath();
+        if (setCascades(files)) {
+            statusBar()->showMessage(tr("%1 loaded into the bank").arg(cascade));
+        }
+    });
+    m_trainDock = new QDockWidget(tr("Train Cascade"), this);
+    m_trainDock->setObjectName(QStringLiteral("trainDock"));
+    m_trainDock->setWidget(m_train);
+    addDockWidget(Qt::BottomDockWidgetArea, m_trainDock);
+    tabifyDockWidget(neighbours, m_trainDock);
     neighbours->raise();
 
     m_followPanel = new FollowPanel(this);
@@ -386,6 +407,10 @@ void MainWindow::buildUi()
     connect(m_following, &RobotFollowing::statusMessage, this, &MainWindow::showStatus);
     m_robot->menu()->addSeparator();
     m_robot->menu()->addAction(m_following->action());
+
+    QMenu* toolsMenu = menuBar()->addMenu(tr("T&ools"));
+    toolsMenu->addAction(tr("&Train Cascade..."), this, &MainWindow::showTraining);
+    viewMenu->addAction(m_trainDock->toggleViewAction());
 
     QMenu* settingsMenu = menuBar()->addMenu(tr("Se&ttings"));
     QMenu* language = settingsMenu->addMenu(tr("&Language"));
@@ -840,6 +865,22 @@ void MainWindow::wireEditor()
                 setWindowModified(modified);
             }
         });
+}
+
+void MainWindow::showTraining()
+{
+    if (DatasetDocument* doc = m_editor->document()) {
+        QString error;
+        if (doc->isModified() && !doc->save(&error)) {
+            statusBar()->showMessage(error); // the dock reads the file: it must be on disk
+        } else {
+            m_train->setDataset(doc->path());
+        }
+    } else if (m_train->datasetPath().isEmpty() && !m_evaluation->datasetPath().isEmpty()) {
+        m_train->setDataset(m_evaluation->datasetPath());
+    }
+    m_trainDock->show();
+    m_trainDock->raise();
 }
 
 bool MainWindow::isAnnotating() const

@@ -25,6 +25,7 @@ class CascadesPanel;
 class DetectionView;
 class EstimatePlot;
 class EvaluationPanel;
+class TrainCascadePanel;
 class FollowPanel;
 class ImageTablePanel;
 class LiveRun;
@@ -130,6 +131,13 @@ public:
     ImageTablePanel* imageTable() const { return m_imageTable; }
     /** @brief The Evaluation dock's panel (a dataset against the window's detector). */
     EvaluationPanel* evaluationPanel() const { return m_evaluation; }
+    /** @brief The Train Cascade dock's panel (Tools > Train Cascade...). */
+    TrainCascadePanel* trainPanel() const { return m_train; }
+    /**
+     * @brief Tools > Train Cascade...: shows the dock on the editor's open dataset (saved
+     *        first) or, without one, on the dataset last evaluated.
+     */
+    void showTraining();
     QSlider* minPercentageSlider() const;
 
     /** @brief The last detection shown, if any. */
@@ -213,6 +221,8 @@ private:
     EstimatePlot* m_offsetPlot = nullptr;
     ImageTablePanel* m_imageTable = nullptr;
     EvaluationPanel* m_evaluation = nullptr;
+    TrainCascadePanel* m_train = nullptr;
+    QDockWidget* m_trainDock = nullptr;
 
     FollowPanel* m_followPanel = nullptr;
     RobotConnection* m_robot = nullptr;

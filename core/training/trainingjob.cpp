@@ -4,6 +4,7 @@
 #include <iterator>
 
 #include <QFile>
+#include <QFileInfo>
 
 #include "annotation/imglabdataset.h"
 #include "training/samplegenerator.h"
@@ -100,7 +101,13 @@ bool runTrainingJob(TrainingJob job, const std::function<void(const TrainingPlan
     }
     // Stages drop up to 1 - minHitRate of the positives each; keep enough in reserve.
     const int needed = int(o.numPos * (1.0 + (1.0 - o.minHitRate) * o.numStages) + 0.5) + 10;
-    QStringList backgroundPaths = job.backgrounds;
+    QStringList backgroundPaths;
+    for (const QString& path : job.backgrounds) {
+        // The dataset itself as backgrounds: only its training part (nothing held out is seen).
+        const bool same = !job.dataset.isEmpty()
+            && QFileInfo(path).canonicalFilePath() == QFileInfo(job.dataset).canonicalFilePath();
+        backgroundPaths << (same ? plan.trainDataset : path);
+    }
     if (job.datasetNegatives && !job.dataset.isEmpty()) {
         backgroundPaths << plan.trainDataset;
     }

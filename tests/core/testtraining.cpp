@@ -22,54 +22,19 @@ namespace {
 
 const cv::Size kWindow(24, 12);
 
-/** The object: a dark plate with a bright bar and two bright dots, at @p size, with the
- *  variation real samples have (contrast, a pixel of shift, blur, noise). */
-cv::Mat pattern(cv::Size size, cv::RNG& rng)
-{
-    cv::Mat p(kWindow.height * 8, kWindow.width * 8, CV_8U);
-    const int dark = rng.uniform(20, 90);
-    const int bright = rng.uniform(std::min(250, dark + 90), 255);
-    p.setTo(dark);
-    const cv::Point shift(rng.uniform(-6, 7), rng.uniform(-6, 7));
-    cv::rectangle(
-        p, cv::Rect(cv::Point(24, 36) + shift, cv::Size(144, 20)), cv::Scalar(bright), cv::FILLED);
-    cv::circle(p, cv::Point(40, 76) + shift, 10, cv::Scalar(bright), cv::FILLED);
-    cv::circle(p, cv::Point(152, 76) + shift, 10, cv::Scalar(bright), cv::FILLED);
-    cv::GaussianBlur(p, p, cv::Size(0, 0), 0.5 + rng.uniform(0.0, 6.0));
-    cv::Mat out;
-    cv::resize(p, out, size, 0, 0, cv::INTER_AREA);
-    cv::Mat noisy;
-    out.convertTo(noisy, CV_16S);
-    cv::Mat noise(out.size(), CV_16S);
-    rng.fill(noise, cv::RNG::NORMAL, 0, rng.uniform(2.0, 10.0));
-    noisy += noise;
-    noisy.convertTo(out, CV_8U);
-    return out;
-}
-
 std::vector<cv::Mat> positives(int count)
 {
     cv::RNG rng(11);
     std::vector<cv::Mat> out;
     for (int i = 0; i < count; ++i) {
-        out.push_back(pattern(kWindow, rng));
+        out.push_back(test::pattern(kWindow, rng));
     }
     return out;
 }
 
 std::vector<cv::Mat> backgrounds()
 {
-    std::vector<cv::Mat> out;
-    for (const char* name : {"baboon.jpg", "building.jpg", "fruits.jpg", "home.jpg", "board.jpg",
-             "pic1.png", "pic3.png", "pic5.png", "leuvenA.jpg", "stuff.jpg", "aero1.jpg",
-             "apple.jpg", "butterfly.jpg", "orange.jpg", "graf1.png", "smarties.png",
-             "rubberwhale1.png", "starry_night.jpg", "squirrel_cls.jpg", "left.jpg", "right03.jpg",
-             "chicky_512.png", "blox.jpg", "HappyFish.jpg"}) {
-        cv::Mat g;
-        cv::cvtColor(test::readImage(QString::fromLatin1(name)), g, cv::COLOR_BGR2GRAY);
-        out.push_back(g);
-    }
-    return out;
+    return test::patternBackgrounds();
 }
 
 TrainerOptions smallRun(int stages)
@@ -84,36 +49,6 @@ TrainerOptions smallRun(int stages)
     o.featuresPerRound = 400;
     o.seed = 3;
     return o;
-}
-
-/** A dataset of @p count images under @p dir, the pattern boxed in each; the backgrounds as an
- *  image folder `bg`. */
-QString writeJobInputs(const QString& dir, int count)
-{
-    cv::RNG rng(5);
-    ImglabDataset dataset;
-    QDir().mkpath(dir + QStringLiteral("/bg"));
-    for (int i = 0; i < count; ++i) {
-        cv::Mat image(96, 160, CV_8U, cv::Scalar(rng.uniform(90, 200)));
-        const cv::Rect box(rng.uniform(0, 160 - 72), rng.uniform(0, 96 - 36), 72, 36);
-        pattern(box.size(), rng).copyTo(image(box));
-        const QString name = QStringLiteral("image%1.png").arg(i, 3, 10, QLatin1Char('0'));
-        cv::imwrite((dir + QLatin1Char('/') + name).toStdString(), image);
-        ImglabImage entry;
-        entry.file = name;
-        ImglabBox b;
-        b.rect = box;
-        b.label = QStringLiteral("plate");
-        entry.boxes.push_back(b);
-        dataset.images.push_back(entry);
-    }
-    int n = 0;
-    for (const cv::Mat& bg : backgrounds()) {
-        cv::imwrite(QStringLiteral("%1/bg/%2.png").arg(dir).arg(n++).toStdString(), bg);
-    }
-    const QString path = dir + QStringLiteral("/dataset.xml");
-    QString error;
-    return dataset.save(path, &error) ? path : QString();
 }
 
 } // namespace
@@ -142,7 +77,7 @@ class TestTraining : public QObject
         int agreeing = 0;
         int acceptedPos = 0;
         for (int i = 0; i < 60; ++i) {
-            cv::Mat window = i % 2 ? pattern(kWindow, rng) : cv::Mat(kWindow, CV_8U);
+            cv::Mat window = i % 2 ? test::pattern(kWindow, rng) : cv::Mat(kWindow, CV_8U);
             if (i % 2 == 0) {
                 const cv::Mat& bg = scenes[size_t(i / 2) % scenes.size()];
                 bg(cv::Rect((37 * i) % (bg.cols - kWindow.width),
@@ -165,7 +100,7 @@ class TestTraining : public QObject
         cv::cvtColor(test::readImage(QStringLiteral("messi5.jpg")), scene, cv::COLOR_BGR2GRAY);
         const std::vector<cv::Rect> placed{{30, 40, 48, 24}, {200, 200, 72, 36}, {380, 60, 96, 48}};
         for (const cv::Rect& r : placed) {
-            pattern(r.size(), rng).copyTo(scene(r));
+            test::pattern(r.size(), rng).copyTo(scene(r));
         }
         std::vector<cv::Rect> found;
         opencv.detectMultiScale(scene, found, 1.1, minNeighbors);
@@ -208,7 +143,7 @@ class TestTraining : public QObject
         for (int i = 0; i < 40; ++i) {
             SampleSet one(kWindow);
             if (i % 2) {
-                one.add(pattern(kWindow, again));
+                one.add(test::pattern(kWindow, again));
             } else {
                 const cv::Mat& bg = scenes[size_t(i / 2) % scenes.size()];
                 one.add(
@@ -377,7 +312,7 @@ private Q_SLOTS:
     void aJobHoldsOutAFixedPartAndResumesAfterACancel()
     {
         QTemporaryDir dir;
-        const QString dataset = writeJobInputs(dir.path(), 40);
+        const QString dataset = test::writePatternDataset(dir.path(), 40);
         QVERIFY(!dataset.isEmpty());
         TrainingJob job;
         job.dataset = dataset;

@@ -3,6 +3,7 @@
 #include <optional>
 #include <vector>
 
+#include <opencv2/core.hpp>
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
@@ -70,5 +71,19 @@ std::optional<FollowSimulationOptions> simulatedWorld(double durationS, QString*
 
 /** @brief Largest absolute coordinate difference between two rectangles. */
 int maxCornerDistance(const cv::Rect& a, const cv::Rect& b);
+
+/**
+ * @brief A training object: a dark plate with a bright bar and two bright dots, at @p size, with
+ *        the variation real samples have (contrast, a pixel of shift, blur, noise).
+ */
+cv::Mat pattern(cv::Size size, cv::RNG& rng);
+/** @brief Real photographs (OpenCV's samples) without the pattern, grey: backgrounds. */
+std::vector<cv::Mat> patternBackgrounds();
+/**
+ * @brief A dataset of @p count images under @p dir (`dataset.xml`), the pattern boxed in each
+ *        (label `plate`), and patternBackgrounds() as an image folder `DIR/bg`.
+ * @return the dataset's path, empty when it could not be written
+ */
+QString writePatternDataset(const QString& dir, int count);
 
 } // namespace tandem::test
