@@ -107,6 +107,8 @@ add_executable(tandem-cli
     cli/replaycommand.h
     cli/simservecommand.cpp
     cli/simservecommand.h
+    cli/trainbowcommand.cpp
+    cli/trainbowcommand.h
     cli/traincommand.cpp
     cli/traincommand.h
 )

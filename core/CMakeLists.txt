@@ -13,6 +13,14 @@ add_library(tandem_core STATIC
     annotation/datasetimport.h
     annotation/imglabdataset.cpp
     annotation/imglabdataset.h
+    bow/bowmodel.cpp
+    bow/bowmodel.h
+    bow/bowscanner.cpp
+    bow/bowscanner.h
+    bow/bowtrainer.cpp
+    bow/bowtrainer.h
+    bow/densesift.cpp
+    bow/densesift.h
     estimation/distancemodel.cpp
     estimation/distancemodel.h
     estimation/ekf.cpp

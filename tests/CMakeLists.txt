@@ -52,6 +52,7 @@ target_compile_definitions(test_datapaths PRIVATE TANDEM_SOURCE_DIR="${PROJECT_S
 add_dependencies(test_datapaths tandem_data)
 tandem_add_test(test_boxpropagator SOURCES core/testboxpropagator.cpp LABELS core)
 tandem_add_test(test_imglabdataset SOURCES core/testimglabdataset.cpp LABELS core)
+tandem_add_test(test_bow SOURCES core/testbow.cpp LABELS core)
 # Tandem's imglab files against dlib 19.24's own reader and writer (Debian: libdlib-dev).
 find_library(TANDEM_DLIB dlib)
 find_path(TANDEM_DLIB_INCLUDE dlib/data_io/image_dataset_metadata.h)
@@ -78,6 +79,7 @@ tandem_add_test(test_cli_evaluate_quality SOURCES cli/testclievaluatequality.cpp
 tandem_add_test(test_cli_dataset SOURCES cli/testclidataset.cpp LABELS cli CLI)
 
 tandem_add_test(test_cli_train SOURCES cli/testclitrain.cpp LABELS cli CLI)
+tandem_add_test(test_cli_train_bow SOURCES cli/testclitrainbow.cpp LABELS cli CLI)
 tandem_add_test(test_cli_follow SOURCES cli/testclifollow.cpp LABELS cli CLI)
 tandem_add_test(test_cli_replay SOURCES cli/testclireplay.cpp LABELS cli CLI)
 tandem_add_test(test_cli_drive SOURCES cli/testclidrive.cpp LABELS cli CLI)

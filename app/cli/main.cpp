@@ -16,6 +16,7 @@
 #include "rendercommand.h"
 #include "replaycommand.h"
 #include "simservecommand.h"
+#include "trainbowcommand.h"
 #include "traincommand.h"
 
 namespace {
@@ -28,6 +29,7 @@ const char* const overview
       "  render     write a data set of simulated Wifibot renders\n"
       "  sim-serve  the simulated follower: Wifibot TCP protocol and MJPEG camera\n"
       "  train      train a Haar cascade (traincascade's job) from renders or crops\n"
+      "  train-bow  train a SIFT + Bag-of-Words + SVM detector from an imglab dataset\n"
       "  evaluate   a cascade's (or the bank's) hit rate on rendered frames\n"
       "  postures   the paper's Fig. 15a table for the five cascades\n"
       "  calibrate  fit the distance profile d(w) from rendered frames\n"
@@ -93,6 +95,9 @@ int main(int argc, char* argv[])
         }
         if (command == QLatin1String("train")) {
             return runTrain(args);
+        }
+        if (command == QLatin1String("train-bow")) {
+            return runTrainBow(args);
         }
     } catch (const std::bad_alloc&) {
         err() << "tandem-cli " << command << ": out of memory\n";

@@ -12,3 +12,6 @@ target_link_libraries(bench_render PRIVATE tandem_core benchmark::benchmark)
 
 add_executable(bench_annotation benchannotation.cpp)
 target_link_libraries(bench_annotation PRIVATE tandem_gui benchmark::benchmark)
+
+add_executable(bench_bow benchbow.cpp)
+target_link_libraries(bench_bow PRIVATE tandem_core benchmark::benchmark)

@@ -1,0 +1,207 @@
+#include "bow/bowscanner.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "evaluation/cascadeevaluation.h"
+
+namespace tandem {
+
+namespace {
+
+cv::Rect rounded(const cv::Rect2d& r)
+{
+    const int x = int(std::lround(r.x));
+    const int y = int(std::lround(r.y));
+    return {x, y, int(std::lround(r.x + r.width)) - x, int(std::lround(r.y + r.height)) - y};
+}
+
+} // namespace
+
+std::vector<ScoredWindow> nonMaximumSuppression(std::vector<ScoredWindow> windows, double maxIou)
+{
+    // Ties by position, so the result does not depend on the scan's order.
+    std::sort(windows.begin(), windows.end(), [](const ScoredWindow& a, const ScoredWindow& b) {
+        if (a.score != b.score) {
+            return a.score > b.score;
+        }
+        return std::tie(a.box.y, a.box.x, a.box.width, a.box.height)
+            < std::tie(b.box.y, b.box.x, b.box.width, b.box.height);
+    });
+    std::vector<ScoredWindow> kept;
+    for (const ScoredWindow& w : windows) {
+        const bool suppressed = std::any_of(kept.begin(), kept.end(),
+            [&](const ScoredWindow& k) { return intersectionOverUnion(k.box, w.box) > maxIou; });
+        if (!suppressed) {
+            kept.push_back(w);
+        }
+    }
+    return kept;
+}
+
+BowScanner::BowScanner(BowModel model)
+    : m_model(std::move(model))
+{
+    CV_Assert(m_model.svm && m_model.svm->isTrained());
+    const BowGeometry& g = m_model.geometry;
+    const int words = m_model.vocabularySize();
+    // OpenCV's linear SVM keeps one compressed support vector: raw = alpha (sv . h) - rho.
+    cv::Mat alpha, index;
+    const double rho = m_model.svm->getDecisionFunction(0, alpha, index);
+    cv::Mat sv = m_model.svm->getSupportVectors();
+    CV_Assert(sv.rows == 1 && sv.cols == m_model.featureLength());
+    sv.convertTo(sv, CV_64F);
+    alpha.convertTo(alpha, CV_64F);
+    const double a = alpha.at<double>(0);
+    const double* w = sv.ptr<double>();
+    // score = -raw: leader positive.
+    m_bias = rho;
+    const double perCell = -a / g.cellsPerWindow();
+    m_cellWeights.resize(size_t(4 * words));
+    for (int q = 0; q < 4; ++q) {
+        for (int k = 0; k < words; ++k) {
+            const double v = w[k] + (g.pyramidLevels == 2 ? w[words * (1 + q) + k] : 0.0);
+            m_cellWeights[size_t(q * words + k)] = float(v * perCell);
+        }
+    }
+    // Each window cell's quadrant, row-major: the weight table to read.
+    for (int rr = 0; rr < g.cellRows(); ++rr) {
+        for (int cc = 0; cc < g.cellColumns(); ++cc) {
+            m_quadrantOffset.push_back(g.quadrant(rr, cc) * words);
+        }
+    }
+}
+
+double BowScanner::windowScore(const cv::Mat& words, int row, int col) const
+{
+    const BowGeometry& g = m_model.geometry;
+    double sum = m_bias;
+    const int* q = m_quadrantOffset.data();
+    for (int rr = 0; rr < g.cellRows(); ++rr) {
+        const int* cell = words.ptr<int>(row + rr) + col;
+        for (int cc = 0; cc < g.cellColumns(); ++cc) {
+            sum += m_cellWeights[size_t(*q++ + cell[cc])];
+        }
+    }
+    return sum;
+}
+
+double BowScanner::score(const cv::Mat& feature) const
+{
+    return -double(m_model.svm->predict(feature, cv::noArray(), cv::ml::StatModel::RAW_OUTPUT));
+}
+
+BowLevel windowLevel(const BowModel& model, const cv::Rect2d& window)
+{
+    BowLevel level;
+    level.origin = window.tl();
+    level.cellPx = window.width / model.geometry.cellColumns();
+    level.rows = model.geometry.cellRows();
+    level.columns = model.geometry.cellColumns();
+    return level;
+}
+
+std::vector<BowLevel> scanLevels(const BowModel& model, cv::Size frameSize, const cv::Rect& region,
+    cv::Size minSize, cv::Size maxSize)
+{
+    const cv::Rect frame(0, 0, frameSize.width, frameSize.height);
+    const cv::Rect r = region.empty() ? frame : (region & frame);
+    if (r.empty()) {
+        return {};
+    }
+    const BowGeometry& g = model.geometry;
+    const cv::Rect2d& b = model.boxInWindow;
+    const double aspect = double(g.window.height) / g.window.width;
+    // Window widths whose boxes fit the size range and the region.
+    double lo = model.minWindowPx;
+    if (minSize.width > 0 || minSize.height > 0) {
+        lo = std::max(minSize.width / b.width, minSize.height / (b.height * aspect));
+    }
+    double hi = std::min(r.width / b.width, r.height / (b.height * aspect));
+    if (model.maxWindowPx > 0) {
+        hi = std::min(hi, model.maxWindowPx);
+    }
+    if (maxSize.width > 0 && maxSize.height > 0) {
+        hi = std::min(hi, std::min(maxSize.width / b.width, maxSize.height / (b.height * aspect)));
+    }
+    if (lo > hi) {
+        return {};
+    }
+    // Scales spread evenly (in log) from lo to hi, at most scaleFactor apart; a narrow range
+    // (tracking's ±20 %) still gets its two ends and its middle.
+    int count = 1;
+    if (hi / lo > 1.0001) {
+        count = std::max(3, int(std::ceil(std::log(hi / lo) / std::log(model.scaleFactor))) + 1);
+    }
+    std::vector<BowLevel> levels;
+    for (int i = 0; i < count; ++i) {
+        const double width = count == 1 ? lo : lo * std::pow(hi / lo, double(i) / (count - 1));
+        BowLevel level;
+        level.cellPx = width / g.cellColumns();
+        const double height = width * aspect;
+        // Windows whose box starts at the region's left edge, up to those whose box ends at its
+        // right edge.
+        level.origin = {r.x - b.x * width, r.y - b.y * height};
+        const double x1 = r.x + r.width + (1 - b.x - b.width) * width;
+        const double y1 = r.y + r.height + (1 - b.y - b.height) * height;
+        level.columns = int(std::floor((x1 - level.origin.x) / level.cellPx + 1e-6));
+        level.rows = int(std::floor((y1 - level.origin.y) / level.cellPx + 1e-6));
+        if (level.columns >= g.cellColumns() && level.rows >= g.cellRows()) {
+            levels.push_back(level);
+        }
+    }
+    return levels;
+}
+
+cv::Mat BowScanner::words(const cv::Mat& grey, const BowLevel& level) const
+{
+    const cv::Mat descriptors = denseSiftDescriptors(grey, level, m_model.geometry);
+    return assignWords(descriptors, m_model.vocabulary, level.rows, level.columns);
+}
+
+std::vector<ScoredWindow> BowScanner::scan(
+    const cv::Mat& grey, const cv::Rect& region, cv::Size minSize, cv::Size maxSize) const
+{
+    CV_Assert(grey.type() == CV_8UC1);
+    const BowGeometry& g = m_model.geometry;
+    const int cellRows = g.cellRows();
+    const int cellColumns = g.cellColumns();
+    const int stride = std::max(1, g.stepCells());
+    std::vector<ScoredWindow> out;
+    const std::vector<BowLevel> all = scanLevels(m_model, grey.size(), region, minSize, maxSize);
+    for (size_t li = 0; li < all.size(); ++li) {
+        const BowLevel& level = all[li];
+        const cv::Mat w = words(grey, level);
+        for (int row = 0; row + cellRows <= level.rows; row += stride) {
+            for (int col = 0; col + cellColumns <= level.columns; col += stride) {
+                const cv::Rect2d window = level.window(g, row, col);
+                out.push_back({rounded(m_model.boxForWindow(window)), rounded(window),
+                    windowScore(w, row, col), int(li)});
+            }
+        }
+    }
+    return out;
+}
+
+std::vector<ScoredWindow> BowScanner::detect(
+    const cv::Mat& frame, const cv::Rect& region, cv::Size minSize, cv::Size maxSize) const
+{
+    cv::Mat grey = frame;
+    if (frame.channels() == 3) {
+        cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
+    } else if (frame.channels() == 4) {
+        cv::cvtColor(frame, grey, cv::COLOR_BGRA2GRAY);
+    }
+    std::vector<ScoredWindow> above;
+    for (ScoredWindow& w : scan(grey, region, minSize, maxSize)) {
+        if (w.score > m_model.scoreThreshold) {
+            above.push_back(w);
+        }
+    }
+    return nonMaximumSuppression(std::move(above), m_model.nmsIou);
+}
+
+} // namespace tandem

@@ -1,0 +1,103 @@
+#pragma once
+
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
+
+#include "bow/bowmodel.h"
+#include "bow/densesift.h"
+
+namespace tandem {
+
+/** @brief One window of a BoW scan with its SVM score. */
+struct ScoredWindow
+{
+    cv::Rect box;     ///< the box the window reports (BowModel::boxInWindow): what is matched
+    cv::Rect window;  ///< the window the SVM saw (may reach past the frame)
+    double score = 0; ///< the SVM's signed decision value: larger is more leader
+    int level = 0;    ///< which scale of the scan, from the smallest
+
+    bool operator==(const ScoredWindow&) const = default;
+};
+
+/**
+ * @brief Greedy non-maximum suppression (the thesis's future work): windows by falling score,
+ *        each kept unless its box overlaps a kept one at IoU above @p maxIou.
+ * @return the kept windows, best first
+ */
+std::vector<ScoredWindow> nonMaximumSuppression(std::vector<ScoredWindow> windows, double maxIou);
+
+/**
+ * @brief The scales a scan of @p model searches: grids of cells over the frame area whose
+ *        windows' boxes lie in @p region (see BowScanner::scan() for the arguments). The trainer
+ *        reads its negatives from the same grids.
+ */
+std::vector<BowLevel> scanLevels(const BowModel& model, cv::Size frameSize, const cv::Rect& region,
+    cv::Size minSize, cv::Size maxSize);
+
+/** @brief A grid of exactly one window, @p window (frame pixels): a training sample's. */
+BowLevel windowLevel(const BowModel& model, const cv::Rect2d& window);
+
+/**
+ * @brief Scores sliding windows with a BowModel: dense SIFT once per scale, one word per
+ *        descriptor, and each window's score read from its cells.
+ *
+ * Per scale, the frame area the windows need is resized so that a cell is
+ * `geometry.cell` pixels and one SIFT descriptor is computed at every cell centre
+ * (denseSiftDescriptors()); each is assigned its nearest visual word once (assignWords()).
+ * Overlapping windows share their cells, so a window costs only its cells' look-ups: the SVM is
+ * linear and the histogram is a sum over cells, so \f$w^\top h\f$ is the sum of per-cell
+ * weights (the weight of the cell's word at level 0 plus in its quadrant). score() on a
+ * windowHistogram() equals the scan's score for the same window (test_bow checks it).
+ *
+ * scan() is const and keeps no state between frames: any search strategy (full search,
+ * tracking around the last hit) calls it with the region and sizes it wants.
+ */
+class BowScanner
+{
+public:
+    explicit BowScanner(BowModel model);
+
+    const BowModel& model() const { return m_model; }
+
+    /**
+     * @brief Every window whose box lies in @p region, at scales whose box sizes lie in
+     *        [@p minSize, @p maxSize], with its score.
+     * @param grey 8-bit single-channel frame
+     * @param region part of the frame the boxes must lie in (clipped to it; empty: the frame)
+     * @param minSize smallest box (0x0: the model's smallest window)
+     * @param maxSize largest box (0x0: as large as the frame)
+     */
+    std::vector<ScoredWindow> scan(const cv::Mat& grey, const cv::Rect& region = {},
+        cv::Size minSize = {}, cv::Size maxSize = {}) const;
+
+    /**
+     * @brief scan(), the windows above the model's score threshold, non-maximum suppressed
+     *        (model's nmsIou): the detections, best first.
+     * @param frame 8-bit BGR or grey
+     */
+    std::vector<ScoredWindow> detect(const cv::Mat& frame, const cv::Rect& region = {},
+        cv::Size minSize = {}, cv::Size maxSize = {}) const;
+
+    /** @brief The word grid of one level (denseSiftDescriptors(), then assignWords()). */
+    cv::Mat words(const cv::Mat& grey, const BowLevel& level) const;
+
+    /**
+     * @brief The score of the window at cell (@p row, @p col) of a word grid, from its cells'
+     *        weights: what scan() reports, equal to score(windowHistogram(...)).
+     */
+    double windowScore(const cv::Mat& words, int row, int col) const;
+
+    /** @brief The score of a feature (windowHistogram()): the SVM's decision, leader positive. */
+    double score(const cv::Mat& feature) const;
+
+private:
+    BowModel m_model;
+    /** Per cell quadrant q (0-3) and word k: w[k] + w[K(1 + q) + k], scaled by alpha / cells. */
+    std::vector<float> m_cellWeights;
+    std::vector<int> m_quadrantOffset; ///< per window cell, row-major: its quadrant times K
+    double m_bias = 0;
+};
+
+} // namespace tandem

@@ -1,0 +1,138 @@
+// tandem-cli train-bow: the command line, its progress and its refusals, on renders.
+#include <QDir>
+#include <QFile>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "annotation/imglabdataset.h"
+#include "bow/bowmodel.h"
+#include "testsupport.h"
+
+using namespace tandem;
+
+namespace {
+
+test::ProcessRun cli(const QStringList& args)
+{
+    return test::runProcess(QStringLiteral(TANDEM_CLI), args, 600000);
+}
+
+} // namespace
+
+class TestCliTrainBow : public QObject
+{
+    Q_OBJECT
+
+private:
+    QTemporaryDir m_dir;
+    QString m_data;
+
+    QString path(const char* name) const { return m_dir.filePath(QString::fromLatin1(name)); }
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        QVERIFY(m_dir.isValid());
+        const test::ProcessRun r
+            = cli({QStringLiteral("render"), QStringLiteral("--out"), path("renders"),
+                QStringLiteral("--count"), QStringLiteral("40"), QStringLiteral("--seed"),
+                QStringLiteral("43"), QStringLiteral("--leader-free"), QStringLiteral("0.2")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        m_data = path("renders/dataset.xml");
+    }
+
+    void trainsAModel()
+    {
+        const QString out = path("model.yml");
+        const test::ProcessRun r = cli({QStringLiteral("train-bow"), QStringLiteral("--dataset"),
+            m_data, QStringLiteral("--out"), out, QStringLiteral("--dictionary-size"),
+            QStringLiteral("40"), QStringLiteral("--c"), QStringLiteral("120"),
+            QStringLiteral("--window"), QStringLiteral("32"), QStringLiteral("--step"),
+            QStringLiteral("8"), QStringLiteral("--seed"), QStringLiteral("3")});
+        QVERIFY(!r.crashed);
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err + r.out));
+        // Progress per phase on stderr.
+        for (const char* phase : {"reading images: 40/40", "descriptors: 40/40", "vocabulary: 1/1",
+                 "features: 40/40", "svm: 1/1", "hard negatives: 40/40"}) {
+            QVERIFY2(r.err.contains(QString::fromLatin1(phase)),
+                qPrintable(QString::fromLatin1(phase) + r.err));
+        }
+        static const QRegularExpression wrote(QStringLiteral(
+            "^wrote .*model\\.yml: 40 words, (\\d+) positive and (\\d+) negative windows, window "
+            "32x32, [0-9.]+ s$"));
+        const auto m = wrote.match(r.out.trimmed());
+        QVERIFY2(m.hasMatch(), qPrintable(r.out));
+        QVERIFY(m.captured(1).toInt() > 0);
+        QVERIFY(m.captured(2).toInt() > m.captured(1).toInt());
+
+        QString error;
+        const auto model = BowModel::load(out, &error);
+        QVERIFY2(model, qPrintable(error));
+        QCOMPARE(model->vocabularySize(), 40);
+        QCOMPARE(model->c, 120.0);
+        QCOMPARE(model->seed, 3u);
+        QCOMPARE(model->geometry.window, cv::Size(32, 32));
+        QCOMPARE(model->positives, m.captured(1).toInt());
+        QVERIFY(QFileInfo(out).size() > 10000);
+        // Nothing but the model was left behind.
+        QCOMPARE(
+            QDir(m_dir.path()).entryList(QDir::Files), QStringList{QStringLiteral("model.yml")});
+    }
+
+    void refusesBadCommandLines()
+    {
+        const QString out = path("never.yml");
+        const test::ProcessRun noDataset
+            = cli({QStringLiteral("train-bow"), QStringLiteral("--out"), out});
+        QCOMPARE(noDataset.exitCode, 2);
+        QVERIFY2(noDataset.err.contains(QStringLiteral("--dataset and --out are required")),
+            qPrintable(noDataset.err));
+        const test::ProcessRun badK = cli({QStringLiteral("train-bow"), QStringLiteral("--dataset"),
+            m_data, QStringLiteral("--out"), out, QStringLiteral("--dictionary-size"),
+            QStringLiteral("many")});
+        QCOMPARE(badK.exitCode, 2);
+        QVERIFY2(
+            badK.err.contains(QStringLiteral("--dictionary-size: 'many'")), qPrintable(badK.err));
+        const test::ProcessRun badStep
+            = cli({QStringLiteral("train-bow"), QStringLiteral("--dataset"), m_data,
+                QStringLiteral("--out"), out, QStringLiteral("--step"), QStringLiteral("50")});
+        QCOMPARE(badStep.exitCode, 1);
+        QVERIFY2(badStep.err.contains(QStringLiteral("the step (50) must be a multiple of the "
+                                                     "cell (8)")),
+            qPrintable(badStep.err));
+        QVERIFY(!QFile::exists(out));
+    }
+
+    void refusesADatasetWithoutPositives()
+    {
+        QString error;
+        const auto dataset = ImglabDataset::load(m_data, &error);
+        QVERIFY2(dataset, qPrintable(error));
+        // Every box marked ignore: no positives.
+        ImglabDataset ignored = *dataset;
+        for (ImglabImage& image : ignored.images) {
+            image.file = QDir(path("renders")).filePath(image.file);
+            for (ImglabBox& box : image.boxes) {
+                box.ignore = true;
+            }
+        }
+        const QString noPositives = path("no-positives.xml");
+        QVERIFY2(ignored.save(noPositives, &error), qPrintable(error));
+        const QString out = path("never.yml");
+        const test::ProcessRun r = cli({QStringLiteral("train-bow"), QStringLiteral("--dataset"),
+            noPositives, QStringLiteral("--out"), out});
+        QVERIFY2(test::refusalProblem(r, noPositives + QStringLiteral(": no positives")).isEmpty(),
+            qPrintable(r.err));
+        QVERIFY(!QFile::exists(out));
+        QFile::remove(noPositives);
+
+        const test::ProcessRun missing = cli({QStringLiteral("train-bow"),
+            QStringLiteral("--dataset"), path("nothing.xml"), QStringLiteral("--out"), out});
+        QVERIFY2(
+            test::refusalProblem(missing, path("nothing.xml")).isEmpty(), qPrintable(missing.err));
+    }
+};
+
+QTEST_APPLESS_MAIN(TestCliTrainBow)
+#include "testclitrainbow.moc"
