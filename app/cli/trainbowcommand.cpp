@@ -13,8 +13,8 @@ namespace {
 
 const char* const usage
     = "Usage: tandem-cli train-bow --dataset FILE --out MODEL.yml [--dictionary-size K]\n"
-      "                            [--c 120] [--window 32] [--step 8] [--cell 8] [--patch 16]\n"
-      "                            [--pyramid-levels 1|2] [--negatives-per-image N]\n"
+      "                            [--c 120] [--window 32] [--step 8] [--cell 8] [--patch 24]\n"
+      "                            [--pyramid-levels 1|2|3] [--negatives-per-image N]\n"
       "                            [--hard-negative-rounds N] [--seed S]\n";
 
 } // namespace
@@ -53,8 +53,8 @@ int runTrainBow(const QStringList& arguments)
                 .arg(o.geometry.patch),
             QStringLiteral("N")},
         {QStringLiteral("pyramid-levels"),
-            QStringLiteral("1: one histogram per window; 2: plus its four quadrants' (default "
-                           "%1).")
+            QStringLiteral("1: one histogram per window; 2: plus its four quadrants'; 3: plus "
+                           "those of a 4x4 grid (default %1).")
                 .arg(o.geometry.pyramidLevels),
             QStringLiteral("N")},
         {QStringLiteral("negatives-per-image"),
@@ -86,7 +86,7 @@ int runTrainBow(const QStringList& arguments)
     o.geometry.cell = read.integer(QStringLiteral("cell"), o.geometry.cell, 1, 1024);
     o.geometry.patch = read.integer(QStringLiteral("patch"), o.geometry.patch, 1, 4096);
     o.geometry.pyramidLevels
-        = read.integer(QStringLiteral("pyramid-levels"), o.geometry.pyramidLevels, 1, 2);
+        = read.integer(QStringLiteral("pyramid-levels"), o.geometry.pyramidLevels, 1, 3);
     o.negativesPerImage
         = read.integer(QStringLiteral("negatives-per-image"), o.negativesPerImage, 1, 1000000);
     o.hardNegativeRounds

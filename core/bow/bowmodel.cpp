@@ -149,7 +149,7 @@ std::optional<BowModel> BowModel::load(const QString& path, QString* error)
         m.geometry.cell = int(number("cell", 1, 1024));
         m.geometry.patch = int(number("patch", 1, 4096));
         m.geometry.step = int(number("step", 1, 4096));
-        m.geometry.pyramidLevels = int(number("pyramid_levels", 1, 2));
+        m.geometry.pyramidLevels = int(number("pyramid_levels", 1, 3));
         m.minWindowPx = number("min_window", 1, 1e6);
         m.maxWindowPx = number("max_window", 0, 1e6);
         m.scaleFactor = number("scale_factor", 1.01, 10);

@@ -60,17 +60,18 @@ BowScanner::BowScanner(BowModel model)
     // score = -raw: leader positive.
     m_bias = rho;
     const double perCell = -a / g.cellsPerWindow();
-    m_cellWeights.resize(size_t(4 * words));
-    for (int q = 0; q < 4; ++q) {
-        for (int k = 0; k < words; ++k) {
-            const double v = w[k] + (g.pyramidLevels == 2 ? w[words * (1 + q) + k] : 0.0);
-            m_cellWeights[size_t(q * words + k)] = float(v * perCell);
-        }
-    }
-    // Each window cell's quadrant, row-major: the weight table to read.
+    // One table per cell of the window, row-major: each word's weight summed over the
+    // pyramid's entries that cell feeds.
     for (int rr = 0; rr < g.cellRows(); ++rr) {
         for (int cc = 0; cc < g.cellColumns(); ++cc) {
-            m_quadrantOffset.push_back(g.quadrant(rr, cc) * words);
+            const std::vector<int> offsets = g.cellOffsets(rr, cc, words);
+            for (int k = 0; k < words; ++k) {
+                double v = 0;
+                for (int offset : offsets) {
+                    v += w[offset + k];
+                }
+                m_cellWeights.push_back(float(v * perCell));
+            }
         }
     }
 }
@@ -78,12 +79,13 @@ BowScanner::BowScanner(BowModel model)
 double BowScanner::windowScore(const cv::Mat& words, int row, int col) const
 {
     const BowGeometry& g = m_model.geometry;
+    const size_t vocabulary = size_t(m_model.vocabularySize());
     double sum = m_bias;
-    const int* q = m_quadrantOffset.data();
+    const float* table = m_cellWeights.data();
     for (int rr = 0; rr < g.cellRows(); ++rr) {
         const int* cell = words.ptr<int>(row + rr) + col;
-        for (int cc = 0; cc < g.cellColumns(); ++cc) {
-            sum += m_cellWeights[size_t(*q++ + cell[cc])];
+        for (int cc = 0; cc < g.cellColumns(); ++cc, table += vocabulary) {
+            sum += table[cell[cc]];
         }
     }
     return sum;

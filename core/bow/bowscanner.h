@@ -60,6 +60,8 @@ public:
     explicit BowScanner(BowModel model);
 
     const BowModel& model() const { return m_model; }
+    /** @brief The score a window must exceed to be a detection (the window's slider). */
+    void setScoreThreshold(double threshold) { m_model.scoreThreshold = threshold; }
 
     /**
      * @brief Every window whose box lies in @p region, at scales whose box sizes lie in
@@ -94,9 +96,9 @@ public:
 
 private:
     BowModel m_model;
-    /** Per cell quadrant q (0-3) and word k: w[k] + w[K(1 + q) + k], scaled by alpha / cells. */
+    /** Per window cell (row-major) and word k: the SVM's weights of the entries the cell
+     *  feeds with k (BowGeometry::cellOffsets()), summed and scaled by -alpha / cells. */
     std::vector<float> m_cellWeights;
-    std::vector<int> m_quadrantOffset; ///< per window cell, row-major: its quadrant times K
     double m_bias = 0;
 };
 

@@ -107,6 +107,11 @@ std::optional<BowModel> BowTrainer::train(const QString& datasetPath,
                      .arg(g.cell);
         return std::nullopt;
     }
+    if (g.pyramidLevels < 1 || g.pyramidLevels > 3
+        || (g.pyramidLevels == 3 && (g.cellRows() < 4 || g.cellColumns() < 4))) {
+        *error = QStringLiteral("pyramid levels must be 1, 2, or 3 with at least 4x4 cells");
+        return std::nullopt;
+    }
     if (g.step < g.cell || g.step % g.cell != 0) {
         *error = QStringLiteral("the step (%1) must be a multiple of the cell (%2)")
                      .arg(g.step)

@@ -23,7 +23,7 @@ struct BowTrainingOptions
     /** A negative window's box has IoU below this with every box of its image (ignored too). */
     double negativeIou = 0.3;
     int negativesPerImage = 20;     ///< random negative windows drawn from each image's scan
-    int hardNegativeRounds = 1;     ///< retrain with the best-scoring false windows this often
+    int hardNegativeRounds = 2;     ///< retrain with the best-scoring false windows this often
     int hardNegativesPerImage = 10; ///< at most, per image and round
     int positiveJitters = 2;        ///< extra positives per box, shifted and scaled as a scan would
     bool mirror = true;             ///< each positive mirrored too (left-right)

@@ -91,9 +91,8 @@ cv::Mat windowHistogram(
     for (int r = 0; r < geometry.cellRows(); ++r) {
         const int* w = words.ptr<int>(row + r) + col;
         for (int c = 0; c < geometry.cellColumns(); ++c) {
-            v[w[c]] += unit;
-            if (geometry.pyramidLevels == 2) {
-                v[vocabularySize * (1 + geometry.quadrant(r, c)) + w[c]] += unit;
+            for (int offset : geometry.cellOffsets(r, c, vocabularySize)) {
+                v[offset + w[c]] += unit;
             }
         }
     }

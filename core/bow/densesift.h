@@ -1,5 +1,7 @@
 #pragma once
 
+#include <vector>
+
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
@@ -12,28 +14,52 @@ namespace tandem {
  * A window of `window` pixels (its own pixels, whatever its size in the frame) is cut into
  * `window / cell` cells; one upright SIFT descriptor sits at the centre of each cell and covers
  * `patch` pixels (cv::SIFT's descriptor spans 6 keypoint sizes, so its size is patch / 6). Every
- * descriptor counts once in the window's histogram of visual words; with `pyramidLevels` 2 the
- * window's four quadrants add one histogram each (Lazebnik et al., 2006, the thesis's
- * reference for spatial BoW), so the feature has K·(1 + 4) entries instead of K.
+ * descriptor counts once in the window's histogram of visual words. The spatial pyramid of
+ * Lazebnik et al. (2006, the thesis's reference for spatial BoW) adds, with `pyramidLevels` 2,
+ * one histogram per quadrant of the window, and with 3 also one per block of a 4x4 grid, so
+ * the feature has K·(1 + 4) or K·(1 + 4 + 16) entries instead of K.
  */
 struct BowGeometry
 {
     cv::Size window{32, 32}; ///< window pixels: multiples of @ref cell
     int cell = 8;            ///< descriptor grid spacing, window pixels
-    int patch = 16;          ///< descriptor side, window pixels
+    int patch = 24;          ///< descriptor side, window pixels
     int step = 8;            ///< window step in the scan, window pixels: a multiple of @ref cell
-    int pyramidLevels = 2;   ///< 1: the plain BoW histogram; 2: plus the 2x2 quadrants
+    int pyramidLevels = 2;   ///< 1: the plain BoW histogram; 2: plus 2x2 quadrants; 3: plus 4x4
 
     int cellColumns() const { return window.width / cell; }
     int cellRows() const { return window.height / cell; }
     int cellsPerWindow() const { return cellColumns() * cellRows(); }
     int stepCells() const { return step / cell; }
     /** @brief Histogram length for a vocabulary of @p words words. */
-    int featureLength(int words) const { return words * (pyramidLevels == 2 ? 5 : 1); }
+    int featureLength(int words) const
+    {
+        return words * (pyramidLevels >= 3 ? 21 : pyramidLevels == 2 ? 5 : 1);
+    }
     /** @brief Which of the four quadrants cell (@p row, @p col) of a window belongs to. */
     int quadrant(int row, int col) const
     {
         return (row >= cellRows() / 2 ? 2 : 0) + (col >= cellColumns() / 2 ? 1 : 0);
+    }
+    /** @brief Which block of the 4x4 grid (level 3) cell (@p row, @p col) belongs to. */
+    int block(int row, int col) const
+    {
+        return (row * 4 / cellRows()) * 4 + col * 4 / cellColumns();
+    }
+    /**
+     * @brief The feature entries cell (@p row, @p col) of a window adds its word to, after the
+     *        word's own: 0 to 2 offsets (multiples of K) into the feature.
+     */
+    std::vector<int> cellOffsets(int row, int col, int words) const
+    {
+        std::vector<int> offsets{0};
+        if (pyramidLevels >= 2) {
+            offsets.push_back(words * (1 + quadrant(row, col)));
+        }
+        if (pyramidLevels >= 3) {
+            offsets.push_back(words * (5 + block(row, col)));
+        }
+        return offsets;
     }
 };
 

@@ -21,10 +21,12 @@ using namespace tandem;
 
 namespace {
 
-// Measured on these sets (train seed 1601, 160 renders; test seed 2602, 100 renders), with a
-// margin below.
-constexpr double RECALL_MIN = 0.0;
-constexpr double PRECISION_MIN = 0.0;
+// Measured on these sets (train seed 1601, 120 renders; test seed 2602, 80 renders) with the
+// default options and seed 5: TP=23 FP=15 FN=11 TN=36, precision 0.605, recall 0.676, F 0.639.
+// The bounds leave a margin below.
+constexpr double kMinRecall = 0.55;
+constexpr double kMinPrecision = 0.45;
+constexpr double kMinF = 0.5;
 
 cv::Mat readGrey(const QString& path)
 {
@@ -90,8 +92,8 @@ private Q_SLOTS:
     void initTestCase()
     {
         QVERIFY(m_dir.isValid());
-        m_train = render(path(QStringLiteral("train")), 160, 1601);
-        m_test = render(path(QStringLiteral("test")), 100, 2602);
+        m_train = render(path(QStringLiteral("train")), 120, 1601);
+        m_test = render(path(QStringLiteral("test")), 80, 2602);
         QVERIFY(!m_train.isEmpty() && !m_test.isEmpty());
         BowTrainingOptions o;
         o.seed = 5;
@@ -119,10 +121,10 @@ private Q_SLOTS:
         qInfo("TP=%d FP=%d FN=%d TN=%d precision=%.3f recall=%.3f f=%.3f", c.truePositives,
             c.falsePositives, c.falseNegatives, c.trueNegatives, c.precision(), c.recall(),
             c.fMeasure());
-        QCOMPARE(c.frames, 100);
-        // Measured: see the README's figures; the bounds leave a margin below them.
-        QVERIFY2(c.recall() >= RECALL_MIN, qPrintable(QString::number(c.recall())));
-        QVERIFY2(c.precision() >= PRECISION_MIN, qPrintable(QString::number(c.precision())));
+        QCOMPARE(c.frames, 80);
+        QVERIFY2(c.recall() >= kMinRecall, qPrintable(QString::number(c.recall())));
+        QVERIFY2(c.precision() >= kMinPrecision, qPrintable(QString::number(c.precision())));
+        QVERIFY2(c.fMeasure() >= kMinF, qPrintable(QString::number(c.fMeasure())));
     }
 
     void scanScoresAreTheHistogramsScores()
@@ -297,7 +299,8 @@ private Q_SLOTS:
         QVERIFY2(error.startsWith(noPositivesFile + QStringLiteral(": no positives")),
             qPrintable(error));
 
-        // Crops of the leaders, each box the whole image: no window away from a box.
+        // Crops of the leaders at one size, each box the whole image: every window's box
+        // overlaps it (IoU >= 0.5 from the smallest scale up), none is away from a box.
         ImglabDataset crops;
         QVERIFY(QDir().mkpath(path(QStringLiteral("crops"))));
         for (const ImglabImage& image : train->images) {
@@ -307,11 +310,13 @@ private Q_SLOTS:
                 }
                 const cv::Mat grey = readGrey(ImglabDataset::resolve(m_train, image.file));
                 const QString file = path(QStringLiteral("crops/%1.png").arg(crops.images.size()));
-                QVERIFY(cv::imwrite(QFile::encodeName(file).toStdString(), grey(b.rect)));
+                cv::Mat resized;
+                cv::resize(grey(b.rect), resized, cv::Size(120, 53));
+                QVERIFY(cv::imwrite(QFile::encodeName(file).toStdString(), resized));
                 ImglabImage crop;
                 crop.file = file;
                 crop.boxes.push_back({});
-                crop.boxes.back().rect = cv::Rect(0, 0, b.rect.width, b.rect.height);
+                crop.boxes.back().rect = cv::Rect(0, 0, 120, 53);
                 crops.images.push_back(crop);
             }
         }
