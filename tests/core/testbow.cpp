@@ -14,6 +14,7 @@
 #include "bow/bowmodel.h"
 #include "bow/bowscanner.h"
 #include "bow/bowtrainer.h"
+#include "evaluation/cascadeevaluation.h"
 #include "evaluation/datasetevaluation.h"
 #include "sim/datasetrenderer.h"
 
@@ -187,6 +188,28 @@ private Q_SLOTS:
         }
         QCOMPARE(int(levels.size()), 3); // the two ends and the middle of ±20 %
         QVERIFY(scanner.scan(grey, cv::Rect(0, 0, 20, 20), minSize, maxSize).empty());
+    }
+
+    void detectKeepsTheBestAboveTheThreshold()
+    {
+        BowScanner scanner(*m_model);
+        const cv::Mat grey = readGrey(path(QStringLiteral("test/images/000002.png")));
+        scanner.setScoreThreshold(1e9);
+        QVERIFY(scanner.detect(grey).empty());
+        scanner.setScoreThreshold(-1e9);
+        const auto kept = scanner.detect(grey);
+        QVERIFY(kept.size() > 1);
+        QVERIFY(kept.size() < scanner.scan(grey).size());
+        for (size_t i = 0; i < kept.size(); ++i) {
+            QVERIFY(i == 0 || kept[i - 1].score >= kept[i].score);
+            for (size_t j = 0; j < i; ++j) {
+                QVERIFY(intersectionOverUnion(kept[i].box, kept[j].box) <= m_model->nmsIou);
+            }
+        }
+        // A BGR frame is the same frame.
+        cv::Mat bgr;
+        cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
+        QVERIFY(scanner.detect(bgr) == kept);
     }
 
     void nonMaximumSuppressionKeepsTheBest()
