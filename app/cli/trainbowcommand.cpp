@@ -1,6 +1,7 @@
 #include "trainbowcommand.h"
 
 #include <chrono>
+#include <numeric>
 
 #include <QCommandLineParser>
 
@@ -45,11 +46,13 @@ int runTrainBow(const QStringList& arguments)
                 .arg(o.geometry.step),
             QStringLiteral("N")},
         {QStringLiteral("cell"),
-            QStringLiteral("Dense SIFT grid spacing in window pixels (default %1).")
+            QStringLiteral("Dense SIFT grid spacing in window pixels (default %1, or the "
+                           "largest that divides the window and the step).")
                 .arg(o.geometry.cell),
             QStringLiteral("N")},
         {QStringLiteral("patch"),
-            QStringLiteral("Side of each SIFT descriptor in window pixels (default %1).")
+            QStringLiteral("Side of each SIFT descriptor in window pixels (default %1: three "
+                           "cells).")
                 .arg(o.geometry.patch),
             QStringLiteral("N")},
         {QStringLiteral("pyramid-levels"),
@@ -83,8 +86,18 @@ int runTrainBow(const QStringList& arguments)
         o.geometry.window = {side, side};
     }
     o.geometry.step = read.integer(QStringLiteral("step"), o.geometry.step, 1, 1024);
-    o.geometry.cell = read.integer(QStringLiteral("cell"), o.geometry.cell, 1, 1024);
-    o.geometry.patch = read.integer(QStringLiteral("patch"), o.geometry.patch, 1, 4096);
+    // Without --cell, a window or step the default cell does not divide (the thesis's
+    // --window 80 --step 50) gets the largest cell that divides them all, and without --patch
+    // the descriptors keep covering three cells.
+    const cv::Size w = o.geometry.window;
+    const int fitting = std::gcd(std::gcd(w.width, w.height), o.geometry.step);
+    const int cell = w.width % o.geometry.cell == 0 && w.height % o.geometry.cell == 0
+            && o.geometry.step % o.geometry.cell == 0
+        ? o.geometry.cell
+        : fitting;
+    const int patch = o.geometry.patch * cell / o.geometry.cell;
+    o.geometry.cell = read.integer(QStringLiteral("cell"), cell, 1, 1024);
+    o.geometry.patch = read.integer(QStringLiteral("patch"), patch, 1, 4096);
     o.geometry.pyramidLevels
         = read.integer(QStringLiteral("pyramid-levels"), o.geometry.pyramidLevels, 1, 3);
     o.negativesPerImage

@@ -80,6 +80,27 @@ private Q_SLOTS:
             QDir(m_dir.path()).entryList(QDir::Files), QStringList{QStringLiteral("model.yml")});
     }
 
+    void trainsTheThesisWindowAndStep()
+    {
+        // --window 80 --step 50: cells of 10 (the largest that divides both), 8x8 per window,
+        // descriptors of three cells.
+        const QString out = path("thesis.yml");
+        const test::ProcessRun r = cli({QStringLiteral("train-bow"), QStringLiteral("--dataset"),
+            m_data, QStringLiteral("--out"), out, QStringLiteral("--dictionary-size"),
+            QStringLiteral("20"), QStringLiteral("--window"), QStringLiteral("80"),
+            QStringLiteral("--step"), QStringLiteral("50"),
+            QStringLiteral("--hard-negative-rounds"), QStringLiteral("0")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err + r.out));
+        QString error;
+        const auto model = BowModel::load(out, &error);
+        QVERIFY2(model, qPrintable(error));
+        QCOMPARE(model->geometry.window, cv::Size(80, 80));
+        QCOMPARE(model->geometry.step, 50);
+        QCOMPARE(model->geometry.cell, 10);
+        QCOMPARE(model->geometry.patch, 30);
+        QVERIFY(QFile::remove(out));
+    }
+
     void refusesBadCommandLines()
     {
         const QString out = path("never.yml");
@@ -96,7 +117,8 @@ private Q_SLOTS:
             badK.err.contains(QStringLiteral("--dictionary-size: 'many'")), qPrintable(badK.err));
         const test::ProcessRun badStep
             = cli({QStringLiteral("train-bow"), QStringLiteral("--dataset"), m_data,
-                QStringLiteral("--out"), out, QStringLiteral("--step"), QStringLiteral("50")});
+                QStringLiteral("--out"), out, QStringLiteral("--step"), QStringLiteral("50"),
+                QStringLiteral("--cell"), QStringLiteral("8")});
         QCOMPARE(badStep.exitCode, 1);
         QVERIFY2(badStep.err.contains(QStringLiteral("the step (50) must be a multiple of the "
                                                      "cell (8)")),
