@@ -186,7 +186,8 @@ std::optional<BowModel> BowTrainer::train(const QString& datasetPath,
         const double w = boxAspect / windowAspect;
         model.boxInWindow = {(1 - w) / 2, 0, w, 1};
     }
-    // The smallest scale: the smallest leaders but a few (2nd percentile), a little below.
+    // The smallest scale: the smallest leaders but a few (2nd percentile), a quarter scale below
+    // (the smallest scale is the dearest: it holds most of a scan's descriptors).
     std::vector<double> widths;
     for (const TrainImage& t : images) {
         for (const cv::Rect& box : t.positives) {
@@ -195,7 +196,7 @@ std::optional<BowModel> BowTrainer::train(const QString& datasetPath,
     }
     std::sort(widths.begin(), widths.end());
     model.minWindowPx = std::max(g.window.width / 2.0,
-        widths[size_t(double(widths.size() - 1) * 0.02)] / std::sqrt(options.scaleFactor));
+        widths[size_t(double(widths.size() - 1) * 0.02)] / std::pow(options.scaleFactor, 0.25));
     model.maxWindowPx = std::max(model.minWindowPx, widths.back() * std::sqrt(options.scaleFactor));
 
     // Negatives must exist: windows of the scan away from every box.

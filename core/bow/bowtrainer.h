@@ -16,7 +16,7 @@ namespace tandem {
  */
 struct BowTrainingOptions
 {
-    int dictionarySize = 100;        ///< K, the visual words
+    int dictionarySize = 200;        ///< K, the visual words
     double c = 120;                  ///< the SVM's C
     BowGeometry geometry;            ///< window, cells, patch, step, pyramid levels
     double scaleFactor = 1.41421356; ///< between the scan's scales
