@@ -13,6 +13,14 @@ add_library(tandem_core STATIC
     annotation/datasetimport.h
     annotation/imglabdataset.cpp
     annotation/imglabdataset.h
+    bow/bowmodel.cpp
+    bow/bowmodel.h
+    bow/bowscanner.cpp
+    bow/bowscanner.h
+    bow/bowtrainer.cpp
+    bow/bowtrainer.h
+    bow/densesift.cpp
+    bow/densesift.h
     estimation/distancemodel.cpp
     estimation/distancemodel.h
     estimation/ekf.cpp
@@ -153,5 +161,6 @@ set_source_files_properties(detection/stumpcascade.cpp training/haarfeature.cpp
     PROPERTIES COMPILE_OPTIONS "-O3;-ffp-contract=off")
 # CV_Assert keeps __FILE__ in the binary: relative to the checkout, never the checkout's own path
 # (tests/install checks the installed binaries for it).
-set_property(SOURCE detection/stumpcascade.cpp training/haarfeature.cpp
+set_property(SOURCE detection/stumpcascade.cpp training/haarfeature.cpp bow/bowscanner.cpp
+    bow/densesift.cpp
     APPEND PROPERTY COMPILE_OPTIONS -fmacro-prefix-map=${PROJECT_SOURCE_DIR}/=)
