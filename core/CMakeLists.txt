@@ -13,6 +13,8 @@ add_library(tandem_core STATIC
     annotation/datasetimport.h
     annotation/imglabdataset.cpp
     annotation/imglabdataset.h
+    bow/bowkind.cpp
+    bow/bowkind.h
     bow/bowmodel.cpp
     bow/bowmodel.h
     bow/bowscanner.cpp

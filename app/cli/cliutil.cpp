@@ -116,4 +116,51 @@ QString OptionReader::choice(
     return value;
 }
 
+QList<QCommandLineOption> detectorKindOptions()
+{
+    return {
+        {QStringLiteral("detector"),
+            QStringLiteral("cascades (default) or bow: the SIFT + Bag-of-Words + SVM detector of "
+                           "--model."),
+            QStringLiteral("KIND")},
+        {QStringLiteral("model"),
+            QStringLiteral("With --detector bow: the model tandem-cli train-bow wrote."),
+            QStringLiteral("MODEL.yml")},
+        {QStringLiteral("score-threshold"),
+            QStringLiteral("With --detector bow: the SVM score a window must exceed (default "
+                           "the model's)."),
+            QStringLiteral("S")},
+    };
+}
+
+bool readDetectorKind(const QCommandLineParser& parser, DetectorSpec* spec, QString* error)
+{
+    OptionReader read(parser);
+    const QString kind = read.choice(QStringLiteral("detector"), QStringLiteral("cascades"),
+        {QStringLiteral("cascades"), QStringLiteral("bow")});
+    const bool bow = kind == QLatin1String("bow");
+    const QString model = parser.value(QStringLiteral("model"));
+    if (parser.isSet(QStringLiteral("score-threshold"))) {
+        spec->bowScoreThreshold = read.number(QStringLiteral("score-threshold"), 0, -1e6, 1e6);
+    }
+    if (!read.ok()) {
+        *error = read.error();
+        return false;
+    }
+    if (bow && model.isEmpty()) {
+        *error = QStringLiteral("--detector bow needs --model MODEL.yml");
+        return false;
+    }
+    if (!bow && (!model.isEmpty() || spec->bowScoreThreshold)) {
+        *error = QStringLiteral("--model and --score-threshold go with --detector bow");
+        return false;
+    }
+    if (bow && (!spec->cascadeFiles.isEmpty() || !spec->cascadesDir.isEmpty())) {
+        *error = QStringLiteral("--detector bow takes --model, not --cascade or --cascades-dir");
+        return false;
+    }
+    spec->bowModel = model;
+    return true;
+}
+
 } // namespace tandem::cli

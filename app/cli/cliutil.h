@@ -8,6 +8,8 @@
 #include <QString>
 #include <QTextStream>
 
+#include "detection/detectorfactory.h"
+
 namespace tandem::cli {
 
 /** Exit codes shared by every subcommand. */
@@ -61,5 +63,18 @@ private:
     const QCommandLineParser& m_parser;
     QString m_error;
 };
+
+/**
+ * @brief The options that choose the detector kind, for detect, evaluate and follow --sim:
+ *        `--detector cascades|bow`, `--model MODEL.yml`, `--score-threshold S`.
+ */
+QList<QCommandLineOption> detectorKindOptions();
+
+/**
+ * @brief Reads detectorKindOptions() into @p spec (its bowModel and threshold).
+ * @return false with @p error for `--detector bow` without `--model`, `--model` without
+ *         `--detector bow`, or a malformed threshold
+ */
+bool readDetectorKind(const QCommandLineParser& parser, DetectorSpec* spec, QString* error);
 
 } // namespace tandem::cli

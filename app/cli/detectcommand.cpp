@@ -24,7 +24,8 @@ const char* const usage
       "                         [--min-size WxH] [--max-size WxH] [--min-neighbours N]\n"
       "                         [--min-percentage P] [--no-tracking] [--max-frames N]\n"
       "                         [--format csv|json] [--stats] [--evaluator tandem|opencv]\n"
-      "                         [--equalize] INPUT\n";
+      "                         [--equalize] [--detector cascades|bow --model MODEL.yml\n"
+      "                         [--score-threshold S]] INPUT\n";
 
 } // namespace
 
@@ -70,6 +71,7 @@ int runDetect(const QStringList& arguments)
             QStringLiteral("Print 'frames=N detect_ms_mean=X detect_ms_p95=Y' on stderr.")},
         {QStringLiteral("help"), QStringLiteral("Show this help.")},
     });
+    parser.addOptions(detectorKindOptions());
     parser.addPositionalArgument(QStringLiteral("INPUT"),
         QStringLiteral("Image, folder of images, video file or stream URL."));
 
@@ -88,6 +90,13 @@ int runDetect(const QStringList& arguments)
         return ExitUsage;
     }
 
+    DetectorSpec spec = DetectorSpec::ofCascades(
+        parser.values(QStringLiteral("cascade")), parser.value(QStringLiteral("cascades-dir")));
+    if (QString why; !readDetectorKind(parser, &spec, &why)) {
+        err() << "tandem-cli detect: " << why << "\n" << usage;
+        return ExitUsage;
+    }
+    const bool bow = !spec.bowModel.isEmpty();
     OptionReader read(parser);
     SearchOptions search;
     search.scaleFactor
@@ -97,10 +106,13 @@ int runDetect(const QStringList& arguments)
     search.tracking = !parser.isSet(QStringLiteral("no-tracking"));
     search.equalizeHistogram = parser.isSet(QStringLiteral("equalize"));
     DecisionOptions decision;
-    decision.minNeighbours
-        = read.integer(QStringLiteral("min-neighbours"), decision.minNeighbours, 0, 100000);
+    // The thesis decides on any window above the SVM threshold, with no history: for BoW
+    // min_neighbours and min_percentage are 0 unless given.
+    decision.minNeighbours = read.integer(
+        QStringLiteral("min-neighbours"), bow ? 0 : decision.minNeighbours, 0, 100000);
     decision.minPercentage
-        = read.number(QStringLiteral("min-percentage"), decision.minPercentage, 0.0, 100.0);
+        = read.number(
+        QStringLiteral("min-percentage"), bow ? 0.0 : decision.minPercentage, 0.0, 100.0);
     const int maxFrames = read.integer(QStringLiteral("max-frames"), -1, 1, 1 << 30);
     const QString format = read.choice(QStringLiteral("format"), QStringLiteral("csv"),
         {QStringLiteral("csv"), QStringLiteral("json")});
@@ -118,9 +130,6 @@ int runDetect(const QStringList& arguments)
         return ExitUsage;
     }
 
-    const QStringList cascadeFiles = parser.values(QStringLiteral("cascade"));
-    const QString cascadesDir = parser.value(QStringLiteral("cascades-dir"));
-    DetectorSpec spec{cascadeFiles, cascadesDir};
     const bool shipped = spec.isEmpty();
     if (shipped) {
         spec.cascadesDir = dataPath(QStringLiteral("cascades"));

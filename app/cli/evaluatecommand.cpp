@@ -24,7 +24,8 @@ const char* const usage
       "                           [--min-neighbours 3] [--iou 0.5] [--min-distance 100]\n"
       "                           [--max-distance 350] [--max-frames N] [--min-visible 0.9]\n"
       "                           [--classes fb_extreme,front_back,...]\n"
-      "       tandem-cli evaluate --dataset FILE (--cascades-dir DIR | --cascade FILE...)\n"
+      "       tandem-cli evaluate --dataset FILE (--cascades-dir DIR | --cascade FILE...\n"
+      "                           | --detector bow --model MODEL.yml [--score-threshold S])\n"
       "                           [--iou 0.5] [--min-neighbours N] [--min-percentage P]\n"
       "                           [--tracking] [--sweep-min-neighbours A:B] [--csv FILE]\n";
 
@@ -68,13 +69,23 @@ QString scoreLine(const DetectionCounts& c, double msPerFrame)
  */
 int runEvaluateDataset(const QCommandLineParser& parser)
 {
+    DetectorSpec spec = DetectorSpec::ofCascades(
+        parser.values(QStringLiteral("cascade")), parser.value(QStringLiteral("cascades-dir")));
+    if (QString why; !readDetectorKind(parser, &spec, &why)) {
+        err() << "tandem-cli evaluate: " << why << "\n" << usage;
+        return ExitUsage;
+    }
+    const bool bow = !spec.bowModel.isEmpty();
     OptionReader read(parser);
     DatasetEvaluationOptions o;
     o.minIou = read.number(QStringLiteral("iou"), o.minIou, 0.01, 1.0);
-    o.decision.minNeighbours
-        = read.integer(QStringLiteral("min-neighbours"), o.decision.minNeighbours, 0, 100000);
+    // The thesis decides on any window above the SVM threshold, with no history: for BoW
+    // min_neighbours and min_percentage are 0 unless given.
+    o.decision.minNeighbours = read.integer(
+        QStringLiteral("min-neighbours"), bow ? 0 : o.decision.minNeighbours, 0, 100000);
     o.decision.minPercentage
-        = read.number(QStringLiteral("min-percentage"), o.decision.minPercentage, 0.0, 100.0);
+        = read.number(
+        QStringLiteral("min-percentage"), bow ? 0.0 : o.decision.minPercentage, 0.0, 100.0);
     o.search.tracking = parser.isSet(QStringLiteral("tracking"));
     if (!read.ok()) {
         err() << "tandem-cli evaluate: " << read.error() << "\n";
@@ -100,16 +111,13 @@ int runEvaluateDataset(const QCommandLineParser& parser)
             return ExitUsage;
         }
     }
-    const QStringList cascadeFiles = parser.values(QStringLiteral("cascade"));
-    const QString cascadesDir = parser.value(QStringLiteral("cascades-dir"));
-    if (cascadeFiles.isEmpty() == cascadesDir.isEmpty()) {
+    if (!bow && spec.cascadeFiles.isEmpty() == spec.cascadesDir.isEmpty()) {
         err() << "tandem-cli evaluate: --dataset takes either --cascades-dir DIR or one or more "
                  "--cascade FILE\n"
               << usage;
         return ExitUsage;
     }
     const QString datasetPath = parser.value(QStringLiteral("dataset"));
-    const DetectorSpec spec{cascadeFiles, cascadesDir};
     {
         QStringList errors;
         if (!loadDetectorKind(spec, &errors) || !errors.isEmpty()) {
@@ -231,14 +239,15 @@ int runEvaluate(const QStringList& arguments)
             QStringLiteral("LIST")},
         {QStringLiteral("help"), QStringLiteral("Show this help.")},
     });
+    parser.addOptions(detectorKindOptions());
     if (const auto done = parseCommandLine(parser, arguments, "evaluate", usage)) {
         return *done;
     }
     if (parser.isSet(QStringLiteral("dataset"))) {
         return runEvaluateDataset(parser);
     }
-    for (const char* other :
-        {"cascades-dir", "min-percentage", "tracking", "sweep-min-neighbours", "csv"}) {
+    for (const char* other : {"cascades-dir", "min-percentage", "tracking", "sweep-min-neighbours",
+             "csv", "detector", "model", "score-threshold"}) {
         if (parser.isSet(QString::fromLatin1(other))) {
             err() << "tandem-cli evaluate: --" << other << " goes with --dataset\n" << usage;
             return ExitUsage;

@@ -36,7 +36,9 @@ const char* const followUsage
       "                         [--distance-gain K] [--bearing-gain K] [--no-feed-forward]\n"
       "                         [--ideal-detections] [--no-row] [--r-row PX2] [--record DIR]\n"
       "                         [--offset-r PX2] [--offset-q-position Q] [--offset-q-velocity Q]\n"
-      "                         [--max-range-ratio R]\n";
+      "                         [--max-range-ratio R]\n"
+      "                         [--detector cascades|bow --model MODEL.yml [--score-threshold "
+      "S]]\n";
 
 const char* const calibrateUsage
     = "Usage: tandem-cli calibrate --data DIR [--cascade FILE] [--out PROFILE.json]\n"
@@ -142,6 +144,7 @@ int runFollow(const QStringList& arguments)
             QStringLiteral("DIR")},
         {QStringLiteral("help"), QStringLiteral("Show this help.")},
     });
+    parser.addOptions(detectorKindOptions());
     if (const auto done = parseCommandLine(parser, arguments, "follow", followUsage)) {
         return *done;
     }
@@ -157,8 +160,22 @@ int runFollow(const QStringList& arguments)
               << followUsage;
         return ExitUsage;
     }
-    OptionReader read(parser);
     FollowSimulationOptions o;
+    if (QString why; !readDetectorKind(parser, &o.detector, &why)) {
+        err() << "tandem-cli follow: " << why << "\n" << followUsage;
+        return ExitUsage;
+    }
+    if (!o.detector.isEmpty()) {
+        if (parser.isSet(QStringLiteral("record"))) {
+            err() << "tandem-cli follow: --record: recordings replay through cascades; not with "
+                     "--detector bow\n";
+            return ExitUsage;
+        }
+        // The thesis decides on any window above the SVM threshold, with no history.
+        o.decision.minNeighbours = 0;
+        o.decision.minPercentage = 0;
+    }
+    OptionReader read(parser);
     // A robot follows until the time is up or it is interrupted (0: until interrupted).
     o.durationS = read.number(
         QStringLiteral("duration"), robot ? 0.0 : o.durationS, robot ? 0.0 : 0.05, 86400);
@@ -257,6 +274,7 @@ int runFollow(const QStringList& arguments)
         }
         r.follow = o.follow;
         r.cascadeDir = o.cascadeDir;
+        r.detector = o.detector;
         r.search = o.search;
         r.decision = o.decision;
         r.csvPath = parser.value(QStringLiteral("csv"));

@@ -104,7 +104,8 @@ SessionSettings robotSessionSettings(
 
 int runFollowRobot(const FollowRobotOptions& o)
 {
-    const DetectorSpec spec = DetectorSpec::wifiCascades(o.cascadeDir);
+    const DetectorSpec spec
+        = o.detector.isEmpty() ? DetectorSpec::wifiCascades(o.cascadeDir) : o.detector;
     const QStringList& files = spec.cascadeFiles;
     QString error;
     std::unique_ptr<Detector> detector = makeDetector(spec, o.search, o.decision, &error);

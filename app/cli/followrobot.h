@@ -2,6 +2,7 @@
 
 #include <QString>
 
+#include "detection/detectorfactory.h"
 #include "control/followcontroller.h"
 #include "detection/searchoptions.h"
 
@@ -17,7 +18,8 @@ struct FollowRobotOptions
     int stallMs = 500;        ///< a camera without a frame this long stops the robot and the run
     int firstFrameMs = 10000; ///< the first frame may take this long (a stream connecting)
     FollowOptions follow;
-    QString cascadeDir; ///< the five wifi_*.xml
+    QString cascadeDir;    ///< the five wifi_*.xml
+    DetectorSpec detector; ///< instead of cascadeDir's five (a BoW model); empty: those
     SearchOptions search;
     DecisionOptions decision;
     QString csvPath;   ///< one row per period, empty for none

@@ -64,7 +64,8 @@ std::shared_ptr<Detector> prepareDetector(std::shared_ptr<Detector> detector,
 {
     if (!detector) {
         QStringList errors;
-        std::unique_ptr<DetectorKind> kind = loadDetectorKind({setup.cascadeFiles, {}}, &errors);
+        std::unique_ptr<DetectorKind> kind
+            = loadDetectorKind(DetectorSpec::ofCascades(setup.cascadeFiles), &errors);
         if (!kind) {
             throw std::runtime_error(errors.join(QLatin1Char('\n')).toStdString());
         }

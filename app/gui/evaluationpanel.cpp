@@ -186,7 +186,8 @@ void EvaluationPanel::start()
         QString error;
         try {
             QStringList errors;
-            std::unique_ptr<DetectorKind> kind = loadDetectorKind({files, {}}, &errors);
+            std::unique_ptr<DetectorKind> kind
+                = loadDetectorKind(DetectorSpec::ofCascades(files), &errors);
             if (!kind || !errors.isEmpty()) {
                 error = errors.join(QLatin1Char('\n'));
             } else {

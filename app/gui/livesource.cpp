@@ -67,7 +67,8 @@ QString LiveSource::run(const LiveSourceOptions& o)
         m_options.cascadeFiles = replay->settings().cascadeFiles; // what a re-recording names
     } else {
         QStringList errors;
-        std::unique_ptr<DetectorKind> kind = loadDetectorKind({o.cascadeFiles, {}}, &errors);
+        std::unique_ptr<DetectorKind> kind
+            = loadDetectorKind(DetectorSpec::ofCascades(o.cascadeFiles), &errors);
         if (!kind) {
             return errors.join(QLatin1Char('\n'));
         }

@@ -522,7 +522,7 @@ void MainWindow::applyThresholds()
 bool MainWindow::setCascades(const QStringList& files)
 {
     QStringList errors;
-    std::unique_ptr<DetectorKind> kind = loadDetectorKind({files, {}}, &errors);
+    std::unique_ptr<DetectorKind> kind = loadDetectorKind(DetectorSpec::ofCascades(files), &errors);
     if (!errors.isEmpty()) {
         QMessageBox::warning(this, tr("Cascades"),
             tr("Some cascades could not be loaded:\n%1").arg(errors.join(QLatin1Char('\n'))));
@@ -638,7 +638,8 @@ void MainWindow::chooseCascadeFolder()
         return;
     }
     QStringList errors;
-    const std::unique_ptr<DetectorKind> probe = loadDetectorKind({{}, dir}, &errors);
+    const std::unique_ptr<DetectorKind> probe
+        = loadDetectorKind(DetectorSpec::ofCascades({}, dir), &errors);
     if (!probe) {
         QMessageBox::warning(this, tr("Cascades"), errors.join(QLatin1Char('\n')));
         return;

@@ -367,7 +367,7 @@ bool TrainCascadePanel::train(bool resume)
             }
             // The cascade on the images training never saw, as the Evaluation dock measures.
             QStringList errors;
-            auto kind = loadDetectorKind({{j.out}, {}}, &errors);
+            auto kind = loadDetectorKind(DetectorSpec::ofCascades({j.out}), &errors);
             if (!kind) {
                 outcome->evaluationError = errors.join(QLatin1Char('\n'));
                 return;

@@ -71,6 +71,16 @@ QJsonObject detectionToJson(
             {QStringLiteral("raw_hits"), raw}, {QStringLiteral("neighbours"), c.neighbours}};
         cascade.insert(QStringLiteral("representative"),
             c.representative ? QJsonValue(rectToJson(*c.representative)) : QJsonValue());
+        if (!c.scores.empty() || c.score) {
+            // A kind that scores its windows (the BoW detector): each raw hit's and the
+            // representative's score; cascades' objects stay as they are.
+            QJsonArray scores;
+            for (const double v : c.scores) {
+                scores.append(v);
+            }
+            cascade.insert(QStringLiteral("scores"), scores);
+            cascade.insert(QStringLiteral("score"), c.score ? QJsonValue(*c.score) : QJsonValue());
+        }
         cascades.append(cascade);
     }
     const Decision& d = detection.decision;

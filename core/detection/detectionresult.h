@@ -30,6 +30,10 @@ struct CascadeDetection
     int neighbours = 0;
     /** Mean window of that cluster. */
     std::optional<cv::Rect> representative;
+    /** The kind's score of each raw hit (the BoW detector's SVM scores); empty for cascades. */
+    std::vector<double> scores;
+    /** The representative's score, where the kind scores windows. */
+    std::optional<double> score;
 };
 
 /**

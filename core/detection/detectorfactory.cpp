@@ -3,6 +3,7 @@
 #include <QDir>
 #include <QFileInfo>
 
+#include "bow/bowkind.h"
 #include "detection/cascadebank.h"
 #include "detection/detector.h"
 #include "detection/viewclass.h"
@@ -21,6 +22,24 @@ DetectorSpec DetectorSpec::wifiCascades(const QString& dir)
 
 std::unique_ptr<DetectorKind> loadDetectorKind(const DetectorSpec& spec, QStringList* errors)
 {
+    if (!spec.bowModel.isEmpty()) {
+        if (!spec.cascadeFiles.isEmpty() || !spec.cascadesDir.isEmpty()) {
+            *errors << QStringLiteral("a BoW model and cascades cannot be combined in one "
+                                      "detector: name one or the other");
+            return nullptr;
+        }
+        QString error;
+        std::optional<BowModel> model = BowModel::load(spec.bowModel, &error);
+        if (!model) {
+            *errors << error;
+            return nullptr;
+        }
+        auto kind = std::make_unique<BowKind>(std::move(*model), spec.bowModel);
+        if (spec.bowScoreThreshold) {
+            kind->setScoreThreshold(*spec.bowScoreThreshold);
+        }
+        return kind;
+    }
     CascadeBank bank;
     if (!spec.cascadesDir.isEmpty()) {
         bank.loadDirectory(spec.cascadesDir);

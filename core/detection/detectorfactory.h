@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include <QString>
 #include <QStringList>
@@ -14,16 +15,36 @@ class Detector;
 
 /**
  * @brief What the user named to detect with: cascade files, a cascade folder (every `*.xml`,
- *        sorted by name), or both (the folder's first).
+ *        sorted by name), or both (the folder's first); or a BoW model (`--detector bow
+ *        --model MODEL.yml`).
  */
 struct DetectorSpec
 {
     QStringList cascadeFiles;
     QString cascadesDir;
+    QString bowModel; ///< a SIFT + Bag-of-Words + SVM model (train-bow's), instead of cascades
+    /** The BoW model's SVM threshold instead of the one it was trained with. */
+    std::optional<double> bowScoreThreshold;
 
+    /** @brief Cascade files and (or) a cascade folder. */
+    static DetectorSpec ofCascades(const QStringList& files, const QString& dir = {})
+    {
+        DetectorSpec spec;
+        spec.cascadeFiles = files;
+        spec.cascadesDir = dir;
+        return spec;
+    }
     /** @brief The five Wifibot cascades of @p dir in the paper's order (wifiCascadeNames()). */
     static DetectorSpec wifiCascades(const QString& dir);
-    bool isEmpty() const { return cascadeFiles.isEmpty() && cascadesDir.isEmpty(); }
+    bool isEmpty() const
+    {
+        return cascadeFiles.isEmpty() && cascadesDir.isEmpty() && bowModel.isEmpty();
+    }
+    /** @brief `bow` or `cascades`. */
+    QString kindName() const
+    {
+        return bowModel.isEmpty() ? QStringLiteral("cascades") : QStringLiteral("bow");
+    }
 };
 
 /**

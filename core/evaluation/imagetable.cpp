@@ -14,7 +14,8 @@ bool runImageTable(const QStringList& cascadeFiles, const QStringList& images,
     table->cascades.clear();
     table->rows.clear();
     QStringList errors;
-    std::unique_ptr<DetectorKind> kind = loadDetectorKind({cascadeFiles, {}}, &errors);
+    std::unique_ptr<DetectorKind> kind
+        = loadDetectorKind(DetectorSpec::ofCascades(cascadeFiles), &errors);
     if (!kind) {
         *error = errors.join(QLatin1Char('\n'));
         return false;

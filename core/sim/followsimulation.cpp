@@ -50,7 +50,8 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
     QString* error)
 {
     const std::unique_ptr<Detector> detector
-        = makeDetector(DetectorSpec::wifiCascades(o.cascadeDir), o.search, o.decision, error);
+        = makeDetector(o.detector.isEmpty() ? DetectorSpec::wifiCascades(o.cascadeDir) : o.detector,
+            o.search, o.decision, error);
     if (!detector) {
         return false;
     }

@@ -10,6 +10,7 @@
 #include <QString>
 
 #include "control/followcontroller.h"
+#include "detection/detectorfactory.h"
 #include "control/followloop.h"
 #include "detection/detectionresult.h"
 #include "detection/searchoptions.h"
@@ -25,7 +26,9 @@ struct FollowSimulationOptions
     TrajectoryKind trajectory = TrajectoryKind::Circle;
     double durationS = 60.0;
     std::uint32_t seed = 1;
-    QString cascadeDir; ///< the bank the follower detects with
+    QString cascadeDir; ///< the bank the follower detects with (its five wifi_*.xml)
+    /** What the follower detects with instead of cascadeDir's five (a BoW model); empty: those. */
+    DetectorSpec detector;
     FollowOptions follow;
     double cameraFps = 15.0;
     int cameraDelayMs = 250;

@@ -1,6 +1,9 @@
 // tandem-cli train-bow: the command line, its progress and its refusals, on renders.
 #include <QDir>
 #include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
@@ -78,6 +81,80 @@ private Q_SLOTS:
         // Nothing but the model was left behind.
         QCOMPARE(
             QDir(m_dir.path()).entryList(QDir::Files), QStringList{QStringLiteral("model.yml")});
+    }
+
+    /** The model through the detector seam: detect, evaluate and follow --sim take it. */
+    void theModelDetectsEvaluatesAndFollows()
+    {
+        const QString model = path("model.yml");
+        QVERIFY(QFile::exists(model));
+        const QStringList bow{
+            QStringLiteral("--detector"), QStringLiteral("bow"), QStringLiteral("--model"), model};
+
+        const test::ProcessRun detect = cli(QStringList{QStringLiteral("detect")} + bow
+            + QStringList{QStringLiteral("--format"), QStringLiteral("json"),
+                QStringLiteral("--max-frames"), QStringLiteral("4"), path("renders/images")});
+        QVERIFY2(detect.exitCode == 0, qPrintable(detect.err));
+        const QStringList lines = detect.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+        QCOMPARE(lines.size(), 4);
+        for (const QString& line : lines) {
+            const QJsonObject frame = QJsonDocument::fromJson(line.toUtf8()).object();
+            const QJsonArray models = frame.value(QStringLiteral("cascades")).toArray();
+            QCOMPARE(models.size(), 1);
+            const QJsonObject m = models.first().toObject();
+            QCOMPARE(m.value(QStringLiteral("cascade")).toString(), QStringLiteral("model"));
+            QCOMPARE(m.value(QStringLiteral("scores")).toArray().size(),
+                m.value(QStringLiteral("raw_hits")).toArray().size());
+        }
+
+        const test::ProcessRun evaluate = cli(
+            QStringList{QStringLiteral("evaluate"), QStringLiteral("--dataset"), m_data} + bow);
+        QVERIFY2(evaluate.exitCode == 0, qPrintable(evaluate.err));
+        const QStringList out = evaluate.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+        QVERIFY2(
+            out.first().startsWith(QStringLiteral("cascade=model TP=")), qPrintable(out.first()));
+        QVERIFY2(
+            QRegularExpression(QStringLiteral("^TP=\\d+ FP=\\d+ FN=\\d+ TN=\\d+ precision=\\S+ "
+                                              "recall=\\S+ f=\\S+ ms_per_frame=\\S+$"))
+                .match(out.last())
+                .hasMatch(),
+            qPrintable(out.last()));
+
+        const test::ProcessRun follow
+            = cli(QStringList{QStringLiteral("follow"), QStringLiteral("--sim"),
+                      QStringLiteral("--duration"), QStringLiteral("2")}
+                + bow);
+        QVERIFY2(follow.exitCode == 0, qPrintable(follow.err));
+        QVERIFY2(follow.out.contains(QStringLiteral(" detections=")), qPrintable(follow.out));
+
+        // What does not go together is refused before any work, naming why.
+        const auto refused = [&](const QStringList& args, int code, const QString& why) {
+            const test::ProcessRun r = cli(args);
+            QVERIFY2(r.exitCode == code && r.err.contains(why),
+                qPrintable(QString::number(r.exitCode) + QLatin1Char(' ') + r.err));
+        };
+        refused({QStringLiteral("detect"), QStringLiteral("--detector"), QStringLiteral("bow"),
+                    path("renders/images")},
+            2, QStringLiteral("--detector bow needs --model MODEL.yml"));
+        refused(
+            {QStringLiteral("detect"), QStringLiteral("--model"), model, path("renders/images")}, 2,
+            QStringLiteral("--model and --score-threshold go with --detector bow"));
+        refused(
+            QStringList{QStringLiteral("evaluate"), QStringLiteral("--dataset"), m_data,
+                QStringLiteral("--cascade"), QStringLiteral(TANDEM_CASCADES_DIR "/wifi_all.xml")}
+                + bow,
+            2, QStringLiteral("--detector bow takes --model, not --cascade"));
+        refused(QStringList{QStringLiteral("follow"), QStringLiteral("--sim"),
+                    QStringLiteral("--record"), path("rec")}
+                + bow,
+            2, QStringLiteral("not with --detector bow"));
+        QFile bad(path("bad.yml"));
+        QVERIFY(bad.open(QIODevice::WriteOnly));
+        bad.write("%YAML:1.0\nnot: a model\n");
+        bad.close();
+        refused({QStringLiteral("detect"), QStringLiteral("--detector"), QStringLiteral("bow"),
+                    QStringLiteral("--model"), path("bad.yml"), path("renders/images")},
+            1, path("bad.yml"));
     }
 
     void trainsTheThesisWindowAndStep()

@@ -1,0 +1,60 @@
+#include "bow/bowkind.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <tuple>
+
+#include <QFileInfo>
+
+#include "evaluation/cascadeevaluation.h"
+
+namespace tandem {
+
+BowKind::BowKind(BowModel model, QString path)
+    : m_scanner(std::move(model))
+    , m_path(std::move(path))
+{ }
+
+DetectorModelInfo BowKind::info(int) const
+{
+    const BowModel& m = m_scanner.model();
+    // The smallest box the scan reports: the smallest window's box.
+    const cv::Rect2d box = m.boxForWindow({0, 0, m.minWindowPx, m.minWindowPx});
+    return {QFileInfo(m_path).completeBaseName(), m_path,
+        cv::Size(int(std::lround(box.width)), int(std::lround(box.height))), CascadeRole::All};
+}
+
+std::vector<CascadeDetection> BowKind::scan(const cv::Mat& grey, const cv::Rect& region,
+    cv::Size minSize, cv::Size maxSize, const SearchOptions&)
+{
+    const double threshold = scoreThreshold();
+    std::vector<ScoredWindow> above;
+    for (const ScoredWindow& w : m_scanner.scan(grey, region, minSize, maxSize)) {
+        if (w.score > threshold) {
+            above.push_back(w);
+        }
+    }
+    // In a fixed order (the scan's is fixed too, but the hits must read as a cascade's do).
+    std::sort(above.begin(), above.end(), [](const ScoredWindow& a, const ScoredWindow& b) {
+        return std::tie(a.box.y, a.box.x, a.box.width, a.box.height, b.score)
+            < std::tie(b.box.y, b.box.x, b.box.width, b.box.height, a.score);
+    });
+    CascadeDetection d;
+    for (const ScoredWindow& w : above) {
+        d.rawHits.push_back(w.box);
+        d.scores.push_back(w.score);
+    }
+    const std::vector<ScoredWindow> kept = nonMaximumSuppression(above, m_scanner.model().nmsIou);
+    if (!kept.empty()) {
+        const ScoredWindow& best = kept.front();
+        d.representative = best.box;
+        d.score = best.score;
+        d.neighbours = int(std::count_if(above.begin(), above.end(), [&](const ScoredWindow& w) {
+            return intersectionOverUnion(w.box, best.box) > m_scanner.model().nmsIou;
+        }));
+    }
+    return {d};
+}
+
+} // namespace tandem
