@@ -20,7 +20,9 @@
 #include <QTemporaryDir>
 
 #include "annotation/imglabdataset.h"
+#include "bow/bowkind.h"
 #include "bow/bowscanner.h"
+#include "detection/detector.h"
 #include "bow/bowtrainer.h"
 #include "ratioreporter.h"
 #include "sim/datasetrenderer.h"
@@ -112,33 +114,20 @@ void trackingScan(benchmark::State& state)
 
 void driveWithTracking(benchmark::State& state)
 {
-    // Full search until a hit, then tracking around it; full search again after 5 misses. A
-    // measurement of the cost the seam's strategy will have, not that strategy itself.
-    const BowScanner scanner(*g_model);
+    // The detector every caller runs (the seam's Detector around BowKind): full search until a
+    // hit, then tracking around it (±20 % sizes), full search again after 5 misses.
     int tracked = 0;
     int frames = 0;
     for (auto _ : state) {
-        std::optional<cv::Rect> last;
-        int misses = 0;
+        Detector detector(std::make_unique<BowKind>(*g_model, QStringLiteral("bow")), {}, [] {
+            DecisionOptions d; // the thesis's: any window above the threshold, no history
+            d.minNeighbours = 0;
+            d.minPercentage = 0;
+            return d;
+        }());
         for (const cv::Mat& grey : g_drive) {
-            std::vector<ScoredWindow> hits;
-            if (last) {
-                const cv::Rect region(last->x - last->width / 2, last->y - last->height / 2,
-                    2 * last->width, 2 * last->height);
-                hits = scanner.detect(grey, region,
-                    cv::Size(int(last->width * 0.8), int(last->height * 0.8)),
-                    cv::Size(int(last->width * 1.2 + 0.5), int(last->height * 1.2 + 0.5)));
-                ++tracked;
-            } else {
-                hits = scanner.detect(grey);
-            }
+            tracked += detector.detect(grey).mode == SearchMode::Tracking ? 1 : 0;
             ++frames;
-            if (!hits.empty()) {
-                last = hits.front().box;
-                misses = 0;
-            } else if (last && ++misses >= 5) {
-                last.reset();
-            }
         }
     }
     state.counters["frames"] = double(g_drive.size());
