@@ -1920,13 +1920,6 @@ Commande gauche %3, droite %4 cm/s</translation>
             <numerusform>%1 écrite : %n étages.</numerusform>
         </translation>
     </message>
-    <message numerus="yes">
-        <source>On the %n held-out image(s): TP %1, FP %2, FN %3, TN %4: precision %5, recall %6, F %7 (min_neighbours 3, min_percentage 50 %).</source>
-        <translation>
-            <numerusform>Sur %n image tenue à part : TP %1, FP %2, FN %3, TN %4 : précision %5, rappel %6, F %7 (min_neighbours 3, min_percentage 50 %).</numerusform>
-            <numerusform>Sur les %n images tenues à part : TP %1, FP %2, FN %3, TN %4 : précision %5, rappel %6, F %7 (min_neighbours 3, min_percentage 50 %).</numerusform>
-        </translation>
-    </message>
     <message>
         <source>The held-out evaluation failed: %1</source>
         <translation>La mesure sur les images tenues à part a échoué : %1</translation>
@@ -1950,6 +1943,13 @@ Commande gauche %3, droite %4 cm/s</translation>
     <message>
         <source>Negatives: Image Folder</source>
         <translation>Négatifs : dossier d&apos;images</translation>
+    </message>
+    <message numerus="yes">
+        <source>On the %n held-out image(s): %1.</source>
+        <translation>
+            <numerusform>Sur %n image tenue à part : %1.</numerusform>
+            <numerusform>Sur les %n images tenues à part : %1.</numerusform>
+        </translation>
     </message>
 </context>
 </TS>

@@ -1925,14 +1925,6 @@ Naredba lijevo %3, desno %4 cm/s</translation>
             <numerusform>Zapisano %1: %n stupnjeva.</numerusform>
         </translation>
     </message>
-    <message numerus="yes">
-        <source>On the %n held-out image(s): TP %1, FP %2, FN %3, TN %4: precision %5, recall %6, F %7 (min_neighbours 3, min_percentage 50 %).</source>
-        <translation>
-            <numerusform>Na %n izostavljenoj slici: TP %1, FP %2, FN %3, TN %4: preciznost %5, odziv %6, F %7 (min_neighbours 3, min_percentage 50 %).</numerusform>
-            <numerusform>Na %n izostavljene slike: TP %1, FP %2, FN %3, TN %4: preciznost %5, odziv %6, F %7 (min_neighbours 3, min_percentage 50 %).</numerusform>
-            <numerusform>Na %n izostavljenih slika: TP %1, FP %2, FN %3, TN %4: preciznost %5, odziv %6, F %7 (min_neighbours 3, min_percentage 50 %).</numerusform>
-        </translation>
-    </message>
     <message>
         <source>The held-out evaluation failed: %1</source>
         <translation>Mjerenje na izostavljenim slikama nije uspjelo: %1</translation>
@@ -1956,6 +1948,14 @@ Naredba lijevo %3, desno %4 cm/s</translation>
     <message>
         <source>Negatives: Image Folder</source>
         <translation>Negativni uzorci: mapa slika</translation>
+    </message>
+    <message numerus="yes">
+        <source>On the %n held-out image(s): %1.</source>
+        <translation>
+            <numerusform>Na %n izostavljenoj slici: %1.</numerusform>
+            <numerusform>Na %n izostavljene slike: %1.</numerusform>
+            <numerusform>Na %n izostavljenih slika: %1.</numerusform>
+        </translation>
     </message>
 </context>
 </TS>

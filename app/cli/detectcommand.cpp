@@ -22,10 +22,9 @@ namespace {
 const char* const usage
     = "Usage: tandem-cli detect [--cascade FILE]... [--cascades-dir DIR] [--scale-factor F]\n"
       "                         [--min-size WxH] [--max-size WxH] [--min-neighbours N]\n"
-      "                         [--min-percentage P] [--no-tracking] [--max-frames N]\n"
-      "                         [--format csv|json] [--stats] [--evaluator tandem|opencv]\n"
-      "                         [--equalize] [--detector cascades|bow --model MODEL.yml\n"
-      "                         [--score-threshold S]] INPUT\n";
+      "                         [--min-percentage P] [--no-tracking] [--max-frames N] [--stats]\n"
+      "                         [--format csv|json] [--evaluator tandem|opencv] [--equalize]\n"
+      "                         [--detector cascades|bow --model MODEL.yml] INPUT\n";
 
 } // namespace
 
@@ -110,8 +109,7 @@ int runDetect(const QStringList& arguments)
     // min_neighbours and min_percentage are 0 unless given.
     decision.minNeighbours = read.integer(
         QStringLiteral("min-neighbours"), bow ? 0 : decision.minNeighbours, 0, 100000);
-    decision.minPercentage
-        = read.number(
+    decision.minPercentage = read.number(
         QStringLiteral("min-percentage"), bow ? 0.0 : decision.minPercentage, 0.0, 100.0);
     const int maxFrames = read.integer(QStringLiteral("max-frames"), -1, 1, 1 << 30);
     const QString format = read.choice(QStringLiteral("format"), QStringLiteral("csv"),

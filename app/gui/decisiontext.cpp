@@ -38,4 +38,20 @@ QString decisionText(
         .arg(enoughShare ? passed : failed);
 }
 
+QString countsText(const DetectionCounts& c, const DecisionOptions& options)
+{
+    return QCoreApplication::translate("tandem::EvaluationPanel",
+        "TP %1, FP %2, FN %3, TN %4: precision %5, recall %6, F %7 "
+        "(min_neighbours %8, min_percentage %9 %)")
+        .arg(c.truePositives)
+        .arg(c.falsePositives)
+        .arg(c.falseNegatives)
+        .arg(c.trueNegatives)
+        .arg(c.precision(), 0, 'f', 3)
+        .arg(c.recall(), 0, 'f', 3)
+        .arg(c.fMeasure(), 0, 'f', 3)
+        .arg(options.minNeighbours)
+        .arg(options.minPercentage, 0, 'f', 0);
+}
+
 } // namespace tandem

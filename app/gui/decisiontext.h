@@ -4,6 +4,7 @@
 #include <QStringList>
 
 #include "detection/detectionresult.h"
+#include "evaluation/datasetevaluation.h"
 
 namespace tandem {
 
@@ -20,5 +21,11 @@ namespace tandem {
  */
 QString decisionText(
     const FrameDetection& detection, const QStringList& names, const DecisionOptions& options);
+
+/**
+ * @brief A dataset's counts as the docks show them: "TP 7, FP 0, FN 1, TN 3: precision 1.000,
+ *        recall 0.875, F 0.933 (min_neighbours 3, min_percentage 50 %)".
+ */
+QString countsText(const DetectionCounts& counts, const DecisionOptions& options);
 
 } // namespace tandem

@@ -1,5 +1,7 @@
 #include "evaluationpanel.h"
 
+#include "decisiontext.h"
+
 #include <algorithm>
 #include <exception>
 
@@ -280,17 +282,7 @@ void EvaluationPanel::showScore()
 {
     m_score = m_evaluation->score(m_decision);
     const DetectionCounts& c = m_score.counts;
-    m_counts->setText(tr("TP %1, FP %2, FN %3, TN %4: precision %5, recall %6, F %7 "
-                         "(min_neighbours %8, min_percentage %9 %)")
-                          .arg(c.truePositives)
-                          .arg(c.falsePositives)
-                          .arg(c.falseNegatives)
-                          .arg(c.trueNegatives)
-                          .arg(c.precision(), 0, 'f', 3)
-                          .arg(c.recall(), 0, 'f', 3)
-                          .arg(c.fMeasure(), 0, 'f', 3)
-                          .arg(m_decision.minNeighbours)
-                          .arg(m_decision.minPercentage, 0, 'f', 0));
+    m_counts->setText(countsText(c, m_decision));
 
     for (int k = 0; k < m_cascades->rowCount() && k < int(m_score.perCascade.size()); ++k) {
         const DetectionCounts& p = m_score.perCascade[size_t(k)];

@@ -17,6 +17,7 @@
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStackedWidget>
 #include <QStatusBar>
@@ -297,7 +298,12 @@ void MainWindow::buildUi()
     });
     m_trainDock = new QDockWidget(tr("Train Cascade"), this);
     m_trainDock->setObjectName(QStringLiteral("trainDock"));
-    m_trainDock->setWidget(m_train);
+    // Scrolled: its form must not make the window taller or wider than a laptop's screen.
+    auto* trainScroll = new QScrollArea(m_trainDock);
+    trainScroll->setWidgetResizable(true);
+    trainScroll->setFrameShape(QFrame::NoFrame);
+    trainScroll->setWidget(m_train);
+    m_trainDock->setWidget(trainScroll);
     addDockWidget(Qt::BottomDockWidgetArea, m_trainDock);
     tabifyDockWidget(neighbours, m_trainDock);
     neighbours->raise();

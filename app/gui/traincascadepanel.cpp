@@ -25,6 +25,7 @@
 #include <QThreadPool>
 #include <QVBoxLayout>
 
+#include "decisiontext.h"
 #include "detection/detectorfactory.h"
 #include "detection/viewclass.h"
 #include "sim/datasetrenderer.h"
@@ -455,16 +456,8 @@ void TrainCascadePanel::done(const std::shared_ptr<Outcome>& o)
     if (o->heldOut) {
         const DetectionCounts& c = o->heldOut->counts;
         text += QLatin1Char(' ')
-            + tr("On the %n held-out image(s): TP %1, FP %2, FN %3, TN %4: precision %5, recall "
-                 "%6, F %7 (min_neighbours 3, min_percentage 50 %).",
-                nullptr, c.frames)
-                  .arg(c.truePositives)
-                  .arg(c.falsePositives)
-                  .arg(c.falseNegatives)
-                  .arg(c.trueNegatives)
-                  .arg(c.precision(), 0, 'f', 3)
-                  .arg(c.recall(), 0, 'f', 3)
-                  .arg(c.fMeasure(), 0, 'f', 3);
+            + tr("On the %n held-out image(s): %1.", nullptr, c.frames)
+                  .arg(countsText(c, o->heldOut->decision));
     } else if (!o->evaluationError.isEmpty()) {
         text += QLatin1Char(' ') + tr("The held-out evaluation failed: %1").arg(o->evaluationError);
     }
