@@ -95,7 +95,6 @@ int runDetect(const QStringList& arguments)
         err() << "tandem-cli detect: " << why << "\n" << usage;
         return ExitUsage;
     }
-    const bool bow = !spec.bowModel.isEmpty();
     OptionReader read(parser);
     SearchOptions search;
     search.scaleFactor
@@ -104,13 +103,12 @@ int runDetect(const QStringList& arguments)
     search.maxSize = read.size(QStringLiteral("max-size"));
     search.tracking = !parser.isSet(QStringLiteral("no-tracking"));
     search.equalizeHistogram = parser.isSet(QStringLiteral("equalize"));
-    DecisionOptions decision;
-    // The thesis decides on any window above the SVM threshold, with no history: for BoW
-    // min_neighbours and min_percentage are 0 unless given.
-    decision.minNeighbours = read.integer(
-        QStringLiteral("min-neighbours"), bow ? 0 : decision.minNeighbours, 0, 100000);
-    decision.minPercentage = read.number(
-        QStringLiteral("min-percentage"), bow ? 0.0 : decision.minPercentage, 0.0, 100.0);
+    DecisionOptions decision = spec.defaultDecision();
+    // Unless given, the kind's own (DetectorSpec::defaultDecision()).
+    decision.minNeighbours
+        = read.integer(QStringLiteral("min-neighbours"), decision.minNeighbours, 0, 100000);
+    decision.minPercentage
+        = read.number(QStringLiteral("min-percentage"), decision.minPercentage, 0.0, 100.0);
     const int maxFrames = read.integer(QStringLiteral("max-frames"), -1, 1, 1 << 30);
     const QString format = read.choice(QStringLiteral("format"), QStringLiteral("csv"),
         {QStringLiteral("csv"), QStringLiteral("json")});

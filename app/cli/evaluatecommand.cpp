@@ -78,14 +78,13 @@ int runEvaluateDataset(const QCommandLineParser& parser)
     const bool bow = !spec.bowModel.isEmpty();
     OptionReader read(parser);
     DatasetEvaluationOptions o;
+    o.decision = spec.defaultDecision();
     o.minIou = read.number(QStringLiteral("iou"), o.minIou, 0.01, 1.0);
-    // The thesis decides on any window above the SVM threshold, with no history: for BoW
-    // min_neighbours and min_percentage are 0 unless given.
-    o.decision.minNeighbours = read.integer(
-        QStringLiteral("min-neighbours"), bow ? 0 : o.decision.minNeighbours, 0, 100000);
+    // Unless given, the kind's own (DetectorSpec::defaultDecision()).
+    o.decision.minNeighbours
+        = read.integer(QStringLiteral("min-neighbours"), o.decision.minNeighbours, 0, 100000);
     o.decision.minPercentage
-        = read.number(
-        QStringLiteral("min-percentage"), bow ? 0.0 : o.decision.minPercentage, 0.0, 100.0);
+        = read.number(QStringLiteral("min-percentage"), o.decision.minPercentage, 0.0, 100.0);
     o.search.tracking = parser.isSet(QStringLiteral("tracking"));
     if (!read.ok()) {
         err() << "tandem-cli evaluate: " << read.error() << "\n";
@@ -118,17 +117,17 @@ int runEvaluateDataset(const QCommandLineParser& parser)
         return ExitUsage;
     }
     const QString datasetPath = parser.value(QStringLiteral("dataset"));
-    {
-        QStringList errors;
-        if (!loadDetectorKind(spec, &errors) || !errors.isEmpty()) {
-            err() << "tandem-cli evaluate: " << errors.join(QLatin1Char('\n')) << "\n";
-            return ExitFailure;
-        }
+    // Loaded once before any work (a missing file is named at once); the first run takes it,
+    // a sweep's further runs load their own.
+    QStringList errors;
+    std::unique_ptr<DetectorKind> first = loadDetectorKind(spec, &errors);
+    if (!first || !errors.isEmpty()) {
+        err() << "tandem-cli evaluate: " << errors.join(QLatin1Char('\n')) << "\n";
+        return ExitFailure;
     }
     // One detection run; with tracking on the search follows the decisions, so every threshold
     // of a sweep needs a run of its own.
     const auto evaluate = [&](const DecisionOptions& decision) -> std::optional<DatasetEvaluation> {
-        QStringList errors;
         DatasetEvaluationOptions run = o;
         run.decision = decision;
         QString error;
@@ -138,8 +137,9 @@ int runEvaluateDataset(const QCommandLineParser& parser)
                 err().flush();
             }
         });
-        auto result = DatasetEvaluation::run(datasetPath, loadDetectorKind(spec, &errors), run,
-            &error, [&bar](int done, int total) { bar.update(done, total); });
+        auto result = DatasetEvaluation::run(datasetPath,
+            first ? std::move(first) : loadDetectorKind(spec, &errors), run, &error,
+            [&bar](int done, int total) { bar.update(done, total); });
         bar.finish();
         if (!result) {
             err() << "tandem-cli evaluate: " << error << "\n";

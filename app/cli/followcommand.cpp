@@ -171,9 +171,7 @@ int runFollow(const QStringList& arguments)
                      "--detector bow\n";
             return ExitUsage;
         }
-        // The thesis decides on any window above the SVM threshold, with no history.
-        o.decision.minNeighbours = 0;
-        o.decision.minPercentage = 0;
+        o.decision = o.detector.defaultDecision();
     }
     OptionReader read(parser);
     // A robot follows until the time is up or it is interrupted (0: until interrupted).

@@ -52,12 +52,9 @@ QString minutes(double seconds)
 struct TrainCascadePanel::Outcome
 {
     bool trained = false;
-    bool cancelled = false;
     QString error;
-    QString stopReason;
-    double seconds = 0;
-    int stages = 0;
-    TrainingPlan plan;
+    QString out; ///< the job's cascade file (the form may have changed since)
+    TrainingOutcome training;
     std::optional<DatasetScore> heldOut;
     QString evaluationError;
 };
@@ -337,8 +334,9 @@ bool TrainCascadePanel::train(bool resume)
     };
     QThreadPool::globalInstance()->start([j, cancel, post] {
         auto outcome = std::make_shared<Outcome>();
+        outcome->out = j.out;
         const QString thrown = runGuarded(tr("Training"), [&] {
-            TrainingOutcome trained;
+            TrainingOutcome& trained = outcome->training;
             outcome->trained = runTrainingJob(
                 j,
                 [&post](const TrainingPlan& plan) {
@@ -358,11 +356,6 @@ bool TrainCascadePanel::train(bool resume)
                     post([report](TrainCascadePanel* panel) { panel->stageDone(report); });
                 },
                 &trained, &outcome->error, cancel.get());
-            outcome->cancelled = trained.cancelled;
-            outcome->stopReason = trained.stopReason;
-            outcome->seconds = trained.seconds;
-            outcome->plan = trained.plan;
-            outcome->stages = trained.cascade ? int(trained.cascade->stages.size()) : 0;
             if (!outcome->trained || trained.plan.heldOutDataset.isEmpty()) {
                 return;
             }
@@ -432,12 +425,14 @@ void TrainCascadePanel::stageDone(const StageReport& r)
 void TrainCascadePanel::done(const std::shared_ptr<Outcome>& o)
 {
     m_busy = false;
-    const QString out = QDir::fromNativeSeparators(m_output->text().trimmed());
+    const QString& out = o->out;
+    const TrainingOutcome& t = o->training;
+    const int stages = t.cascade ? int(t.cascade->stages.size()) : 0;
     if (!o->trained) {
-        const QString text = o->cancelled
+        const QString text = t.cancelled
             ? tr("Training cancelled: %1. Resume continues from the checkpoint.").arg(o->error)
             : tr("Training failed: %1").arg(o->error);
-        m_progress->setFormat(o->cancelled ? tr("cancelled") : tr("failed"));
+        m_progress->setFormat(t.cancelled ? tr("cancelled") : tr("failed"));
         m_result->setText(text);
         log(text);
         updateButtons();
@@ -447,12 +442,11 @@ void TrainCascadePanel::done(const std::shared_ptr<Outcome>& o)
     m_trained = out;
     m_heldOut = o->heldOut;
     m_progress->setValue(m_progress->maximum());
-    m_progress->setFormat(
-        tr("done: %n stage(s) in %1", nullptr, o->stages).arg(minutes(o->seconds)));
-    if (!o->stopReason.isEmpty()) {
-        log(o->stopReason);
+    m_progress->setFormat(tr("done: %n stage(s) in %1", nullptr, stages).arg(minutes(t.seconds)));
+    if (!t.stopReason.isEmpty()) {
+        log(t.stopReason);
     }
-    QString text = tr("Wrote %1: %n stage(s).", nullptr, o->stages).arg(out);
+    QString text = tr("Wrote %1: %n stage(s).", nullptr, stages).arg(out);
     if (o->heldOut) {
         const DetectionCounts& c = o->heldOut->counts;
         text += QLatin1Char(' ')

@@ -40,6 +40,20 @@ struct DetectorSpec
     {
         return cascadeFiles.isEmpty() && cascadesDir.isEmpty() && bowModel.isEmpty();
     }
+    /**
+     * @brief The decision this kind is read with by default: the paper's for cascades; for a
+     *        BoW model the thesis's (any window above the SVM threshold, no history):
+     *        min_neighbours 0, min_percentage 0.
+     */
+    DecisionOptions defaultDecision() const
+    {
+        DecisionOptions d;
+        if (!bowModel.isEmpty()) {
+            d.minNeighbours = 0;
+            d.minPercentage = 0;
+        }
+        return d;
+    }
     /** @brief `bow` or `cascades`. */
     QString kindName() const
     {

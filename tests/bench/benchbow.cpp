@@ -23,6 +23,7 @@
 #include "bow/bowkind.h"
 #include "bow/bowscanner.h"
 #include "detection/detector.h"
+#include "detection/detectorfactory.h"
 #include "bow/bowtrainer.h"
 #include "ratioreporter.h"
 #include "sim/datasetrenderer.h"
@@ -119,12 +120,10 @@ void driveWithTracking(benchmark::State& state)
     int tracked = 0;
     int frames = 0;
     for (auto _ : state) {
-        Detector detector(std::make_unique<BowKind>(*g_model, QStringLiteral("bow")), {}, [] {
-            DecisionOptions d; // the thesis's: any window above the threshold, no history
-            d.minNeighbours = 0;
-            d.minPercentage = 0;
-            return d;
-        }());
+        DetectorSpec spec;
+        spec.bowModel = QStringLiteral("bow"); // only its kind: the thesis's decision
+        Detector detector(
+            std::make_unique<BowKind>(*g_model, spec.bowModel), {}, spec.defaultDecision());
         for (const cv::Mat& grey : g_drive) {
             tracked += detector.detect(grey).mode == SearchMode::Tracking ? 1 : 0;
             ++frames;
