@@ -28,13 +28,7 @@ DetectorModelInfo BowKind::info(int) const
 std::vector<CascadeDetection> BowKind::scan(const cv::Mat& grey, const cv::Rect& region,
     cv::Size minSize, cv::Size maxSize, const SearchOptions&)
 {
-    const double threshold = scoreThreshold();
-    std::vector<ScoredWindow> above;
-    for (const ScoredWindow& w : m_scanner.scan(grey, region, minSize, maxSize)) {
-        if (w.score > threshold) {
-            above.push_back(w);
-        }
-    }
+    std::vector<ScoredWindow> above = m_scanner.scanAbove(grey, region, minSize, maxSize);
     // In a fixed order (the scan's is fixed too, but the hits must read as a cascade's do).
     std::sort(above.begin(), above.end(), [](const ScoredWindow& a, const ScoredWindow& b) {
         return std::tie(a.box.y, a.box.x, a.box.width, a.box.height, b.score)

@@ -198,13 +198,19 @@ std::vector<ScoredWindow> BowScanner::detect(
     } else if (frame.channels() == 4) {
         cv::cvtColor(frame, grey, cv::COLOR_BGRA2GRAY);
     }
+    return nonMaximumSuppression(scanAbove(grey, region, minSize, maxSize), m_model.nmsIou);
+}
+
+std::vector<ScoredWindow> BowScanner::scanAbove(
+    const cv::Mat& grey, const cv::Rect& region, cv::Size minSize, cv::Size maxSize) const
+{
     std::vector<ScoredWindow> above;
     for (ScoredWindow& w : scan(grey, region, minSize, maxSize)) {
         if (w.score > m_model.scoreThreshold) {
             above.push_back(w);
         }
     }
-    return nonMaximumSuppression(std::move(above), m_model.nmsIou);
+    return above;
 }
 
 } // namespace tandem

@@ -74,6 +74,10 @@ public:
     std::vector<ScoredWindow> scan(const cv::Mat& grey, const cv::Rect& region = {},
         cv::Size minSize = {}, cv::Size maxSize = {}) const;
 
+    /** @brief scan()'s windows whose score exceeds the model's threshold, in scan order. */
+    std::vector<ScoredWindow> scanAbove(const cv::Mat& grey, const cv::Rect& region = {},
+        cv::Size minSize = {}, cv::Size maxSize = {}) const;
+
     /**
      * @brief scan(), the windows above the model's score threshold, non-maximum suppressed
      *        (model's nmsIou): the detections, best first.
