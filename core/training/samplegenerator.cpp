@@ -1,5 +1,6 @@
 #include "training/samplegenerator.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <opencv2/imgcodecs.hpp>
@@ -19,6 +20,21 @@ namespace {
 cv::Mat readGrey(const QString& path)
 {
     return cv::imread(QFile::encodeName(path).toStdString(), cv::IMREAD_GRAYSCALE);
+}
+
+/** @brief @p grey scaled down so that its longer side is at most kMaxBackgroundSide. */
+cv::Mat capped(cv::Mat grey)
+{
+    const int side = std::max(grey.cols, grey.rows);
+    if (side <= kMaxBackgroundSide) {
+        return grey;
+    }
+    const double f = double(kMaxBackgroundSide) / side;
+    cv::Mat small;
+    cv::resize(grey, small,
+        cv::Size(std::max(1, cvRound(grey.cols * f)), std::max(1, cvRound(grey.rows * f))), 0, 0,
+        cv::INTER_AREA);
+    return small;
 }
 
 } // namespace
@@ -177,7 +193,7 @@ std::vector<cv::Mat> loadBackgrounds(const QString& path, QString* error)
                 *error = QStringLiteral("%1: background '%2' cannot be read").arg(path, file);
                 return {};
             }
-            out.push_back(grey);
+            out.push_back(capped(grey));
         }
         if (out.empty()) {
             *error = QStringLiteral("%1: no image without boxes to use as background").arg(path);
@@ -194,7 +210,7 @@ std::vector<cv::Mat> loadBackgrounds(const QString& path, QString* error)
     while (source->read(frame)) {
         cv::Mat grey;
         cv::cvtColor(frame.image, grey, cv::COLOR_BGR2GRAY);
-        out.push_back(grey);
+        out.push_back(capped(grey));
     }
     if (!source->errorString().isEmpty()) {
         *error = QStringLiteral("backgrounds: %1").arg(source->errorString());

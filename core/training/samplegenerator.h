@@ -67,8 +67,16 @@ private:
 };
 
 /**
- * @brief Background images for negatives: a folder of images, or a dataset.xml whose images
- *        without boxes are taken (leader-free renders).
+ * @brief Longest side a background image keeps: larger photographs (desktop wallpapers are
+ *        2–6 K wide) are scaled down to it. A camera frame is 640×480; a 5 K photograph at full
+ *        size gives mostly flat windows and costs fifty frames' scan per mining pass.
+ */
+inline constexpr int kMaxBackgroundSide = 1280;
+
+/**
+ * @brief Background images for negatives: a folder of images (photographs, video frames), or a
+ *        dataset.xml whose images without boxes are taken (leader-free renders). Images whose
+ *        longer side exceeds kMaxBackgroundSide are scaled down to it.
  * @return 8-bit grey images; empty with @p error on a problem
  */
 std::vector<cv::Mat> loadBackgrounds(const QString& path, QString* error);

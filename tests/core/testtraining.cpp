@@ -14,6 +14,7 @@
 #include "testsupport.h"
 #include "annotation/imglabdataset.h"
 #include "training/cascadetrainer.h"
+#include "training/samplegenerator.h"
 #include "training/trainingjob.h"
 
 using namespace tandem;
@@ -370,6 +371,29 @@ private Q_SLOTS:
         QVERIFY(!QFile::exists(trainingCheckpointPath(job.out)));
         const auto heldAgain = ImglabDataset::load(done.plan.heldOutDataset, &error);
         QVERIFY(heldAgain && heldAgain->images == held->images);
+    }
+
+    void largePhotographsAreScaledDownAsBackgrounds()
+    {
+        // A real photograph enlarged to a wallpaper's size, and a render-sized frame.
+        const cv::Mat photo = test::readImage(QStringLiteral("messi5.jpg"));
+        QVERIFY(!photo.empty());
+        QTemporaryDir dir;
+        cv::Mat wallpaper;
+        cv::resize(photo, wallpaper, cv::Size(3840, 2160));
+        QVERIFY(cv::imwrite(
+            QFile::encodeName(dir.filePath(QStringLiteral("a.jpg"))).toStdString(), wallpaper));
+        cv::Mat frame;
+        cv::resize(photo, frame, cv::Size(640, 480));
+        QVERIFY(cv::imwrite(
+            QFile::encodeName(dir.filePath(QStringLiteral("b.png"))).toStdString(), frame));
+        QString error;
+        const std::vector<cv::Mat> images = loadBackgrounds(dir.path(), &error);
+        QVERIFY2(error.isEmpty(), qPrintable(error));
+        QCOMPARE(int(images.size()), 2);
+        QCOMPARE(images[0].size(), cv::Size(kMaxBackgroundSide, 720));
+        QCOMPARE(images[0].type(), CV_8UC1);
+        QCOMPARE(images[1].size(), cv::Size(640, 480));
     }
 
     void refusesBadInputs()
