@@ -39,14 +39,17 @@ std::vector<CascadeDetection> BowKind::scan(const cv::Mat& grey, const cv::Rect&
         d.rawHits.push_back(w.box);
         d.scores.push_back(w.score);
     }
-    const std::vector<ScoredWindow> kept = nonMaximumSuppression(above, m_scanner.model().nmsIou);
+    const BowModel& model = m_scanner.model();
+    std::vector<ScoredWindow> kept = nonMaximumSuppression(above, model.nmsIou);
     if (!kept.empty()) {
-        const ScoredWindow& best = kept.front();
-        d.representative = best.box;
-        d.score = best.score;
+        kept.resize(1);
+        const cv::Rect best = kept.front().box;
         d.neighbours = int(std::count_if(above.begin(), above.end(), [&](const ScoredWindow& w) {
-            return intersectionOverUnion(w.box, best.box) > m_scanner.model().nmsIou;
+            return intersectionOverUnion(w.box, best) > model.nmsIou;
         }));
+        voteBoxes(kept, above, model.nmsIou, model.scoreThreshold, model);
+        d.representative = kept.front().box;
+        d.score = kept.front().score;
     }
     return {d};
 }

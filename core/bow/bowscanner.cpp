@@ -43,6 +43,31 @@ std::vector<ScoredWindow> nonMaximumSuppression(std::vector<ScoredWindow> window
     return kept;
 }
 
+void voteBoxes(std::vector<ScoredWindow>& kept, const std::vector<ScoredWindow>& windows,
+    double minIou, double threshold, const BowModel& model)
+{
+    for (ScoredWindow& k : kept) {
+        double weight = 0;
+        cv::Vec4d sum(0, 0, 0, 0);
+        for (const ScoredWindow& w : windows) {
+            const bool self = w.box == k.box;
+            if (!self && (w.score <= threshold || intersectionOverUnion(w.box, k.box) <= minIou)) {
+                continue;
+            }
+            const double v = std::max(w.score - threshold, 1e-9);
+            weight += v;
+            sum += v * cv::Vec4d(w.box.x, w.box.y, w.box.x + w.box.width, w.box.y + w.box.height);
+        }
+        if (weight <= 0) {
+            continue;
+        }
+        const cv::Vec4d m = sum / weight;
+        const cv::Rect2d box(m[0], m[1], m[2] - m[0], m[3] - m[1]);
+        k.box = rounded(box);
+        k.window = rounded(model.windowForBox(box));
+    }
+}
+
 BowScanner::BowScanner(BowModel model)
     : m_model(std::move(model))
 {
@@ -198,7 +223,10 @@ std::vector<ScoredWindow> BowScanner::detect(
     } else if (frame.channels() == 4) {
         cv::cvtColor(frame, grey, cv::COLOR_BGRA2GRAY);
     }
-    return nonMaximumSuppression(scanAbove(grey, region, minSize, maxSize), m_model.nmsIou);
+    const std::vector<ScoredWindow> above = scanAbove(grey, region, minSize, maxSize);
+    std::vector<ScoredWindow> kept = nonMaximumSuppression(above, m_model.nmsIou);
+    voteBoxes(kept, above, m_model.nmsIou, m_model.scoreThreshold, m_model);
+    return kept;
 }
 
 std::vector<ScoredWindow> BowScanner::scanAbove(

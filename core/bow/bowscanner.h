@@ -29,6 +29,17 @@ struct ScoredWindow
 std::vector<ScoredWindow> nonMaximumSuppression(std::vector<ScoredWindow> windows, double maxIou);
 
 /**
+ * @brief Box voting (Gidaris and Komodakis, 2015): each kept window's box becomes the mean of
+ *        the boxes of @p windows that overlap it at IoU above @p minIou, itself among them,
+ *        weighted by how far their score exceeds @p threshold; its window follows the box.
+ *
+ * The scan's windows sit a quarter window apart and its scales √2 apart, so the best single
+ * window may miss a leader's box by half a step; the windows around it place the box between.
+ */
+void voteBoxes(std::vector<ScoredWindow>& kept, const std::vector<ScoredWindow>& windows,
+    double minIou, double threshold, const BowModel& model);
+
+/**
  * @brief The scales a scan of @p model searches: grids of cells over the frame area whose
  *        windows' boxes lie in @p region (see BowScanner::scan() for the arguments). The trainer
  *        reads its negatives from the same grids.
@@ -80,7 +91,7 @@ public:
 
     /**
      * @brief scan(), the windows above the model's score threshold, non-maximum suppressed
-     *        (model's nmsIou): the detections, best first.
+     *        (model's nmsIou), their boxes voted (voteBoxes()): the detections, best first.
      * @param frame 8-bit BGR or grey
      */
     std::vector<ScoredWindow> detect(const cv::Mat& frame, const cv::Rect& region = {},

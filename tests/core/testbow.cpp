@@ -23,11 +23,12 @@ using namespace tandem;
 namespace {
 
 // Measured on these sets (train seed 1601, 120 renders; test seed 2602, 80 renders) with the
-// default options but 100 words, seed 5: TP=18 FP=22 FN=16 TN=35, precision 0.450, recall
-// 0.529, F 0.486 (34 leaders: a small sample). The bounds leave a margin below.
-constexpr double kMinRecall = 0.4;
-constexpr double kMinPrecision = 0.35;
-constexpr double kMinF = 0.4;
+// default options but 100 words, seed 5: TP=21 FP=18 FN=13 TN=35, precision 0.538, recall
+// 0.618, F 0.575 (34 leaders: a small sample; 0.486 before box voting). The bounds leave a
+// margin below.
+constexpr double kMinRecall = 0.5;
+constexpr double kMinPrecision = 0.42;
+constexpr double kMinF = 0.48;
 
 cv::Mat readGrey(const QString& path)
 {
@@ -203,11 +204,13 @@ private Q_SLOTS:
         const auto kept = scanner.detect(grey);
         QVERIFY(kept.size() > 1);
         QVERIFY(kept.size() < scanner.scan(grey).size());
+        // The suppression's survivors, best first, their boxes voted by the windows around.
+        std::vector<ScoredWindow> expected
+            = nonMaximumSuppression(scanner.scanAbove(grey), m_model->nmsIou);
+        QCOMPARE(kept.size(), expected.size());
         for (size_t i = 0; i < kept.size(); ++i) {
             QVERIFY(i == 0 || kept[i - 1].score >= kept[i].score);
-            for (size_t j = 0; j < i; ++j) {
-                QVERIFY(intersectionOverUnion(kept[i].box, kept[j].box) <= m_model->nmsIou);
-            }
+            QCOMPARE(kept[i].score, expected[i].score);
         }
         // A BGR frame is the same frame.
         cv::Mat bgr;
@@ -225,6 +228,29 @@ private Q_SLOTS:
         QCOMPARE(kept[0].score, 2.0);
         QCOMPARE(kept[1].score, 0.5);
         QCOMPARE(int(nonMaximumSuppression(windows, 1.0).size()), 4);
+    }
+
+    void boxVotingPlacesTheBoxBetweenTheWindows()
+    {
+        BowModel model = *m_model;
+        model.geometry.window = {32, 32};
+        model.boxInWindow = {0, 0.25, 1, 0.5};
+        // Two windows a step apart with the same score above the threshold 1: the box halfway;
+        // one far away and one below the threshold take no part.
+        const std::vector<ScoredWindow> windows{{{0, 0, 100, 40}, {}, 3.0, 0},
+            {{20, 0, 100, 40}, {}, 3.0, 0}, {{400, 0, 100, 40}, {}, 9.0, 0},
+            {{10, 10, 100, 40}, {}, 0.5, 0}};
+        std::vector<ScoredWindow> kept{windows[0]};
+        voteBoxes(kept, windows, 0.3, 1.0, model);
+        QCOMPARE(kept[0].box, cv::Rect(10, 0, 100, 40));
+        QCOMPARE(kept[0].window, cv::Rect(10, -30, 100, 100));
+        QCOMPARE(kept[0].score, 3.0);
+        // Weighted by the score above the threshold: 2 against 4.
+        kept = {windows[0]};
+        std::vector<ScoredWindow> uneven = windows;
+        uneven[1].score = 5.0;
+        voteBoxes(kept, uneven, 0.3, 1.0, model);
+        QCOMPARE(kept[0].box, cv::Rect(13, 0, 100, 40));
     }
 
     void saveAndLoadGiveTheSameScores()
