@@ -103,6 +103,8 @@ add_library(tandem_core STATIC
     sim/simsession.h
     sim/simulatedsource.cpp
     sim/simulatedsource.h
+    sim/lighting.cpp
+    sim/lighting.h
     sim/simworld.cpp
     sim/simworld.h
     sim/wifibotsimserver.cpp

@@ -45,6 +45,28 @@ QString evaluationLine(const CascadeEvaluation& r)
         .arg(r.leaderFreeFalsePositives);
 }
 
+/** One line per light when the data set was rendered in more than one (`render --light
+ *  mixed`): `PREFIXlight=dim frames=.. leaders=.. found=.. found_percent=..
+ *  false_positives_per_frame=..`. */
+QString lightLines(const QString& prefix, const CascadeEvaluation& r)
+{
+    QString lines;
+    if (r.byLight.size() < 2) {
+        return lines;
+    }
+    for (const LightEvaluation& l : r.byLight) {
+        lines += QStringLiteral("%1light=%2 frames=%3 leaders=%4 found=%5 found_percent=%6 "
+                                "false_positives_per_frame=%7\n")
+                     .arg(prefix, l.light)
+                     .arg(l.frames)
+                     .arg(l.leaders)
+                     .arg(l.found)
+                     .arg(l.foundPercent(), 0, 'f', 1)
+                     .arg(l.falsePositivesPerFrame(), 0, 'f', 3);
+    }
+    return lines;
+}
+
 /** `TP=.. FP=.. FN=.. TN=.. precision=.. recall=.. f=..` */
 QString countsLine(const DetectionCounts& c)
 {
@@ -296,7 +318,7 @@ int runEvaluate(const QStringList& arguments)
             err() << "tandem-cli evaluate: " << error << "\n";
             return ExitFailure;
         }
-        out() << evaluationLine(r) << "\n";
+        out() << evaluationLine(r) << "\n" << lightLines({}, r);
         return ExitOk;
     }
     // The bank: each cascade counted on the leaders of the classes it was trained on. All five
@@ -309,6 +331,7 @@ int runEvaluate(const QStringList& arguments)
             return ExitFailure;
         }
     }
+    QString byLight; // after the lines that were there before the light levels
     for (const QString& name : wifiCascadeNames()) {
         const CascadeRole role = cascadeRoleFromName(name);
         CascadeEvaluationOptions own = o;
@@ -324,6 +347,7 @@ int runEvaluate(const QStringList& arguments)
             return ExitFailure;
         }
         out() << "cascade=" << name << " " << evaluationLine(r) << "\n";
+        byLight += lightLines(QStringLiteral("cascade=%1 ").arg(name), r);
     }
     OrientationEvaluation orientation;
     if (!withBar(o, QStringLiteral("orientation"), [&](const CascadeEvaluationOptions& with) {
@@ -353,7 +377,8 @@ int runEvaluate(const QStringList& arguments)
                          ? 100.0 * orientation.yawWithin30 / orientation.yawEstimated
                          : 0.0,
                      0, 'f', 1)
-          << "\n";
+          << "\n"
+          << byLight;
     return ExitOk;
 }
 

@@ -20,6 +20,7 @@ const char* const usage
     = "Usage: tandem-cli render --out DIR --count N --seed S [--leader-free FRACTION]\n"
       "                         [--sequence --trajectory T] [--backgrounds DIR] [--fps F]\n"
       "                         [--view-classes fb_extreme,front_back,diagonal,side,...]\n"
+      "                         [--light normal|dim|bright|backlit|mixed] [--light-level L]\n"
       "       tandem-cli render --contact-sheet FILE [--seed S]\n";
 
 } // namespace
@@ -49,6 +50,14 @@ int runRender(const QStringList& arguments)
         {QStringLiteral("view-classes"),
             QStringLiteral("Random frames: only leaders of these view classes (comma-separated)."),
             QStringLiteral("LIST")},
+        {QStringLiteral("light"),
+            QStringLiteral("The light: normal (default), dim, bright, backlit, or mixed (each "
+                           "frame one of the four)."),
+            QStringLiteral("L")},
+        {QStringLiteral("light-level"),
+            QStringLiteral("Multiplies the sun and ambient light (0.05-4; default the --light's "
+                           "own: dim 0.35, bright 1.8, else 1)."),
+            QStringLiteral("L")},
         {QStringLiteral("contact-sheet"),
             QStringLiteral("Only write a grid of renders (yaws x distances) to FILE (PNG)."),
             QStringLiteral("FILE")},
@@ -93,11 +102,17 @@ int runRender(const QStringList& arguments)
     const QString trajectory
         = read.choice(QStringLiteral("trajectory"), QStringLiteral("circle"), trajectoryNames());
     o.backgroundsDir = parser.value(QStringLiteral("backgrounds"));
+    const QString light
+        = read.choice(QStringLiteral("light"), QStringLiteral("normal"), lightConditionNames());
+    if (parser.isSet(QStringLiteral("light-level"))) {
+        o.light.level = read.number(QStringLiteral("light-level"), 1.0, 0.05, 4.0);
+    }
     if (!read.ok()) {
         err() << "tandem-cli render: " << read.error() << "\n";
         return ExitUsage;
     }
     trajectoryFromName(trajectory, &o.trajectory);
+    o.light.condition = lightConditionFromName(light).value_or(LightCondition::Normal);
     if (parser.isSet(QStringLiteral("view-classes"))) {
         for (const QString& name : parser.value(QStringLiteral("view-classes")).split(u',')) {
             const ViewClass c = viewClassFromName(name);

@@ -12,6 +12,7 @@
 #include "detection/orientation.h"
 #include "detection/viewclass.h"
 #include "estimation/orderstatistics.h"
+#include "sim/lighting.h"
 
 namespace tandem {
 
@@ -131,6 +132,7 @@ bool readTruthTable(const QString& dirPath, std::vector<TruthRow>* rows, QString
     const int cInScene = column("leader_in_scene");
     const int cWindow = column("window_left");
     const int cFraction = column("visible_fraction");
+    const int cLight = column("light"); // since the light levels; -1 before
     if (cFile < 0 || cVisible < 0 || cDistance < 0 || cYaw < 0 || cOffset < 0 || cClass < 0
         || cInScene < 0) {
         *error = QStringLiteral("%1:1: not a Tandem truth.csv header").arg(csv.fileName());
@@ -169,10 +171,38 @@ bool readTruthTable(const QString& dirPath, std::vector<TruthRow>* rows, QString
                 f[cWindow + 2].toInt(), f[cWindow + 3].toInt());
             row.visibleFraction = f[cFraction].toDouble();
         }
+        if (cLight >= 0) {
+            row.light = f[cLight];
+            if (!lightConditionFromName(row.light) || row.light == QLatin1String("mixed")) {
+                *error = QStringLiteral("%1:%2: light '%3' is not normal, dim, bright or backlit")
+                             .arg(csv.fileName())
+                             .arg(line)
+                             .arg(row.light);
+                return false;
+            }
+        }
         rows->push_back(row);
     }
     return true;
 }
+
+namespace {
+
+/** The counts of @p light in @p byLight, added in lightConditionNames() order when new. */
+LightEvaluation& lightCounts(std::vector<LightEvaluation>& byLight, const QString& light)
+{
+    for (LightEvaluation& l : byLight) {
+        if (l.light == light) {
+            return l;
+        }
+    }
+    const QStringList order = lightConditionNames();
+    auto at = std::find_if(byLight.begin(), byLight.end(),
+        [&](const LightEvaluation& l) { return order.indexOf(l.light) > order.indexOf(light); });
+    return *byLight.insert(at, LightEvaluation{light});
+}
+
+} // namespace
 
 bool evaluateCascade(const QString& cascadePath, const QString& dirPath,
     const CascadeEvaluationOptions& o, CascadeEvaluation* r, QString* error)
@@ -207,9 +237,19 @@ bool evaluateCascade(const QString& cascadePath, const QString& dirPath,
             ++r->leaderFreeFrames;
             r->leaderFreeFalsePositives += int(detections.size());
         }
+        LightEvaluation* light = nullptr;
+        if (!row.light.isEmpty()) {
+            light = &lightCounts(r->byLight, row.light);
+            ++light->frames;
+            light->falsePositives += m.falsePositives;
+        }
         if (counted(row, grey.size(), o)) {
             ++r->leaders;
             r->found += m.found;
+            if (light) {
+                ++light->leaders;
+                light->found += m.found;
+            }
             if (m.bestIou.front() > 0.1) {
                 ++r->overlapping;
                 iouSum += m.bestIou.front();

@@ -60,6 +60,19 @@ struct CascadeEvaluationOptions
     std::function<void(int, int)> progress;
 };
 
+/** @brief The counts of one light's frames (truth.csv's `light`), as the totals count. */
+struct LightEvaluation
+{
+    QString light; ///< normal, dim, bright or backlit
+    int frames = 0;
+    int leaders = 0;
+    int found = 0;
+    int falsePositives = 0;
+
+    double foundPercent() const { return leaders ? 100.0 * found / leaders : 0.0; }
+    double falsePositivesPerFrame() const { return frames ? double(falsePositives) / frames : 0.0; }
+};
+
 struct CascadeEvaluation
 {
     int frames = 0;
@@ -70,6 +83,9 @@ struct CascadeEvaluation
     int falsePositives = 0; ///< detections that found no leader, all frames
     int leaderFreeFrames = 0;
     int leaderFreeFalsePositives = 0;
+    /** Per light of the data set, in lightConditionNames() order; empty for a data set
+     *  rendered before truth.csv had a `light` column. */
+    std::vector<LightEvaluation> byLight;
 
     double foundPercent() const { return leaders ? 100.0 * found / leaders : 0.0; }
     double falsePositivesPerFrame() const { return frames ? double(falsePositives) / frames : 0.0; }
@@ -88,6 +104,7 @@ struct TruthRow
     QString viewClass;
     cv::Rect window; ///< the leader's window box when visible
     double visibleFraction = 0;
+    QString light; ///< the frame's light (normal, dim, ...); empty in older data sets
 };
 
 /**

@@ -21,9 +21,11 @@ namespace tandem {
 
 QString truthCsvHeader()
 {
-    return QStringLiteral("file,leader_visible,distance_cm,offset_cm,yaw_deg,view_class,left,top,"
-                          "width,height,visible_pixels,red_visible,green_visible,leader_in_scene,"
-                          "window_left,window_top,window_width,window_height,visible_fraction");
+    return QStringLiteral(
+        "file,leader_visible,distance_cm,offset_cm,yaw_deg,view_class,left,top,"
+        "width,height,visible_pixels,red_visible,green_visible,leader_in_scene,"
+        "window_left,window_top,window_width,window_height,visible_fraction,light,"
+        "light_level");
 }
 
 QString datasetLabel(int viewClass)
@@ -122,6 +124,7 @@ bool renderDataset(
     }
     SimWorld world(o.seed);
     world.setViewClasses(o.viewClasses);
+    world.setLight(o.light);
     if (!o.backgroundsDir.isEmpty()) {
         std::vector<cv::Mat> backdrops;
         if (!loadBackdrops(o.backgroundsDir, &backdrops, error)) {
@@ -191,10 +194,12 @@ bool renderDataset(
         const cv::Rect& w = frame.truth.windowBox;
         if (visible) {
             truth << ',' << w.x << ',' << w.y << ',' << w.width << ',' << w.height << ','
-                  << number(frame.truth.visibleFraction) << "\n";
+                  << number(frame.truth.visibleFraction);
         } else {
-            truth << ",,,,,\n";
+            truth << ",,,,,";
         }
+        truth << ',' << lightConditionName(frame.light.condition) << ','
+              << number(frame.light.level) << "\n";
 
         ImglabImage image{file, {}};
         if (visible) {

@@ -11,6 +11,7 @@
 
 #include "detection/viewclass.h"
 #include "sim/kinematics.h"
+#include "sim/lighting.h"
 
 namespace tandem {
 
@@ -29,6 +30,7 @@ struct RenderDatasetOptions
     QString backgroundsDir; ///< photographs for the walls; empty: none
     /** Random frames: only leaders of these view classes; empty for any. */
     std::vector<ViewClass> viewClasses;
+    LightOptions light; ///< the light of the frames (`--light`, `--light-level`)
 };
 
 /**

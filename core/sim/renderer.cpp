@@ -167,7 +167,7 @@ void SoftwareRenderer::renderRoom(const Pose2D& follower, const SceneStyle& styl
                 const cv::Vec3d normal = surface == 1 ? cv::Vec3d(dir[0] > 0 ? -1 : 1, 0, 0)
                                                       : cv::Vec3d(0, dir[1] > 0 ? -1 : 1, 0);
                 lit = style.ambient + style.lightIntensity * std::max(0.0, normal.dot(light)) * 0.8
-                    + 0.15;
+                    + style.wallFill;
                 if (!style.backdrops.empty()) {
                     // 4 m wide panels, each a photograph picked by its position.
                     const double panel = std::floor(along / 4.0);

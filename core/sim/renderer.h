@@ -46,6 +46,8 @@ struct SceneStyle
     double lightIntensity = 1.0;
     double ambient = 0.45;
     double shadowStrength = 0.45; ///< fraction of the light a shadow takes away
+    /** Light every wall gets whatever its side (light bounced off the room; a window's glow). */
+    double wallFill = 0.15;
     /** Photographs painted on the walls (8-bit BGR); empty: plaster. */
     std::vector<cv::Mat> backdrops;
 };

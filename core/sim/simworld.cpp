@@ -1,6 +1,7 @@
 #include "sim/simworld.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -39,7 +40,29 @@ SimWorld::SimWorld(std::uint32_t seed, PinholeCamera camera)
     : m_seed(seed)
     , m_rng(seed)
     , m_renderer(camera)
+    , m_lightRng(seed * 2654435761u + 0x5bd1e995u)
 { }
+
+FrameLight SimWorld::nextLight(int frameIndex, int period)
+{
+    FrameLight light;
+    light.condition = m_light.condition;
+    if (m_light.condition == LightCondition::Mixed) {
+        if (period > 0 && frameIndex / period == m_sequenceLightPeriod) {
+            light.condition = m_sequenceLight.condition;
+        } else {
+            const std::array<LightCondition, 4> four{LightCondition::Normal, LightCondition::Dim,
+                LightCondition::Bright, LightCondition::Backlit};
+            light.condition = four[m_lightRng() % four.size()];
+            if (period > 0) {
+                m_sequenceLight.condition = light.condition;
+                m_sequenceLightPeriod = frameIndex / period;
+            }
+        }
+    }
+    light.level = m_light.level.value_or(defaultLightLevel(light.condition));
+    return light;
+}
 
 void SimWorld::setBackdrops(std::vector<cv::Mat> backdrops)
 {
@@ -190,7 +213,9 @@ SimFrame SimWorld::renderRandom(double leaderFree)
         leader.theta = 2.0 * kPi * u(m_rng);
     }
 
-    const SceneStyle style = randomStyle();
+    SceneStyle style = randomStyle();
+    const FrameLight light = nextLight(0, 0);
+    applyLight(style, light, follower, std::uniform_real_distribution<double>(0, 1)(m_lightRng));
     // Somewhere ahead of the camera, 0.8-8 m away, within +-60 degrees.
     Mesh scene = randomClutter(
         follower, withLeader ? &leader : nullptr, int(4 + 10 * u(m_rng)), 0.8, 8.0, 1.05, false);
@@ -198,7 +223,9 @@ SimFrame SimWorld::renderRandom(double leaderFree)
         scene.append(wifibotMesh(leader));
     }
     const cv::Mat image = m_renderer.render(follower, scene.triangles(), style);
-    return finish(image, follower, withLeader ? &leader : nullptr, randomEffects(0));
+    SimFrame frame = finish(image, follower, withLeader ? &leader : nullptr, randomEffects(0));
+    frame.light = light;
+    return frame;
 }
 
 SimFrame SimWorld::renderPoses(const Pose2D& follower, const Pose2D* leader, int frameIndex)
@@ -214,13 +241,19 @@ SimFrame SimWorld::renderPoses(const Pose2D& follower, const Pose2D* leader, int
     if (leader) {
         scene.append(wifibotMesh(*leader));
     }
-    const cv::Mat image = m_renderer.render(follower, scene.triangles(), m_style);
+    // Mixed light changes every three seconds of a 15 fps drive.
+    const FrameLight light = nextLight(frameIndex, 45);
+    SceneStyle style = m_style;
+    applyLight(style, light, follower, 0.5);
+    const cv::Mat image = m_renderer.render(follower, scene.triangles(), style);
     SensorEffects effects;
     effects.seed = m_seed * 977u + std::uint32_t(frameIndex);
     effects.noiseSigma = 2.5;
     effects.defocusSigma = 0.5;
     effects.jpegQuality = 80;
-    return finish(image, follower, leader, effects);
+    SimFrame frame = finish(image, follower, leader, effects);
+    frame.light = light;
+    return frame;
 }
 
 } // namespace tandem

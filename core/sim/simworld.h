@@ -8,6 +8,7 @@
 
 #include "detection/viewclass.h"
 #include "sim/kinematics.h"
+#include "sim/lighting.h"
 #include "sim/renderer.h"
 #include "sim/scene.h"
 
@@ -37,6 +38,7 @@ struct SimFrame
     bool leaderInScene = false; ///< false for leader-free frames
     LeaderTruth truth;          ///< what of the leader is visible (box, batteries)
     LeaderGeometry geometry;    ///< valid when leaderInScene
+    FrameLight light;           ///< the light it was rendered in
 };
 
 /**
@@ -53,6 +55,12 @@ public:
     void setViewClasses(std::vector<ViewClass> classes) { m_viewClasses = std::move(classes); }
     /** @brief Photographs (8-bit BGR) to paint on the walls of some renders. */
     void setBackdrops(std::vector<cv::Mat> backdrops);
+    /**
+     * @brief The light of the renders (default normal). The light's own draws come from a
+     *        generator of their own: the same seed renders the same poses, rooms and clutter in
+     *        every light, so that light levels compare on the same frames.
+     */
+    void setLight(const LightOptions& light) { m_light = light; }
 
     /**
      * @brief A random pose: distance 60-450 cm, any yaw, offsets across the field of view
@@ -80,12 +88,19 @@ private:
         double maxRangeM, double halfSpreadRad, bool keepCorridor);
     SimFrame finish(const cv::Mat& image, const Pose2D& follower, const Pose2D* leader,
         const SensorEffects& effects);
+    /** The light of the next frame: mixed draws a condition per frame, or per @p period
+     *  frames of a sequence (@p frameIndex), so that a drive's light does not flicker. */
+    FrameLight nextLight(int frameIndex, int period);
 
     std::uint32_t m_seed;
     std::mt19937 m_rng;
     SoftwareRenderer m_renderer;
     std::vector<cv::Mat> m_backdrops;
     std::vector<ViewClass> m_viewClasses;
+    LightOptions m_light;
+    std::mt19937 m_lightRng;
+    FrameLight m_sequenceLight;
+    int m_sequenceLightPeriod = -1;
     // The fixed world of renderPoses().
     SceneStyle m_style;
     Mesh m_clutter;

@@ -1,8 +1,12 @@
 #include <cmath>
+#include <tuple>
+
+#include <opencv2/imgcodecs.hpp>
 
 #include <QDir>
 #include <QFile>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QSet>
 #include <QTemporaryDir>
 #include <QTest>
@@ -83,7 +87,7 @@ private Q_SLOTS:
         QVERIFY(truth[0].startsWith(QStringLiteral(
             "file,leader_visible,distance_cm,offset_cm,yaw_deg,view_class,left,top,width,height,"
             "visible_pixels,red_visible,green_visible,leader_in_scene,window_left,window_top,"
-            "window_width,window_height,visible_fraction")));
+            "window_width,window_height,visible_fraction,light,light_level")));
         QString error;
         const auto dataset
             = ImglabDataset::load(QDir(out).filePath(QStringLiteral("dataset.xml")), &error);
@@ -191,6 +195,131 @@ private Q_SLOTS:
         }
     }
 
+    void lightLevelsRenderAsAsked()
+    {
+        // The same seed in every light: the same poses, the light alone changes.
+        QTemporaryDir dir;
+        const int count = 10;
+        const auto render = [&](const QString& name, const QStringList& light) {
+            const QString out = dir.filePath(name);
+            const test::ProcessRun r
+                = cli(QStringList{QStringLiteral("render"), QStringLiteral("--out"), out,
+                          QStringLiteral("--count"), QString::number(count),
+                          QStringLiteral("--seed"), QStringLiteral("31")}
+                    + light);
+            return r.exitCode == 0 ? out : QString();
+        };
+        const QString normal = render(QStringLiteral("normal"), {});
+        const QString dim
+            = render(QStringLiteral("dim"), {QStringLiteral("--light"), QStringLiteral("dim")});
+        const QString bright = render(
+            QStringLiteral("bright"), {QStringLiteral("--light"), QStringLiteral("bright")});
+        const QString backlit = render(
+            QStringLiteral("backlit"), {QStringLiteral("--light"), QStringLiteral("backlit")});
+        const QString level = render(
+            QStringLiteral("level"), {QStringLiteral("--light-level"), QStringLiteral("0.6")});
+        const QString mixed = render(QStringLiteral("mixed"),
+            {QStringLiteral("--light"), QStringLiteral("mixed"), QStringLiteral("--count"),
+                QStringLiteral("24")});
+        for (const QString& out : {normal, dim, bright, backlit, level, mixed}) {
+            QVERIFY(!out.isEmpty());
+        }
+        const QStringList t0 = lines(QDir(normal).filePath(QStringLiteral("truth.csv")));
+        const auto column = [](const QString& row, int i) { return row.split(u',')[i]; };
+        const auto meanGrey = [](const QString& out, int i, const cv::Rect& inside = {}) {
+            const cv::Mat grey = cv::imread(
+                QFile::encodeName(
+                    QDir(out).filePath(
+                        QStringLiteral("images/%1.png").arg(i, 6, 10, QLatin1Char('0'))))
+                    .toStdString(),
+                cv::IMREAD_GRAYSCALE);
+            return cv::mean(inside.empty() ? grey : grey(inside))[0];
+        };
+        for (int i = 0; i < count; ++i) {
+            const QString row = t0[i + 1];
+            QCOMPARE(column(row, 19), QStringLiteral("normal"));
+            QCOMPARE(column(row, 20), QStringLiteral("1.00"));
+            for (const auto& [out, name, lvl] : std::vector<std::tuple<QString, QString, QString>>{
+                     {dim, QStringLiteral("dim"), QStringLiteral("0.35")},
+                     {bright, QStringLiteral("bright"), QStringLiteral("1.80")},
+                     {backlit, QStringLiteral("backlit"), QStringLiteral("1.00")},
+                     {level, QStringLiteral("normal"), QStringLiteral("0.60")}}) {
+                const QString other = lines(QDir(out).filePath(QStringLiteral("truth.csv")))[i + 1];
+                // Pose, view class and window box as in normal light.
+                for (int c : {1, 2, 3, 4, 5, 14, 15, 16, 17}) {
+                    QCOMPARE(column(other, c), column(row, c));
+                }
+                QCOMPARE(column(other, 19), name);
+                QCOMPARE(column(other, 20), lvl);
+            }
+            const double n = meanGrey(normal, i);
+            QVERIFY2(meanGrey(dim, i) < 0.7 * n, qPrintable(QString::number(i)));
+            QVERIFY2(meanGrey(level, i) < meanGrey(normal, i), qPrintable(QString::number(i)));
+            QVERIFY2(meanGrey(bright, i) > 1.15 * n, qPrintable(QString::number(i)));
+        }
+        // Backlit: the leader 1.6 m ahead, its back to the camera and to the low sun behind it,
+        // dark against the glowing walls (the inner half of its box, against the frame).
+        const QString aheadNormal = render(QStringLiteral("ahead-normal"),
+            {QStringLiteral("--sequence"), QStringLiteral("--count"), QStringLiteral("1")});
+        const QString aheadBacklit = render(QStringLiteral("ahead-backlit"),
+            {QStringLiteral("--sequence"), QStringLiteral("--count"), QStringLiteral("1"),
+                QStringLiteral("--light"), QStringLiteral("backlit")});
+        QVERIFY(!aheadNormal.isEmpty() && !aheadBacklit.isEmpty());
+        const QString ahead = lines(QDir(aheadNormal).filePath(QStringLiteral("truth.csv")))[1];
+        QCOMPARE(column(ahead, 1), QStringLiteral("1"));
+        const cv::Rect box(column(ahead, 6).toInt(), column(ahead, 7).toInt(),
+            column(ahead, 8).toInt(), column(ahead, 9).toInt());
+        const cv::Rect inner(
+            box.x + box.width / 4, box.y + box.height / 4, box.width / 2, box.height / 2);
+        const double normalContrast = meanGrey(aheadNormal, 0, inner) / meanGrey(aheadNormal, 0);
+        const double backlitContrast = meanGrey(aheadBacklit, 0, inner) / meanGrey(aheadBacklit, 0);
+        QVERIFY2(backlitContrast < 0.7 * normalContrast,
+            qPrintable(QStringLiteral("%1 %2").arg(backlitContrast).arg(normalContrast)));
+        // Mixed: every frame one of the four.
+        QSet<QString> seen;
+        const QStringList tm = lines(QDir(mixed).filePath(QStringLiteral("truth.csv")));
+        QCOMPARE(tm.size(), 25);
+        for (int i = 1; i < tm.size(); ++i) {
+            seen.insert(column(tm[i], 19));
+        }
+        QVERIFY2(seen.size() >= 3, qPrintable(QStringList(seen.values()).join(u' ')));
+        QVERIFY(!seen.contains(QStringLiteral("mixed")));
+
+        // evaluate counts a mixed set per light, after the lines it always prints.
+        const test::ProcessRun e = cli({QStringLiteral("evaluate"), QStringLiteral("--cascade"),
+            QStringLiteral(TANDEM_CASCADES_DIR "/wifi_all.xml"), QStringLiteral("--data"), mixed});
+        QVERIFY2(e.exitCode == 0, qPrintable(e.err));
+        const QStringList out = e.out.trimmed().split(u'\n');
+        QVERIFY(out[0].startsWith(QStringLiteral("frames=24 leaders=")));
+        QCOMPARE(out.size(), 1 + int(seen.size()));
+        static const QRegularExpression perLight(QStringLiteral(
+            "^light=(normal|dim|bright|backlit) frames=(\\d+) leaders=(\\d+) "
+            "found=(\\d+) found_percent=[0-9.]+ false_positives_per_frame=[0-9.]+$"));
+        int frames = 0;
+        for (int i = 1; i < out.size(); ++i) {
+            const auto m = perLight.match(out[i]);
+            QVERIFY2(m.hasMatch(), qPrintable(out[i]));
+            frames += m.captured(2).toInt();
+        }
+        QCOMPARE(frames, 24);
+
+        // A light the evaluation does not know is named by file and line.
+        QStringList rows = tm;
+        QStringList third = rows[2].split(u',');
+        third[19] = QStringLiteral("dusk");
+        rows[2] = third.join(u',');
+        QFile truth(QDir(mixed).filePath(QStringLiteral("truth.csv")));
+        QVERIFY(truth.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        truth.write((rows.join(u'\n') + u'\n').toUtf8());
+        truth.close();
+        const test::ProcessRun bad = cli({QStringLiteral("evaluate"), QStringLiteral("--cascade"),
+            QStringLiteral(TANDEM_CASCADES_DIR "/wifi_all.xml"), QStringLiteral("--data"), mixed});
+        QVERIFY(bad.exitCode != 0 && !bad.crashed);
+        QVERIFY2(bad.err.contains(QStringLiteral("truth.csv:3: light 'dusk' is not normal, dim, "
+                                                 "bright or backlit")),
+            qPrintable(bad.err));
+    }
+
     void badOptions_data()
     {
         QTest::addColumn<QStringList>("args");
@@ -217,6 +346,12 @@ private Q_SLOTS:
             << QStringList{r, o, dir, c, QStringLiteral("2"), s, QStringLiteral("1"),
                    QStringLiteral("--backgrounds"), QStringLiteral("/nonexistent/photos")}
             << QStringLiteral("/nonexistent/photos");
+        QTest::newRow("bad light") << QStringList{r, o, dir, c, QStringLiteral("2"), s,
+            QStringLiteral("1"), QStringLiteral("--light"), QStringLiteral("dusk")}
+                                   << QStringLiteral("dusk");
+        QTest::newRow("bad light level") << QStringList{r, o, dir, c, QStringLiteral("2"), s,
+            QStringLiteral("1"), QStringLiteral("--light-level"), QStringLiteral("0")}
+                                         << QStringLiteral("--light-level");
         QTest::newRow("unwritable out") << QStringList{r, o, QStringLiteral("/proc/tandem"), c,
             QStringLiteral("2"), s, QStringLiteral("1")}
                                         << QStringLiteral("/proc/tandem");
