@@ -113,6 +113,9 @@ tandem_add_test(test_detectionview SOURCES gui/testdetectionview.cpp LABELS gui
     LIBRARIES tandem_gui ENVIRONMENT ${TANDEM_GUI_TEST_ENVIRONMENT})
 tandem_add_test(test_estimateplot SOURCES gui/testestimateplot.cpp LABELS gui
     LIBRARIES tandem_gui ENVIRONMENT ${TANDEM_GUI_TEST_ENVIRONMENT})
+tandem_add_test(test_plotmath SOURCES gui/testplotmath.cpp LABELS gui LIBRARIES tandem_widgets)
+tandem_add_test(test_plotcanvas SOURCES gui/testplotcanvas.cpp LABELS gui
+    LIBRARIES tandem_widgets ENVIRONMENT ${TANDEM_GUI_TEST_ENVIRONMENT})
 tandem_add_test(test_imagetable SOURCES gui/testimagetable.cpp LABELS gui
     LIBRARIES tandem_gui ENVIRONMENT ${TANDEM_GUI_TEST_ENVIRONMENT})
 tandem_add_test(test_evaluationpanel SOURCES gui/testevaluationpanel.cpp LABELS gui

@@ -12,6 +12,11 @@ add_library(tandem_widgets STATIC
     imageconvert.h
     neighbourplot.cpp
     neighbourplot.h
+    paintclock.h
+    plotcanvas.cpp
+    plotcanvas.h
+    plotmath.cpp
+    plotmath.h
     prcurveplot.cpp
     prcurveplot.h
     timeplot.cpp

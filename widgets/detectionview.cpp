@@ -13,6 +13,7 @@
 
 #include "detection/orientation.h"
 #include "detection/viewclass.h"
+#include "paintclock.h"
 
 namespace tandem {
 
@@ -546,6 +547,7 @@ QImage DetectionView::composed() const
 
 void DetectionView::paintEvent(QPaintEvent*)
 {
+    const PaintClock::Scope counted; // the live run's GUI time per frame includes it
     QPainter painter(this);
     painter.fillRect(rect(), palette().color(QPalette::Dark));
     if (m_image.isNull()) {

@@ -4,18 +4,13 @@
 #include <cmath>
 #include <limits>
 
-#include <QChart>
-#include <QChartView>
-#include <QGraphicsLayout>
-#include <QImage>
 #include <QLabel>
-#include <QLineSeries>
 #include <QList>
-#include <QPainter>
-#include <QScatterSeries>
-#include <QTimer>
-#include <QValueAxis>
+#include <QPen>
 #include <QVBoxLayout>
+
+#include "plotcanvas.h"
+#include "plotmath.h"
 
 namespace tandem {
 
@@ -29,45 +24,16 @@ constexpr double kMinSpan = 20.0;
 EstimatePlot::EstimatePlot(QWidget* parent)
     : TimePlot(parent)
 {
-    m_y->setLabelFormat(QStringLiteral("%.0f"));
-    m_y->setTickType(QValueAxis::TicksDynamic);
-    m_y->setTickAnchor(0);
-
-    auto* raw = new QScatterSeries(m_chart);
-    raw->setName(tr("raw"));
-    const QColor red(220, 30, 30);
-    raw->setMarkerSize(5);
-    raw->setColor(red);
-    raw->setBorderColor(red);
-    // A light marker is painted per point; without it every point is a graphics item of its
-    // own, made and destroyed at each replace().
-    QImage dot(5, 5, QImage::Format_ARGB32_Premultiplied);
-    dot.fill(Qt::transparent);
-    {
-        QPainter painter(&dot);
-        painter.setRenderHint(QPainter::Antialiasing);
-        painter.setPen(Qt::NoPen);
-        painter.setBrush(red);
-        painter.drawEllipse(QRectF(0, 0, 5, 5));
-    }
-    raw->setLightMarker(dot);
-    auto* median = new QLineSeries(m_chart);
-    median->setName(tr("median + MaxChange"));
-    median->setPen(QPen(QColor(245, 140, 0), 1.5));
-    auto* ekf = new QLineSeries(m_chart);
-    ekf->setName(tr("EKF"));
-    ekf->setPen(QPen(QColor(30, 80, 230), 2.0));
-    auto* truth = new QLineSeries(m_chart);
-    truth->setName(tr("true"));
-    truth->setPen(QPen(QColor(20, 20, 20), 1.5)); // a dashed pen costs a lot more to paint
-    m_series = {raw, median, ekf, truth};
     // Drawn in this order: the truth at the bottom, the filters' lines over the measurements.
-    for (QXYSeries* s : {static_cast<QXYSeries*>(truth), static_cast<QXYSeries*>(raw),
-             static_cast<QXYSeries*>(median), static_cast<QXYSeries*>(ekf)}) {
-        m_chart->addSeries(s);
-        s->attachAxis(m_x);
-        s->attachAxis(m_y);
-    }
+    const int truth
+        = m_canvas->addSeries(tr("true"), PlotCanvas::Style::Line, QPen(QColor(20, 20, 20), 1.5));
+    const int raw
+        = m_canvas->addSeries(tr("raw"), PlotCanvas::Style::Dots, QPen(QColor(220, 30, 30), 5));
+    const int median = m_canvas->addSeries(
+        tr("median + MaxChange"), PlotCanvas::Style::Line, QPen(QColor(245, 140, 0), 1.5));
+    const int ekf
+        = m_canvas->addSeries(tr("EKF"), PlotCanvas::Style::Line, QPen(QColor(30, 80, 230), 2.0));
+    m_series = {raw, median, ekf, truth};
 
     m_readout = new QLabel(this);
     m_readout->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -81,7 +47,7 @@ void EstimatePlot::setQuantity(const QString& name, const QString& unit)
 {
     m_name = name;
     m_unit = unit;
-    m_y->setTitleText(unit.isEmpty() ? name : tr("%1 (%2)").arg(name, unit));
+    m_canvas->setYTitle(unit.isEmpty() ? name : tr("%1 (%2)").arg(name, unit));
     m_readout->setText(rmseText());
 }
 
@@ -95,20 +61,30 @@ void EstimatePlot::addFrame(
 void EstimatePlot::clearFrames()
 {
     m_frames.clear();
+    m_canvas->clearPoints();
+    m_givenUntilS = -1e300;
 }
 
 void EstimatePlot::redraw()
 {
     const double end = m_frames.empty() ? m_windowS : std::max(m_windowS, m_frames.back().tS);
     const double start = end - m_windowS;
-    std::array<QList<QPointF>, kPaths> points;
+    if (m_givenWindowS != m_windowS) { // another window: the canvas takes it afresh
+        m_canvas->clearPoints();
+        m_givenUntilS = -1e300;
+        m_givenWindowS = m_windowS;
+    }
+    std::array<std::vector<QPointF>, kPaths> fresh; // the frames the canvas does not have yet
     std::array<double, kPaths> squares{};
     std::array<int, kPaths> counts{};
     double lo = std::numeric_limits<double>::infinity();
     double hi = -lo;
     bool scored = false;
+    bool truthKnown = false;
     const auto add = [&](Path path, double tS, double value, const std::optional<double>& truth) {
-        points[size_t(path)].append(QPointF(tS, value));
+        if (tS > m_givenUntilS) {
+            fresh[size_t(path)].push_back(QPointF(tS, value));
+        }
         lo = std::min(lo, value);
         hi = std::max(hi, value);
         // Scored like with like: every path at the frames with a detection, the only ones
@@ -131,56 +107,49 @@ void EstimatePlot::redraw()
         add(Path::Ekf, f.tS, f.ekf, f.truth);
         if (f.truth) {
             add(Path::Truth, f.tS, *f.truth, f.truth);
+            truthKnown = true;
         }
     }
-    // One replace() per series: the chart redraws once per batch.
     for (int i = 0; i < kPaths; ++i) {
-        m_series[size_t(i)]->replace(points[size_t(i)]);
+        m_canvas->appendPoints(m_series[size_t(i)], fresh[size_t(i)]);
         m_rmse[size_t(i)] = counts[size_t(i)] > 0
             ? std::optional<double>(std::sqrt(squares[size_t(i)] / counts[size_t(i)]))
             : std::nullopt;
     }
-    const bool truthKnown = !points[size_t(Path::Truth)].isEmpty();
-    m_truthKnown = truthKnown;
-    if (series(Path::Truth)->isVisible() != truthKnown) {
-        series(Path::Truth)->setVisible(truthKnown);
+    if (!m_frames.empty()) {
+        m_givenUntilS = std::max(m_givenUntilS, m_frames.back().tS);
     }
+    m_canvas->trimBefore(start);
+    m_truthKnown = truthKnown;
+    m_canvas->setSeriesVisible(series(Path::Truth), truthKnown);
     if (lo > hi) {
         lo = 0;
         hi = kMinSpan;
     }
     const double margin = std::max(0.08 * (hi - lo), 0.5 * std::max(0.0, kMinSpan - (hi - lo)));
-    m_x->setRange(start, end);
-    // Ticks at round values (1, 2 or 5 times a power of ten), about five of them;
-    // QValueAxis::applyNiceNumbers() does the same at twice the cost of the whole redraw.
-    const double raw = (hi - lo + 2 * margin) / 5;
-    const double power = std::pow(10.0, std::floor(std::log10(raw)));
-    const double step = power
-        * (raw <= power            ? 1
-                : raw <= 2 * power ? 2
-                : raw <= 5 * power ? 5
-                                   : 10);
-    if (m_y->tickInterval() != step) {
-        m_y->setTickInterval(step);
-    }
-    m_y->setRange(std::floor((lo - margin) / step) * step, std::ceil((hi + margin) / step) * step);
+    m_canvas->setXRange(start, end);
+    // Ticks at round values, about five of them, the range whole ticks.
+    const double step = niceTickStep(hi - lo + 2 * margin, 5);
+    m_canvas->setYRange(
+        std::floor((lo - margin) / step) * step, std::ceil((hi + margin) / step) * step, step);
     m_readout->setText(rmseText());
     m_dirty = false;
 }
 
 int EstimatePlot::shownPoints(Path path) const
 {
-    return int(series(path)->count());
+    return int(m_canvas->points(series(path)).size());
 }
 
 QList<QPointF> EstimatePlot::shownValues(Path path) const
 {
-    return series(path)->points();
+    const std::span<const QPointF> points = m_canvas->points(series(path));
+    return QList<QPointF>(points.begin(), points.end());
 }
 
 QPointF EstimatePlot::shownRange() const
 {
-    return QPointF(m_x->min(), m_x->max());
+    return m_canvas->xRange();
 }
 
 std::optional<double> EstimatePlot::rmse(Path path) const

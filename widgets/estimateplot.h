@@ -11,14 +11,7 @@
 
 #include "timeplot.h"
 
-class QChart;
-class QChartView;
 class QLabel;
-class QLineSeries;
-class QScatterSeries;
-class QTimer;
-class QValueAxis;
-class QXYSeries;
 
 namespace tandem {
 
@@ -28,10 +21,10 @@ namespace tandem {
  *        time, with each estimate's RMSE against the truth over the frames in the window that
  *        have a detection (raw has a value only there, so all are scored on the same frames).
  *
- * Frames are buffered and the chart is redrawn in batches (every 200 ms, or by the owner with
- * redraw() after setAutoRedraw(false)) with one QXYSeries::replace() per series, over a
- * scrolling window of the last @c windowS seconds. Paused, frames are still buffered but the
- * chart and the RMSE read-out stand still.
+ * Frames are buffered and the plot is redrawn in batches (every 200 ms, or by the owner with
+ * redraw() after setAutoRedraw(false)) over a scrolling window of the last @c windowS seconds;
+ * the canvas draws at most two points per pixel column of each series. Paused, frames are
+ * still buffered but the plot and the RMSE read-out stand still.
  */
 class EstimatePlot : public TimePlot
 {
@@ -62,7 +55,8 @@ public:
 
     void redraw() override;
 
-    /** @brief The points @p path shows now (after the last redraw). */
+    /** @brief The points of @p path in the window shown now (after the last redraw), before
+     *         the canvas decimates them to its width. */
     int shownPoints(Path path) const;
     /** @brief The points @p path shows now, (time s, value). */
     QList<QPointF> shownValues(Path path) const;
@@ -92,13 +86,15 @@ private:
 
     static constexpr int kPaths = 4;
 
-    QXYSeries* series(Path path) const { return m_series[size_t(path)]; }
+    int series(Path path) const { return m_series[size_t(path)]; }
 
-    std::array<QXYSeries*, kPaths> m_series{};
+    std::array<int, kPaths> m_series{}; ///< the canvas's series of each path
     QLabel* m_readout = nullptr;
     std::deque<Frame> m_frames;
     std::array<std::optional<double>, kPaths> m_rmse{};
     bool m_truthKnown = false;
+    double m_givenUntilS = -1e300; ///< the last frame handed to the canvas
+    double m_givenWindowS = 0;     ///< the window the canvas holds
     QString m_name;
     QString m_unit;
 };

@@ -1,58 +1,43 @@
 #include "neighbourplot.h"
 
 #include <algorithm>
+#include <cmath>
 
-#include <QChart>
-#include <QChartView>
-#include <QGraphicsLayout>
-#include <QLineSeries>
+#include <QColor>
 #include <QList>
-#include <QScatterSeries>
-#include <QTimer>
-#include <QValueAxis>
-#include <QVBoxLayout>
+#include <QPen>
+
+#include "plotcanvas.h"
+#include "plotmath.h"
 
 namespace tandem {
 
-namespace { } // namespace
+namespace {
+
+/** The cascades' colours, in bank order: those Qt Charts' light theme gave them before. */
+const QColor kCascadeColours[] = {QColor(0xf6, 0xa6, 0x25), QColor(0x6d, 0x5f, 0xd5),
+    QColor(0xbf, 0x59, 0x3e), QColor(0x20, 0x9f, 0xdf), QColor(0x99, 0xca, 0x53)};
+
+} // namespace
 
 NeighbourPlot::NeighbourPlot(QWidget* parent)
     : TimePlot(parent)
 {
-    m_y->setTitleText(tr("Neighbours"));
-    m_y->setLabelFormat(QStringLiteral("%d"));
-    m_minLine = new QLineSeries(m_chart);
-    m_minLine->setName(tr("min_neighbours"));
-    QPen dashed(QColor(90, 90, 90), 1.5, Qt::DashLine);
-    m_minLine->setPen(dashed);
-    m_hits = new QScatterSeries(m_chart);
-    m_hits->setName(tr("hit"));
-    m_hits->setMarkerSize(4);
-    m_hits->setColor(QColor(40, 90, 255));
-    m_hits->setBorderColor(QColor(40, 90, 255));
-    for (auto* s : {static_cast<QXYSeries*>(m_minLine), static_cast<QXYSeries*>(m_hits)}) {
-        m_chart->addSeries(s);
-        s->attachAxis(m_x);
-        s->attachAxis(m_y);
-    }
+    m_canvas->setYTitle(tr("Neighbours"));
+    m_canvas->addSeries(tr("min_neighbours"), PlotCanvas::Style::Level,
+        QPen(QColor(90, 90, 90), 1.5, Qt::DashLine));
+    m_canvas->addSeries(tr("hit"), PlotCanvas::Style::Dots, QPen(QColor(40, 90, 255), 4));
     setMinimumHeight(240);
 }
 
 void NeighbourPlot::setCascadeNames(const QStringList& names)
 {
-    for (QLineSeries* s : m_series) {
-        m_chart->removeSeries(s);
-        delete s;
+    m_canvas->removeSeriesFrom(kFirstCascade);
+    for (int i = 0; i < int(names.size()); ++i) {
+        m_canvas->addSeries(names[i], PlotCanvas::Style::Line,
+            QPen(kCascadeColours[size_t(i) % std::size(kCascadeColours)], 2.0));
     }
-    m_series.clear();
-    for (const QString& name : names) {
-        auto* s = new QLineSeries(m_chart);
-        s->setName(name);
-        m_chart->addSeries(s);
-        s->attachAxis(m_x);
-        s->attachAxis(m_y);
-        m_series.push_back(s);
-    }
+    m_cascades = int(names.size());
     clear();
 }
 
@@ -74,52 +59,67 @@ void NeighbourPlot::setMinNeighbours(int minNeighbours)
 void NeighbourPlot::clearFrames()
 {
     m_frames.clear();
+    m_canvas->clearPoints();
+    m_givenUntilS = -1e300;
 }
 
 void NeighbourPlot::redraw()
 {
     const double end = m_frames.empty() ? m_windowS : std::max(m_windowS, m_frames.back().tS);
     const double start = end - m_windowS;
-    std::vector<QList<QPointF>> points(m_series.size());
-    QList<QPointF> hits;
+    if (m_givenWindowS != m_windowS) { // another window: the canvas takes it afresh
+        m_canvas->clearPoints();
+        m_givenUntilS = -1e300;
+        m_givenWindowS = m_windowS;
+    }
+    // The frames the canvas does not have yet; the top over the whole window.
+    std::vector<std::vector<QPointF>> fresh(static_cast<size_t>(m_cascades));
+    std::vector<QPointF> hits;
     int top = m_minNeighbours + 1;
     for (const Frame& f : m_frames) {
         if (f.tS < start) {
             continue;
         }
-        for (size_t i = 0; i < points.size() && i < f.neighbours.size(); ++i) {
-            points[i].append(QPointF(f.tS, f.neighbours[i]));
+        const bool isNew = f.tS > m_givenUntilS;
+        for (size_t i = 0; i < fresh.size() && i < f.neighbours.size(); ++i) {
+            if (isNew) {
+                fresh[i].push_back(QPointF(f.tS, f.neighbours[i]));
+            }
             top = std::max(top, f.neighbours[i]);
         }
-        if (f.hit && f.selected >= 0 && size_t(f.selected) < f.neighbours.size()) {
-            hits.append(QPointF(f.tS, f.neighbours[size_t(f.selected)]));
+        if (isNew && f.hit && f.selected >= 0 && size_t(f.selected) < f.neighbours.size()) {
+            hits.push_back(QPointF(f.tS, f.neighbours[size_t(f.selected)]));
         }
     }
-    // One replace() per series: the chart redraws once per batch.
-    for (size_t i = 0; i < m_series.size(); ++i) {
-        m_series[i]->replace(points[i]);
+    for (size_t i = 0; i < fresh.size(); ++i) {
+        m_canvas->appendPoints(kFirstCascade + int(i), fresh[i]);
     }
-    m_hits->replace(hits);
-    m_minLine->replace(
-        QList<QPointF>{{start, double(m_minNeighbours)}, {end, double(m_minNeighbours)}});
-    m_x->setRange(start, end);
-    m_y->setRange(0, top * 1.1);
+    m_canvas->appendPoints(kHits, hits);
+    if (!m_frames.empty()) {
+        m_givenUntilS = std::max(m_givenUntilS, m_frames.back().tS);
+    }
+    m_canvas->trimBefore(start);
+    m_canvas->setLevel(kMinLine, m_minNeighbours);
+    m_canvas->setXRange(start, end);
+    // The top a whole tick: the axis (and the layer) change only when a tick is crossed.
+    const double step = niceTickStep(top * 1.1, 5);
+    m_canvas->setYRange(0, std::ceil(top * 1.1 / step) * step, step);
     m_dirty = false;
 }
 
 int NeighbourPlot::shownPoints(int i) const
 {
-    return i >= 0 && i < int(m_series.size()) ? int(m_series[size_t(i)]->count()) : 0;
+    return i >= 0 && i < m_cascades ? int(m_canvas->points(kFirstCascade + i).size()) : 0;
 }
 
 int NeighbourPlot::shownHits() const
 {
-    return int(m_hits->count());
+    return int(m_canvas->points(kHits).size());
 }
 
 double NeighbourPlot::shownMinNeighbours() const
 {
-    return m_minLine->count() > 0 ? m_minLine->at(0).y() : 0.0;
+    return m_canvas->level(kMinLine);
 }
 
 } // namespace tandem

@@ -9,22 +9,15 @@
 
 #include "timeplot.h"
 
-class QChart;
-class QChartView;
-class QLineSeries;
-class QScatterSeries;
-class QTimer;
-class QValueAxis;
-
 namespace tandem {
 
 /**
  * @brief The paper's Fig. 9 live: each cascade's neighbour count over time, the min_neighbours
  *        line, and a marker on the frames where the selected cascade was a hit.
  *
- * Frames are buffered and the chart is redrawn in batches (every @c redrawMs, with
- * QXYSeries::replace(); Qt Charts' per-point append() costs O(N)), over a scrolling window of
- * the last @c windowS seconds. Paused, frames are still buffered but the chart stands still.
+ * Frames are buffered and the plot is redrawn in batches (every 200 ms, or by the owner), over a
+ * scrolling window of the last @c windowS seconds; the canvas draws at most two points per
+ * pixel column of each series. Paused, frames are still buffered but the plot stands still.
  */
 class NeighbourPlot : public TimePlot
 {
@@ -42,7 +35,8 @@ public:
     void addFrame(double tS, const std::vector<int>& neighbours, int selected, bool hit);
     void setMinNeighbours(int minNeighbours);
 
-    /** @brief The points series @p i shows now (after the last redraw). */
+    /** @brief The points of series @p i in the window shown now (after the last redraw),
+     *         before the canvas decimates them to its width. */
     int shownPoints(int i) const;
     /** @brief The hit markers shown now. */
     int shownHits() const;
@@ -63,9 +57,13 @@ private:
         bool hit;
     };
 
-    std::vector<QLineSeries*> m_series;
-    QLineSeries* m_minLine = nullptr;
-    QScatterSeries* m_hits = nullptr;
+    static constexpr int kMinLine = 0; ///< the canvas's series: the min_neighbours line,
+    static constexpr int kHits = 1;    ///< the hits, then one per cascade
+    static constexpr int kFirstCascade = 2;
+
+    int m_cascades = 0;
+    double m_givenUntilS = -1e300; ///< the last frame handed to the canvas
+    double m_givenWindowS = 0;     ///< the window the canvas holds
     std::deque<Frame> m_frames;
     int m_minNeighbours = 3;
 };

@@ -2,12 +2,10 @@
 
 #include <algorithm>
 
-#include <QChart>
-#include <QChartView>
-#include <QGraphicsLayout>
 #include <QTimer>
-#include <QValueAxis>
 #include <QVBoxLayout>
+
+#include "plotcanvas.h"
 
 namespace tandem {
 
@@ -20,22 +18,12 @@ constexpr int kRedrawMs = 200;
 TimePlot::TimePlot(QWidget* parent)
     : QWidget(parent)
 {
-    m_chart = new QChart;
-    m_chart->legend()->setAlignment(Qt::AlignRight);
-    m_chart->setMargins(QMargins(4, 4, 4, 4));
-    m_chart->layout()->setContentsMargins(0, 0, 0, 0);
-    m_x = new QValueAxis(m_chart);
-    m_x->setTitleText(tr("Time (s)"));
-    m_x->setLabelFormat(QStringLiteral("%.0f"));
-    m_y = new QValueAxis(m_chart);
-    m_chart->addAxis(m_x, Qt::AlignBottom);
-    m_chart->addAxis(m_y, Qt::AlignLeft);
-    m_view = new QChartView(m_chart, this);
-    m_view->setRenderHint(QPainter::Antialiasing, false);
+    m_canvas = new PlotCanvas(this);
+    m_canvas->setXTitle(tr("Time (s)"));
     m_layout = new QVBoxLayout(this);
     m_layout->setContentsMargins(0, 0, 0, 0);
     m_layout->setSpacing(2);
-    m_layout->addWidget(m_view, 1);
+    m_layout->addWidget(m_canvas, 1);
     m_timer = new QTimer(this);
     m_timer->setInterval(kRedrawMs);
     connect(m_timer, &QTimer::timeout, this, [this] {
@@ -78,7 +66,7 @@ void TimePlot::clear()
 
 void TimePlot::paintNow()
 {
-    m_view->viewport()->repaint();
+    m_canvas->repaint();
 }
 
 } // namespace tandem

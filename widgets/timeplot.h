@@ -4,21 +4,21 @@
 
 #include <QWidget>
 
-class QChart;
-class QChartView;
 class QTimer;
 class QVBoxLayout;
-class QValueAxis;
 
 namespace tandem {
 
+class PlotCanvas;
+
 /**
- * @brief A chart over a scrolling time window, redrawn in batches: what NeighbourPlot and
+ * @brief A plot over a scrolling time window, redrawn in batches: what NeighbourPlot and
  *        EstimatePlot share.
  *
- * Subclasses buffer frames and draw them in redraw() with one QXYSeries::replace() per series
- * (Qt Charts' per-point append() costs O(N)). Every 200 ms a changed plot is redrawn unless
- * paused or setAutoRedraw(false), when only its owner calls redraw().
+ * Subclasses buffer frames and hand the window's points to their PlotCanvas in redraw(), one
+ * PlotCanvas::setPoints() per series; the canvas decimates them to its width and paints. Every
+ * 200 ms a changed plot is redrawn unless paused or setAutoRedraw(false), when only its owner
+ * calls redraw().
  */
 class TimePlot : public QWidget
 {
@@ -37,9 +37,11 @@ public:
     void clear();
     /** @brief Redraws now instead of at the next batch. */
     virtual void redraw() = 0;
-    /** @brief Paints the chart now (QWidget::repaint() would leave the chart view's own
-     *         viewport for later), for an owner that measures its paints. */
+    /** @brief Paints the plot now rather than in the event loop, for an owner that measures
+     *         its paints. */
     void paintNow();
+    /** @brief The plot's canvas (series, axes), for tests and owners that inspect it. */
+    const PlotCanvas* canvas() const { return m_canvas; }
 
 protected:
     /** Drops the buffered frames (clear()). */
@@ -53,13 +55,10 @@ protected:
         }
         m_dirty = true;
     }
-    /** The layout holding the chart view; subclasses may add below it. */
+    /** The layout holding the canvas; subclasses may add below it. */
     QVBoxLayout* plotLayout() const { return m_layout; }
 
-    QChart* m_chart = nullptr;
-    QChartView* m_view = nullptr;
-    QValueAxis* m_x = nullptr; ///< time, s
-    QValueAxis* m_y = nullptr;
+    PlotCanvas* m_canvas = nullptr; ///< x: time, s
     double m_windowS = 20.0;
     bool m_paused = false;
     bool m_dirty = false;

@@ -15,3 +15,6 @@ target_link_libraries(bench_annotation PRIVATE tandem_gui benchmark::benchmark)
 
 add_executable(bench_bow benchbow.cpp)
 target_link_libraries(bench_bow PRIVATE tandem_core benchmark::benchmark)
+
+add_executable(bench_plot benchplot.cpp)
+target_link_libraries(bench_plot PRIVATE tandem_widgets benchmark::benchmark)
