@@ -40,6 +40,7 @@
 #include "livesimulation.h"
 #include "livesource.h"
 #include "neighbourplot.h"
+#include "paintclock.h"
 #include "plotscheduler.h"
 #include "recordingcontrol.h"
 #include "robotconnection.h"
@@ -92,6 +93,7 @@ void MainWindow::startLive(LiveRun* run, const QStringList& cascadeNames)
     m_still->forget();
     m_plot->setMinNeighbours(decisionOptions().minNeighbours);
     m_plots->restart();
+    m_paintedAtFrameNs = -1;
     m_session->start(run);
     m_recording->setAvailable();
 }
@@ -198,6 +200,7 @@ void MainWindow::showLiveFrame(const LiveFrame& frame)
 {
     QElapsedTimer timer;
     timer.start();
+    const qint64 paintedBeforeNs = PaintClock::totalNs();
     m_still->setImage(frame.image);
     m_view->setImage(toQImage(frame.image));
     m_view->setTrueBox(frame.trueBox);
@@ -211,7 +214,12 @@ void MainWindow::showLiveFrame(const LiveFrame& frame)
     // The paints are part of the GUI's cost of a frame: do them now, inside the measurement.
     m_view->repaint();
     m_plots->redrawDue();
-    m_session->countFrame(double(timer.nsecsElapsed()) / 1e6);
+    // Paints of the view and the plots that the event loop did since the last frame (an
+    // expose, an update() left for later) count too, with this frame.
+    const qint64 paintedNs = PaintClock::totalNs();
+    const qint64 laterNs = m_paintedAtFrameNs >= 0 ? paintedBeforeNs - m_paintedAtFrameNs : 0;
+    m_paintedAtFrameNs = paintedNs;
+    m_session->countFrame(double(timer.nsecsElapsed() + laterNs) / 1e6);
 }
 
 void MainWindow::buildUi()

@@ -212,6 +212,7 @@ private:
     StillDetection* m_still = nullptr;
     LiveSession* m_session = nullptr;
     PlotScheduler* m_plots = nullptr;
+    qint64 m_paintedAtFrameNs = -1; ///< PaintClock::totalNs() when the last frame was counted
     RecordingControl* m_recording = nullptr;
     RobotFollowing* m_following = nullptr;
     CaptureStateLabel* m_captureState = nullptr;
