@@ -64,9 +64,4 @@ void TimePlot::clear()
     redraw();
 }
 
-void TimePlot::paintNow()
-{
-    m_canvas->repaint();
-}
-
 } // namespace tandem

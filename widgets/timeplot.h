@@ -37,9 +37,6 @@ public:
     void clear();
     /** @brief Redraws now instead of at the next batch. */
     virtual void redraw() = 0;
-    /** @brief Paints the plot now rather than in the event loop, for an owner that measures
-     *         its paints. */
-    void paintNow();
     /** @brief The plot's canvas (series, axes), for tests and owners that inspect it. */
     const PlotCanvas* canvas() const { return m_canvas; }
 

@@ -211,9 +211,11 @@ void MainWindow::showLiveFrame(const LiveFrame& frame)
         m_followPanel->showStep(frame.step); // else each period of the robot's goes there
     }
     m_plots->addFrame(frame);
-    // The paints are part of the GUI's cost of a frame: do them now, inside the measurement.
-    m_view->repaint();
     m_plots->redrawDue();
+    // The paints are part of the GUI's cost of a frame: done now, inside the measurement. One
+    // repaint paints every widget changed (the view, the plots redrawn, the table, the status
+    // bar) and sends the window to the screen once.
+    m_view->repaint();
     // Paints of the view and the plots that the event loop did since the last frame (an
     // expose, an update() left for later) count too, with this frame.
     const qint64 paintedNs = PaintClock::totalNs();

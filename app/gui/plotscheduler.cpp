@@ -58,7 +58,6 @@ void PlotScheduler::redrawDue()
         if (which == 0) {
             if (m_neighbours->isVisible()) { // a hidden dock: nothing to draw
                 m_neighbours->redraw();
-                m_neighbours->paintNow();
                 drawn = true;
             }
             continue;
@@ -66,7 +65,6 @@ void PlotScheduler::redrawDue()
         EstimatePlot* p = which == 1 ? m_distance : m_offset;
         if (p->isVisible()) {
             p->redraw();
-            p->paintNow();
             drawn = true;
         }
     }

@@ -18,8 +18,8 @@ struct LiveFrame;
  * The charts are redrawn in batches of about 200 ms, one chart a frame: at 15 fps the three
  * charts of a batch take three frames, and no frame pays for two. Frames 200 ms or more apart
  * (stills, a slow source) draw the whole batch at once; a hidden chart is not drawn, a paused
- * one not even for the rest of a batch begun before. The paints happen inside the frame's
- * measured GUI time.
+ * one not even for the rest of a batch begun before. A redraw only updates the plot's canvas:
+ * the owner paints it with the rest of the window, inside the frame's measured GUI time.
  */
 class PlotScheduler : public QObject
 {
@@ -33,7 +33,7 @@ public:
     void restart();
     /** @brief Adds @p frame's neighbours and estimates to the charts (not drawn yet). */
     void addFrame(const LiveFrame& frame);
-    /** @brief Redraws and paints the charts due now. */
+    /** @brief Redraws the charts due now (painted at the window's next repaint). */
     void redrawDue();
 
 private:

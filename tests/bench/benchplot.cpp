@@ -20,6 +20,8 @@
 #include <QScatterSeries>
 #include <QValueAxis>
 
+#include "detection/detectionresult.h"
+#include "detectionview.h"
 #include "estimateplot.h"
 #include "plotmath.h"
 #include "ratioreporter.h"
@@ -181,6 +183,28 @@ void paintDecimated(benchmark::State& state)
     state.counters["points"] = double(pixels.size());
 }
 BENCHMARK(paintDecimated)->Unit(benchmark::kMillisecond);
+
+/** The live view's paint at 1600x1000: a 640x480 frame, 60 raw hits, scaled to fit. */
+void detectionView(benchmark::State& state)
+{
+    DetectionView view;
+    view.resize(1110, 530);
+    QImage frame(640, 480, QImage::Format_RGB32);
+    frame.fill(QColor(120, 120, 120));
+    FrameDetection detection;
+    CascadeDetection cascade;
+    for (int i = 0; i < 60; ++i) {
+        cascade.rawHits.push_back(cv::Rect(200 + i, 250 + i / 3, 190, 83));
+    }
+    detection.cascades.push_back(cascade);
+    QImage image(view.size(), QImage::Format_ARGB32_Premultiplied);
+    for (auto _ : state) {
+        view.setImage(frame); // a new frame each time, as live
+        view.setDetection(detection);
+        view.render(&image);
+    }
+}
+BENCHMARK(detectionView)->Unit(benchmark::kMillisecond);
 
 } // namespace
 
