@@ -19,8 +19,15 @@ QImage toQImage(const cv::Mat& image)
         // B, G, R, 255 in memory is Format_RGB32 on a little-endian machine (0xffRRGGBB): the
         // raster engine's own format, drawn without a conversion at every paint.
         if constexpr (Q_BYTE_ORDER == Q_LITTLE_ENDIAN) {
-            cv::cvtColor(image, rgb, cv::COLOR_BGR2BGRA);
-            return QImage(rgb.data, rgb.cols, rgb.rows, int(rgb.step), QImage::Format_RGB32).copy();
+            // Converted straight into the image's own pixels: one frame-sized buffer, no copy.
+            QImage out(image.cols, image.rows, QImage::Format_RGB32);
+            if (out.isNull()) {
+                return {};
+            }
+            cv::Mat pixels(
+                out.height(), out.width(), CV_8UC4, out.bits(), size_t(out.bytesPerLine()));
+            cv::cvtColor(image, pixels, cv::COLOR_BGR2BGRA);
+            return out;
         }
         cv::cvtColor(image, rgb, cv::COLOR_BGR2RGB);
         return QImage(rgb.data, rgb.cols, rgb.rows, int(rgb.step), QImage::Format_RGB888).copy();
