@@ -107,6 +107,8 @@ tandem_add_test(test_mainwindow SOURCES gui/testmainwindow.cpp LABELS gui
     LIBRARIES tandem_gui ENVIRONMENT ${TANDEM_GUI_TEST_ENVIRONMENT})
 tandem_add_test(test_livesources SOURCES gui/testlivesources.cpp LABELS gui CLI
     LIBRARIES tandem_gui ENVIRONMENT ${TANDEM_GUI_TEST_ENVIRONMENT})
+tandem_add_test(test_bowwindow SOURCES gui/testbowwindow.cpp LABELS gui CLI
+    LIBRARIES tandem_gui ENVIRONMENT ${TANDEM_GUI_TEST_ENVIRONMENT})
 tandem_add_test(test_teleoppanel SOURCES gui/testteleoppanel.cpp LABELS gui
     LIBRARIES tandem_gui ENVIRONMENT ${TANDEM_GUI_TEST_ENVIRONMENT})
 tandem_add_test(test_detectionview SOURCES gui/testdetectionview.cpp LABELS gui

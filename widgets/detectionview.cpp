@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include <opencv2/imgproc.hpp>
 
@@ -595,6 +596,29 @@ void DetectionView::paintEvent(QPaintEvent*)
             painter.drawRect(onScreen(*cascades[size_t(i)].representative));
         }
     }
+    // The windows' scores (a BoW detector's), small, in each window's top-left corner.
+    const std::vector<ScoreLabel> labels = scoreLabels();
+    if (!labels.empty()) {
+        QFont small = painter.font();
+        small.setPointSizeF(std::max(6.0, small.pointSizeF() * 0.85));
+        const QFont saved = painter.font();
+        for (const ScoreLabel& l : labels) {
+            QFont font = small;
+            font.setBold(l.representative);
+            painter.setFont(font);
+            const QFontMetrics metrics(font);
+            const QRect window = onScreen(l.window);
+            QRect box = metrics.boundingRect(l.text).adjusted(-2, -1, 2, 1);
+            box.moveTopLeft(window.topLeft() + QPoint(1, 1));
+            painter.fillRect(box,
+                l.representative ? QColor(kRepresentativeColour.red(),
+                                       kRepresentativeColour.green(), kRepresentativeColour.blue(), 200)
+                                 : QColor(160, 20, 20, 190));
+            painter.setPen(Qt::white);
+            painter.drawText(box, Qt::AlignCenter, l.text);
+        }
+        painter.setFont(saved);
+    }
     const std::optional<cv::Rect> decided = decidedWindow();
     if (!decided) {
         return;
@@ -633,6 +657,39 @@ void DetectionView::paintEvent(QPaintEvent*)
         painter.setPen(Qt::white);
         painter.drawText(box, Qt::AlignCenter, text);
     }
+}
+
+std::vector<ScoreLabel> DetectionView::scoreLabels() const
+{
+    std::vector<ScoreLabel> labels;
+    if (!m_detection) {
+        return labels;
+    }
+    const auto text = [](double score) { return QString::number(score, 'f', 2); };
+    const auto& cascades = m_detection->cascades;
+    for (int i = 0; i < int(cascades.size()); ++i) {
+        const CascadeDetection& c = cascades[size_t(i)];
+        if (m_onlyCascade >= 0 && i != m_onlyCascade) {
+            continue;
+        }
+        if (m_showRaw && c.scores.size() == c.rawHits.size()) {
+            // The best windows, so that a crowd of them stays readable.
+            std::vector<size_t> order(c.rawHits.size());
+            std::iota(order.begin(), order.end(), size_t(0));
+            std::stable_sort(order.begin(), order.end(),
+                [&c](size_t a, size_t b) { return c.scores[a] > c.scores[b]; });
+            order.resize(std::min(order.size(), size_t(kMaxScoreLabels)));
+            for (size_t k : order) {
+                if (!(m_showRepresentatives && c.representative && c.rawHits[k] == *c.representative)) {
+                    labels.push_back({c.rawHits[k], text(c.scores[k]), false});
+                }
+            }
+        }
+        if (m_showRepresentatives && c.representative && c.score) {
+            labels.push_back({*c.representative, text(*c.score), true});
+        }
+    }
+    return labels;
 }
 
 } // namespace tandem

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
@@ -9,6 +10,7 @@
 #include <QImage>
 #include <QPoint>
 #include <QPointF>
+#include <QString>
 #include <QWidget>
 
 #include "detection/detectionresult.h"
@@ -37,6 +39,14 @@ struct PixelReadout
  * to fit) or dragged; the zoom is kept for new frames of the same size. The overlays follow.
  * Moving the mouse over the frame emits pixelHovered().
  */
+/** @brief A window's score as the view labels it (a kind that scores windows: BoW's SVM). */
+struct ScoreLabel
+{
+    cv::Rect window;             ///< image pixels
+    QString text;                ///< the score, two decimals: `0.83`
+    bool representative = false; ///< a representative's (bold), not a raw hit's
+};
+
 class DetectionView : public QWidget
 {
     Q_OBJECT
@@ -101,6 +111,14 @@ public:
     PixelReadout readoutAt(const QPointF& widget) const;
     /** @brief @p r as one line for a status bar (empty when off the image). */
     static QString describe(const PixelReadout& r);
+
+    /**
+     * @brief The score labels drawn over the detection: the representatives' and, with the
+     *        raw hits shown, those of the best kMaxScoreLabels raw hits; none for cascades
+     *        (their windows have no score).
+     */
+    std::vector<ScoreLabel> scoreLabels() const;
+    static constexpr int kMaxScoreLabels = 40;
 
     const QImage& image() const { return m_image; }
     const std::optional<cv::Rect>& trueBox() const { return m_trueBox; }

@@ -166,11 +166,6 @@ int runFollow(const QStringList& arguments)
         return ExitUsage;
     }
     if (!o.detector.isEmpty()) {
-        if (parser.isSet(QStringLiteral("record"))) {
-            err() << "tandem-cli follow: --record: recordings replay through cascades; not with "
-                     "--detector bow\n";
-            return ExitUsage;
-        }
         o.decision = o.detector.defaultDecision();
     }
     OptionReader read(parser);

@@ -24,6 +24,7 @@
 #include "interruptwatch.h"
 #include "robot/tcprobotlink.h"
 #include "video/framesource.h"
+#include "video/sessiondetector.h"
 #include "video/sessionrecorder.h"
 #include "video/threadedcapture.h"
 
@@ -78,16 +79,13 @@ private:
 };
 
 SessionSettings robotSessionSettings(
-    const FollowRobotOptions& o, const QStringList& files, double fps)
+    const FollowRobotOptions& o, const DetectorSpec& spec, double fps)
 {
     SessionSettings s;
     s.source = o.camera;
-    for (const QString& file : files) {
-        s.cascadeFiles << file;
-        s.cascadeSha256 << fileSha256(file);
-    }
     s.search = o.search;
     s.decision = o.decision;
+    setSessionDetector(&s, spec);
     s.fps = fps;
     s.run = QJsonObject{{QStringLiteral("producer"), QStringLiteral("tandem-cli follow --host")},
         {QStringLiteral("host"), o.host}, {QStringLiteral("port"), int(o.port)},
@@ -106,7 +104,6 @@ int runFollowRobot(const FollowRobotOptions& o)
 {
     const DetectorSpec spec
         = o.detector.isEmpty() ? DetectorSpec::wifiCascades(o.cascadeDir) : o.detector;
-    const QStringList& files = spec.cascadeFiles;
     QString error;
     std::unique_ptr<Detector> detector = makeDetector(spec, o.search, o.decision, &error);
     if (!detector) {
@@ -130,7 +127,7 @@ int runFollowRobot(const FollowRobotOptions& o)
     if (!o.recordDir.isEmpty()) {
         const double fps = capture->nominalFps() > 0 ? capture->nominalFps() : 15.0;
         recorder
-            = SessionRecorder::create(o.recordDir, robotSessionSettings(o, files, fps), &error);
+            = SessionRecorder::create(o.recordDir, robotSessionSettings(o, spec, fps), &error);
         if (!recorder) {
             err() << "tandem-cli follow: --record: " << error << "\n";
             return ExitFailure;

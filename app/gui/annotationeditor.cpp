@@ -65,7 +65,7 @@ std::shared_ptr<Detector> prepareDetector(std::shared_ptr<Detector> detector,
     if (!detector) {
         QStringList errors;
         std::unique_ptr<DetectorKind> kind
-            = loadDetectorKind(DetectorSpec::ofCascades(setup.cascadeFiles), &errors);
+            = loadDetectorKind(setup.detector, &errors);
         if (!kind) {
             throw std::runtime_error(errors.join(QLatin1Char('\n')).toStdString());
         }
@@ -765,7 +765,7 @@ std::optional<AnnotationEditor::DetectorSetup> AnnotationEditor::detectionSetup(
         return std::nullopt;
     }
     DetectorSetup setup = m_detectorSetup ? m_detectorSetup() : DetectorSetup{};
-    if (setup.cascadeFiles.isEmpty()) {
+    if (setup.detector.isEmpty()) {
         say(tr("No cascades loaded to detect with"));
         return std::nullopt;
     }
@@ -787,9 +787,9 @@ void AnnotationEditor::propagateWithDetector()
     }
     const QStringList paths = framePaths(m_current, m_frames->value() + 1);
     std::shared_ptr<Detector> detector
-        = setup.cascadeFiles == m_detectorFiles ? m_detector : nullptr;
+        = setup.detector == m_detectorSpec ? m_detector : nullptr;
     m_detector.reset(); // the job owns it until it is done
-    m_detectorFiles = setup.cascadeFiles;
+    m_detectorSpec = setup.detector;
     QPointer<AnnotationEditor> self(this);
     const auto cancel = m_cancel;
     const unsigned generation = m_generation;
@@ -827,9 +827,9 @@ void AnnotationEditor::detectHere()
     const int index = m_current;
     const QString path = m_document->imagePath(index);
     std::shared_ptr<Detector> detector
-        = setup.cascadeFiles == m_detectorFiles ? m_detector : nullptr;
+        = setup.detector == m_detectorSpec ? m_detector : nullptr;
     m_detector.reset();
-    m_detectorFiles = setup.cascadeFiles;
+    m_detectorSpec = setup.detector;
     QPointer<AnnotationEditor> self(this);
     const unsigned generation = m_generation;
     startWork(tr("Detecting..."), [self, generation, path, setup, detector, index]() mutable {

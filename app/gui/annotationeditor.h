@@ -16,6 +16,7 @@
 #include "annotation/imglabdataset.h"
 #include "annotationview.h"
 #include "detection/decision.h"
+#include "detection/detectorfactory.h"
 #include "detection/searchoptions.h"
 
 class QAction;
@@ -58,10 +59,10 @@ public:
         Yes,
         No
     };
-    /** What a detector for proposals is built from: the window's cascades and thresholds. */
+    /** What a detector for proposals is built from: the window's detector and thresholds. */
     struct DetectorSetup
     {
-        QStringList cascadeFiles;
+        DetectorSpec detector; ///< the window's cascades or BoW model
         SearchOptions search;
         DecisionOptions decision;
     };
@@ -229,8 +230,8 @@ private:
     bool m_busy = false;
     unsigned m_generation = 0; ///< a new dataset drops the work of the last one
     std::shared_ptr<std::atomic_bool> m_cancel;
-    std::shared_ptr<Detector> m_detector; ///< built from m_detectorFiles, used by one job at a time
-    QStringList m_detectorFiles;
+    std::shared_ptr<Detector> m_detector; ///< built from m_detectorSpec, used by one job at a time
+    DetectorSpec m_detectorSpec;
 };
 
 } // namespace tandem

@@ -28,7 +28,14 @@ CascadesPanel::CascadesPanel(QWidget* parent)
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_decisionLabel = new QLabel(this);
     m_decisionLabel->setWordWrap(true);
-    layout->addWidget(new QLabel(tr("Show:"), this));
+    m_showLabel = new QLabel(tr("Show:"), this);
+    m_modelLabel = new QLabel(this);
+    m_modelLabel->setObjectName(QStringLiteral("modelDescription"));
+    m_modelLabel->setWordWrap(true);
+    m_modelLabel->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_modelLabel->hide();
+    layout->addWidget(m_modelLabel);
+    layout->addWidget(m_showLabel);
     layout->addWidget(m_cascadeFilter);
     layout->addWidget(m_table, 1);
     layout->addWidget(m_decisionLabel);
@@ -43,6 +50,23 @@ void CascadesPanel::setCascadeNames(const QStringList& names)
     m_cascadeFilter->addItem(tr("All cascades"));
     m_cascadeFilter->addItems(names);
     m_cascadeFilter->blockSignals(false);
+}
+
+void CascadesPanel::setModelDescription(const QString& description)
+{
+    m_modelLabel->setText(description);
+    m_modelLabel->setVisible(!description.isEmpty());
+    // One model: nothing to filter.
+    m_showLabel->setVisible(description.isEmpty());
+    m_cascadeFilter->setVisible(description.isEmpty());
+    if (!description.isEmpty()) {
+        m_cascadeFilter->setCurrentIndex(0);
+    }
+}
+
+QString CascadesPanel::modelDescription() const
+{
+    return m_modelLabel->text();
 }
 
 int CascadesPanel::shownCascade() const
@@ -62,6 +86,9 @@ void CascadesPanel::showDetection(const FrameDetection& detection, const Decisio
         if (c.representative) {
             const cv::Rect& r = *c.representative;
             rep = tr("%1x%2 at (%3, %4)").arg(r.width).arg(r.height).arg(r.x).arg(r.y);
+            if (c.score) {
+                rep = tr("%1, score %2").arg(rep, QString::number(*c.score, 'f', 2));
+            }
         }
         const QStringList cells{
             name(i), QString::number(c.rawHits.size()), QString::number(c.neighbours), rep};

@@ -15,7 +15,8 @@ namespace tandem {
 /**
  * @brief The Cascades dock: which cascade's windows the view draws, each cascade's counts of the
  *        detection shown (raw hits, neighbours, representative window; the paper's Fig. 8) and
- *        the decision line under them.
+ *        the decision line under them; with a BoW detector the model (file, SHA-256,
+ *        vocabulary, window) instead of the cascade filter, and the representative's score.
  */
 class CascadesPanel : public QWidget
 {
@@ -26,6 +27,13 @@ public:
 
     /** @brief Fills the cascade filter and the table's row names. */
     void setCascadeNames(const QStringList& names);
+    /**
+     * @brief A BoW detector: @p description (its file, SHA-256, vocabulary and window) is shown
+     *        instead of the cascade filter; empty: cascades again.
+     */
+    void setModelDescription(const QString& description);
+    /** @brief What setModelDescription() shows (empty for cascades). */
+    QString modelDescription() const;
     /** @brief The cascade whose windows are drawn, -1 for all. */
     int shownCascade() const;
     /**
@@ -42,6 +50,8 @@ private:
     QComboBox* m_cascadeFilter = nullptr;
     QTableWidget* m_table = nullptr;
     QLabel* m_decisionLabel = nullptr;
+    QLabel* m_showLabel = nullptr;
+    QLabel* m_modelLabel = nullptr;
     QStringList m_cascadeNames; ///< of the table's rows
 };
 

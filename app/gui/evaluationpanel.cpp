@@ -159,7 +159,7 @@ void EvaluationPanel::start()
     cancel(); // an older run stops after its current image
     const EvaluationSetup setup = m_provider ? m_provider() : EvaluationSetup{};
     m_decision = setup.decision;
-    if (setup.cascadeFiles.isEmpty()) {
+    if (setup.detector.isEmpty()) {
         m_status->setText(tr("Load cascades first (File > Open Cascade Folder...), then "
                              "evaluate %1.")
                               .arg(QDir::toNativeSeparators(m_datasetPath)));
@@ -180,7 +180,7 @@ void EvaluationPanel::start()
     options.search.tracking = m_tracking->isChecked();
     options.decision = setup.decision;
     const QString path = m_datasetPath;
-    const QStringList files = setup.cascadeFiles;
+    const DetectorSpec spec = setup.detector;
     QPointer<EvaluationPanel> self(this);
     auto cancelFlag = m_cancel;
     QThreadPool::globalInstance()->start([=] {
@@ -189,7 +189,7 @@ void EvaluationPanel::start()
         try {
             QStringList errors;
             std::unique_ptr<DetectorKind> kind
-                = loadDetectorKind(DetectorSpec::ofCascades(files), &errors);
+                = loadDetectorKind(spec, &errors);
             if (!kind || !errors.isEmpty()) {
                 error = errors.join(QLatin1Char('\n'));
             } else {

@@ -11,6 +11,7 @@
 #include <QStringList>
 #include <QWidget>
 
+#include "detection/detectorfactory.h"
 #include "detection/searchoptions.h"
 #include "evaluation/datasetevaluation.h"
 
@@ -24,10 +25,10 @@ namespace tandem {
 
 class PrCurvePlot;
 
-/** @brief What an evaluation run detects with: the window's cascades and settings. */
+/** @brief What an evaluation run detects with: the window's detector and settings. */
 struct EvaluationSetup
 {
-    QStringList cascadeFiles;
+    DetectorSpec detector; ///< the window's cascades or BoW model
     SearchOptions search;
     DecisionOptions decision;
 };

@@ -60,7 +60,7 @@ ImageTablePanel::~ImageTablePanel()
     }
 }
 
-void ImageTablePanel::run(const QStringList& cascadeFiles, const QStringList& images,
+void ImageTablePanel::run(const DetectorSpec& spec, const QStringList& images,
     const SearchOptions& search, const DecisionOptions& decision)
 {
     if (m_cancel) {
@@ -91,7 +91,7 @@ void ImageTablePanel::run(const QStringList& cascadeFiles, const QStringList& im
         bool ok = false;
         const QString thrown = runGuarded(tr("The image table"), [&] {
             ok = runImageTable(
-                cascadeFiles, images, search, decision, &table, &error, progress, cancel.get());
+                spec, images, search, decision, &table, &error, progress, cancel.get());
         });
         if (!thrown.isEmpty()) {
             ok = false;

@@ -35,10 +35,11 @@ public:
     ~ImageTablePanel() override;
 
     /**
-     * @brief Runs @p cascadeFiles on @p images on a pool thread; finished() tells when the
-     *        table is there. A table still running is cancelled and its result dropped.
+     * @brief Runs the detector @p spec names (cascades or a BoW model) on @p images on a pool
+     *        thread; finished() tells when the table is there. A table still running is
+     *        cancelled and its result dropped.
      */
-    void run(const QStringList& cascadeFiles, const QStringList& images,
+    void run(const DetectorSpec& spec, const QStringList& images,
         const SearchOptions& search, const DecisionOptions& decision);
     bool isBusy() const { return m_busy; }
     /** @brief The last finished table. */

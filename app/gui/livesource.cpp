@@ -64,15 +64,15 @@ QString LiveSource::run(const LiveSourceOptions& o)
         }
         setInitialOptions(detector->searchOptions(), detector->decisionOptions());
         const std::lock_guard lock(m_mutex);
-        m_options.cascadeFiles = replay->settings().cascadeFiles; // what a re-recording names
+        // What a re-recording names: the recorded cascades or BoW model.
+        m_options.detector = replay->settings().bowModel.isEmpty()
+            ? DetectorSpec::ofCascades(replay->settings().cascadeFiles)
+            : DetectorSpec{{}, {}, replay->settings().bowModel, {}};
     } else {
-        QStringList errors;
-        std::unique_ptr<DetectorKind> kind
-            = loadDetectorKind(DetectorSpec::ofCascades(o.cascadeFiles), &errors);
-        if (!kind) {
-            return errors.join(QLatin1Char('\n'));
+        detector = makeDetector(o.detector, o.search, o.decision, &error);
+        if (!detector) {
+            return error;
         }
-        detector = std::make_unique<Detector>(std::move(kind), o.search, o.decision);
     }
     FollowLoop loop(o.follow);
     const double periodS = loop.model().controlPeriodS;
@@ -280,12 +280,9 @@ SessionSettings LiveSource::recordingSettings() const
     const std::lock_guard lock(m_mutex);
     SessionSettings s;
     s.source = m_options.input;
-    for (const QString& path : m_options.cascadeFiles) {
-        s.cascadeFiles << path;
-        s.cascadeSha256 << fileSha256(path);
-    }
     s.search = searchOptions();
     s.decision = decisionOptions();
+    setSessionDetector(&s, m_options.detector);
     if (m_fps.load() > 0) {
         s.fps = m_fps.load();
     }

@@ -10,6 +10,7 @@
 #include <QStringList>
 
 #include "control/followloop.h"
+#include "detection/detectorfactory.h"
 #include "detection/searchoptions.h"
 #include "liverun.h"
 #include "video/threadedcapture.h"
@@ -22,8 +23,8 @@ struct LiveSourceOptions
     /** A path or URL as openFrameSource() understands it: an image, a folder, a video, a
      *  session folder (replayed), `camera:N`, `/dev/videoN`, `http://...` (MJPEG). */
     QString input;
-    QStringList cascadeFiles; ///< the bank, in order
-    SearchOptions search;     ///< tracking on: frames follow each other
+    DetectorSpec detector; ///< the window's cascades (in bank order) or BoW model
+    SearchOptions search;  ///< tracking on: frames follow each other
     DecisionOptions decision;
     /** Distance profile, filters and controller of the follow loop. */
     FollowOptions follow;

@@ -92,6 +92,10 @@ int main(int argc, char* argv[])
             QStringLiteral("FILE")},
         {QStringLiteral("cascades-dir"), QStringLiteral("Load every *.xml of DIR."),
             QStringLiteral("DIR")},
+        {QStringLiteral("model"),
+            QStringLiteral("Detect with the BoW model FILE (tandem-cli train-bow's) instead of "
+                           "the cascades, as File > Open Detector Model... does."),
+            QStringLiteral("FILE")},
         {QStringLiteral("lang"), QStringLiteral("User interface language: en, hr or fr."),
             QStringLiteral("LANG")},
         {QStringLiteral("screenshot"),
@@ -192,6 +196,12 @@ int main(int argc, char* argv[])
         cascades = defaultCascades();
     }
     window.setCascades(cascades);
+    if (const QString model = parser.value(QStringLiteral("model")); !model.isEmpty()) {
+        if (!window.openDetectorModel(model)) {
+            std::fprintf(stderr, "tandem: --model: %s: not a detector model\n", qPrintable(model));
+            return 1;
+        }
+    }
     const QStringList images = parser.positionalArguments();
     QString worldError;
     const auto world = shippedWorld(&worldError);
@@ -209,7 +219,8 @@ int main(int argc, char* argv[])
     // Wifibot cascades, a photo for OpenCV's face cascades.
     const QString source = parser.value(QStringLiteral("source"));
     const bool live = images.isEmpty() && !parser.isSet(QStringLiteral("cascade"))
-        && !parser.isSet(QStringLiteral("cascades-dir")) && world && annotate.isEmpty()
+        && !parser.isSet(QStringLiteral("cascades-dir")) && !parser.isSet(QStringLiteral("model"))
+        && world && annotate.isEmpty()
         && source.isEmpty();
     if (!source.isEmpty() && (!annotate.isEmpty() || !images.isEmpty())) {
         std::fprintf(stderr, "tandem: --source goes with neither --annotate nor an IMAGE\n");

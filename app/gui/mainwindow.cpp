@@ -29,6 +29,7 @@
 #include "appsettings.h"
 #include "capturestatelabel.h"
 #include "cascadespanel.h"
+#include "bow/bowkind.h"
 #include "detection/detector.h"
 #include "detection/detectorfactory.h"
 #include "detectionview.h"
@@ -49,6 +50,7 @@
 #include "traincascadepanel.h"
 #include "video/imagefoldersource.h"
 #include "video/replaysource.h"
+#include "video/sessionformat.h"
 
 namespace tandem {
 
@@ -112,8 +114,14 @@ bool MainWindow::startSimulation()
     options.search = searchOptions();
     options.decision = decisionOptions();
     options.follow = m_followPanel->options();
+    QStringList names = wifiCascadeNames();
+    if (!m_detector.bowModel.isEmpty() && m_still->detector()) {
+        // The follower detects with the window's BoW model; cascades are the world's five.
+        options.detector = m_detector;
+        names = m_still->detector()->names();
+    }
     auto* sim = new LiveSimulation(m_session);
-    startLive(sim, wifiCascadeNames());
+    startLive(sim, names);
     sim->start(options);
     setWindowTitle(tr("Simulated world - Tandem"));
     statusBar()->showMessage(tr("Starting the simulated world..."));
@@ -122,7 +130,7 @@ bool MainWindow::startSimulation()
 
 bool MainWindow::openSource(const QString& input)
 {
-    if (m_cascadeFiles.isEmpty() || !m_still->detector()) {
+    if (m_detector.isEmpty() || !m_still->detector()) {
         QMessageBox::warning(this, tr("Open Source"), tr("Load cascades first."));
         return false;
     }
@@ -140,11 +148,14 @@ bool MainWindow::openSource(const QString& input)
             for (const QString& file : recorded->cascadeFiles) {
                 names << QFileInfo(file).completeBaseName();
             }
+            if (!recorded->bowModel.isEmpty()) {
+                names << QFileInfo(recorded->bowModel).completeBaseName();
+            }
         } // else the run ends at once with the reason
     }
     LiveSourceOptions options;
     options.input = input;
-    options.cascadeFiles = m_cascadeFiles;
+    options.detector = m_detector;
     options.search = searchOptions();
     options.decision = decisionOptions();
     options.follow = m_session->sourceFollowOptions();
@@ -265,7 +276,7 @@ void MainWindow::buildUi()
     m_evaluation->setSetupProvider([this] {
         SearchOptions search = searchOptions();
         search.tracking = false; // the dock's own check box chooses
-        return EvaluationSetup{m_cascadeFiles, search, decisionOptions()};
+        return EvaluationSetup{m_detector, search, decisionOptions()};
     });
     // A frame in error opens in the editor when it shows that dataset, else as the still image.
     connect(m_evaluation, &EvaluationPanel::frameActivated, this,
@@ -286,7 +297,7 @@ void MainWindow::buildUi()
         // Into the bank beside the others; a cascade of the same name gives way to it.
         QStringList files;
         const QString name = QFileInfo(cascade).completeBaseName();
-        for (const QString& f : m_cascadeFiles) {
+        for (const QString& f : std::as_const(m_detector.cascadeFiles)) {
             if (QFileInfo(f).completeBaseName() != name) {
                 files << f;
             }
@@ -352,6 +363,9 @@ void MainWindow::buildUi()
     });
     file->addAction(tr("Open Cascade &Folder..."), this, &MainWindow::chooseCascadeFolder);
     file->addAction(tr("Open Cascade &Files..."), this, &MainWindow::chooseCascadeFiles);
+    file->addAction(tr("Open Detector &Model..."), this, &MainWindow::chooseDetectorModel)
+        ->setToolTip(tr("A SIFT + Bag-of-Words + SVM model (tandem-cli train-bow) instead of "
+                        "the cascades"));
     file->addSeparator();
     file->addActions(m_editor->fileActions());
     file->addSeparator();
@@ -533,22 +547,92 @@ bool MainWindow::setCascades(const QStringList& files)
         QMessageBox::warning(this, tr("Cascades"),
             tr("Some cascades could not be loaded:\n%1").arg(errors.join(QLatin1Char('\n'))));
     }
-    m_cascadeFiles.clear();
     if (!kind) {
+        m_detector = {};
+        m_cascades->setModelDescription({});
         setCascadeNames({});
         m_still->setDetector(nullptr);
         return false;
     }
+    QStringList loaded;
     for (int i = 0; i < kind->size(); ++i) {
-        m_cascadeFiles << kind->info(i).path;
+        loaded << kind->info(i).path;
+    }
+    useDetector(std::move(kind), DetectorSpec::ofCascades(loaded));
+    return true;
+}
+
+bool MainWindow::openDetectorModel(const QString& path)
+{
+    DetectorSpec spec;
+    spec.bowModel = QFileInfo(path).absoluteFilePath();
+    QStringList errors;
+    std::unique_ptr<DetectorKind> kind = loadDetectorKind(spec, &errors);
+    if (!kind) {
+        // Told without holding the window up; the detector in use stays.
+        auto* box = new QMessageBox(QMessageBox::Warning, tr("Open Detector Model"),
+            tr("%1 is not a detector model Tandem can use:\n%2")
+                .arg(QDir::toNativeSeparators(path), errors.join(QLatin1Char('\n'))),
+            QMessageBox::Ok, this);
+        box->setAttribute(Qt::WA_DeleteOnClose);
+        box->open();
+        statusBar()->showMessage(tr("%1: not loaded").arg(path));
+        return false;
+    }
+    useDetector(std::move(kind), spec);
+    statusBar()->showMessage(tr("Detecting with the BoW model %1").arg(path));
+    return true;
+}
+
+void MainWindow::useDetector(std::unique_ptr<DetectorKind> kind, const DetectorSpec& spec)
+{
+    const bool wasBow = !m_detector.bowModel.isEmpty();
+    const bool bow = !spec.bowModel.isEmpty();
+    if (bow != wasBow && !m_detector.isEmpty()) {
+        stopLive(); // another kind, other thresholds: the live run's detector would not fit
+    }
+    m_detector = spec;
+    // The still detection of the last detector must not be re-decided by this one; while the
+    // thresholds change below, no detector runs.
+    m_still->forget();
+    m_still->setDetector(nullptr);
+    if (const auto* bowKind = dynamic_cast<const BowKind*>(kind.get())) {
+        const BowModel& model = bowKind->scanner().model();
+        if (!wasBow) {
+            m_cascadeDecision = decisionOptions(); // given back with the cascades
+            m_thresholds->setDecisionOptions(spec.defaultDecision());
+        }
+        m_thresholds->setScoreThresholdMode(bowKind->scoreThreshold());
+        m_cascades->setModelDescription(
+            tr("BoW model %1\nSHA-256 %2\n%3 visual words, window %4x%5, SVM threshold %6")
+                .arg(QDir::toNativeSeparators(spec.bowModel), fileSha256(spec.bowModel))
+                .arg(model.vocabularySize())
+                .arg(model.geometry.window.width)
+                .arg(model.geometry.window.height)
+                .arg(bowKind->scoreThreshold(), 0, 'f', 2));
+    } else {
+        m_thresholds->setScoreThresholdMode(std::nullopt);
+        m_cascades->setModelDescription({});
+        if (!bow && wasBow && m_cascadeDecision) {
+            m_thresholds->setDecisionOptions(*m_cascadeDecision);
+            m_cascadeDecision.reset();
+        }
     }
     setCascadeNames(kind->names());
-
     SearchOptions search = searchOptions();
     search.tracking = false; // still images: every run is an acquisition
     m_still->setDetector(std::make_shared<Detector>(std::move(kind), search, decisionOptions()));
     m_still->run();
-    return !m_cascadeFiles.isEmpty();
+}
+
+void MainWindow::chooseDetectorModel()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open Detector Model"),
+        QFileInfo(m_detector.bowModel).absolutePath(),
+        tr("BoW models (*.yml *.yaml);;All files (*)"));
+    if (!path.isEmpty()) {
+        openDetectorModel(path);
+    }
 }
 
 bool MainWindow::openImage(const QString& path)
@@ -598,12 +682,12 @@ QWidget* MainWindow::buildEstimates()
 
 bool MainWindow::openImages(const QStringList& paths)
 {
-    if (m_cascadeFiles.isEmpty() || paths.isEmpty()) {
+    if (m_detector.isEmpty() || paths.isEmpty()) {
         return false;
     }
     SearchOptions search = searchOptions(); // as the still view searches
     search.tracking = false;
-    m_imageTable->run(m_cascadeFiles, paths, search, decisionOptions());
+    m_imageTable->run(m_detector, paths, search, decisionOptions());
     if (auto* dock = qobject_cast<QDockWidget*>(m_imageTable->parentWidget())) {
         dock->show();
         dock->raise();
@@ -857,7 +941,7 @@ void MainWindow::wireEditor()
         return m_evaluation->score().nextError(from);
     });
     m_editor->setDetectorSetup([this] {
-        return AnnotationEditor::DetectorSetup{m_cascadeFiles, searchOptions(), decisionOptions()};
+        return AnnotationEditor::DetectorSetup{m_detector, searchOptions(), decisionOptions()};
     });
     connect(m_editor, &AnnotationEditor::modeRequested, this, &MainWindow::setAnnotating);
     connect(m_editor, &AnnotationEditor::datasetOpened, this, [this] { setAnnotating(true); });

@@ -6,6 +6,7 @@
 #include <QStringList>
 
 #include "detection/detectionresult.h"
+#include "detection/detectorfactory.h"
 #include "livesession.h"
 #include "sim/followsimulation.h"
 
@@ -53,8 +54,20 @@ public:
     explicit MainWindow(QWidget* parent = nullptr);
     ~MainWindow() override;
 
-    /** @brief Replaces the cascades; errors are shown, the files that load are kept. */
+    /** @brief Replaces the detector with cascades; errors are shown, the files that load are
+     *         kept. */
     bool setCascades(const QStringList& files);
+    /**
+     * @brief File > Open Detector Model...: a BoW model (`tandem-cli train-bow`'s .yml) becomes
+     *        the window's detector, replacing the cascades (opening cascades switches back).
+     * @return false, with a message naming the file and why, when it does not load; the
+     *         detector in use stays
+     */
+    bool openDetectorModel(const QString& path);
+    /** @brief What every detector of the window is built from (cascades or a BoW model). */
+    const DetectorSpec& detectorSpec() const { return m_detector; }
+    CascadesPanel* cascadesPanel() const { return m_cascades; }
+    ThresholdsPanel* thresholdsPanel() const { return m_thresholds; }
     /** @brief Opens an image and runs the cascades on it (ending a live simulation). */
     bool openImage(const QString& path);
     /**
@@ -157,8 +170,8 @@ public:
      *        images of @p imagesDir when it does not exist.
      */
     bool openDataset(const QString& path, const QString& imagesDir = {});
-    /** @brief The cascade files loaded (the editor's detector is built from them). */
-    const QStringList& cascadeFiles() const { return m_cascadeFiles; }
+    /** @brief The cascade files loaded (empty with a BoW model): detectorSpec()'s. */
+    const QStringList& cascadeFiles() const { return m_detector.cascadeFiles; }
 
 Q_SIGNALS:
     /** Emitted when a detection has been shown. */
@@ -180,6 +193,9 @@ private:
     QWidget* buildEstimates();
     void chooseCascadeFolder();
     void chooseCascadeFiles();
+    void chooseDetectorModel();
+    /** Makes @p kind, loaded from @p spec, the window's detector (the still image's at once). */
+    void useDetector(std::unique_ptr<DetectorKind> kind, const DetectorSpec& spec);
     void showDetection(const FrameDetection& detection);
     void showAbout();
     void showLiveFrame(const LiveFrame& frame);
@@ -206,7 +222,9 @@ private:
     QList<QDockWidget*> m_liveDocksHidden; ///< the live run's docks the editor hid
     CascadesPanel* m_cascades = nullptr;
 
-    QStringList m_cascadeFiles;
+    DetectorSpec m_detector; ///< the window's detector: every run and dock builds from it
+    /** The cascades' thresholds, kept while a BoW model decides with its own defaults. */
+    std::optional<DecisionOptions> m_cascadeDecision;
     QString m_imagePath;
     ThresholdsPanel* m_thresholds = nullptr;
     StillDetection* m_still = nullptr;

@@ -14,6 +14,7 @@ ThresholdsPanel::ThresholdsPanel(QWidget* parent)
     : QWidget(parent)
 {
     auto* form = new QFormLayout(this);
+    m_form = form;
     const DecisionOptions defaults;
     // A slider and a spin box that move together.
     const auto pair
@@ -55,12 +56,16 @@ ThresholdsPanel::ThresholdsPanel(QWidget* parent)
     // How the cascades search: a new detection (live from the next frame, a still image at once).
     const SearchOptions search;
     const auto doublePair = [&](double lo, double hi, int decimals, double value,
-                                const QString& tip, QDoubleSpinBox** spin) {
+                                const QString& tip, QDoubleSpinBox** spin,
+                                QSlider** sliderOut = nullptr) {
         auto* row = new QWidget(this);
         auto* layout = new QHBoxLayout(row);
         layout->setContentsMargins(0, 0, 0, 0);
         auto* slider = new QSlider(Qt::Horizontal, row);
         *spin = new QDoubleSpinBox(row);
+        if (sliderOut) {
+            *sliderOut = slider;
+        }
         const double unit = std::pow(10.0, decimals);
         slider->setRange(int(std::lround(lo * unit)), int(std::lround(hi * unit)));
         (*spin)->setRange(lo, hi);
@@ -101,6 +106,36 @@ ThresholdsPanel::ThresholdsPanel(QWidget* parent)
         doublePair(0.0, 3.0, 2, search.trackingMargin,
             tr("Tracking searches the last window grown on each side by this many of its sizes"),
             &m_trackingMarginSpin));
+    // A BoW detector's SVM threshold: a window is a candidate when its score exceeds it (a new
+    // detection, as for the search settings). Shown only with a BoW model.
+    m_scoreRow = doublePair(-5.0, 5.0, 2, 0.0,
+        tr("A window is a candidate when its SVM score exceeds this (the model's own threshold "
+           "at first)"),
+        &m_scoreSpin, &m_scoreSlider);
+    form->addRow(tr("SVM threshold"), m_scoreRow);
+    form->setRowVisible(m_scoreRow, false);
+}
+
+void ThresholdsPanel::setScoreThresholdMode(std::optional<double> modelThreshold)
+{
+    const bool was = m_scoreOn;
+    const double before = m_scoreSpin->value();
+    m_scoreOn = modelThreshold.has_value();
+    m_form->setRowVisible(m_scoreRow, m_scoreOn);
+    m_scaleStepSpin->parentWidget()->setEnabled(!m_scoreOn); // the model's scales, not these
+    m_scaleStepSpin->parentWidget()->setToolTip(
+        m_scoreOn ? tr("A BoW model searches at its own scales") : QString());
+    if (m_scoreOn) {
+        m_scoreSpin->blockSignals(true); // one searchChanged below, not one per control
+        m_scoreSpin->setValue(*modelThreshold);
+        m_scoreSpin->blockSignals(false);
+        m_scoreSlider->blockSignals(true);
+        m_scoreSlider->setValue(int(std::lround(*modelThreshold * 100)));
+        m_scoreSlider->blockSignals(false);
+    }
+    if (was != m_scoreOn || (m_scoreOn && before != m_scoreSpin->value())) {
+        Q_EMIT searchChanged();
+    }
 }
 
 DecisionOptions ThresholdsPanel::decisionOptions() const
@@ -118,6 +153,9 @@ SearchOptions ThresholdsPanel::searchOptions() const
     o.scaleFactor = 1.0 / m_scaleStepSpin->value();
     o.minSize = cv::Size(m_minWidthSpin->value(), 0);
     o.trackingMargin = m_trackingMarginSpin->value();
+    if (m_scoreOn) {
+        o.scoreThreshold = m_scoreSpin->value();
+    }
     return o;
 }
 
@@ -133,6 +171,9 @@ void ThresholdsPanel::setSearchOptions(const SearchOptions& options)
     m_scaleStepSpin->setValue(1.0 / options.scaleFactor);
     m_minWidthSpin->setValue(options.minSize.width);
     m_trackingMarginSpin->setValue(options.trackingMargin);
+    if (m_scoreOn && options.scoreThreshold) {
+        m_scoreSpin->setValue(*options.scoreThreshold);
+    }
 }
 
 } // namespace tandem

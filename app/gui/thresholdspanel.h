@@ -5,6 +5,7 @@
 #include "detection/searchoptions.h"
 
 class QDoubleSpinBox;
+class QFormLayout;
 class QSlider;
 class QSpinBox;
 
@@ -12,7 +13,8 @@ namespace tandem {
 
 /**
  * @brief The Thresholds dock: the decision's thresholds (min neighbours, min percentage,
- *        history) and the cascades' search settings (scale step, min width, tracking margin).
+ *        history) and the search settings (scale step, min width, tracking margin); with a BoW
+ *        detector the SVM threshold too, and the cascade-only scale step disabled.
  *
  * It only holds the values and says when they move; the window applies them (to the live run
  * from its next frame, to the still image at once).
@@ -26,19 +28,29 @@ public:
 
     /** @brief The thresholds the sliders set. */
     DecisionOptions decisionOptions() const;
-    /** @brief The search settings set here (scale factor, min width, tracking margin; the rest
-     *         the defaults). */
+    /** @brief The search settings set here (scale factor, min width, tracking margin, the SVM
+     *         threshold with a BoW detector; the rest the defaults). */
     SearchOptions searchOptions() const;
     /** @brief Sets the thresholds' controls one by one (each that moves emits decisionChanged). */
     void setDecisionOptions(const DecisionOptions& options);
     /** @brief Sets the search controls one by one (each that moves emits searchChanged). */
     void setSearchOptions(const SearchOptions& options);
+    /**
+     * @brief A BoW detector: shows the SVM threshold at @p modelThreshold (the model's own) and
+     *        disables the cascades' scale step; nullopt: cascades again (the row hidden).
+     *        Emits searchChanged when the threshold in force changes.
+     */
+    void setScoreThresholdMode(std::optional<double> modelThreshold);
+    bool hasScoreThreshold() const { return m_scoreOn; }
 
     QSlider* minNeighboursSlider() const { return m_minNeighboursSlider; }
     QSlider* minPercentageSlider() const { return m_minPercentageSlider; }
     QSpinBox* minWidthSpin() const { return m_minWidthSpin; }
     /** @brief The scale step: the image's shrink per step, 1 / SearchOptions::scaleFactor. */
     QDoubleSpinBox* scaleStepSpin() const { return m_scaleStepSpin; }
+    /** @brief The SVM threshold (BoW): a slider in hundredths and a spin box. */
+    QSlider* scoreThresholdSlider() const { return m_scoreSlider; }
+    QDoubleSpinBox* scoreThresholdSpin() const { return m_scoreSpin; }
 
 Q_SIGNALS:
     /** Emitted when a threshold moved. */
@@ -55,6 +67,11 @@ private:
     QDoubleSpinBox* m_scaleStepSpin = nullptr;
     QSpinBox* m_minWidthSpin = nullptr;
     QDoubleSpinBox* m_trackingMarginSpin = nullptr;
+    QFormLayout* m_form = nullptr;
+    QWidget* m_scoreRow = nullptr;
+    QSlider* m_scoreSlider = nullptr;
+    QDoubleSpinBox* m_scoreSpin = nullptr;
+    bool m_scoreOn = false;
 };
 
 } // namespace tandem

@@ -14,6 +14,7 @@ namespace tandem {
 BowKind::BowKind(BowModel model, QString path)
     : m_scanner(std::move(model))
     , m_path(std::move(path))
+    , m_scoreThreshold(m_scanner.model().scoreThreshold)
 { }
 
 DetectorModelInfo BowKind::info(int) const
@@ -26,8 +27,9 @@ DetectorModelInfo BowKind::info(int) const
 }
 
 std::vector<CascadeDetection> BowKind::scan(const cv::Mat& grey, const cv::Rect& region,
-    cv::Size minSize, cv::Size maxSize, const SearchOptions&)
+    cv::Size minSize, cv::Size maxSize, const SearchOptions& search)
 {
+    m_scanner.setScoreThreshold(search.scoreThreshold.value_or(m_scoreThreshold));
     std::vector<ScoredWindow> above = m_scanner.scanAbove(grey, region, minSize, maxSize);
     // In a fixed order (the scan's is fixed too, but the hits must read as a cascade's do).
     std::sort(above.begin(), above.end(), [](const ScoredWindow& a, const ScoredWindow& b) {

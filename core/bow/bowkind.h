@@ -28,14 +28,22 @@ public:
     std::vector<CascadeDetection> scan(const cv::Mat& grey, const cv::Rect& region,
         cv::Size minSize, cv::Size maxSize, const SearchOptions& search) override;
 
-    /** @brief The SVM score a window must exceed (the window's slider; the model's at first). */
-    void setScoreThreshold(double threshold) { m_scanner.setScoreThreshold(threshold); }
-    double scoreThreshold() const { return m_scanner.model().scoreThreshold; }
+    /**
+     * @brief The SVM score a window must exceed when the search options name none
+     *        (SearchOptions::scoreThreshold, the window's slider); the model's at first.
+     */
+    void setScoreThreshold(double threshold)
+    {
+        m_scoreThreshold = threshold;
+        m_scanner.setScoreThreshold(threshold);
+    }
+    double scoreThreshold() const { return m_scoreThreshold; }
     const BowScanner& scanner() const { return m_scanner; }
 
 private:
     BowScanner m_scanner;
     QString m_path;
+    double m_scoreThreshold; ///< without SearchOptions::scoreThreshold
 };
 
 } // namespace tandem

@@ -54,6 +54,8 @@ struct DetectorSpec
         }
         return d;
     }
+    bool operator==(const DetectorSpec&) const = default;
+
     /** @brief `bow` or `cascades`. */
     QString kindName() const
     {

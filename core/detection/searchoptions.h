@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+
 #include <opencv2/core/types.hpp>
 
 namespace tandem {
@@ -36,6 +38,11 @@ struct SearchOptions
      * `cv::CascadeClassifier` (same raw hits, faster); other cascades always use OpenCV.
      */
     bool ownEvaluator = true;
+    /**
+     * The score a window must exceed, for a kind that scores its windows (the BoW detector's
+     * SVM threshold, the window's slider); empty: the model's own. Cascades ignore it.
+     */
+    std::optional<double> scoreThreshold;
 
     bool operator==(const SearchOptions&) const = default;
 };

@@ -7,15 +7,14 @@
 
 namespace tandem {
 
-bool runImageTable(const QStringList& cascadeFiles, const QStringList& images,
+bool runImageTable(const DetectorSpec& spec, const QStringList& images,
     const SearchOptions& search, const DecisionOptions& decision, ImageTable* table, QString* error,
     const std::function<void(int, int)>& progress, const std::atomic<bool>* cancel)
 {
     table->cascades.clear();
     table->rows.clear();
     QStringList errors;
-    std::unique_ptr<DetectorKind> kind
-        = loadDetectorKind(DetectorSpec::ofCascades(cascadeFiles), &errors);
+    std::unique_ptr<DetectorKind> kind = loadDetectorKind(spec, &errors);
     if (!kind) {
         *error = errors.join(QLatin1Char('\n'));
         return false;

@@ -8,6 +8,7 @@
 #include <QStringList>
 
 #include "detection/decision.h"
+#include "detection/detectorfactory.h"
 #include "detection/searchoptions.h"
 
 namespace tandem {
@@ -41,8 +42,9 @@ struct ImageTable
 };
 
 /**
- * @brief Loads the cascades @p cascadeFiles and runs them on each of @p images in turn, each
- *        image on its own (the detector reset: no tracking, no history).
+ * @brief Loads the detector @p spec names (cascades or a BoW model, loadDetectorKind()) and
+ *        runs it on each of @p images in turn, each image on its own (the detector reset: no
+ *        tracking, no history).
  * @param progress called after each image with (done, total); may be empty
  * @param cancel when set (from any thread) the run stops after the current image, returning
  *        false with @p error empty; may be null
@@ -50,7 +52,7 @@ struct ImageTable
  * @return false when no cascade loads or when cancelled; an unreadable image is a row with its
  *         error, not a failure
  */
-bool runImageTable(const QStringList& cascadeFiles, const QStringList& images,
+bool runImageTable(const DetectorSpec& spec, const QStringList& images,
     const SearchOptions& search, const DecisionOptions& decision, ImageTable* table, QString* error,
     const std::function<void(int, int)>& progress = {}, const std::atomic<bool>* cancel = nullptr);
 

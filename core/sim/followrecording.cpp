@@ -3,6 +3,7 @@
 #include <QFileInfo>
 
 #include "detection/viewclass.h"
+#include "video/sessiondetector.h"
 #include "video/sessionrecorder.h"
 
 namespace tandem {
@@ -12,15 +13,10 @@ SessionSettings followSessionSettings(
 {
     SessionSettings s;
     s.source = source;
-    for (const QString& name : wifiCascadeNames()) {
-        const QString path
-            = QFileInfo(o.cascadeDir + QLatin1Char('/') + name + QStringLiteral(".xml"))
-                  .absoluteFilePath();
-        s.cascadeFiles << path;
-        s.cascadeSha256 << fileSha256(path);
-    }
     s.search = o.search;
     s.decision = o.decision;
+    setSessionDetector(
+        &s, o.detector.isEmpty() ? DetectorSpec::wifiCascades(o.cascadeDir) : o.detector);
     s.fps = o.cameraFps;
     s.run = QJsonObject{{QStringLiteral("trajectory"), trajectoryName(o.trajectory)},
         {QStringLiteral("duration_s"), o.durationS}, {QStringLiteral("seed"), double(o.seed)},

@@ -242,7 +242,7 @@ QJsonArray sizeJson(const cv::Size& s)
 // settings.json's `search` and `decision`; telemetry's settings_change holds the same fields.
 QJsonObject searchJson(const SearchOptions& so)
 {
-    return {{QStringLiteral("scale_factor"), so.scaleFactor},
+    QJsonObject o{{QStringLiteral("scale_factor"), so.scaleFactor},
         {QStringLiteral("min_size"), sizeJson(so.minSize)},
         {QStringLiteral("max_size"), sizeJson(so.maxSize)},
         {QStringLiteral("equalize_histogram"), so.equalizeHistogram},
@@ -252,6 +252,10 @@ QJsonObject searchJson(const SearchOptions& so)
         {QStringLiteral("frames_to_reacquire"), so.framesToReacquire},
         {QStringLiteral("concurrent"), so.concurrent},
         {QStringLiteral("own_evaluator"), so.ownEvaluator}};
+    if (so.scoreThreshold) {
+        o.insert(QStringLiteral("score_threshold"), *so.scoreThreshold); // a BoW detector's
+    }
+    return o;
 }
 
 QJsonObject decisionJson(const DecisionOptions& d)
@@ -276,6 +280,9 @@ SearchOptions readSearch(JsonReader& r, const QJsonObject& search)
     so.framesToReacquire = r.whole(search, sp, "frames_to_reacquire", 0, 1000000);
     so.concurrent = r.boolean(search, sp, "concurrent");
     so.ownEvaluator = r.boolean(search, sp, "own_evaluator");
+    if (search.contains(QLatin1String("score_threshold"))) { // recordings before it: none
+        so.scoreThreshold = r.real(search, sp, "score_threshold", -1e6, 1e6);
+    }
     return so;
 }
 
@@ -600,11 +607,16 @@ bool saveSessionSettings(const QString& path, const SessionSettings& s, QString*
     }
     const QJsonObject search = searchJson(s.search);
     const QJsonObject decision = decisionJson(s.decision);
-    const QJsonObject root{{QStringLiteral("format"), s.format},
-        {QStringLiteral("source"), s.source}, {QStringLiteral("fps"), s.fps},
+    QJsonObject root{{QStringLiteral("format"), s.format}, {QStringLiteral("source"), s.source},
+        {QStringLiteral("fps"), s.fps},
         {QStringLiteral("frames_codec"), QLatin1String(session::kFramesFourcc)},
         {QStringLiteral("cascades"), cascades}, {QStringLiteral("search"), search},
         {QStringLiteral("decision"), decision}, {QStringLiteral("run"), s.run}};
+    if (!s.bowModel.isEmpty()) {
+        root.insert(QStringLiteral("bow_model"),
+            QJsonObject{{QStringLiteral("file"), s.bowModel},
+                {QStringLiteral("sha256"), s.bowModelSha256}});
+    }
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly)) {
         *error = QStringLiteral("%1: cannot be written: %2").arg(path, file.errorString());
@@ -653,10 +665,17 @@ std::optional<SessionSettings> loadSessionSettings(const QString& path, QString*
     }
     s.source = r.string(root, {}, "source");
     s.fps = r.real(root, {}, "fps", 0.0, 1000.0, true);
-    const QJsonArray cascades = root.value(QLatin1String("cascades")).toArray();
-    if (cascades.isEmpty()) {
-        r.fail({}, "cascades", QStringLiteral("a list of {file, sha256}"));
+    // The detector: cascades, or (recordings with a BoW detector) a model and no cascades.
+    if (root.contains(QLatin1String("bow_model"))) {
+        const QJsonObject bow = r.object(root, {}, "bow_model");
+        const QString bp = QStringLiteral("bow_model.");
+        s.bowModel = r.string(bow, bp, "file");
+        s.bowModelSha256 = r.string(bow, bp, "sha256");
     }
+    const QJsonArray cascades = root.value(QLatin1String("cascades")).toArray();
+    if (cascades.isEmpty() && s.bowModel.isEmpty()) {
+        r.fail({}, "cascades", QStringLiteral("a list of {file, sha256} (or a bow_model)"));
+    } // both: refused by the factory, which names the conflict
     for (qsizetype i = 0; i < cascades.size(); ++i) {
         const QString prefix = QStringLiteral("cascades[%1].").arg(i);
         const QJsonObject c = cascades[i].toObject();

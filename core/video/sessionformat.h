@@ -129,6 +129,10 @@ struct SessionSettings
     QString source;            ///< what produced the frames (`follow --sim`, a URL...)
     QStringList cascadeFiles;  ///< in bank order, absolute paths
     QStringList cascadeSha256; ///< hex, one per file
+    /** A BoW model (`bow_model.file`, absolute) instead of cascades; its SVM threshold is
+     *  search.scoreThreshold. Empty for a cascade recording. */
+    QString bowModel;
+    QString bowModelSha256; ///< hex
     SearchOptions search;
     DecisionOptions decision;
     double fps = 15.0; ///< nominal frame rate of frames.avi

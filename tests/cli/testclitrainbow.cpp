@@ -144,10 +144,35 @@ private Q_SLOTS:
                 QStringLiteral("--cascade"), QStringLiteral(TANDEM_CASCADES_DIR "/wifi_all.xml")}
                 + bow,
             2, QStringLiteral("--detector bow takes --model, not --cascade"));
-        refused(QStringList{QStringLiteral("follow"), QStringLiteral("--sim"),
-                    QStringLiteral("--record"), path("rec")}
-                + bow,
-            2, QStringLiteral("not with --detector bow"));
+        // A BoW recording names its model and replays through it.
+        const test::ProcessRun recorded
+            = cli(QStringList{QStringLiteral("follow"), QStringLiteral("--sim"),
+                      QStringLiteral("--duration"), QStringLiteral("1.5"),
+                      QStringLiteral("--score-threshold"), QStringLiteral("-0.25"),
+                      QStringLiteral("--record"), path("rec")}
+                + bow);
+        QVERIFY2(recorded.exitCode == 0, qPrintable(recorded.err));
+        QFile settingsFile(path("rec/settings.json"));
+        QVERIFY(settingsFile.open(QIODevice::ReadOnly));
+        const QJsonObject settings = QJsonDocument::fromJson(settingsFile.readAll()).object();
+        const QJsonObject bowModel = settings.value(QStringLiteral("bow_model")).toObject();
+        QCOMPARE(bowModel.value(QStringLiteral("file")).toString(),
+            QFileInfo(model).absoluteFilePath());
+        QCOMPARE(bowModel.value(QStringLiteral("sha256")).toString().size(), 64);
+        QVERIFY(settings.value(QStringLiteral("cascades")).toArray().isEmpty());
+        QCOMPARE(settings.value(QStringLiteral("search"))
+                     .toObject()
+                     .value(QStringLiteral("score_threshold"))
+                     .toDouble(),
+            -0.25);
+        const test::ProcessRun replayed
+            = cli({QStringLiteral("replay"), path("rec"), QStringLiteral("--check")});
+        QVERIFY2(replayed.exitCode == 0, qPrintable(replayed.err + replayed.out));
+        QVERIFY2(QRegularExpression(QStringLiteral("^frames=([1-9]\\d*) matched=\\1$"))
+                     .match(replayed.out.trimmed())
+                     .hasMatch(),
+            qPrintable(replayed.out));
+        QVERIFY(QDir(path("rec")).removeRecursively());
         QFile bad(path("bad.yml"));
         QVERIFY(bad.open(QIODevice::WriteOnly));
         bad.write("%YAML:1.0\nnot: a model\n");

@@ -243,7 +243,8 @@ private Q_SLOTS:
     {
         EvaluationPanel panel;
         panel.setSetupProvider([] {
-            return EvaluationSetup{shippedCascades(), SearchOptions{}, DecisionOptions{}};
+            return EvaluationSetup{
+                DetectorSpec::ofCascades(shippedCascades()), SearchOptions{}, DecisionOptions{}};
         });
         auto* note = panel.findChild<QLabel*>(QStringLiteral("evaluationNote"));
         QVERIFY(note);
@@ -262,7 +263,8 @@ private Q_SLOTS:
     {
         EvaluationPanel panel;
         panel.setSetupProvider([] {
-            return EvaluationSetup{shippedCascades(), SearchOptions{}, DecisionOptions{}};
+            return EvaluationSetup{
+                DetectorSpec::ofCascades(shippedCascades()), SearchOptions{}, DecisionOptions{}};
         });
         QSignalSpy finished(&panel, &EvaluationPanel::finished);
         const QString missing = m_dir.filePath(QStringLiteral("missing.xml"));
@@ -286,7 +288,8 @@ private Q_SLOTS:
     {
         EvaluationPanel panel;
         panel.setSetupProvider([] {
-            return EvaluationSetup{shippedCascades(), SearchOptions{}, DecisionOptions{}};
+            return EvaluationSetup{
+                DetectorSpec::ofCascades(shippedCascades()), SearchOptions{}, DecisionOptions{}};
         });
         QSignalSpy finished(&panel, &EvaluationPanel::finished);
         panel.setDataset(m_dataset);
