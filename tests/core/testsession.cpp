@@ -4,15 +4,18 @@
 
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "detection/detectorfactory.h"
 #include "sim/simsession.h"
 #include "sim/simulatedsource.h"
 #include "testsupport.h"
 #include "video/framesource.h"
 #include "video/replaysource.h"
+#include "video/sessiondetector.h"
 #include "video/sessionrecorder.h"
 
 using namespace tandem;
@@ -353,6 +356,64 @@ private Q_SLOTS:
         QVERIFY(ReplaySource::isSessionFolder(dir.path()));
         QVERIFY(!openFrameSource(dir.path(), &error));
         QVERIFY2(error.contains(QStringLiteral("telemetry.csv missing")), qPrintable(error));
+    }
+
+    void bowSettingsRoundTrip()
+    {
+        // A BoW recording: the model instead of cascades, its SVM threshold in the search
+        // settings and in a settings change; a cascade recording keeps no score threshold.
+        QTemporaryDir dir;
+        SessionSettings s = someSettings();
+        DetectorSpec spec;
+        spec.bowModel = QStringLiteral(TANDEM_CASCADES_DIR "/wifi_all.xml"); // any file: a hash
+        spec.bowScoreThreshold = -0.375;
+        setSessionDetector(&s, spec);
+        QVERIFY(s.cascadeFiles.isEmpty());
+        QCOMPARE(s.bowModel, QFileInfo(spec.bowModel).absoluteFilePath());
+        QCOMPARE(s.bowModelSha256, fileSha256(spec.bowModel));
+        QCOMPARE(*s.search.scoreThreshold, -0.375);
+        const QString path = dir.filePath(QStringLiteral("settings.json"));
+        QString error;
+        QVERIFY2(saveSessionSettings(path, s, &error), qPrintable(error));
+        const auto back = loadSessionSettings(path, &error);
+        QVERIFY2(back, qPrintable(error));
+        QCOMPARE(back->bowModel, s.bowModel);
+        QCOMPARE(back->bowModelSha256, s.bowModelSha256);
+        QVERIFY(back->cascadeFiles.isEmpty());
+        QVERIFY(back->search == s.search);
+
+        const auto frames = simFrames(2);
+        const QString rec = dir.filePath(QStringLiteral("rec"));
+        auto recorder = SessionRecorder::create(rec, s, &error);
+        QVERIFY2(recorder, qPrintable(error));
+        DetectionOptions changed{s.search, s.decision};
+        changed.search.scoreThreshold = 0.8125;
+        QVERIFY(recorder->addFrame(frames[0], someRow(0)));
+        recorder->noteSettingsChange(changed);
+        QVERIFY(recorder->addFrame(frames[1], someRow(1)));
+        QVERIFY(recorder->close());
+        const auto replay = ReplaySource::open(rec, &error);
+        QVERIFY2(replay, qPrintable(error));
+        QVERIFY(replay->rowOfFrame(1).settingsChange);
+        QCOMPARE(*replay->rowOfFrame(1).settingsChange->search.scoreThreshold, 0.8125);
+        QVERIFY(*replay->rowOfFrame(1).settingsChange == changed);
+
+        // Neither a model nor cascades: refused, naming the field.
+        SessionSettings none = someSettings();
+        none.cascadeFiles.clear();
+        none.cascadeSha256.clear();
+        QVERIFY(saveSessionSettings(path, none, &error));
+        QVERIFY(!loadSessionSettings(path, &error));
+        QVERIFY2(error.contains(QStringLiteral("field 'cascades'")), qPrintable(error));
+        // Cascades: no score_threshold written, none read.
+        SessionSettings cascades = someSettings();
+        setSessionDetector(&cascades, DetectorSpec::ofCascades(cascades.cascadeFiles));
+        QVERIFY(saveSessionSettings(path, cascades, &error));
+        const auto old = loadSessionSettings(path, &error);
+        QVERIFY2(old, qPrintable(error));
+        QVERIFY(!old->search.scoreThreshold);
+        QVERIFY(old->bowModel.isEmpty());
+        QCOMPARE(old->cascadeFiles, someSettings().cascadeFiles);
     }
 
     void badSessionsAreNamed_data()

@@ -10,13 +10,16 @@
 #include <QJsonObject>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPointer>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "bow/bowmodel.h"
 #include "cascadespanel.h"
+#include "detection/viewclass.h"
 #include "detectionview.h"
 #include "liverun.h"
 #include "mainwindow.h"
@@ -37,8 +40,8 @@ test::ProcessRun cli(const QStringList& args)
 QStringList shippedCascades()
 {
     QStringList files;
-    for (const char* name : {"wifi_all", "wifi_front", "wifi_back", "wifi_side", "wifi_angle"}) {
-        files << QStringLiteral(TANDEM_CASCADES_DIR "/%1.xml").arg(QLatin1String(name));
+    for (const QString& name : wifiCascadeNames()) {
+        files << QStringLiteral(TANDEM_CASCADES_DIR "/%1.xml").arg(name);
     }
     return files;
 }
@@ -114,7 +117,9 @@ private Q_SLOTS:
             const QJsonObject frame = QJsonDocument::fromJson(line.toUtf8()).object();
             if (frame.value(QStringLiteral("decision")).toObject().value(QStringLiteral("hit"))
                     .toBool()) {
-                m_image = frame.value(QStringLiteral("file")).toString();
+                m_image = QDir(path("renders/images"))
+                              .filePath(QFileInfo(frame.value(QStringLiteral("file")).toString())
+                                      .fileName());
                 break;
             }
         }
@@ -247,7 +252,9 @@ private Q_SLOTS:
         QVERIFY(!loadDetectorKind(DetectorSpec{{}, {}, bad, {}}, &errors));
         QVERIFY(!errors.isEmpty());
         QVERIFY2(box->text().contains(errors.first()), qPrintable(box->text()));
+        QPointer<QMessageBox> closed(box);
         box->close();
+        QTRY_VERIFY(!closed); // it goes once read
         QCOMPARE(window.cascadeFiles(), before);
         QVERIFY(window.detectorSpec().bowModel.isEmpty());
         QVERIFY(!window.thresholdsPanel()->hasScoreThreshold());
@@ -256,8 +263,18 @@ private Q_SLOTS:
         QVERIFY(!window.openDetectorModel(path("missing.yml")));
         QTRY_VERIFY((box = window.findChild<QMessageBox*>()) != nullptr);
         QVERIFY2(box->text().contains(path("missing.yml")), qPrintable(box->text()));
+        closed = box;
         box->close();
+        QTRY_VERIFY(!closed);
         QCOMPARE(window.cascadeFiles(), before);
+        // With a model in use, a bad one leaves it in use.
+        QVERIFY(window.openDetectorModel(m_model));
+        QVERIFY(!window.openDetectorModel(bad));
+        QCOMPARE(window.detectorSpec().bowModel, QFileInfo(m_model).absoluteFilePath());
+        QVERIFY(window.thresholdsPanel()->hasScoreThreshold());
+        QVERIFY(!window.cascadesPanel()->modelDescription().isEmpty());
+        QTRY_VERIFY((box = window.findChild<QMessageBox*>()) != nullptr);
+        box->close();
     }
 
     void aBowRecordingReplaysWithCheck()
