@@ -756,9 +756,11 @@ void MainWindow::showDetection(const FrameDetection& detection)
     m_view->setDetection(detection, m_cascades->shownCascade());
     m_cascades->showDetection(detection, decisionOptions());
     if (!isLive()) {
-        statusBar()->showMessage(tr("%1 cascades, detection %2 ms")
-                                     .arg(detection.cascades.size())
-                                     .arg(detection.detectMs, 0, 'f', 1));
+        statusBar()->showMessage(m_detector.bowModel.isEmpty()
+                ? tr("%1 cascades, detection %2 ms")
+                      .arg(detection.cascades.size())
+                      .arg(detection.detectMs, 0, 'f', 1)
+                : tr("BoW model, detection %1 ms").arg(detection.detectMs, 0, 'f', 1));
     }
     Q_EMIT detectionShown();
 }
