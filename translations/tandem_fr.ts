@@ -484,6 +484,10 @@ Sélection : %1x%2 en (%3, %4)</translation>
         <source>%1x%2 at (%3, %4)</source>
         <translation>%1x%2 en (%3, %4)</translation>
     </message>
+    <message>
+        <source>%1, score %2</source>
+        <translation>%1, score %2</translation>
+    </message>
 </context>
 <context>
     <name>tandem::ConnectDialog</name>
@@ -1369,6 +1373,48 @@ Commande gauche %3, droite %4 cm/s</translation>
         <source>&amp;Train Cascade...</source>
         <translation>&amp;Entraîner une cascade...</translation>
     </message>
+    <message>
+        <source>Open Detector &amp;Model...</source>
+        <translation>Ouvrir un &amp;modèle de détecteur...</translation>
+    </message>
+    <message>
+        <source>A SIFT + Bag-of-Words + SVM model (tandem-cli train-bow) instead of the cascades</source>
+        <translation>Un modèle SIFT + sac de mots + SVM (tandem-cli train-bow) à la place des cascades</translation>
+    </message>
+    <message>
+        <source>Open Detector Model</source>
+        <translation>Ouvrir un modèle de détecteur</translation>
+    </message>
+    <message>
+        <source>%1 is not a detector model Tandem can use:
+%2</source>
+        <translation>%1 n&apos;est pas un modèle de détecteur utilisable par Tandem :
+%2</translation>
+    </message>
+    <message>
+        <source>%1: not loaded</source>
+        <translation>%1 : non chargé</translation>
+    </message>
+    <message>
+        <source>Detecting with the BoW model %1</source>
+        <translation>Détection avec le modèle BoW %1</translation>
+    </message>
+    <message>
+        <source>BoW model %1
+SHA-256 %2
+%3 visual words, window %4x%5, SVM threshold %6</source>
+        <translation>Modèle BoW %1
+SHA-256 %2
+%3 mots visuels, fenêtre %4x%5, seuil SVM %6</translation>
+    </message>
+    <message>
+        <source>BoW models (*.yml *.yaml);;All files (*)</source>
+        <translation>Modèles BoW (*.yml *.yaml);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <source>BoW model, detection %1 ms</source>
+        <translation>Modèle BoW, détection %1 ms</translation>
+    </message>
 </context>
 <context>
     <name>tandem::NeighbourPlot</name>
@@ -1676,6 +1722,18 @@ Commande gauche %3, droite %4 cm/s</translation>
     <message>
         <source>Tracking searches the last window grown on each side by this many of its sizes</source>
         <translation>Le suivi cherche dans la dernière fenêtre agrandie de chaque côté de ce nombre de ses tailles</translation>
+    </message>
+    <message>
+        <source>A window is a candidate when its SVM score exceeds this (the model&apos;s own threshold at first)</source>
+        <translation>Une fenêtre est candidate quand son score SVM dépasse cette valeur (d&apos;abord le seuil du modèle)</translation>
+    </message>
+    <message>
+        <source>SVM threshold</source>
+        <translation>Seuil SVM</translation>
+    </message>
+    <message>
+        <source>A BoW model searches at its own scales</source>
+        <translation>Un modèle BoW cherche à ses propres échelles</translation>
     </message>
 </context>
 <context>

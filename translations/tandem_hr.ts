@@ -484,6 +484,10 @@ Odabran: %1x%2 na (%3, %4)</translation>
         <source>%1x%2 at (%3, %4)</source>
         <translation>%1x%2 na (%3, %4)</translation>
     </message>
+    <message>
+        <source>%1, score %2</source>
+        <translation>%1, rezultat %2</translation>
+    </message>
 </context>
 <context>
     <name>tandem::ConnectDialog</name>
@@ -1371,6 +1375,48 @@ Naredba lijevo %3, desno %4 cm/s</translation>
         <source>&amp;Train Cascade...</source>
         <translation>&amp;Treniraj kaskadu...</translation>
     </message>
+    <message>
+        <source>Open Detector &amp;Model...</source>
+        <translation>Otvori &amp;model detektora...</translation>
+    </message>
+    <message>
+        <source>A SIFT + Bag-of-Words + SVM model (tandem-cli train-bow) instead of the cascades</source>
+        <translation>Model SIFT + Bag-of-Words + SVM (tandem-cli train-bow) umjesto kaskada</translation>
+    </message>
+    <message>
+        <source>Open Detector Model</source>
+        <translation>Otvori model detektora</translation>
+    </message>
+    <message>
+        <source>%1 is not a detector model Tandem can use:
+%2</source>
+        <translation>%1 nije model detektora koji Tandem može koristiti:
+%2</translation>
+    </message>
+    <message>
+        <source>%1: not loaded</source>
+        <translation>%1: nije učitan</translation>
+    </message>
+    <message>
+        <source>Detecting with the BoW model %1</source>
+        <translation>Detekcija BoW modelom %1</translation>
+    </message>
+    <message>
+        <source>BoW model %1
+SHA-256 %2
+%3 visual words, window %4x%5, SVM threshold %6</source>
+        <translation>BoW model %1
+SHA-256 %2
+%3 vizualnih riječi, prozor %4x%5, SVM prag %6</translation>
+    </message>
+    <message>
+        <source>BoW models (*.yml *.yaml);;All files (*)</source>
+        <translation>BoW modeli (*.yml *.yaml);;Sve datoteke (*)</translation>
+    </message>
+    <message>
+        <source>BoW model, detection %1 ms</source>
+        <translation>BoW model, detekcija %1 ms</translation>
+    </message>
 </context>
 <context>
     <name>tandem::NeighbourPlot</name>
@@ -1678,6 +1724,18 @@ Naredba lijevo %3, desno %4 cm/s</translation>
     <message>
         <source>Tracking searches the last window grown on each side by this many of its sizes</source>
         <translation>Praćenje pretražuje zadnji prozor proširen sa svake strane za ovoliko njegovih veličina</translation>
+    </message>
+    <message>
+        <source>A window is a candidate when its SVM score exceeds this (the model&apos;s own threshold at first)</source>
+        <translation>Prozor je kandidat kada mu SVM rezultat premaši ovu vrijednost (isprva prag samog modela)</translation>
+    </message>
+    <message>
+        <source>SVM threshold</source>
+        <translation>SVM prag</translation>
+    </message>
+    <message>
+        <source>A BoW model searches at its own scales</source>
+        <translation>BoW model pretražuje u vlastitim mjerilima</translation>
     </message>
 </context>
 <context>

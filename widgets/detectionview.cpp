@@ -612,7 +612,7 @@ void DetectionView::paintEvent(QPaintEvent*)
             box.moveTopLeft(window.topLeft() + QPoint(1, 1));
             painter.fillRect(box,
                 l.representative ? QColor(kRepresentativeColour.red(),
-                                       kRepresentativeColour.green(), kRepresentativeColour.blue(), 200)
+                    kRepresentativeColour.green(), kRepresentativeColour.blue(), 200)
                                  : QColor(160, 20, 20, 190));
             painter.setPen(Qt::white);
             painter.drawText(box, Qt::AlignCenter, l.text);
@@ -680,7 +680,8 @@ std::vector<ScoreLabel> DetectionView::scoreLabels() const
                 [&c](size_t a, size_t b) { return c.scores[a] > c.scores[b]; });
             order.resize(std::min(order.size(), size_t(kMaxScoreLabels)));
             for (size_t k : order) {
-                if (!(m_showRepresentatives && c.representative && c.rawHits[k] == *c.representative)) {
+                if (!(m_showRepresentatives && c.representative
+                        && c.rawHits[k] == *c.representative)) {
                     labels.push_back({c.rawHits[k], text(c.scores[k]), false});
                 }
             }

@@ -126,8 +126,7 @@ int runFollowRobot(const FollowRobotOptions& o)
     std::unique_ptr<SessionRecorder> recorder;
     if (!o.recordDir.isEmpty()) {
         const double fps = capture->nominalFps() > 0 ? capture->nominalFps() : 15.0;
-        recorder
-            = SessionRecorder::create(o.recordDir, robotSessionSettings(o, spec, fps), &error);
+        recorder = SessionRecorder::create(o.recordDir, robotSessionSettings(o, spec, fps), &error);
         if (!recorder) {
             err() << "tandem-cli follow: --record: " << error << "\n";
             return ExitFailure;

@@ -64,8 +64,7 @@ std::shared_ptr<Detector> prepareDetector(std::shared_ptr<Detector> detector,
 {
     if (!detector) {
         QStringList errors;
-        std::unique_ptr<DetectorKind> kind
-            = loadDetectorKind(setup.detector, &errors);
+        std::unique_ptr<DetectorKind> kind = loadDetectorKind(setup.detector, &errors);
         if (!kind) {
             throw std::runtime_error(errors.join(QLatin1Char('\n')).toStdString());
         }
@@ -786,8 +785,7 @@ void AnnotationEditor::propagateWithDetector()
         return;
     }
     const QStringList paths = framePaths(m_current, m_frames->value() + 1);
-    std::shared_ptr<Detector> detector
-        = setup.detector == m_detectorSpec ? m_detector : nullptr;
+    std::shared_ptr<Detector> detector = setup.detector == m_detectorSpec ? m_detector : nullptr;
     m_detector.reset(); // the job owns it until it is done
     m_detectorSpec = setup.detector;
     QPointer<AnnotationEditor> self(this);
@@ -826,8 +824,7 @@ void AnnotationEditor::detectHere()
     const DetectorSetup& setup = *found;
     const int index = m_current;
     const QString path = m_document->imagePath(index);
-    std::shared_ptr<Detector> detector
-        = setup.detector == m_detectorSpec ? m_detector : nullptr;
+    std::shared_ptr<Detector> detector = setup.detector == m_detectorSpec ? m_detector : nullptr;
     m_detector.reset();
     m_detectorSpec = setup.detector;
     QPointer<AnnotationEditor> self(this);

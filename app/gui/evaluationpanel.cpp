@@ -188,8 +188,7 @@ void EvaluationPanel::start()
         QString error;
         try {
             QStringList errors;
-            std::unique_ptr<DetectorKind> kind
-                = loadDetectorKind(spec, &errors);
+            std::unique_ptr<DetectorKind> kind = loadDetectorKind(spec, &errors);
             if (!kind || !errors.isEmpty()) {
                 error = errors.join(QLatin1Char('\n'));
             } else {

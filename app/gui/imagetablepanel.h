@@ -39,8 +39,8 @@ public:
      *        thread; finished() tells when the table is there. A table still running is
      *        cancelled and its result dropped.
      */
-    void run(const DetectorSpec& spec, const QStringList& images,
-        const SearchOptions& search, const DecisionOptions& decision);
+    void run(const DetectorSpec& spec, const QStringList& images, const SearchOptions& search,
+        const DecisionOptions& decision);
     bool isBusy() const { return m_busy; }
     /** @brief The last finished table. */
     const ImageTable& table() const { return m_table; }

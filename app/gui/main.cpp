@@ -220,8 +220,7 @@ int main(int argc, char* argv[])
     const QString source = parser.value(QStringLiteral("source"));
     const bool live = images.isEmpty() && !parser.isSet(QStringLiteral("cascade"))
         && !parser.isSet(QStringLiteral("cascades-dir")) && !parser.isSet(QStringLiteral("model"))
-        && world && annotate.isEmpty()
-        && source.isEmpty();
+        && world && annotate.isEmpty() && source.isEmpty();
     if (!source.isEmpty() && (!annotate.isEmpty() || !images.isEmpty())) {
         std::fprintf(stderr, "tandem: --source goes with neither --annotate nor an IMAGE\n");
         return 2;

@@ -55,39 +55,39 @@ ThresholdsPanel::ThresholdsPanel(QWidget* parent)
 
     // How the cascades search: a new detection (live from the next frame, a still image at once).
     const SearchOptions search;
-    const auto doublePair = [&](double lo, double hi, int decimals, double value,
-                                const QString& tip, QDoubleSpinBox** spin,
-                                QSlider** sliderOut = nullptr) {
-        auto* row = new QWidget(this);
-        auto* layout = new QHBoxLayout(row);
-        layout->setContentsMargins(0, 0, 0, 0);
-        auto* slider = new QSlider(Qt::Horizontal, row);
-        *spin = new QDoubleSpinBox(row);
-        if (sliderOut) {
-            *sliderOut = slider;
-        }
-        const double unit = std::pow(10.0, decimals);
-        slider->setRange(int(std::lround(lo * unit)), int(std::lround(hi * unit)));
-        (*spin)->setRange(lo, hi);
-        (*spin)->setDecimals(decimals);
-        (*spin)->setSingleStep(1.0 / unit);
-        (*spin)->setValue(value);
-        slider->setValue(int(std::lround(value * unit)));
-        slider->setToolTip(tip);
-        (*spin)->setToolTip(tip);
-        QDoubleSpinBox* s = *spin;
-        connect(slider, &QSlider::valueChanged, s, [s, unit](int v) {
-            if (std::lround(s->value() * unit) != v) {
-                s->setValue(v / unit);
-            }
-        });
-        connect(s, &QDoubleSpinBox::valueChanged, slider,
-            [slider, unit](double v) { slider->setValue(int(std::lround(v * unit))); });
-        connect(s, &QDoubleSpinBox::valueChanged, this, &ThresholdsPanel::searchChanged);
-        layout->addWidget(slider, 1);
-        layout->addWidget(s);
-        return row;
-    };
+    const auto doublePair
+        = [&](double lo, double hi, int decimals, double value, const QString& tip,
+              QDoubleSpinBox** spin, QSlider** sliderOut = nullptr) {
+              auto* row = new QWidget(this);
+              auto* layout = new QHBoxLayout(row);
+              layout->setContentsMargins(0, 0, 0, 0);
+              auto* slider = new QSlider(Qt::Horizontal, row);
+              *spin = new QDoubleSpinBox(row);
+              if (sliderOut) {
+                  *sliderOut = slider;
+              }
+              const double unit = std::pow(10.0, decimals);
+              slider->setRange(int(std::lround(lo * unit)), int(std::lround(hi * unit)));
+              (*spin)->setRange(lo, hi);
+              (*spin)->setDecimals(decimals);
+              (*spin)->setSingleStep(1.0 / unit);
+              (*spin)->setValue(value);
+              slider->setValue(int(std::lround(value * unit)));
+              slider->setToolTip(tip);
+              (*spin)->setToolTip(tip);
+              QDoubleSpinBox* s = *spin;
+              connect(slider, &QSlider::valueChanged, s, [s, unit](int v) {
+                  if (std::lround(s->value() * unit) != v) {
+                      s->setValue(v / unit);
+                  }
+              });
+              connect(s, &QDoubleSpinBox::valueChanged, slider,
+                  [slider, unit](double v) { slider->setValue(int(std::lround(v * unit))); });
+              connect(s, &QDoubleSpinBox::valueChanged, this, &ThresholdsPanel::searchChanged);
+              layout->addWidget(slider, 1);
+              layout->addWidget(s);
+              return row;
+          };
     // As the paper gives it, the image shrinking by 0.95 per step: 1/0.95 is then the exact
     // default scale factor (a spin box of scale factors would round it).
     form->addRow(tr("Scale step"),

@@ -7,8 +7,8 @@
 
 namespace tandem {
 
-bool runImageTable(const DetectorSpec& spec, const QStringList& images,
-    const SearchOptions& search, const DecisionOptions& decision, ImageTable* table, QString* error,
+bool runImageTable(const DetectorSpec& spec, const QStringList& images, const SearchOptions& search,
+    const DecisionOptions& decision, ImageTable* table, QString* error,
     const std::function<void(int, int)>& progress, const std::atomic<bool>* cancel)
 {
     table->cascades.clear();

@@ -52,8 +52,8 @@ struct ImageTable
  * @return false when no cascade loads or when cancelled; an unreadable image is a row with its
  *         error, not a failure
  */
-bool runImageTable(const DetectorSpec& spec, const QStringList& images,
-    const SearchOptions& search, const DecisionOptions& decision, ImageTable* table, QString* error,
+bool runImageTable(const DetectorSpec& spec, const QStringList& images, const SearchOptions& search,
+    const DecisionOptions& decision, ImageTable* table, QString* error,
     const std::function<void(int, int)>& progress = {}, const std::atomic<bool>* cancel = nullptr);
 
 } // namespace tandem

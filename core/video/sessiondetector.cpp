@@ -75,8 +75,8 @@ void setSessionDetector(SessionSettings* settings, const DetectorSpec& spec)
     if (!spec.cascadesDir.isEmpty()) {
         // The folder's cascades as the bank loads them (CascadeBank::loadDirectory()).
         QStringList errors;
-        if (const auto kind = loadDetectorKind(DetectorSpec::ofCascades({}, spec.cascadesDir),
-                &errors)) {
+        if (const auto kind
+            = loadDetectorKind(DetectorSpec::ofCascades({}, spec.cascadesDir), &errors)) {
             QStringList inDir;
             for (int i = 0; i < kind->size(); ++i) {
                 inDir << kind->info(i).path;

@@ -156,8 +156,8 @@ private Q_SLOTS:
         QVERIFY(settingsFile.open(QIODevice::ReadOnly));
         const QJsonObject settings = QJsonDocument::fromJson(settingsFile.readAll()).object();
         const QJsonObject bowModel = settings.value(QStringLiteral("bow_model")).toObject();
-        QCOMPARE(bowModel.value(QStringLiteral("file")).toString(),
-            QFileInfo(model).absoluteFilePath());
+        QCOMPARE(
+            bowModel.value(QStringLiteral("file")).toString(), QFileInfo(model).absoluteFilePath());
         QCOMPARE(bowModel.value(QStringLiteral("sha256")).toString().size(), 64);
         QVERIFY(settings.value(QStringLiteral("cascades")).toArray().isEmpty());
         QCOMPARE(settings.value(QStringLiteral("search"))

@@ -108,18 +108,21 @@ private Q_SLOTS:
         QVERIFY2(train.exitCode == 0, qPrintable(train.err + train.out));
         // An image the model finds the leader in (each detected on its own, as the still view
         // does): the slider's test needs windows above the model's threshold.
-        const test::ProcessRun detect = cli({QStringLiteral("detect"),
-            QStringLiteral("--detector"), QStringLiteral("bow"), QStringLiteral("--model"),
-            m_model, QStringLiteral("--no-tracking"), QStringLiteral("--format"),
-            QStringLiteral("json"), path("renders/images")});
+        const test::ProcessRun detect
+            = cli({QStringLiteral("detect"), QStringLiteral("--detector"), QStringLiteral("bow"),
+                QStringLiteral("--model"), m_model, QStringLiteral("--no-tracking"),
+                QStringLiteral("--format"), QStringLiteral("json"), path("renders/images")});
         QVERIFY2(detect.exitCode == 0, qPrintable(detect.err));
         for (const QString& line : detect.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts)) {
             const QJsonObject frame = QJsonDocument::fromJson(line.toUtf8()).object();
-            if (frame.value(QStringLiteral("decision")).toObject().value(QStringLiteral("hit"))
+            if (frame.value(QStringLiteral("decision"))
+                    .toObject()
+                    .value(QStringLiteral("hit"))
                     .toBool()) {
-                m_image = QDir(path("renders/images"))
-                              .filePath(QFileInfo(frame.value(QStringLiteral("file")).toString())
-                                      .fileName());
+                m_image
+                    = QDir(path("renders/images"))
+                          .filePath(
+                              QFileInfo(frame.value(QStringLiteral("file")).toString()).fileName());
                 break;
             }
         }
@@ -325,8 +328,8 @@ private Q_SLOTS:
         QVERIFY(settings->search.scoreThreshold);
         SessionSettings other = *settings;
         other.search.scoreThreshold = *settings->search.scoreThreshold + 5.0;
-        QVERIFY(saveSessionSettings(QDir(dir).filePath(QStringLiteral("settings.json")), other,
-            &error));
+        QVERIFY(saveSessionSettings(
+            QDir(dir).filePath(QStringLiteral("settings.json")), other, &error));
         const test::ProcessRun mismatch
             = cli({QStringLiteral("replay"), dir, QStringLiteral("--check")});
         QCOMPARE(mismatch.exitCode, 1);
