@@ -21,6 +21,8 @@
 #include "cascadespanel.h"
 #include "detection/viewclass.h"
 #include "detectionview.h"
+#include "evaluationpanel.h"
+#include "imagetablepanel.h"
 #include "liverun.h"
 #include "mainwindow.h"
 #include "testsupport.h"
@@ -278,6 +280,38 @@ private Q_SLOTS:
         QVERIFY(!window.cascadesPanel()->modelDescription().isEmpty());
         QTRY_VERIFY((box = window.findChild<QMessageBox*>()) != nullptr);
         box->close();
+    }
+
+    void theDocksAndTheSimulationDetectWithTheModel()
+    {
+        MainWindow window;
+        window.show();
+        QVERIFY(window.setCascades(shippedCascades()));
+        QVERIFY(window.openDetectorModel(m_model));
+        const QStringList model{QFileInfo(m_model).completeBaseName()};
+        // Folder into Table: one column, the model's.
+        QSignalSpy table(window.imageTable(), &ImageTablePanel::finished);
+        QVERIFY(window.openImages({m_image, path("renders/images/000000.png")}));
+        QTRY_VERIFY_WITH_TIMEOUT(table.count() == 1, 120000);
+        QVERIFY(table.first().first().toBool());
+        QCOMPARE(window.imageTable()->table().cascades, model);
+        QVERIFY(window.imageTable()->table().rows.front().decision.hit); // as detect found
+        // The Evaluation dock: the dataset against the model.
+        QSignalSpy evaluated(window.evaluationPanel(), &EvaluationPanel::finished);
+        window.evaluationPanel()->setDataset(path("renders/dataset.xml"));
+        QTRY_VERIFY_WITH_TIMEOUT(evaluated.count() == 1, 240000);
+        QVERIFY(evaluated.first().first().toBool());
+        QCOMPARE(window.evaluationPanel()->evaluation()->cascadeNames(), model);
+        // The simulated world's follower detects with it too.
+        QString error;
+        const auto world = test::simulatedWorld(600, &error);
+        QVERIFY2(world, qPrintable(error));
+        window.setSimulationOptions(*world);
+        QVERIFY(window.startSimulation());
+        QTRY_VERIFY_WITH_TIMEOUT(window.liveStats().frames >= 3, 120000);
+        QVERIFY(window.lastDetection());
+        QCOMPARE(int(window.lastDetection()->cascades.size()), 1);
+        window.stopLive();
     }
 
     void aBowRecordingReplaysWithCheck()
