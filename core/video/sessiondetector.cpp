@@ -14,6 +14,9 @@ std::unique_ptr<Detector> sessionDetector(const SessionSettings& settings,
     DetectorSpec spec;
     if (!settings.bowModel.isEmpty()) {
         spec.bowModel = settings.bowModel;
+        // The recorded threshold is also the kind's own: search options that name none (the
+        // window's, moved during a replay of a BoW recording) keep it.
+        spec.bowScoreThreshold = settings.search.scoreThreshold;
         QStringList errors;
         auto kind = loadDetectorKind(spec, &errors);
         if (!kind || !errors.isEmpty()) {
