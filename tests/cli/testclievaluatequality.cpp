@@ -14,6 +14,9 @@ test::ProcessRun cli(const QStringList& args)
     return test::runProcess(QStringLiteral(TANDEM_CLI), args, 1200000);
 }
 
+constexpr double kPhotoMinFoundPercent = 93.0;
+constexpr double kPhotoMaxFalsePositives = 0.08;
+
 } // namespace
 
 /**
@@ -59,6 +62,33 @@ private Q_SLOTS:
             QVERIFY2(m.captured(6).toDouble() >= c.minRecall, qPrintable(last));
             QVERIFY2(m.captured(5).toDouble() >= c.minPrecision, qPrintable(last));
         }
+    }
+
+    /**
+     * cascades/README.md's photo-backdrop figures: renders whose walls carry OpenCV's sample
+     * photographs, which no training saw (the first 200 frames of the README's 600 of seed
+     * 9009). Measured: Wifi_All found 46 of 46 leaders, 0.020 false
+     * positives per frame; the bounds leave a margin.
+     */
+    void photoBackdropFigures()
+    {
+        QTemporaryDir dir;
+        const QString set = dir.filePath(QStringLiteral("photo"));
+        const test::ProcessRun r = cli({QStringLiteral("render"), QStringLiteral("--out"), set,
+            QStringLiteral("--count"), QStringLiteral("200"), QStringLiteral("--seed"),
+            QStringLiteral("9009"), QStringLiteral("--leader-free"), QStringLiteral("0.2"),
+            QStringLiteral("--backgrounds"), QStringLiteral(TANDEM_OPENCV_DATA_DIR)});
+        QVERIFY2(!r.crashed && r.exitCode == 0, qPrintable(r.err));
+        const test::ProcessRun e = cli({QStringLiteral("evaluate"), QStringLiteral("--cascade"),
+            QStringLiteral(TANDEM_CASCADES_DIR "/wifi_all.xml"), QStringLiteral("--data"), set});
+        QVERIFY2(!e.crashed && e.exitCode == 0, qPrintable(e.err));
+        static const QRegularExpression line(
+            QStringLiteral("^frames=200 leaders=(\\d+) found=(\\d+) found_percent=([\\d.]+) "
+                           "false_positives_per_frame=([\\d.]+) "));
+        const auto m = line.match(e.out.trimmed());
+        QVERIFY2(m.hasMatch(), qPrintable(e.out));
+        QVERIFY2(m.captured(3).toDouble() >= kPhotoMinFoundPercent, qPrintable(e.out));
+        QVERIFY2(m.captured(4).toDouble() <= kPhotoMaxFalsePositives, qPrintable(e.out));
     }
 };
 
