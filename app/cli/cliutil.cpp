@@ -163,4 +163,33 @@ bool readDetectorKind(const QCommandLineParser& parser, DetectorSpec* spec, QStr
     return true;
 }
 
+QList<QCommandLineOption> searchSpeedOptions()
+{
+    return {
+        {QStringLiteral("bank-search"),
+            QStringLiteral("gated (default: wifi_all searches, the other cascades only around "
+                           "its raw hits) or every (each cascade searches the whole region)."),
+            QStringLiteral("gated|every")},
+        {QStringLiteral("edge-reach"),
+            QStringLiteral("Share of a window that may lie past the frame's edge (default 0.5; "
+                           "0: windows inside the frame)."),
+            QStringLiteral("R")},
+    };
+}
+
+bool readSearchSpeed(const QCommandLineParser& parser, SearchOptions* search, QString* error)
+{
+    OptionReader read(parser);
+    search->gatedBank = read.choice(QStringLiteral("bank-search"),
+                            search->gatedBank ? QStringLiteral("gated") : QStringLiteral("every"),
+                            {QStringLiteral("gated"), QStringLiteral("every")})
+        == QLatin1String("gated");
+    search->edgeReach = read.number(QStringLiteral("edge-reach"), search->edgeReach, 0.0, 0.9);
+    if (!read.ok()) {
+        *error = read.error();
+        return false;
+    }
+    return true;
+}
+
 } // namespace tandem::cli

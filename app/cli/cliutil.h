@@ -9,6 +9,7 @@
 #include <QTextStream>
 
 #include "detection/detectorfactory.h"
+#include "detection/searchoptions.h"
 
 namespace tandem::cli {
 
@@ -76,5 +77,18 @@ QList<QCommandLineOption> detectorKindOptions();
  *         `--detector bow`, or a malformed threshold
  */
 bool readDetectorKind(const QCommandLineParser& parser, DetectorSpec* spec, QString* error);
+
+/**
+ * @brief The search's speed and edge options of detect, evaluate and follow:
+ *        `--bank-search gated|every` (SearchOptions::gatedBank) and `--edge-reach R`
+ *        (SearchOptions::edgeReach).
+ */
+QList<QCommandLineOption> searchSpeedOptions();
+
+/**
+ * @brief Reads searchSpeedOptions() into @p search (unset: its values stay).
+ * @return false with @p error naming the option and the bad value
+ */
+bool readSearchSpeed(const QCommandLineParser& parser, SearchOptions* search, QString* error);
 
 } // namespace tandem::cli

@@ -21,10 +21,10 @@ namespace {
 
 const char* const usage
     = "Usage: tandem-cli detect [--cascade FILE]... [--cascades-dir DIR] [--scale-factor F]\n"
-      "                         [--min-size WxH] [--max-size WxH] [--min-neighbours N]\n"
-      "                         [--min-percentage P] [--no-tracking] [--max-frames N] [--stats]\n"
-      "                         [--format csv|json] [--evaluator tandem|opencv] [--equalize]\n"
-      "                         [--detector cascades|bow --model MODEL.yml] INPUT\n";
+      "         [--min-size WxH] [--max-size WxH] [--min-neighbours N] [--min-percentage P]\n"
+      "         [--no-tracking] [--max-frames N] [--stats] [--format csv|json] [--equalize]\n"
+      "         [--evaluator tandem|opencv] [--bank-search gated|every] [--edge-reach R]\n"
+      "         [--detector cascades|bow --model MODEL.yml] INPUT\n";
 
 } // namespace
 
@@ -67,10 +67,12 @@ int runDetect(const QStringList& arguments)
                            "per line)."),
             QStringLiteral("csv|json")},
         {QStringLiteral("stats"),
-            QStringLiteral("Print 'frames=N detect_ms_mean=X detect_ms_p95=Y' on stderr.")},
+            QStringLiteral("Print 'frames=N detect_ms_mean=X detect_ms_p95=Y full_ms_mean=F "
+                           "tracking_ms_mean=T full_frames=K' on stderr.")},
         {QStringLiteral("help"), QStringLiteral("Show this help.")},
     });
     parser.addOptions(detectorKindOptions());
+    parser.addOptions(searchSpeedOptions());
     parser.addPositionalArgument(QStringLiteral("INPUT"),
         QStringLiteral("Image, folder of images, video file or stream URL."));
 
@@ -103,6 +105,10 @@ int runDetect(const QStringList& arguments)
     search.maxSize = read.size(QStringLiteral("max-size"));
     search.tracking = !parser.isSet(QStringLiteral("no-tracking"));
     search.equalizeHistogram = parser.isSet(QStringLiteral("equalize"));
+    if (QString why; !readSearchSpeed(parser, &search, &why)) {
+        err() << "tandem-cli detect: " << why << "\n";
+        return ExitUsage;
+    }
     DecisionOptions decision = spec.defaultDecision();
     // Unless given, the kind's own (DetectorSpec::defaultDecision()).
     decision.minNeighbours

@@ -27,7 +27,8 @@ const char* const usage
       "       tandem-cli evaluate --dataset FILE (--cascades-dir DIR | --cascade FILE...\n"
       "                           | --detector bow --model MODEL.yml [--score-threshold S])\n"
       "                           [--iou 0.5] [--min-neighbours N] [--min-percentage P]\n"
-      "                           [--tracking] [--sweep-min-neighbours A:B] [--csv FILE]\n";
+      "                           [--tracking] [--sweep-min-neighbours A:B] [--csv FILE]\n"
+      "                           [--bank-search gated|every] [--edge-reach R]\n";
 
 QString evaluationLine(const CascadeEvaluation& r)
 {
@@ -86,6 +87,10 @@ int runEvaluateDataset(const QCommandLineParser& parser)
     o.decision.minPercentage
         = read.number(QStringLiteral("min-percentage"), o.decision.minPercentage, 0.0, 100.0);
     o.search.tracking = parser.isSet(QStringLiteral("tracking"));
+    if (QString why; !readSearchSpeed(parser, &o.search, &why)) {
+        err() << "tandem-cli evaluate: " << why << "\n";
+        return ExitUsage;
+    }
     if (!read.ok()) {
         err() << "tandem-cli evaluate: " << read.error() << "\n";
         return ExitUsage;
@@ -240,6 +245,7 @@ int runEvaluate(const QStringList& arguments)
         {QStringLiteral("help"), QStringLiteral("Show this help.")},
     });
     parser.addOptions(detectorKindOptions());
+    parser.addOptions(searchSpeedOptions());
     if (const auto done = parseCommandLine(parser, arguments, "evaluate", usage)) {
         return *done;
     }
@@ -247,7 +253,7 @@ int runEvaluate(const QStringList& arguments)
         return runEvaluateDataset(parser);
     }
     for (const char* other : {"cascades-dir", "min-percentage", "tracking", "sweep-min-neighbours",
-             "csv", "detector", "model", "score-threshold"}) {
+             "csv", "detector", "model", "score-threshold", "bank-search", "edge-reach"}) {
         if (parser.isSet(QString::fromLatin1(other))) {
             err() << "tandem-cli evaluate: --" << other << " goes with --dataset\n" << usage;
             return ExitUsage;

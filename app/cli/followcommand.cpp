@@ -36,7 +36,8 @@ const char* const followUsage
       "                         [--distance-gain K] [--bearing-gain K] [--no-feed-forward]\n"
       "                         [--ideal-detections] [--no-row] [--r-row PX2] [--record DIR]\n"
       "                         [--offset-r PX2] [--offset-q-position Q] [--offset-q-velocity Q]\n"
-      "                         [--max-range-ratio R]\n"
+      "                         [--max-range-ratio R] [--bank-search gated|every]\n"
+      "                         [--edge-reach R]\n"
       "                         [--detector cascades|bow --model MODEL.yml [--score-threshold "
       "S]]\n";
 
@@ -145,6 +146,7 @@ int runFollow(const QStringList& arguments)
         {QStringLiteral("help"), QStringLiteral("Show this help.")},
     });
     parser.addOptions(detectorKindOptions());
+    parser.addOptions(searchSpeedOptions());
     if (const auto done = parseCommandLine(parser, arguments, "follow", followUsage)) {
         return *done;
     }
@@ -172,6 +174,10 @@ int runFollow(const QStringList& arguments)
             return ExitUsage;
         }
         o.decision = o.detector.defaultDecision();
+    }
+    if (QString why; !readSearchSpeed(parser, &o.search, &why)) {
+        err() << "tandem-cli follow: " << why << "\n";
+        return ExitUsage;
     }
     OptionReader read(parser);
     // A robot follows until the time is up or it is interrupted (0: until interrupted).

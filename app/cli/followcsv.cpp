@@ -39,6 +39,8 @@ QString FollowCsv::header(bool truth)
     if (truth) {
         columns << QStringLiteral("captured_distance_cm") << QStringLiteral("captured_offset_cm");
     }
+    // Added last, so that readers of the older columns keep their places.
+    columns << QStringLiteral("partial");
     return columns.join(QLatin1Char(','));
 }
 
@@ -83,7 +85,7 @@ void FollowCsv::write(double tS, const FollowStep& f, const QString& viewClass,
         s << ',' << (t ? cell(truth->capturedDistanceCm) : QString()) << ','
           << (t ? cell(truth->capturedOffsetCm) : QString());
     }
-    s << '\n';
+    s << ',' << (f.partial ? 1 : 0) << '\n';
 }
 
 bool FollowCsv::commit(QString* error)

@@ -49,6 +49,7 @@ std::optional<FollowMeasurement> measureDecision(const cv::Mat& image, const Dec
     m.widthPx = r.width;
     m.offsetPx = r.x + r.width / 2.0 - image.cols / 2.0;
     m.viewClass = decision.viewClass;
+    m.partial = decision.partial;
     m.centreRowPx = r.y + r.height / 2.0;
     const YawEstimate yaw = estimateYaw(image, r, decision.viewClass);
     if (yaw.valid) {
@@ -163,10 +164,12 @@ FollowStep FollowController::step(
             const double ratio = *s.rawDistanceCm / *s.rowDistanceCm;
             s.inconsistent = !(ratio <= o.maxRangeRatio && ratio * o.maxRangeRatio >= 1.0);
         }
+        // A window cut by the frame's edge neither: its width and row are not the leader's.
+        s.partial = measurement->partial;
         // A window that disagrees with itself ranges for no path. The raw and median paths,
         // which have no gate of their own, drop it whole; the offset EKF still sees its offset
         // (and gates it), as it still shows on which side the leader is.
-        if (!s.inconsistent) {
+        if (!s.inconsistent && !s.partial) {
             // The row ranges more precisely than the width (see DistanceEkf::setRowProfile).
             const double range = withRow ? *s.rowDistanceCm : *s.rawDistanceCm;
             m_heldDistance = range;
@@ -180,7 +183,7 @@ FollowStep FollowController::step(
     // detection (which shows the scene tuning.delaySteps periods ago).
     const double mean = 0.5 * (leftCmS + rightCmS);
     const double difference = rightCmS - leftCmS;
-    const bool ranged = measurement && !s.inconsistent;
+    const bool ranged = measurement && !s.inconsistent && !s.partial;
     m_distanceEkf.step(mean,
         ranged ? std::optional<double>(measurement->widthPx) : std::optional<double>(),
         ranged ? measurement->centreRowPx : std::optional<double>());

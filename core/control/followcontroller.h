@@ -116,6 +116,9 @@ struct FollowMeasurement
     std::optional<double> centreRowPx;
     /** The leader's yaw the image shows (estimateYaw()), degrees: 0 its back. */
     std::optional<double> yawDeg;
+    /** The window reaches past the frame's edge (Decision::partial): it ranges for no path,
+     *  as an inconsistent one; the offset EKF still observes its offset. */
+    bool partial = false;
 };
 
 struct Decision;
@@ -136,6 +139,9 @@ struct FollowStep
     std::optional<double> rawOffsetCm;
     /** The detection's width and row ranges disagree (maxRangeRatio): no path ranged by it. */
     bool inconsistent = false;
+    /** The detection's window was cut by the frame's edge (FollowMeasurement::partial): its
+     *  distance and offset are shown, no path ranged by it. */
+    bool partial = false;
     double medianDistanceCm = 0;
     double medianOffsetCm = 0;
     double ekfDistanceCm = 0;

@@ -28,6 +28,12 @@ struct Decision
     ViewClass viewClass = ViewClass::Unknown;
     /** The oriented cascade that gave the class, -1 when none did. */
     int classCascade = -1;
+    /**
+     * The hit's window reaches past the frame's edge (a leader cut by it, found while
+     * tracking): its width and row do not range, its offset is that of the window as found.
+     * Set by Detector, which knows the frame.
+     */
+    bool partial = false;
 };
 
 /**

@@ -27,7 +27,8 @@ QString csvField(const QString& text)
 QString detectionCsvHeader()
 {
     return QStringLiteral(
-        "frame,cascade,raw_hits,neighbours,x,y,width,height,selected,hit,search,view_class,file");
+        "frame,cascade,raw_hits,neighbours,x,y,width,height,selected,hit,search,view_class,file,"
+        "partial");
 }
 
 QStringList detectionCsvRows(
@@ -44,7 +45,7 @@ QStringList detectionCsvRows(
             const cv::Rect& r = *c.representative;
             rect = QStringLiteral("%1,%2,%3,%4").arg(r.x).arg(r.y).arg(r.width).arg(r.height);
         }
-        rows << QStringLiteral("%1,%2,%3,%4,%5,%6,%7,%8,%9,%10")
+        rows << QStringLiteral("%1,%2,%3,%4,%5,%6,%7,%8,%9,%10,%11")
                     .arg(frame)
                     .arg(csvField(names.value(i)))
                     .arg(c.rawHits.size())
@@ -52,7 +53,8 @@ QStringList detectionCsvRows(
                     .arg(rect)
                     .arg(d.selected == i ? 1 : 0)
                     .arg(d.selected == i && d.hit ? 1 : 0)
-                    .arg(mode, viewClass, csvField(file));
+                    .arg(mode, viewClass, csvField(file))
+                    .arg(d.selected == i && d.hit && d.partial ? 1 : 0);
     }
     return rows;
 }
@@ -87,7 +89,8 @@ QJsonObject detectionToJson(
     QJsonObject decision{{QStringLiteral("selected"),
                              d.selected >= 0 ? QJsonValue(names.value(d.selected)) : QJsonValue()},
         {QStringLiteral("hit"), d.hit}, {QStringLiteral("share_percent"), d.sharePercent},
-        {QStringLiteral("view_class"), viewClassName(d.viewClass)}};
+        {QStringLiteral("view_class"), viewClassName(d.viewClass)},
+        {QStringLiteral("partial"), d.partial}};
     decision.insert(QStringLiteral("location"),
         d.location ? QJsonValue(rectToJson(*d.location)) : QJsonValue());
 

@@ -45,11 +45,14 @@ struct FrameDetection
     std::vector<CascadeDetection> cascades;
     Decision decision;
     SearchMode mode = SearchMode::Full;
-    /** The part of the frame searched (the whole frame in full search). */
+    /** The part of the frame searched (the whole frame in full search); while tracking it may
+     *  reach past the frame's edge (SearchOptions::edgeReach). */
     cv::Rect searchRegion;
     /** Window sizes searched; 0x0 means the cascade's own limits. */
     cv::Size minSize;
     cv::Size maxSize;
+    /** Size of the frame searched (a decided window reaching past it is partial). */
+    cv::Size frameSize;
     /** Wall time of the detection itself (all cascades, grouping, decision), in ms. */
     double detectMs = 0.0;
 };

@@ -64,6 +64,7 @@ FrameDetection Detector::detect(const cv::Mat& frame)
     const cv::Rect whole(0, 0, grey.cols, grey.rows);
 
     result.mode = m_search.tracking ? m_mode : SearchMode::Full;
+    result.frameSize = grey.size();
     if (result.mode == SearchMode::Tracking) {
         const double tol = m_search.trackingSizeTolerance;
         const cv::Size last = m_lastLocation.size();
@@ -94,6 +95,7 @@ FrameDetection Detector::detect(const cv::Mat& frame)
 
     result.cascades = runCascades(grey, result.searchRegion, result.minSize, result.maxSize);
     result.decision = m_decider.decide(votesOf(result.cascades));
+    markPartial(result.decision, result.frameSize);
     updateTracking(result.decision, grey.size());
     result.detectMs
         = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
@@ -101,9 +103,18 @@ FrameDetection Detector::detect(const cv::Mat& frame)
     return result;
 }
 
+void Detector::markPartial(Decision& decision, const cv::Size& frameSize)
+{
+    const cv::Rect whole(0, 0, frameSize.width, frameSize.height);
+    decision.partial = decision.hit && decision.location && frameSize.area() > 0
+        && (*decision.location & whole) != *decision.location;
+}
+
 Decision Detector::redecide(const FrameDetection& frame) const
 {
-    return m_decider.evaluate(votesOf(frame.cascades));
+    Decision decision = m_decider.evaluate(votesOf(frame.cascades));
+    markPartial(decision, frame.frameSize);
+    return decision;
 }
 
 std::vector<CascadeVote> Detector::votesOf(const std::vector<CascadeDetection>& cascades) const
@@ -124,9 +135,12 @@ void Detector::updateTracking(const Decision& decision, const cv::Size& frameSiz
         return;
     }
     if (decision.hit && decision.location) {
-        m_lastLocation = *decision.location & cv::Rect(0, 0, frameSize.width, frameSize.height);
+        // Unclipped: a window cut by the frame's edge keeps its size for the next search.
+        m_lastLocation = *decision.location;
         m_framesWithoutHit = 0;
-        m_mode = m_lastLocation.empty() ? SearchMode::Full : SearchMode::Tracking;
+        m_mode = (m_lastLocation & cv::Rect(0, 0, frameSize.width, frameSize.height)).empty()
+            ? SearchMode::Full
+            : SearchMode::Tracking;
         return;
     }
     if (m_mode == SearchMode::Tracking && ++m_framesWithoutHit >= m_search.framesToReacquire) {

@@ -21,7 +21,10 @@ namespace tandem {
  * region (for cascades every cascade's `detectMultiScale` with `minNeighbors = 0` and neighbour
  * grouping), the decision. After a hit the next frames search only window sizes within
  * ±`trackingSizeTolerance` of the decided location and only a region around it; after
- * `framesToReacquire` frames without a hit the full search resumes (paper §3.3).
+ * `framesToReacquire` frames without a hit the full search resumes (paper §3.3). While
+ * tracking, windows may reach past the frame's edge by SearchOptions::edgeReach of their size
+ * (the frame padded with its edge pixels), so a leader cut by the edge stays tracked; such a
+ * decided window is marked Decision::partial.
  *
  * The cascades of a frame run concurrently; their raw hits are sorted, so the result is the same
  * as running them one by one. detect() is not re-entrant: one thread at a time.
@@ -49,6 +52,9 @@ public:
 
     /** @brief Recomputes the decision of a frame from its cascades' output, not recorded. */
     Decision redecide(const FrameDetection& frame) const;
+
+    /** @brief Sets Decision::partial: a hit whose window is not wholly inside @p frameSize. */
+    static void markPartial(Decision& decision, const cv::Size& frameSize);
 
     /** @brief Back to full search with an empty history. */
     void reset();

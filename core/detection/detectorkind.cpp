@@ -1,6 +1,7 @@
 #include "detection/detectorkind.h"
 
 #include <algorithm>
+#include <cmath>
 #include <future>
 #include <tuple>
 
@@ -39,50 +40,178 @@ DetectorModelInfo CascadeKind::info(int index) const
     return {c.name, c.path, c.windowSize, c.role};
 }
 
+int CascadeKind::gateIndex() const
+{
+    int gate = -1;
+    for (int i = 0; i < m_bank.size(); ++i) {
+        if (m_bank.info(i).role == CascadeRole::All) {
+            if (gate >= 0) {
+                return -1; // two All cascades: no single gate
+            }
+            gate = i;
+        }
+    }
+    return m_bank.size() > 1 ? gate : -1;
+}
+
+std::vector<CascadeKind::GateRegion> CascadeKind::gateRegions(
+    const std::vector<cv::Rect>& rawHits, const cv::Rect& within, const SearchOptions& search)
+{
+    std::vector<GateRegion> regions;
+    if (rawHits.empty()) {
+        return regions;
+    }
+    // One region per cluster of the gate's raw hits: their bounding box grown by the tracking
+    // margin, their sizes widened by the tracking tolerance.
+    const NeighbourGroup group = groupNeighbours(rawHits, search.groupEps);
+    const int clusters = *std::max_element(group.labels.begin(), group.labels.end()) + 1;
+    regions.resize(size_t(clusters));
+    std::vector<bool> used(size_t(clusters), false);
+    for (size_t k = 0; k < rawHits.size(); ++k) {
+        const cv::Rect& r = rawHits[k];
+        GateRegion& g = regions[size_t(group.labels[k])];
+        if (!used[size_t(group.labels[k])]) {
+            used[size_t(group.labels[k])] = true;
+            g = {r, r.size(), r.size()};
+            continue;
+        }
+        g.region |= r;
+        g.minSize
+            = cv::Size(std::min(g.minSize.width, r.width), std::min(g.minSize.height, r.height));
+        g.maxSize
+            = cv::Size(std::max(g.maxSize.width, r.width), std::max(g.maxSize.height, r.height));
+    }
+    const double tol = search.trackingSizeTolerance;
+    const double margin = search.trackingMargin;
+    for (GateRegion& g : regions) {
+        const int mx = int(std::ceil(margin * g.maxSize.width));
+        const int my = int(std::ceil(margin * g.maxSize.height));
+        g.region = cv::Rect(
+            g.region.x - mx, g.region.y - my, g.region.width + 2 * mx, g.region.height + 2 * my);
+        g.minSize = cv::Size(int(std::floor(g.minSize.width * (1.0 - tol))),
+            int(std::floor(g.minSize.height * (1.0 - tol))));
+        g.maxSize = cv::Size(int(std::ceil(g.maxSize.width * (1.0 + tol))),
+            int(std::ceil(g.maxSize.height * (1.0 + tol))));
+    }
+    // Overlapping regions become one, so that no window is searched twice.
+    for (bool merged = true; merged;) {
+        merged = false;
+        for (size_t a = 0; a < regions.size() && !merged; ++a) {
+            for (size_t b = a + 1; b < regions.size() && !merged; ++b) {
+                if ((regions[a].region & regions[b].region).empty()) {
+                    continue;
+                }
+                GateRegion& g = regions[a];
+                const GateRegion& h = regions[b];
+                g.region |= h.region;
+                g.minSize = cv::Size(std::min(g.minSize.width, h.minSize.width),
+                    std::min(g.minSize.height, h.minSize.height));
+                g.maxSize = cv::Size(std::max(g.maxSize.width, h.maxSize.width),
+                    std::max(g.maxSize.height, h.maxSize.height));
+                regions.erase(regions.begin() + long(b));
+                merged = true;
+            }
+        }
+    }
+    for (GateRegion& g : regions) {
+        g.region &= within;
+    }
+    std::erase_if(regions, [](const GateRegion& g) { return g.region.empty(); });
+    return regions;
+}
+
 std::vector<CascadeDetection> CascadeKind::scan(const cv::Mat& grey, const cv::Rect& region,
     cv::Size minSize, cv::Size maxSize, const SearchOptions& search)
 {
-    const cv::Rect roi = region & cv::Rect(0, 0, grey.cols, grey.rows);
+    const cv::Rect whole(0, 0, grey.cols, grey.rows);
+    const cv::Rect roi = region & whole;
     std::vector<CascadeDetection> out(size_t(m_bank.size()));
     if (roi.empty()) {
         return out;
     }
-    const cv::Mat view = grey(roi);
-    auto runOne = [&](int i) {
-        CascadeDetection& result = out[size_t(i)];
+    // Cascade i's raw hits over one region, in frame pixels, appended to its result.
+    auto scanRegion = [&](int i, const cv::Rect& r, cv::Size lo, cv::Size hi) {
+        std::vector<cv::Rect> hits;
+        const cv::Mat view = grey(r);
         const StumpCascade* own = search.ownEvaluator ? m_bank.ownEvaluator(i) : nullptr;
         if (own) {
-            result.rawHits = own->detectRaw(view, search.scaleFactor, minSize, maxSize);
+            // Windows past the frame's edges where the region touches them.
+            EdgePad pad;
+            pad.reach = search.edgeReach;
+            pad.left = r.x == 0;
+            pad.top = r.y == 0;
+            pad.right = r.br().x == whole.br().x;
+            pad.bottom = r.br().y == whole.br().y;
+            hits = own->detectRaw(view, search.scaleFactor, lo, hi, pad);
         } else {
-            m_bank.classifier(i).detectMultiScale(
-                view, result.rawHits, search.scaleFactor, 0, 0, minSize, maxSize);
+            m_bank.classifier(i).detectMultiScale(view, hits, search.scaleFactor, 0, 0, lo, hi);
         }
-        for (cv::Rect& r : result.rawHits) {
-            r.x += roi.x;
-            r.y += roi.y;
+        std::vector<cv::Rect>& into = out[size_t(i)].rawHits;
+        for (cv::Rect& h : hits) {
+            into.push_back(h + r.tl());
         }
+    };
+    auto finish = [&](int i) {
+        CascadeDetection& result = out[size_t(i)];
         // OpenCV collects hits from parallel strips; sort them so every run reads the same.
         std::sort(result.rawHits.begin(), result.rawHits.end(), rectLess);
         const NeighbourGroup group = groupNeighbours(result.rawHits, search.groupEps);
         result.neighbours = group.neighbours;
         result.representative = group.representative;
     };
+    auto inParallel = [&](const std::vector<int>& cascades, const auto& work) {
+        if (search.concurrent && cascades.size() > 1) {
+            std::vector<std::future<void>> pending;
+            pending.reserve(cascades.size() - 1);
+            for (size_t k = 1; k < cascades.size(); ++k) {
+                pending.push_back(std::async(std::launch::async, work, cascades[k]));
+            }
+            work(cascades.front());
+            for (auto& f : pending) {
+                f.get();
+            }
+        } else {
+            for (const int i : cascades) {
+                work(i);
+            }
+        }
+    };
 
-    if (search.concurrent && m_bank.size() > 1) {
-        std::vector<std::future<void>> pending;
-        pending.reserve(size_t(m_bank.size() - 1));
-        for (int i = 1; i < m_bank.size(); ++i) {
-            pending.push_back(std::async(std::launch::async, runOne, i));
-        }
-        runOne(0);
-        for (auto& f : pending) {
-            f.get();
-        }
-    } else {
-        for (int i = 0; i < m_bank.size(); ++i) {
-            runOne(i);
+    const int gate = search.gatedBank ? gateIndex() : -1;
+    std::vector<int> others;
+    for (int i = 0; i < m_bank.size(); ++i) {
+        if (i != gate) {
+            others.push_back(i);
         }
     }
+    if (gate < 0) {
+        inParallel(others, [&](int i) {
+            scanRegion(i, roi, minSize, maxSize);
+            finish(i);
+        });
+        return out;
+    }
+    // The gate alone over the region (its evaluator uses both cores), then the others only
+    // around its raw hits, within the caller's region and size limits.
+    scanRegion(gate, roi, minSize, maxSize);
+    finish(gate);
+    const std::vector<GateRegion> regions = gateRegions(out[size_t(gate)].rawHits, roi, search);
+    inParallel(others, [&](int i) {
+        for (const GateRegion& g : regions) {
+            cv::Size lo(std::max(g.minSize.width, minSize.width),
+                std::max(g.minSize.height, minSize.height));
+            cv::Size hi = g.maxSize;
+            if (maxSize.area() > 0) {
+                hi = cv::Size(
+                    std::min(hi.width, maxSize.width), std::min(hi.height, maxSize.height));
+            }
+            if (hi.width < lo.width || hi.height < lo.height) {
+                continue;
+            }
+            scanRegion(i, g.region, lo, hi);
+        }
+        finish(i);
+    });
     return out;
 }
 

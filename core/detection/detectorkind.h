@@ -70,6 +70,24 @@ public:
 
     const CascadeBank& bank() const { return m_bank; }
 
+    /** @brief Where the gated search (SearchOptions::gatedBank) runs the other cascades. */
+    struct GateRegion
+    {
+        cv::Rect region;
+        cv::Size minSize;
+        cv::Size maxSize;
+    };
+    /**
+     * @brief The gated search's regions around the gate's @p rawHits: one per cluster, the
+     *        windows' bounding box grown by SearchOptions::trackingMargin of the largest and
+     *        sizes within SearchOptions::trackingSizeTolerance; overlapping ones merged; each
+     *        clipped to @p within.
+     */
+    static std::vector<GateRegion> gateRegions(
+        const std::vector<cv::Rect>& rawHits, const cv::Rect& within, const SearchOptions& search);
+    /** @brief The bank's one All cascade when it has others too, else -1 (no gating). */
+    int gateIndex() const;
+
 private:
     CascadeBank m_bank;
 };

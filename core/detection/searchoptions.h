@@ -37,6 +37,22 @@ struct SearchOptions
      */
     bool ownEvaluator = true;
 
+    /**
+     * Gated bank search: the bank's Wifi_All (role All) searches the region alone and the other
+     * cascades search only around each cluster of its raw hits (the cluster's windows grown by
+     * trackingMargin, sizes within trackingSizeTolerance), about a fifth of the work of a full
+     * search. Changes the raw hits of the other cascades, so it is an option (measured in the
+     * README, "Search speed"); banks without exactly one All cascade search every cascade.
+     */
+    bool gatedBank = true;
+    /**
+     * Windows may reach past the frame's edge by up to this share of their width (height)
+     * while tracking: the grey frame is padded by replicating its edge pixels, so a leader cut
+     * by the edge stays tracked; its decided window is then marked partial. 0: windows stay
+     * inside the frame.
+     */
+    double edgeReach = 0.5;
+
     bool operator==(const SearchOptions&) const = default;
 };
 

@@ -90,6 +90,9 @@ struct Layer
     cv::Mat tilted;        // CV_32S, only for cascades with tilted features
     cv::Mat resized;
     cv::Mat sumBuf, sqsumBuf, tiltedBuf;
+    /** Edge padding (EdgePad) left of and above the resized image, in layer pixels. */
+    cv::Point padOrigin;
+    cv::Mat padded;
 };
 
 /** Spare columns and a spare row after every integral image: eight lanes of windows read up to
@@ -399,8 +402,9 @@ void StumpCascade::Model::scanRowLbp(const Layer& layer, int layerIndex,
     for (int x = 0; x < workW; x += ystep) {
         const int result = runLbp(feats, sumRow + x);
         if (result > 0) {
-            hits.push_back({cv::Rect(cvRound(float(x) * layer.scale),
-                                cvRound(float(y) * layer.scale), winSize.width, winSize.height),
+            hits.push_back({cv::Rect(cvRound(float(x - layer.padOrigin.x) * layer.scale),
+                                cvRound(float(y - layer.padOrigin.y) * layer.scale), winSize.width,
+                                winSize.height),
                 layerIndex, cv::Point(x, y)});
         } else if (result == 0) {
             x += ystep;
@@ -488,8 +492,9 @@ void StumpCascade::Model::scanRow(const Layer& layer, int layerIndex,
         const int x = i * ystep;
         const bool passed = passesFrom(1, feats, sumRow, tiltRow, x, vnf[size_t(i)]);
         if (passed) {
-            hits.push_back({cv::Rect(cvRound(float(x) * layer.scale),
-                                cvRound(float(y) * layer.scale), winSize.width, winSize.height),
+            hits.push_back({cv::Rect(cvRound(float(x - layer.padOrigin.x) * layer.scale),
+                                cvRound(float(y - layer.padOrigin.y) * layer.scale), winSize.width,
+                                winSize.height),
                 layerIndex, cv::Point(x, y)});
         }
     }
@@ -676,19 +681,20 @@ __attribute__((target("avx2"))) void StumpCascade::Model::scanRowAvx2(const Laye
             const int x = x0 + k * ystep;
             const bool passed = passesFrom(si, feats, sumRow, tiltRow, x, vnfLanes[k]);
             if (passed) {
-                hits.push_back({cv::Rect(cvRound(float(x) * layer.scale),
-                                    cvRound(float(y) * layer.scale), winSize.width, winSize.height),
+                hits.push_back({cv::Rect(cvRound(float(x - layer.padOrigin.x) * layer.scale),
+                                    cvRound(float(y - layer.padOrigin.y) * layer.scale),
+                                    winSize.width, winSize.height),
                     layerIndex, cv::Point(x, y)});
             }
         }
     }
 }
 
-std::vector<cv::Rect> StumpCascade::detectRaw(
-    const cv::Mat& grey, double scaleFactor, cv::Size minSize, cv::Size maxSize) const
+std::vector<cv::Rect> StumpCascade::detectRaw(const cv::Mat& grey, double scaleFactor,
+    cv::Size minSize, cv::Size maxSize, const EdgePad& pad) const
 {
     std::vector<cv::Rect> rects;
-    for (const RawWindow& w : detectRawWindows(grey, scaleFactor, minSize, maxSize)) {
+    for (const RawWindow& w : detectRawWindows(grey, scaleFactor, minSize, maxSize, pad)) {
         rects.push_back(w.rect);
     }
     return rects;
@@ -702,8 +708,8 @@ cv::Mat StumpCascade::layerImage(int layer) const
     return m_model->layers[size_t(layer)].resized;
 }
 
-std::vector<StumpCascade::RawWindow> StumpCascade::detectRawWindows(
-    const cv::Mat& grey, double scaleFactor, cv::Size minSize, cv::Size maxSize) const
+std::vector<StumpCascade::RawWindow> StumpCascade::detectRawWindows(const cv::Mat& grey,
+    double scaleFactor, cv::Size minSize, cv::Size maxSize, const EdgePad& pad) const
 {
     std::vector<RawWindow> hits;
     if (!m_model || grey.empty() || grey.type() != CV_8UC1 || scaleFactor <= 1.0) {
@@ -739,19 +745,31 @@ std::vector<StumpCascade::RawWindow> StumpCascade::detectRawWindows(
         layer.ystep = scales[i] >= 2 ? 1 : 2;
         const cv::Size sz(
             cvRound(float(imgsz.width) / scales[i]), cvRound(float(imgsz.height) / scales[i]));
-        layer.integralSize = cv::Size(sz.width + 1, sz.height + 1);
         cv::resize(grey, layer.resized, sz, 1. / scales[i], 1. / scales[i], cv::INTER_LINEAR_EXACT);
+        // Edge windows: the layer padded with its edge pixels, the same share of the window
+        // at every scale.
+        const cv::Mat* source = &layer.resized;
+        layer.padOrigin = {};
+        if (pad.any()) {
+            const int px = int(std::ceil(pad.reach * m.window.width));
+            const int py = int(std::ceil(pad.reach * m.window.height));
+            layer.padOrigin = cv::Point(pad.left ? px : 0, pad.top ? py : 0);
+            cv::copyMakeBorder(layer.resized, layer.padded, layer.padOrigin.y, pad.bottom ? py : 0,
+                layer.padOrigin.x, pad.right ? px : 0, cv::BORDER_REPLICATE);
+            source = &layer.padded;
+        }
+        layer.integralSize = cv::Size(source->cols + 1, source->rows + 1);
         // All planes of a layer share one row step: the feature offsets are computed with it.
         layer.sum = paddedPlane(layer.sumBuf, layer.integralSize);
         layer.sqsum = paddedPlane(layer.sqsumBuf, layer.integralSize);
         const uchar* const sumData = layer.sum.data;
         if (m.lbp) {
-            cv::integral(layer.resized, layer.sum, CV_32S);
+            cv::integral(*source, layer.sum, CV_32S);
         } else if (m.hasTilted) {
             layer.tilted = paddedPlane(layer.tiltedBuf, layer.integralSize);
-            cv::integral(layer.resized, layer.sum, layer.sqsum, layer.tilted, CV_32S, CV_32S);
+            cv::integral(*source, layer.sum, layer.sqsum, layer.tilted, CV_32S, CV_32S);
         } else {
-            cv::integral(layer.resized, layer.sum, layer.sqsum, CV_32S, CV_32S);
+            cv::integral(*source, layer.sum, layer.sqsum, CV_32S, CV_32S);
         }
         CV_Assert(layer.sum.data == sumData); // written in place, padding kept
     }
@@ -827,8 +845,15 @@ std::vector<StumpCascade::RawWindow> StumpCascade::detectRawWindows(
         hits.insert(hits.end(), local.begin(), local.end());
     });
 
-    // detectMultiScale clips its hits to the image and drops those left empty.
-    const cv::Rect whole(0, 0, imgsz.width, imgsz.height);
+    // detectMultiScale clips its hits to the image and drops those left empty; edge windows
+    // are kept whole on their padded sides.
+    constexpr int far = 1 << 20;
+    const bool padded = pad.any();
+    const int x0 = padded && pad.left ? -far : 0;
+    const int y0 = padded && pad.top ? -far : 0;
+    const int x1 = padded && pad.right ? far : imgsz.width;
+    const int y1 = padded && pad.bottom ? far : imgsz.height;
+    const cv::Rect whole(x0, y0, x1 - x0, y1 - y0);
     std::vector<RawWindow> clipped;
     clipped.reserve(hits.size());
     for (RawWindow w : hits) {

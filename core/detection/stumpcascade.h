@@ -10,6 +10,22 @@
 namespace tandem {
 
 /**
+ * @brief StumpCascade's windows past the image's edges: on each side set, every pyramid layer is
+ * padded with its edge pixels by `reach` of the window (in the layer's pixels), so a window may lie
+ * that share outside the image. None by default (OpenCV's raw hits).
+ */
+struct EdgePad
+{
+    double reach = 0.0;
+    bool left = false;
+    bool top = false;
+    bool right = false;
+    bool bottom = false;
+
+    bool any() const { return reach > 0 && (left || top || right || bottom); }
+};
+
+/**
  * @brief A stump-based cascade (HAAR or LBP) evaluated by Tandem itself, with the raw hits of
  *        OpenCV's.
  *
@@ -50,9 +66,10 @@ public:
      * @param scaleFactor window growth per scale step (> 1)
      * @param minSize smallest window, 0x0 for none
      * @param maxSize largest window, 0x0 for the image size
+     * @param pad windows past the edges (then hits may reach outside @p grey)
      */
-    std::vector<cv::Rect> detectRaw(
-        const cv::Mat& grey, double scaleFactor, cv::Size minSize, cv::Size maxSize) const;
+    std::vector<cv::Rect> detectRaw(const cv::Mat& grey, double scaleFactor, cv::Size minSize,
+        cv::Size maxSize, const EdgePad& pad = {}) const;
 
     /** @brief A raw hit with the pyramid layer and the position in it where it was found. */
     struct RawWindow
@@ -63,8 +80,8 @@ public:
     };
 
     /** @brief detectRaw() with the layer of every hit, for cutting out the exact window. */
-    std::vector<RawWindow> detectRawWindows(
-        const cv::Mat& grey, double scaleFactor, cv::Size minSize, cv::Size maxSize) const;
+    std::vector<RawWindow> detectRawWindows(const cv::Mat& grey, double scaleFactor,
+        cv::Size minSize, cv::Size maxSize, const EdgePad& pad = {}) const;
 
     /** @brief The resized image of pyramid layer @p layer of the last detection. */
     cv::Mat layerImage(int layer) const;

@@ -251,7 +251,8 @@ QJsonObject searchJson(const SearchOptions& so)
         {QStringLiteral("tracking_margin"), so.trackingMargin},
         {QStringLiteral("frames_to_reacquire"), so.framesToReacquire},
         {QStringLiteral("concurrent"), so.concurrent},
-        {QStringLiteral("own_evaluator"), so.ownEvaluator}};
+        {QStringLiteral("own_evaluator"), so.ownEvaluator},
+        {QStringLiteral("gated_bank"), so.gatedBank}, {QStringLiteral("edge_reach"), so.edgeReach}};
 }
 
 QJsonObject decisionJson(const DecisionOptions& d)
@@ -276,6 +277,12 @@ SearchOptions readSearch(JsonReader& r, const QJsonObject& search)
     so.framesToReacquire = r.whole(search, sp, "frames_to_reacquire", 0, 1000000);
     so.concurrent = r.boolean(search, sp, "concurrent");
     so.ownEvaluator = r.boolean(search, sp, "own_evaluator");
+    // Sessions recorded before these two existed searched every cascade, inside the frame.
+    so.gatedBank
+        = search.contains(QLatin1String("gated_bank")) && r.boolean(search, sp, "gated_bank");
+    so.edgeReach = search.contains(QLatin1String("edge_reach"))
+        ? r.real(search, sp, "edge_reach", 0.0, 0.9)
+        : 0.0;
     return so;
 }
 

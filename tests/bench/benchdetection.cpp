@@ -1,5 +1,8 @@
 // Five cascades on a 640x480 frame, in one run: the naive baseline (five full detectMultiScale
-// calls in turn), Tandem's full search and Tandem's tracking. Prints the ratios at the end.
+// calls in turn, minNeighbors 0, scale 0.95), Tandem's full search with its defaults (the gated
+// bank search, windows past the edges), the full search of every cascade over the frame as it
+// was before (gatedBank off, edgeReach 0), the gated search without edge windows, and Tandem's
+// tracking. Prints the naive, full and tracking times and their ratios at the end.
 //
 // The five cascades are the shipped cascades/wifi_*.xml when they are there, on a frame with the
 // leader; until then five stock OpenCV cascades on a frame with a face.
@@ -93,14 +96,33 @@ void naive(benchmark::State& state)
     }
 }
 
-void tandemFullSearch(benchmark::State& state)
+void fullSearch(benchmark::State& state, SearchOptions search)
 {
-    SearchOptions search;
     search.tracking = false;
     Detector detector(loadBank(), search);
     for (auto _ : state) {
         benchmark::DoNotOptimize(detector.detect(benchFrame()));
     }
+}
+
+void tandemFullSearch(benchmark::State& state)
+{
+    fullSearch(state, SearchOptions{});
+}
+
+void tandemFullEvery(benchmark::State& state)
+{
+    SearchOptions search;
+    search.gatedBank = false;
+    search.edgeReach = 0;
+    fullSearch(state, search);
+}
+
+void tandemFullGatedInside(benchmark::State& state)
+{
+    SearchOptions search;
+    search.edgeReach = 0;
+    fullSearch(state, search);
 }
 
 void tandemTracking(benchmark::State& state)
@@ -119,6 +141,8 @@ void tandemTracking(benchmark::State& state)
 
 BENCHMARK(naive)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(tandemFullSearch)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(tandemFullEvery)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(tandemFullGatedInside)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(tandemTracking)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 } // namespace
@@ -130,13 +154,20 @@ int main(int argc, char** argv)
     bench::RatioReporter reporter;
     benchmark::RunSpecifiedBenchmarks(&reporter);
     const auto& t = reporter.times;
-    if (t.count("naive") && t.count("tandemFullSearch")) {
-        std::printf(
-            "full_search/naive = %.3f (target <= 0.6)\n", t.at("tandemFullSearch") / t.at("naive"));
-    }
-    if (t.count("naive") && t.count("tandemTracking")) {
-        std::printf(
-            "naive/tracking = %.1fx (target >= 50x)\n", t.at("naive") / t.at("tandemTracking"));
+    const auto ms = [&t](const char* name) { return t.count(name) ? t.at(name) : 0.0; };
+    const double naiveMs = ms("naive");
+    std::printf("naive_ms=%.1f full_ms=%.1f full_every_ms=%.1f full_gated_inside_ms=%.1f "
+                "tracking_ms=%.2f\n",
+        naiveMs, ms("tandemFullSearch"), ms("tandemFullEvery"), ms("tandemFullGatedInside"),
+        ms("tandemTracking"));
+    if (naiveMs > 0) {
+        std::printf("full/naive = %.3f (target <= 0.15)\n", ms("tandemFullSearch") / naiveMs);
+        std::printf("full_every/naive = %.3f\n", ms("tandemFullEvery") / naiveMs);
+        std::printf("full_gated_inside/naive = %.3f\n", ms("tandemFullGatedInside") / naiveMs);
+        if (ms("tandemTracking") > 0) {
+            std::printf("tracking/naive = %.4f (naive/tracking = %.1fx)\n",
+                ms("tandemTracking") / naiveMs, naiveMs / ms("tandemTracking"));
+        }
     }
     benchmark::Shutdown();
     return 0;

@@ -84,8 +84,9 @@ private Q_SLOTS:
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         const QStringList lines = r.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
         QCOMPARE(lines.size(), 3);
-        QVERIFY(lines[1].endsWith(QStringLiteral(",1.png")));
-        QVERIFY(lines[2].endsWith(QStringLiteral(",2.jpg")));
+        // file, then partial (no hit reaches past the frame here).
+        QVERIFY2(lines[1].endsWith(QStringLiteral(",1.png,0")), qPrintable(lines[1]));
+        QVERIFY2(lines[2].endsWith(QStringLiteral(",2.jpg,0")), qPrintable(lines[2]));
         const QString last = r.err.trimmed().section(QLatin1Char('\n'), -1);
         static const QRegularExpression stats(
             QStringLiteral("^frames=2 detect_ms_mean=([0-9.]+) detect_ms_p95=[0-9.]+ "
@@ -102,8 +103,10 @@ private Q_SLOTS:
         const int frames = 2;
         const test::ProcessRun r = cli({QStringLiteral("detect"), QStringLiteral("--cascade"),
             cascade("haarcascade_fullbody.xml"), QStringLiteral("--no-tracking"),
-            QStringLiteral("--max-frames"), QString::number(frames), QStringLiteral("--format"),
-            QStringLiteral("json"), test::opencvData(QStringLiteral("vtest.avi"))});
+            // Windows inside the frame, as detectMultiScale's.
+            QStringLiteral("--edge-reach"), QStringLiteral("0"), QStringLiteral("--max-frames"),
+            QString::number(frames), QStringLiteral("--format"), QStringLiteral("json"),
+            test::opencvData(QStringLiteral("vtest.avi"))});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         const QStringList lines = r.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
         QCOMPARE(lines.size(), frames);
@@ -136,6 +139,8 @@ private Q_SLOTS:
         QStringList args{QStringLiteral("detect"), QStringLiteral("--cascade"),
             cascade("haarcascade_frontalface_default.xml"), QStringLiteral("--cascade"),
             cascade("haarcascade_eye.xml"), QStringLiteral("--no-tracking"),
+            // OpenCV's windows stay inside the frame: Tandem's too, for the same rows.
+            QStringLiteral("--edge-reach"), QStringLiteral("0"),
             test::opencvData(QStringLiteral("messi5.jpg"))};
         const test::ProcessRun own = cli(args);
         args << QStringLiteral("--evaluator") << QStringLiteral("opencv");
@@ -209,6 +214,11 @@ private Q_SLOTS:
         QTest::newRow("bad evaluator")
             << QStringList{d, c, eye, QStringLiteral("--evaluator"), QStringLiteral("gpu"), image}
             << QStringLiteral("--evaluator");
+        QTest::newRow("bad bank search") << QStringList{d, c, eye, QStringLiteral("--bank-search"),
+            QStringLiteral("some"), image}
+                                         << QStringLiteral("--bank-search");
+        QTest::newRow("bad edge reach") << QStringList{d, c, eye, QStringLiteral("--edge-reach"),
+            QStringLiteral("2"), image} << QStringLiteral("--edge-reach");
         QTest::newRow("unknown option") << QStringList{d, c, eye, QStringLiteral("--frobnicate"),
             image} << QStringLiteral("frobnicate");
     }

@@ -47,7 +47,7 @@ private Q_SLOTS:
                                                   "ekf_offset_cm")));
         QVERIFY2(rows[0].endsWith(QStringLiteral(",true_yaw_deg,est_yaw_deg,row_distance_cm,"
                                                  "inconsistent,captured_distance_cm,"
-                                                 "captured_offset_cm")),
+                                                 "captured_offset_cm,partial")),
             qPrintable(rows[0]));
         const QStringList header = rows[0].split(u',');
         const int columns = int(header.size());
@@ -304,7 +304,7 @@ private Q_SLOTS:
         QCOMPARE(rows[0],
             QStringLiteral("t_s,raw_distance_cm,ekf_distance_cm,raw_offset_cm,ekf_offset_cm,"
                            "median_distance_cm,median_offset_cm,left_cm_s,right_cm_s,tracking,"
-                           "view_class,est_yaw_deg,row_distance_cm,inconsistent"));
+                           "view_class,est_yaw_deg,row_distance_cm,inconsistent,partial"));
         QCOMPARE(int(rows.size()) - 1, periods);
 
         // Judged on the world's truth from 5 s to 30 s of the server's clock (the run started a

@@ -48,6 +48,7 @@ private Q_SLOTS:
         QCOMPARE(int(frames.size()), 3);
         SearchOptions search;
         search.tracking = false;
+        search.edgeReach = 0; // windows inside the frame, as OpenCV's
         Detector detector(bankOf({QStringLiteral("haarcascade_fullbody.xml")}), search);
         cv::CascadeClassifier direct(
             test::stockCascade(QStringLiteral("haarcascade_fullbody.xml")).toStdString());

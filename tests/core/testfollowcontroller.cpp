@@ -208,6 +208,52 @@ private Q_SLOTS:
             qPrintable(QStringLiteral("%1 %2").arg(a.ekfOffsetCm).arg(b.ekfOffsetCm)));
     }
 
+    void windowsCutByTheEdgeRangeForNoPath()
+    {
+        // A window reaching past the frame's edge (Decision::partial) is shown and kept out of
+        // ranging as an inconsistent one: the raw path holds the range before it, the distance
+        // EKF only predicts, the offset EKF still observes its offset.
+        FollowOptions o = withRow(MeasurementPath::Raw);
+        FollowController c(o);
+        c.step(0, 0, seenAt(o, 170, 160));
+        FollowMeasurement cut = seenAt(o, 160, 160); // consistent, but cut by the edge
+        cut.partial = true;
+        cut.offsetPx = 8;
+        FollowStep s = c.step(0, 0, cut);
+        QVERIFY(s.partial);
+        QVERIFY(!s.inconsistent);
+        QVERIFY(s.rawDistanceCm && s.rowDistanceCm && s.rawOffsetCm); // shown
+        QVERIFY(std::fabs(s.distanceErrorCm) < 1e-9);                 // the 160 cm before it
+        QVERIFY(std::fabs(s.offsetErrorCm) < 1e-9);
+        cut.partial = false;
+        s = c.step(0, 0, cut);
+        QVERIFY(!s.partial);
+        QVERIFY(s.offsetErrorCm > 0); // the same window inside the frame is used
+
+        FollowOptions e = withRow(MeasurementPath::Ekf);
+        FollowController dropped(e);
+        FollowController none(e);
+        for (FollowController* f : {&dropped, &none}) {
+            f->step(10, 10, seenAt(e, 170, 160));
+            f->step(10, 10, seenAt(e, 168, 159));
+        }
+        FollowMeasurement far = seenAt(e, 250, 250);
+        far.partial = true;
+        far.offsetPx = 8;
+        const FollowStep a = dropped.step(10, 12, far);
+        const FollowStep b = none.step(10, 12, std::nullopt);
+        QCOMPARE(a.ekfDistanceCm, b.ekfDistanceCm);
+        QVERIFY(a.ekfOffsetCm > b.ekfOffsetCm + 1);
+
+        // measureDecision carries the flag.
+        const cv::Mat image(240, 320, CV_8UC3, cv::Scalar(90, 90, 90));
+        Decision d;
+        d.hit = true;
+        d.location = cv::Rect(-20, 50, 60, 26);
+        d.partial = true;
+        QVERIFY(measureDecision(image, d)->partial);
+    }
+
     void measuresADecidedWindow()
     {
         const cv::Mat image(240, 320, CV_8UC3, cv::Scalar(90, 90, 90));

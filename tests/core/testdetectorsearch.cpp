@@ -1,0 +1,225 @@
+// The search's speed and edge options on the shipped Wifibot cascades and rendered frames: the
+// gated bank search (SearchOptions::gatedBank) and windows past the frame's edge
+// (SearchOptions::edgeReach) on a seeded circle drive whose leader leaves the picture.
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "detection/detector.h"
+#include "sim/datasetrenderer.h"
+#include "sim/simworld.h"
+#include "testsupport.h"
+
+using namespace tandem;
+
+namespace {
+
+CascadeBank shippedBank()
+{
+    CascadeBank bank;
+    const QDir dir(QStringLiteral(TANDEM_CASCADES_DIR));
+    for (const QString& name : wifiCascadeNames()) {
+        bank.load(dir.filePath(name + QStringLiteral(".xml")));
+    }
+    return bank;
+}
+
+/** One frame of a rendered drive: its image and the leader's window box (empty: none). */
+struct DriveFrame
+{
+    QString image;
+    cv::Rect window;
+};
+
+/** truth.csv of tandem-cli render: the image and window_left..window_height of each frame. */
+std::vector<DriveFrame> readTruth(const QString& dir)
+{
+    QFile file(QDir(dir).filePath(QStringLiteral("truth.csv")));
+    if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) {
+        return {};
+    }
+    const QStringList lines = QString::fromUtf8(file.readAll()).trimmed().split(u'\n');
+    const QStringList header = lines.value(0).split(u',');
+    const auto column
+        = [&](const char* name) { return int(header.indexOf(QString::fromLatin1(name))); };
+    const int x = column("window_left");
+    const int y = column("window_top");
+    const int w = column("window_width");
+    const int h = column("window_height");
+    std::vector<DriveFrame> frames;
+    for (qsizetype i = 1; i < lines.size(); ++i) {
+        const QStringList f = lines[i].split(u',');
+        DriveFrame d;
+        d.image = QDir(dir).filePath(f.value(0));
+        if (!f.value(w).isEmpty()) {
+            d.window = cv::Rect(
+                f.value(x).toInt(), f.value(y).toInt(), f.value(w).toInt(), f.value(h).toInt());
+        }
+        frames.push_back(d);
+    }
+    return frames;
+}
+
+/** Share of a box inside a 640x480 picture. */
+double insideShare(const cv::Rect& box)
+{
+    return box.area() > 0 ? double((box & cv::Rect(0, 0, 640, 480)).area()) / box.area() : 0.0;
+}
+
+struct DriveScore
+{
+    int eligible = 0; ///< frames whose window box is at least half inside
+    int hits = 0;     ///< of those, frames with a hit
+    int partial = 0;  ///< hits marked partial, all frames
+    int fullFrames = 0;
+};
+
+DriveScore runDrive(const std::vector<DriveFrame>& frames, const SearchOptions& search)
+{
+    Detector detector(shippedBank(), search);
+    DriveScore s;
+    const cv::Rect whole(0, 0, 640, 480);
+    for (const DriveFrame& f : frames) {
+        const FrameDetection d = detector.detect(cv::imread(f.image.toStdString()));
+        s.fullFrames += d.mode == SearchMode::Full ? 1 : 0;
+        if (d.decision.hit) {
+            // partial exactly when the decided window reaches past the frame.
+            const bool outside = (*d.decision.location & whole) != *d.decision.location;
+            if (outside != d.decision.partial) {
+                qWarning("partial flag %d for window outside %d", d.decision.partial, outside);
+                return {};
+            }
+            s.partial += d.decision.partial ? 1 : 0;
+        }
+        if (insideShare(f.window) >= 0.5) {
+            ++s.eligible;
+            s.hits += d.decision.hit ? 1 : 0;
+        }
+    }
+    return s;
+}
+
+} // namespace
+
+class TestDetectorSearch : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void gatedSearchRunsTheOthersOnlyAroundWifiAll()
+    {
+        CascadeBank probe = shippedBank();
+        QCOMPARE(probe.size(), 5);
+        SearchOptions every;
+        every.tracking = false;
+        every.edgeReach = 0;
+        every.gatedBank = false;
+        SearchOptions gated = every;
+        gated.gatedBank = true;
+        Detector a(shippedBank(), every);
+        Detector b(shippedBank(), gated);
+        const auto* kind = dynamic_cast<const CascadeKind*>(&b.kind());
+        QVERIFY(kind);
+        QCOMPARE(kind->gateIndex(), 0);
+
+        SimWorld world(41);
+        int hitsBoth = 0;
+        int othersOutsideEvery = 0;
+        for (int k = 0; k < 8; ++k) {
+            const cv::Mat image = world.renderRandom(0.25).image;
+            a.reset();
+            b.reset();
+            const FrameDetection full = a.detect(image);
+            const FrameDetection fast = b.detect(image);
+            // Wifi_All searches alone the same whole frame.
+            QCOMPARE(fast.cascades[0].rawHits, full.cascades[0].rawHits);
+            const auto regions = CascadeKind::gateRegions(
+                full.cascades[0].rawHits, cv::Rect(0, 0, image.cols, image.rows), gated);
+            const auto inARegion = [&](const cv::Rect& r) {
+                for (const auto& g : regions) {
+                    if ((r & g.region) == r && r.width >= g.minSize.width
+                        && r.width <= g.maxSize.width) {
+                        return true;
+                    }
+                }
+                return false;
+            };
+            for (int i = 1; i < 5; ++i) {
+                for (const cv::Rect& r : fast.cascades[size_t(i)].rawHits) {
+                    QVERIFY2(inARegion(r), "a gated cascade's hit outside every gate region");
+                }
+                for (const cv::Rect& r : full.cascades[size_t(i)].rawHits) {
+                    othersOutsideEvery += inARegion(r) ? 0 : 1;
+                }
+            }
+            if (full.decision.hit && fast.decision.hit) {
+                ++hitsBoth;
+                // The leader's window, found both ways, within a few pixels.
+                const cv::Rect& p = *full.decision.location;
+                const cv::Rect& q = *fast.decision.location;
+                QVERIFY((p & q).area() > 0.7 * p.area());
+            }
+        }
+        QVERIFY2(hitsBoth >= 3, qPrintable(QString::number(hitsBoth)));
+        // The option has an effect: searching every cascade everywhere finds hits the gated
+        // search never looks for.
+        QVERIFY2(othersOutsideEvery > 0, "no oriented hit outside the gate regions");
+    }
+
+    void gateRegionsMergeAndClip()
+    {
+        SearchOptions o;
+        o.trackingMargin = 0.5;
+        o.trackingSizeTolerance = 0.2;
+        // Two clusters side by side (their grown boxes overlap) and one far away.
+        const std::vector<cv::Rect> hits{cv::Rect(10, 10, 50, 22), cv::Rect(12, 10, 50, 22),
+            cv::Rect(70, 12, 50, 22), cv::Rect(400, 300, 100, 44)};
+        const auto regions = CascadeKind::gateRegions(hits, cv::Rect(0, 0, 640, 480), o);
+        QCOMPARE(int(regions.size()), 2);
+        QCOMPARE(regions[0].region, cv::Rect(0, 0, 145, 45)); // 10-25 .. 120+25, clipped at 0
+        QCOMPARE(regions[0].minSize, cv::Size(40, 17));
+        QCOMPARE(regions[0].maxSize, cv::Size(60, 27));
+        QCOMPARE(regions[1].region, cv::Rect(350, 278, 200, 88));
+        QVERIFY(CascadeKind::gateRegions({}, cv::Rect(0, 0, 640, 480), o).empty());
+    }
+
+    void leaderCutByTheEdgeStaysTracked()
+    {
+        // The circle drive of issue 17: the leader leaves the picture on the left from frame
+        // 87 and comes back from frame 171 (seed 17). Measured: hits in 125 of the 135 frames
+        // whose window box is at least half inside (92.6 %) with the default edge reach, 112
+        // (83.0 %) with windows inside the frame.
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        RenderDatasetOptions render;
+        render.outDir = dir.path();
+        render.count = 200;
+        render.seed = 17;
+        render.sequence = true;
+        render.trajectory = TrajectoryKind::Circle;
+        QString error;
+        QVERIFY2(renderDataset(render, &error), qPrintable(error));
+        const std::vector<DriveFrame> frames = readTruth(dir.path());
+        QCOMPARE(int(frames.size()), 200);
+
+        const DriveScore edge = runDrive(frames, SearchOptions{});
+        SearchOptions inside;
+        inside.edgeReach = 0;
+        const DriveScore clipped = runDrive(frames, inside);
+        qInfo("edge reach 0.5: %d of %d frames (%d partial, %d full searches); 0: %d of %d",
+            edge.hits, edge.eligible, edge.partial, edge.fullFrames, clipped.hits,
+            clipped.eligible);
+        QVERIFY(edge.eligible >= 120);
+        QCOMPARE(clipped.eligible, edge.eligible);
+        QVERIFY2(edge.hits >= 0.88 * edge.eligible, qPrintable(QString::number(edge.hits)));
+        QVERIFY2(edge.hits >= clipped.hits + 7, qPrintable(QString::number(clipped.hits)));
+        QVERIFY(edge.partial >= 10);
+        QCOMPARE(clipped.partial, 0);
+    }
+};
+
+QTEST_APPLESS_MAIN(TestDetectorSearch)
+#include "testdetectorsearch.moc"
