@@ -61,8 +61,8 @@ std::vector<CascadeKind::GateRegion> CascadeKind::gateRegions(
     if (rawHits.empty()) {
         return regions;
     }
-    // One region per cluster of the gate's raw hits: their bounding box grown by the tracking
-    // margin, their sizes widened by the tracking tolerance.
+    // One region per cluster of the gate's raw hits: their bounding box grown by the gate
+    // margin, their sizes widened by the gate's tolerance.
     const NeighbourGroup group = groupNeighbours(rawHits, search.groupEps);
     const int clusters = *std::max_element(group.labels.begin(), group.labels.end()) + 1;
     regions.resize(size_t(clusters));
@@ -81,8 +81,8 @@ std::vector<CascadeKind::GateRegion> CascadeKind::gateRegions(
         g.maxSize
             = cv::Size(std::max(g.maxSize.width, r.width), std::max(g.maxSize.height, r.height));
     }
-    const double tol = search.trackingSizeTolerance;
-    const double margin = search.trackingMargin;
+    const double tol = search.gateSizeTolerance;
+    const double margin = search.gateMargin;
     for (GateRegion& g : regions) {
         const int mx = int(std::ceil(margin * g.maxSize.width));
         const int my = int(std::ceil(margin * g.maxSize.height));

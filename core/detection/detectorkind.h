@@ -79,9 +79,9 @@ public:
     };
     /**
      * @brief The gated search's regions around the gate's @p rawHits: one per cluster, the
-     *        windows' bounding box grown by SearchOptions::trackingMargin of the largest and
-     *        sizes within SearchOptions::trackingSizeTolerance; overlapping ones merged; each
-     *        clipped to @p within.
+     *        windows' bounding box grown by SearchOptions::gateMargin of the largest and sizes
+     *        within SearchOptions::gateSizeTolerance; overlapping ones merged; each clipped to
+     *        @p within.
      */
     static std::vector<GateRegion> gateRegions(
         const std::vector<cv::Rect>& rawHits, const cv::Rect& within, const SearchOptions& search);

@@ -40,11 +40,16 @@ struct SearchOptions
     /**
      * Gated bank search: the bank's Wifi_All (role All) searches the region alone and the other
      * cascades search only around each cluster of its raw hits (the cluster's windows grown by
-     * trackingMargin, sizes within trackingSizeTolerance), about a fifth of the work of a full
-     * search. Changes the raw hits of the other cascades, so it is an option (measured in the
-     * README, "Search speed"); banks without exactly one All cascade search every cascade.
+     * gateMargin, sizes within gateSizeTolerance). Changes the raw hits of the other cascades,
+     * so it is an option (measured in the README, "Search speed"); banks without exactly one
+     * All cascade search every cascade.
      */
     bool gatedBank = true;
+    /** Gate region: a cluster's bounding box grown on each side by this many of its largest
+     *  window's sizes (1.0 kept the fresh-render recall of every cascade searching, 0.5 not). */
+    double gateMargin = 1.0;
+    /** Gate region's window sizes: the cluster's, widened by this fraction either way. */
+    double gateSizeTolerance = 0.5;
     /**
      * Windows may reach past the frame's edge by up to this share of their width (height)
      * while tracking: the grey frame is padded by replicating its edge pixels, so a leader cut

@@ -252,7 +252,10 @@ QJsonObject searchJson(const SearchOptions& so)
         {QStringLiteral("frames_to_reacquire"), so.framesToReacquire},
         {QStringLiteral("concurrent"), so.concurrent},
         {QStringLiteral("own_evaluator"), so.ownEvaluator},
-        {QStringLiteral("gated_bank"), so.gatedBank}, {QStringLiteral("edge_reach"), so.edgeReach}};
+        {QStringLiteral("gated_bank"), so.gatedBank},
+        {QStringLiteral("gate_margin"), so.gateMargin},
+        {QStringLiteral("gate_size_tolerance"), so.gateSizeTolerance},
+        {QStringLiteral("edge_reach"), so.edgeReach}};
 }
 
 QJsonObject decisionJson(const DecisionOptions& d)
@@ -280,6 +283,12 @@ SearchOptions readSearch(JsonReader& r, const QJsonObject& search)
     // Sessions recorded before these two existed searched every cascade, inside the frame.
     so.gatedBank
         = search.contains(QLatin1String("gated_bank")) && r.boolean(search, sp, "gated_bank");
+    if (search.contains(QLatin1String("gate_margin"))) {
+        so.gateMargin = r.real(search, sp, "gate_margin", 0.0, 100.0);
+    }
+    if (search.contains(QLatin1String("gate_size_tolerance"))) {
+        so.gateSizeTolerance = r.real(search, sp, "gate_size_tolerance", 0.0, 10.0);
+    }
     so.edgeReach = search.contains(QLatin1String("edge_reach"))
         ? r.real(search, sp, "edge_reach", 0.0, 0.9)
         : 0.0;

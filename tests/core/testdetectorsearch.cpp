@@ -172,8 +172,8 @@ private Q_SLOTS:
     void gateRegionsMergeAndClip()
     {
         SearchOptions o;
-        o.trackingMargin = 0.5;
-        o.trackingSizeTolerance = 0.2;
+        o.gateMargin = 0.5;
+        o.gateSizeTolerance = 0.2;
         // Two clusters side by side (their grown boxes overlap) and one far away.
         const std::vector<cv::Rect> hits{cv::Rect(10, 10, 50, 22), cv::Rect(12, 10, 50, 22),
             cv::Rect(70, 12, 50, 22), cv::Rect(400, 300, 100, 44)};
