@@ -251,7 +251,11 @@ QJsonObject searchJson(const SearchOptions& so)
         {QStringLiteral("tracking_margin"), so.trackingMargin},
         {QStringLiteral("frames_to_reacquire"), so.framesToReacquire},
         {QStringLiteral("concurrent"), so.concurrent},
-        {QStringLiteral("own_evaluator"), so.ownEvaluator}};
+        {QStringLiteral("own_evaluator"), so.ownEvaluator},
+        {QStringLiteral("gated_bank"), so.gatedBank},
+        {QStringLiteral("gate_margin"), so.gateMargin},
+        {QStringLiteral("gate_size_tolerance"), so.gateSizeTolerance},
+        {QStringLiteral("edge_reach"), so.edgeReach}};
     if (so.scoreThreshold) {
         o.insert(QStringLiteral("score_threshold"), *so.scoreThreshold); // a BoW detector's
     }
@@ -283,6 +287,18 @@ SearchOptions readSearch(JsonReader& r, const QJsonObject& search)
     if (search.contains(QLatin1String("score_threshold"))) { // recordings before it: none
         so.scoreThreshold = r.real(search, sp, "score_threshold", -1e6, 1e6);
     }
+    // Sessions recorded before these two existed searched every cascade, inside the frame.
+    so.gatedBank
+        = search.contains(QLatin1String("gated_bank")) && r.boolean(search, sp, "gated_bank");
+    if (search.contains(QLatin1String("gate_margin"))) {
+        so.gateMargin = r.real(search, sp, "gate_margin", 0.0, 100.0);
+    }
+    if (search.contains(QLatin1String("gate_size_tolerance"))) {
+        so.gateSizeTolerance = r.real(search, sp, "gate_size_tolerance", 0.0, 10.0);
+    }
+    so.edgeReach = search.contains(QLatin1String("edge_reach"))
+        ? r.real(search, sp, "edge_reach", 0.0, 0.9)
+        : 0.0;
     return so;
 }
 
