@@ -194,7 +194,9 @@ private Q_SLOTS:
         window.resize(1200, 800);
         window.show();
         QVERIFY(window.setCascades(shippedCascades()));
-        window.minPercentageSlider()->setValue(0);
+        // The history rule (min_percentage 50) over these unrelated frames leaves misses to
+        // jump to; frame by frame (0) the shipped bank finds every leader of this set.
+        window.minPercentageSlider()->setValue(50);
         QVERIFY(window.openDataset(copy));
         AnnotationEditor* editor = window.annotationEditor();
         QVERIFY(window.isAnnotating());
@@ -220,7 +222,8 @@ private Q_SLOTS:
         QCOMPARE(
             QFileInfo(panel->datasetPath()).absoluteFilePath(), QFileInfo(copy).absoluteFilePath());
         const std::vector<int> errors = panel->score().errorFrames();
-        QVERIFY2(!errors.empty(), "the set should have frames in error at min_neighbours 3");
+        QVERIFY2(!errors.empty(),
+            "the set should have frames in error at min_neighbours 3, min_percentage 50");
 
         // `n`: the first frame in error after the current one, at the sliders' thresholds.
         editor->showImage(0);
