@@ -169,7 +169,7 @@ FollowStep FollowController::step(
         // A window that disagrees with itself ranges for no path. The raw and median paths,
         // which have no gate of their own, drop it whole; the offset EKF still sees its offset
         // (and gates it), as it still shows on which side the leader is.
-        if (!s.inconsistent && !s.partial) {
+        if (s.ranges()) {
             // The row ranges more precisely than the width (see DistanceEkf::setRowProfile).
             const double range = withRow ? *s.rowDistanceCm : *s.rawDistanceCm;
             m_heldDistance = range;
@@ -183,7 +183,7 @@ FollowStep FollowController::step(
     // detection (which shows the scene tuning.delaySteps periods ago).
     const double mean = 0.5 * (leftCmS + rightCmS);
     const double difference = rightCmS - leftCmS;
-    const bool ranged = measurement && !s.inconsistent && !s.partial;
+    const bool ranged = measurement && s.ranges();
     m_distanceEkf.step(mean,
         ranged ? std::optional<double>(measurement->widthPx) : std::optional<double>(),
         ranged ? measurement->centreRowPx : std::optional<double>());

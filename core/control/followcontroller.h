@@ -142,6 +142,9 @@ struct FollowStep
     /** The detection's window was cut by the frame's edge (FollowMeasurement::partial): its
      *  distance and offset are shown, no path ranged by it. */
     bool partial = false;
+    /** @brief Whether this period's detection (if any) may range: neither inconsistent nor
+     *         partial. */
+    bool ranges() const { return !inconsistent && !partial; }
     double medianDistanceCm = 0;
     double medianOffsetCm = 0;
     double ekfDistanceCm = 0;

@@ -49,13 +49,13 @@ FrameLight SimWorld::nextLight(int frameIndex, int period)
     light.condition = m_light.condition;
     if (m_light.condition == LightCondition::Mixed) {
         if (period > 0 && frameIndex / period == m_sequenceLightPeriod) {
-            light.condition = m_sequenceLight.condition;
+            light.condition = m_sequenceCondition;
         } else {
             const std::array<LightCondition, 4> four{LightCondition::Normal, LightCondition::Dim,
                 LightCondition::Bright, LightCondition::Backlit};
             light.condition = four[m_lightRng() % four.size()];
             if (period > 0) {
-                m_sequenceLight.condition = light.condition;
+                m_sequenceCondition = light.condition;
                 m_sequenceLightPeriod = frameIndex / period;
             }
         }

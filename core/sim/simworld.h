@@ -99,7 +99,7 @@ private:
     std::vector<ViewClass> m_viewClasses;
     LightOptions m_light;
     std::mt19937 m_lightRng;
-    FrameLight m_sequenceLight;
+    LightCondition m_sequenceCondition = LightCondition::Normal; ///< mixed: the period's
     int m_sequenceLightPeriod = -1;
     // The fixed world of renderPoses().
     SceneStyle m_style;

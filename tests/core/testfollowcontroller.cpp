@@ -32,6 +32,15 @@ FollowMeasurement seenAt(const FollowOptions& options, double widthCm, double ro
         options.calibration.row.rowPx(rowCm), {}};
 }
 
+/** A controller of @p options that has seen the leader 170 and 168 cm away (rows 160, 159). */
+FollowController warmedUp(const FollowOptions& options)
+{
+    FollowController f(options);
+    f.step(10, 10, seenAt(options, 170, 160));
+    f.step(10, 10, seenAt(options, 168, 159));
+    return f;
+}
+
 } // namespace
 
 class TestFollowController : public QObject
@@ -193,12 +202,8 @@ private Q_SLOTS:
         // The distance EKF does not see such a detection: it only predicts, as without one;
         // the offset EKF does.
         FollowOptions e = withRow(MeasurementPath::Ekf);
-        FollowController dropped(e);
-        FollowController none(e);
-        for (FollowController* f : {&dropped, &none}) {
-            f->step(10, 10, seenAt(e, 170, 160));
-            f->step(10, 10, seenAt(e, 168, 159));
-        }
+        FollowController dropped = warmedUp(e);
+        FollowController none = warmedUp(e);
         const FollowStep a = dropped.step(10, 12, partial);
         const FollowStep b = none.step(10, 12, std::nullopt);
         QVERIFY(a.inconsistent);
@@ -231,12 +236,8 @@ private Q_SLOTS:
         QVERIFY(s.offsetErrorCm > 0); // the same window inside the frame is used
 
         FollowOptions e = withRow(MeasurementPath::Ekf);
-        FollowController dropped(e);
-        FollowController none(e);
-        for (FollowController* f : {&dropped, &none}) {
-            f->step(10, 10, seenAt(e, 170, 160));
-            f->step(10, 10, seenAt(e, 168, 159));
-        }
+        FollowController dropped = warmedUp(e);
+        FollowController none = warmedUp(e);
         FollowMeasurement far = seenAt(e, 250, 250);
         far.partial = true;
         far.offsetPx = 8;

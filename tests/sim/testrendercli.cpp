@@ -235,16 +235,24 @@ private Q_SLOTS:
                 cv::IMREAD_GRAYSCALE);
             return cv::mean(inside.empty() ? grey : grey(inside))[0];
         };
+        const auto truthOf = [](const QString& out) {
+            return lines(QDir(out).filePath(QStringLiteral("truth.csv")));
+        };
+        const QStringList tDim = truthOf(dim);
+        const QStringList tBright = truthOf(bright);
+        const QStringList tBacklit = truthOf(backlit);
+        const QStringList tLevel = truthOf(level);
         for (int i = 0; i < count; ++i) {
             const QString row = t0[i + 1];
             QCOMPARE(column(row, 19), QStringLiteral("normal"));
             QCOMPARE(column(row, 20), QStringLiteral("1.00"));
-            for (const auto& [out, name, lvl] : std::vector<std::tuple<QString, QString, QString>>{
-                     {dim, QStringLiteral("dim"), QStringLiteral("0.35")},
-                     {bright, QStringLiteral("bright"), QStringLiteral("1.80")},
-                     {backlit, QStringLiteral("backlit"), QStringLiteral("1.00")},
-                     {level, QStringLiteral("normal"), QStringLiteral("0.60")}}) {
-                const QString other = lines(QDir(out).filePath(QStringLiteral("truth.csv")))[i + 1];
+            for (const auto& [truth, name, lvl] :
+                std::vector<std::tuple<const QStringList*, QString, QString>>{
+                    {&tDim, QStringLiteral("dim"), QStringLiteral("0.35")},
+                    {&tBright, QStringLiteral("bright"), QStringLiteral("1.80")},
+                    {&tBacklit, QStringLiteral("backlit"), QStringLiteral("1.00")},
+                    {&tLevel, QStringLiteral("normal"), QStringLiteral("0.60")}}) {
+                const QString other = (*truth)[i + 1];
                 // Pose, view class and window box as in normal light.
                 for (int c : {1, 2, 3, 4, 5, 14, 15, 16, 17}) {
                     QCOMPARE(column(other, c), column(row, c));
