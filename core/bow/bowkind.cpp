@@ -30,7 +30,8 @@ std::vector<CascadeDetection> BowKind::scan(const cv::Mat& grey, const cv::Rect&
     cv::Size minSize, cv::Size maxSize, const SearchOptions& search)
 {
     m_scanner.setScoreThreshold(search.scoreThreshold.value_or(m_scoreThreshold));
-    std::vector<ScoredWindow> above = m_scanner.scanAbove(grey, region, minSize, maxSize);
+    BowScanner::Search found = m_scanner.search(grey, region, minSize, maxSize);
+    std::vector<ScoredWindow>& above = found.above;
     // In a fixed order (the scan's is fixed too, but the hits must read as a cascade's do).
     std::sort(above.begin(), above.end(), [](const ScoredWindow& a, const ScoredWindow& b) {
         return std::tie(a.box.y, a.box.x, a.box.width, a.box.height, b.score)
@@ -41,17 +42,15 @@ std::vector<CascadeDetection> BowKind::scan(const cv::Mat& grey, const cv::Rect&
         d.rawHits.push_back(w.box);
         d.scores.push_back(w.score);
     }
-    const BowModel& model = m_scanner.model();
-    std::vector<ScoredWindow> kept = nonMaximumSuppression(above, model.nmsIou);
-    if (!kept.empty()) {
-        kept.resize(1);
-        const cv::Rect best = kept.front().box;
+    if (!found.kept.empty()) {
+        const ScoredWindow& best = found.kept.front();
+        // The windows that agree: those the best one suppressed, itself included.
+        const cv::Rect window = found.unvoted.front().box;
         d.neighbours = int(std::count_if(above.begin(), above.end(), [&](const ScoredWindow& w) {
-            return intersectionOverUnion(w.box, best) > model.nmsIou;
+            return intersectionOverUnion(w.box, window) > m_scanner.model().nmsIou;
         }));
-        voteBoxes(kept, above, model.nmsIou, model.scoreThreshold, model);
-        d.representative = kept.front().box;
-        d.score = kept.front().score;
+        d.representative = best.box;
+        d.score = best.score;
     }
     return {d};
 }

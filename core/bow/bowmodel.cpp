@@ -60,6 +60,7 @@ bool BowModel::save(const QString& path, QString* error) const
         fs << "scale_factor" << scaleFactor;
         fs << "score_threshold" << scoreThreshold;
         fs << "nms_iou" << nmsIou;
+        fs << "refine_windows" << refineWindows;
         fs << "training"
            << "{"
            << "dataset" << dataset.toStdString() << "c" << c << "positives" << positives
@@ -154,6 +155,8 @@ std::optional<BowModel> BowModel::load(const QString& path, QString* error)
         m.scaleFactor = number("scale_factor", 1.01, 10);
         m.scoreThreshold = number("score_threshold", -1e6, 1e6);
         m.nmsIou = number("nms_iou", 0, 1);
+        // Models written before the field existed are searched as they were.
+        m.refineWindows = fs["refine_windows"].empty() ? 0 : int(number("refine_windows", 0, 100));
         const int words = int(number("dictionary_size", 1, 1000000));
         if (!problem.isEmpty()) {
             return fail(problem);

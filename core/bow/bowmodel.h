@@ -41,6 +41,12 @@ struct BowModel
     double scoreThreshold = 0;
     /** Non-maximum suppression: a window overlapping a better one at IoU above this goes. */
     double nmsIou = 0.3;
+    /**
+     * The best this many windows of the scan are searched again around their box at scales
+     * √scaleFactor apart (BowScanner::search()'s refinement); 0: no refinement (models written
+     * before the field existed).
+     */
+    int refineWindows = 2;
 
     // What it was trained with (informative; the scanner does not read them).
     double c = 120;    ///< the SVM's C

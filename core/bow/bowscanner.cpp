@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <tuple>
 
 #include <opencv2/core.hpp>
@@ -167,21 +168,31 @@ std::vector<BowLevel> scanLevels(const BowModel& model, cv::Size frameSize, cons
     std::vector<BowLevel> levels;
     for (int i = 0; i < count; ++i) {
         const double width = count == 1 ? lo : lo * std::pow(hi / lo, double(i) / (count - 1));
-        BowLevel level;
-        level.cellPx = width / g.cellColumns();
-        const double height = width * aspect;
-        // Windows whose box starts at the region's left edge, up to those whose box ends at its
-        // right edge.
-        level.origin = {r.x - b.x * width, r.y - b.y * height};
-        const double x1 = r.x + r.width + (1 - b.x - b.width) * width;
-        const double y1 = r.y + r.height + (1 - b.y - b.height) * height;
-        level.columns = int(std::floor((x1 - level.origin.x) / level.cellPx + 1e-6));
-        level.rows = int(std::floor((y1 - level.origin.y) / level.cellPx + 1e-6));
-        if (level.columns >= g.cellColumns() && level.rows >= g.cellRows()) {
-            levels.push_back(level);
+        if (const std::optional<BowLevel> level = regionLevel(model, r, width)) {
+            levels.push_back(*level);
         }
     }
     return levels;
+}
+
+std::optional<BowLevel> regionLevel(const BowModel& model, const cv::Rect& region, double width)
+{
+    const BowGeometry& g = model.geometry;
+    const cv::Rect2d& b = model.boxInWindow;
+    BowLevel level;
+    level.cellPx = width / g.cellColumns();
+    const double height = width * double(g.window.height) / g.window.width;
+    // Windows whose box starts at the region's left edge, up to those whose box ends at its
+    // right edge.
+    level.origin = {region.x - b.x * width, region.y - b.y * height};
+    const double x1 = region.x + region.width + (1 - b.x - b.width) * width;
+    const double y1 = region.y + region.height + (1 - b.y - b.height) * height;
+    level.columns = int(std::floor((x1 - level.origin.x) / level.cellPx + 1e-6));
+    level.rows = int(std::floor((y1 - level.origin.y) / level.cellPx + 1e-6));
+    if (level.columns < g.cellColumns() || level.rows < g.cellRows()) {
+        return std::nullopt;
+    }
+    return level;
 }
 
 cv::Mat BowScanner::words(const cv::Mat& grey, const BowLevel& level) const
@@ -190,28 +201,87 @@ cv::Mat BowScanner::words(const cv::Mat& grey, const BowLevel& level) const
     return assignWords(descriptors, m_model.vocabulary, level.rows, level.columns);
 }
 
-std::vector<ScoredWindow> BowScanner::scan(
-    const cv::Mat& grey, const cv::Rect& region, cv::Size minSize, cv::Size maxSize) const
+void BowScanner::scoreLevels(const cv::Mat& grey, const std::vector<BowLevel>& levels,
+    int firstLevel, std::vector<ScoredWindow>& out) const
 {
-    CV_Assert(grey.type() == CV_8UC1);
     const BowGeometry& g = m_model.geometry;
     const int cellRows = g.cellRows();
     const int cellColumns = g.cellColumns();
     const int stride = std::max(1, g.stepCells());
-    std::vector<ScoredWindow> out;
-    const std::vector<BowLevel> all = scanLevels(m_model, grey.size(), region, minSize, maxSize);
-    for (size_t li = 0; li < all.size(); ++li) {
-        const BowLevel& level = all[li];
+    for (size_t li = 0; li < levels.size(); ++li) {
+        const BowLevel& level = levels[li];
         const cv::Mat w = words(grey, level);
         for (int row = 0; row + cellRows <= level.rows; row += stride) {
             for (int col = 0; col + cellColumns <= level.columns; col += stride) {
                 const cv::Rect2d window = level.window(g, row, col);
                 out.push_back({rounded(m_model.boxForWindow(window)), rounded(window),
-                    windowScore(w, row, col), int(li)});
+                    windowScore(w, row, col), firstLevel + int(li)});
             }
         }
     }
+}
+
+std::vector<ScoredWindow> BowScanner::scan(
+    const cv::Mat& grey, const cv::Rect& region, cv::Size minSize, cv::Size maxSize) const
+{
+    CV_Assert(grey.type() == CV_8UC1);
+    std::vector<ScoredWindow> out;
+    scoreLevels(grey, scanLevels(m_model, grey.size(), region, minSize, maxSize), 0, out);
     return out;
+}
+
+std::vector<BowLevel> BowScanner::refineLevels(const cv::Rect& box, cv::Size frameSize,
+    const cv::Rect& region, cv::Size minSize, cv::Size maxSize) const
+{
+    const cv::Rect frame(0, 0, frameSize.width, frameSize.height);
+    const int dx = (box.width + 3) / 4;
+    cv::Rect around
+        = cv::Rect(box.x - dx, box.y - box.height, box.width + 2 * dx, 3 * box.height) & frame;
+    if (!region.empty()) {
+        around &= region;
+    }
+    std::vector<BowLevel> levels;
+    if (around.empty()) {
+        return levels;
+    }
+    // The box's own scale and one fine step either side, as far as the caller's sizes allow.
+    const double step = std::sqrt(m_model.scaleFactor);
+    const double width = m_model.windowForBox(box).width;
+    for (const double f : {1 / step, 1.0, step}) {
+        const double boxWidth = box.width * f;
+        if (boxWidth < minSize.width - 0.5
+            || (maxSize.width > 0 && boxWidth > maxSize.width + 0.5)) {
+            continue;
+        }
+        if (const std::optional<BowLevel> level = regionLevel(m_model, around, width * f)) {
+            levels.push_back(*level);
+        }
+    }
+    return levels;
+}
+
+BowScanner::Search BowScanner::search(
+    const cv::Mat& grey, const cv::Rect& region, cv::Size minSize, cv::Size maxSize) const
+{
+    Search s;
+    s.above = scanAbove(grey, region, minSize, maxSize);
+    const std::vector<ScoredWindow> coarse = nonMaximumSuppression(s.above, m_model.nmsIou);
+    const size_t refined = std::min(coarse.size(), size_t(std::max(m_model.refineWindows, 0)));
+    std::vector<ScoredWindow> fine;
+    const int firstLevel = int(scanLevels(m_model, grey.size(), region, minSize, maxSize).size());
+    for (size_t i = 0; i < refined; ++i) {
+        scoreLevels(grey, refineLevels(coarse[i].box, grey.size(), region, minSize, maxSize),
+            firstLevel, fine);
+    }
+    for (const ScoredWindow& w : fine) {
+        if (w.score > m_model.scoreThreshold) {
+            s.above.push_back(w);
+        }
+    }
+    s.kept = nonMaximumSuppression(s.above, m_model.nmsIou);
+    s.unvoted = s.kept;
+    voteBoxes(s.kept, s.above, m_model.nmsIou, m_model.scoreThreshold, m_model);
+    return s;
 }
 
 std::vector<ScoredWindow> BowScanner::detect(
@@ -223,10 +293,7 @@ std::vector<ScoredWindow> BowScanner::detect(
     } else if (frame.channels() == 4) {
         cv::cvtColor(frame, grey, cv::COLOR_BGRA2GRAY);
     }
-    const std::vector<ScoredWindow> above = scanAbove(grey, region, minSize, maxSize);
-    std::vector<ScoredWindow> kept = nonMaximumSuppression(above, m_model.nmsIou);
-    voteBoxes(kept, above, m_model.nmsIou, m_model.scoreThreshold, m_model);
-    return kept;
+    return search(grey, region, minSize, maxSize).kept;
 }
 
 std::vector<ScoredWindow> BowScanner::scanAbove(

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
@@ -47,6 +48,12 @@ void voteBoxes(std::vector<ScoredWindow>& kept, const std::vector<ScoredWindow>&
 std::vector<BowLevel> scanLevels(const BowModel& model, cv::Size frameSize, const cv::Rect& region,
     cv::Size minSize, cv::Size maxSize);
 
+/**
+ * @brief The grid of windows @p width frame pixels wide whose boxes lie in @p region, aligned
+ *        to the region's top-left corner (one of scanLevels()'); empty when none fits.
+ */
+std::optional<BowLevel> regionLevel(const BowModel& model, const cv::Rect& region, double width);
+
 /** @brief A grid of exactly one window, @p window (frame pixels): a training sample's. */
 BowLevel windowLevel(const BowModel& model, const cv::Rect2d& window);
 
@@ -89,13 +96,44 @@ public:
     std::vector<ScoredWindow> scanAbove(const cv::Mat& grey, const cv::Rect& region = {},
         cv::Size minSize = {}, cv::Size maxSize = {}) const;
 
+    /** @brief What search() found: the windows above the threshold, and the detections. */
+    struct Search
+    {
+        std::vector<ScoredWindow> above;   ///< the scan's and the refinement's, above the threshold
+        std::vector<ScoredWindow> kept;    ///< non-maximum suppressed and voted, best first
+        std::vector<ScoredWindow> unvoted; ///< kept's windows before the vote
+    };
+
     /**
-     * @brief scan(), the windows above the model's score threshold, non-maximum suppressed
-     *        (model's nmsIou), their boxes voted (voteBoxes()): the detections, best first.
+     * @brief scanAbove(), refined, non-maximum suppressed (model's nmsIou), the boxes voted
+     *        (voteBoxes()).
+     *
+     * The refinement: the scan's scales lie scaleFactor apart (√2), so a leader can be a
+     * quarter-step in scale from every window; its best window then misses its box and the
+     * windows around do not agree. The best `refineWindows` windows after suppression are
+     * scanned again (refineLevels()) at three scales √scaleFactor apart around their box, over
+     * the box widened by a quarter of its width and heightened by its height each side, on a
+     * grid aligned to that region rather than to the frame; windows above the threshold join
+     * the scan's before the suppression and the vote.
+     * @param grey 8-bit single-channel frame
+     */
+    Search search(const cv::Mat& grey, const cv::Rect& region = {}, cv::Size minSize = {},
+        cv::Size maxSize = {}) const;
+
+    /**
+     * @brief search()'s detections, best first.
      * @param frame 8-bit BGR or grey
      */
     std::vector<ScoredWindow> detect(const cv::Mat& frame, const cv::Rect& region = {},
         cv::Size minSize = {}, cv::Size maxSize = {}) const;
+
+    /**
+     * @brief The levels search() scans again around @p box: three scales √scaleFactor apart
+     *        centred on the box's, within [@p minSize, @p maxSize] and @p region (empty: the
+     *        frame).
+     */
+    std::vector<BowLevel> refineLevels(const cv::Rect& box, cv::Size frameSize,
+        const cv::Rect& region, cv::Size minSize, cv::Size maxSize) const;
 
     /** @brief The word grid of one level (denseSiftDescriptors(), then assignWords()). */
     cv::Mat words(const cv::Mat& grey, const BowLevel& level) const;
@@ -110,6 +148,10 @@ public:
     double score(const cv::Mat& feature) const;
 
 private:
+    /** Every window of @p levels with its score; `level` counts from @p firstLevel. */
+    void scoreLevels(const cv::Mat& grey, const std::vector<BowLevel>& levels, int firstLevel,
+        std::vector<ScoredWindow>& out) const;
+
     BowModel m_model;
     /** Per window cell (row-major) and word k: the SVM's weights of the entries the cell
      *  feeds with k (BowGeometry::cellOffsets()), summed and scaled by -alpha / cells. */

@@ -23,12 +23,12 @@ using namespace tandem;
 namespace {
 
 // Measured on these sets (train seed 1601, 120 renders; test seed 2602, 80 renders) with the
-// default options but 100 words, seed 5: TP=21 FP=18 FN=13 TN=35, precision 0.538, recall
-// 0.618, F 0.575 (34 leaders: a small sample; 0.486 before box voting). The bounds leave a
-// margin below.
-constexpr double kMinRecall = 0.5;
-constexpr double kMinPrecision = 0.42;
-constexpr double kMinF = 0.48;
+// default options but 100 words, seed 5: TP=24 FP=16 FN=10 TN=35, precision 0.600, recall
+// 0.706, F 0.649 (34 leaders: a small sample; 0.486 before box voting, 0.575 before the
+// refinement around the best windows). The bounds leave a margin below.
+constexpr double kMinRecall = 0.58;
+constexpr double kMinPrecision = 0.5;
+constexpr double kMinF = 0.55;
 
 cv::Mat readGrey(const QString& path)
 {
@@ -206,7 +206,7 @@ private Q_SLOTS:
         QVERIFY(kept.size() < scanner.scan(grey).size());
         // The suppression's survivors, best first, their boxes voted by the windows around.
         std::vector<ScoredWindow> expected
-            = nonMaximumSuppression(scanner.scanAbove(grey), m_model->nmsIou);
+            = nonMaximumSuppression(scanner.search(grey).above, m_model->nmsIou);
         QCOMPARE(kept.size(), expected.size());
         for (size_t i = 0; i < kept.size(); ++i) {
             QVERIFY(i == 0 || kept[i - 1].score >= kept[i].score);
@@ -216,6 +216,69 @@ private Q_SLOTS:
         cv::Mat bgr;
         cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
         QVERIFY(scanner.detect(bgr) == kept);
+    }
+
+    void refinementSearchesAroundTheBestWindows()
+    {
+        const cv::Mat grey = readGrey(path(QStringLiteral("test/images/000002.png")));
+        BowModel plain = *m_model;
+        plain.refineWindows = 0;
+        const BowScanner unrefined(plain);
+        const BowScanner scanner(*m_model);
+        QCOMPARE(m_model->refineWindows, 2);
+        // Without it the search is the scan's windows above the threshold.
+        QVERIFY(unrefined.search(grey).above == unrefined.scanAbove(grey));
+
+        // Three scales √scaleFactor apart, centred on the box's, around the box.
+        const cv::Rect box(200, 220, 120, 53);
+        const std::vector<BowLevel> levels
+            = scanner.refineLevels(box, grey.size(), {}, cv::Size(), cv::Size());
+        QCOMPARE(int(levels.size()), 3);
+        const BowGeometry& g = m_model->geometry;
+        const double step = std::sqrt(m_model->scaleFactor);
+        for (int i = 0; i < 3; ++i) {
+            const double width
+                = m_model->boxForWindow(levels[size_t(i)].window(g, 0, 0)).width / box.width;
+            QVERIFY2(
+                std::abs(width - std::pow(step, i - 1)) < 0.02, qPrintable(QString::number(width)));
+        }
+        // The caller's sizes bound it (tracking's ±20 %): one fine step below is outside.
+        QCOMPARE(
+            int(scanner.refineLevels(box, grey.size(), {}, cv::Size(118, 52), cv::Size(122, 54))
+                    .size()),
+            1);
+
+        // With it, the scan's windows and more, each new one around one of the two best (every
+        // window above the threshold, so that this frame has several).
+        BowModel low = *m_model;
+        low.scoreThreshold = -1e9;
+        const BowScanner lowScanner(low);
+        const std::vector<ScoredWindow> scanned = lowScanner.scanAbove(grey);
+        const std::vector<ScoredWindow> coarse = nonMaximumSuppression(scanned, low.nmsIou);
+        QVERIFY(coarse.size() >= 2);
+        const BowScanner::Search found = lowScanner.search(grey);
+        QVERIFY(found.above.size() > scanned.size());
+        QVERIFY(std::equal(scanned.begin(), scanned.end(), found.above.begin()));
+        for (size_t i = scanned.size(); i < found.above.size(); ++i) {
+            const cv::Rect& b = found.above[i].box;
+            // Inside the box widened by a quarter each side and heightened by its height each
+            // side (a pixel's rounding allowed).
+            const bool near
+                = std::any_of(coarse.begin(), coarse.begin() + 2, [&](const ScoredWindow& c) {
+                      const int dx = (c.box.width + 3) / 4 + 1;
+                      const cv::Rect around(c.box.x - dx, c.box.y - c.box.height - 1,
+                          c.box.width + 2 * dx, 3 * c.box.height + 2);
+                      return (b & around) == b;
+                  });
+            QVERIFY(near);
+            QVERIFY(found.above[i].score > low.scoreThreshold);
+        }
+
+        // And it places more leaders: the same test set, refined against not.
+        const DetectionCounts with = evaluate(scanner, m_test);
+        const DetectionCounts without = evaluate(unrefined, m_test);
+        qInfo("refined f=%.3f, unrefined f=%.3f", with.fMeasure(), without.fMeasure());
+        QVERIFY(with.fMeasure() > without.fMeasure());
     }
 
     void nonMaximumSuppressionKeepsTheBest()
