@@ -129,27 +129,32 @@ std::vector<CascadeDetection> CascadeKind::scan(const cv::Mat& grey, const cv::R
     if (roi.empty()) {
         return out;
     }
-    // Cascade i's raw hits over one region, in frame pixels, appended to its result.
+    // Windows past the frame's edges where a region touches them.
+    auto edgePad = [&](const cv::Rect& r) {
+        EdgePad pad;
+        pad.reach = search.edgeReach;
+        pad.left = r.x == 0;
+        pad.top = r.y == 0;
+        pad.right = r.br().x == whole.br().x;
+        pad.bottom = r.br().y == whole.br().y;
+        return pad;
+    };
+    // Raw hits of cascade i over region r, in frame pixels, appended to its result.
+    auto appendHits = [&](int i, const cv::Rect& r, const std::vector<cv::Rect>& hits) {
+        std::vector<cv::Rect>& into = out[size_t(i)].rawHits;
+        for (const cv::Rect& h : hits) {
+            into.push_back(h + r.tl());
+        }
+    };
     auto scanRegion = [&](int i, const cv::Rect& r, cv::Size lo, cv::Size hi) {
         std::vector<cv::Rect> hits;
         const cv::Mat view = grey(r);
-        const StumpCascade* own = search.ownEvaluator ? m_bank.ownEvaluator(i) : nullptr;
-        if (own) {
-            // Windows past the frame's edges where the region touches them.
-            EdgePad pad;
-            pad.reach = search.edgeReach;
-            pad.left = r.x == 0;
-            pad.top = r.y == 0;
-            pad.right = r.br().x == whole.br().x;
-            pad.bottom = r.br().y == whole.br().y;
-            hits = own->detectRaw(view, search.scaleFactor, lo, hi, pad);
+        if (const StumpCascade* own = search.ownEvaluator ? m_bank.ownEvaluator(i) : nullptr) {
+            hits = own->detectRaw(view, search.scaleFactor, lo, hi, edgePad(r));
         } else {
             m_bank.classifier(i).detectMultiScale(view, hits, search.scaleFactor, 0, 0, lo, hi);
         }
-        std::vector<cv::Rect>& into = out[size_t(i)].rawHits;
-        for (cv::Rect& h : hits) {
-            into.push_back(h + r.tl());
-        }
+        appendHits(i, r, hits);
     };
     auto finish = [&](int i) {
         CascadeDetection& result = out[size_t(i)];
@@ -196,22 +201,48 @@ std::vector<CascadeDetection> CascadeKind::scan(const cv::Mat& grey, const cv::R
     scanRegion(gate, roi, minSize, maxSize);
     finish(gate);
     const std::vector<GateRegion> regions = gateRegions(out[size_t(gate)].rawHits, roi, search);
-    inParallel(others, [&](int i) {
-        for (const GateRegion& g : regions) {
-            cv::Size lo(std::max(g.minSize.width, minSize.width),
-                std::max(g.minSize.height, minSize.height));
-            cv::Size hi = g.maxSize;
-            if (maxSize.area() > 0) {
-                hi = cv::Size(
-                    std::min(hi.width, maxSize.width), std::min(hi.height, maxSize.height));
-            }
-            if (hi.width < lo.width || hi.height < lo.height) {
-                continue;
-            }
-            scanRegion(i, g.region, lo, hi);
+    // One pyramid per region for all the others when Tandem's evaluator runs them all with one
+    // window size: the same resized images and integrals, built once instead of once each.
+    const StumpCascade* builder = nullptr;
+    bool tilted = false;
+    bool shared = search.ownEvaluator && search.sharedPyramid;
+    for (const int i : others) {
+        const StumpCascade* own = shared ? m_bank.ownEvaluator(i) : nullptr;
+        if (!own || (builder && own->windowSize() != builder->windowSize())) {
+            shared = false;
+            break;
         }
+        builder = builder ? builder : own;
+        tilted = tilted || own->needsTilted();
+    }
+    for (const GateRegion& g : regions) {
+        cv::Size lo(
+            std::max(g.minSize.width, minSize.width), std::max(g.minSize.height, minSize.height));
+        cv::Size hi = g.maxSize;
+        if (maxSize.area() > 0) {
+            hi = cv::Size(std::min(hi.width, maxSize.width), std::min(hi.height, maxSize.height));
+        }
+        if (hi.width < lo.width || hi.height < lo.height) {
+            continue;
+        }
+        if (!shared) {
+            inParallel(others, [&](int i) { scanRegion(i, g.region, lo, hi); });
+            continue;
+        }
+        builder->buildPyramid(
+            grey(g.region), search.scaleFactor, lo, hi, edgePad(g.region), tilted, m_pyramid);
+        inParallel(others, [&](int i) {
+            std::vector<cv::Rect> hits;
+            for (const StumpCascade::RawWindow& w :
+                m_bank.ownEvaluator(i)->scanPyramid(m_pyramid)) {
+                hits.push_back(w.rect);
+            }
+            appendHits(i, g.region, hits);
+        });
+    }
+    for (const int i : others) {
         finish(i);
-    });
+    }
     return out;
 }
 

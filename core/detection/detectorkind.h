@@ -12,6 +12,7 @@
 #include "detection/cascadebank.h"
 #include "detection/detectionresult.h"
 #include "detection/searchoptions.h"
+#include "detection/stumpcascade.h"
 
 namespace tandem {
 
@@ -90,6 +91,7 @@ public:
 
 private:
     CascadeBank m_bank;
+    StumpPyramid m_pyramid; ///< the gated search's shared pyramid, its buffers kept
 };
 
 } // namespace tandem

@@ -39,6 +39,11 @@ struct SearchOptions
      */
     bool ownEvaluator = true;
     /**
+     * In the gated search, build each region's pyramid once for all the other cascades (same
+     * raw hits as one pyramid each, which false gives).
+     */
+    bool sharedPyramid = true;
+    /**
      * The score a window must exceed, for a kind that scores its windows (the BoW detector's
      * SVM threshold, the window's slider); empty: the model's own. Cascades ignore it.
      */

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <mutex>
 
 #include <immintrin.h>
@@ -143,6 +144,28 @@ inline float featureValue(const OffsetFeature& f, const int* p)
 
 } // namespace
 
+struct StumpPyramid::Data
+{
+    std::vector<Layer> layers;
+    cv::Size window;      ///< the cascades' window it was built for
+    cv::Size image;       ///< the image's size
+    bool tilted = false;  ///< tilted integrals built
+    bool squares = false; ///< squared sums built (HAAR; LBP reads the sums only)
+    EdgePad pad;
+};
+
+StumpPyramid::StumpPyramid()
+    : m_data(std::make_unique<Data>())
+{ }
+StumpPyramid::~StumpPyramid() = default;
+StumpPyramid::StumpPyramid(StumpPyramid&&) noexcept = default;
+StumpPyramid& StumpPyramid::operator=(StumpPyramid&&) noexcept = default;
+
+int StumpPyramid::layers() const
+{
+    return int(m_data->layers.size());
+}
+
 struct StumpCascade::Model
 {
     cv::Size window;
@@ -155,8 +178,9 @@ struct StumpCascade::Model
     bool hasTilted = false;
     cv::Rect normRect;
 
-    /** Buffers kept from one call to the next (a cascade runs on one thread at a time). */
-    mutable std::vector<Layer> layers;
+    /** The pyramid of the last detectRawWindows(), its buffers kept from one call to the next
+     *  (a cascade runs on one thread at a time). */
+    mutable StumpPyramid own;
 
     std::vector<OffsetFeature> offsetsFor(int step) const;
     std::vector<LbpOffsets> lbpOffsetsFor(int step) const;
@@ -702,21 +726,148 @@ std::vector<cv::Rect> StumpCascade::detectRaw(const cv::Mat& grey, double scaleF
 
 cv::Mat StumpCascade::layerImage(int layer) const
 {
-    if (!m_model || layer < 0 || layer >= int(m_model->layers.size())) {
+    if (!m_model || layer < 0 || layer >= m_model->own.layers()) {
         return {};
     }
-    return m_model->layers[size_t(layer)].resized;
+    return m_model->own.m_data->layers[size_t(layer)].resized;
 }
 
 std::vector<StumpCascade::RawWindow> StumpCascade::detectRawWindows(const cv::Mat& grey,
     double scaleFactor, cv::Size minSize, cv::Size maxSize, const EdgePad& pad) const
 {
-    std::vector<RawWindow> hits;
     if (!m_model || grey.empty() || grey.type() != CV_8UC1 || scaleFactor <= 1.0) {
-        return hits;
+        return {};
     }
+    buildPyramid(grey, scaleFactor, minSize, maxSize, pad, m_model->hasTilted, m_model->own);
+    return scanPyramid(m_model->own);
+}
+
+bool StumpCascade::needsTilted() const
+{
+    return m_model && m_model->hasTilted;
+}
+
+bool StumpCascade::canScan(const StumpPyramid& pyramid) const
+{
+    const StumpPyramid::Data& d = *pyramid.m_data;
+    return m_model && d.window == m_model->window && (d.tilted || !m_model->hasTilted)
+        && (d.squares || m_model->lbp);
+}
+
+namespace {
+
+/**
+ * The sum, squared-sum (32-bit, wrapping) and tilted integrals of @p src in one pass over its
+ * rows. The tilted one is the difference of two diagonal sums of the rows' prefix sums:
+ * tilted(X, Y) = D1(X, Y) - D2(X, Y) with D1 = sum over y < Y of P_y(min(W, X + Y - 1 - y)) and
+ * D2 = sum over y < Y of P_y(max(0, X - Y + y)), P_y row y's prefix sum, each a row's prefix
+ * sum plus the previous row's diagonal neighbour. Plain loops the compiler vectorises.
+ */
+__attribute__((always_inline)) inline void integralBody(
+    const cv::Mat& src, cv::Mat& sum, cv::Mat* sqsum, cv::Mat* tilted, std::vector<int>& scratch)
+{
+    CV_Assert(src.type() == CV_8UC1);
+    const int w = src.cols;
+    const int h = src.rows;
+    const cv::Size size(w + 1, h + 1);
+    CV_Assert(sum.size() == size && sum.type() == CV_32S);
+    CV_Assert(!sqsum || (sqsum->size() == size && sqsum->type() == CV_32S));
+    CV_Assert(!tilted || (tilted->size() == size && tilted->type() == CV_32S));
+    std::memset(sum.ptr<int>(0), 0, sizeof(int) * size_t(w + 1));
+    if (sqsum) {
+        std::memset(sqsum->ptr<int>(0), 0, sizeof(int) * size_t(w + 1));
+    }
+    if (tilted) {
+        std::memset(tilted->ptr<int>(0), 0, sizeof(int) * size_t(w + 1));
+    }
+    scratch.assign(size_t(5 * w + 7), 0);
+    int* prefix = scratch.data();
+    int* d1 = prefix + (w + 1);
+    int* d1Next = d1 + (w + 2);
+    int* d2 = d1Next + (w + 2);
+    int* d2Next = d2 + (w + 1);
+    for (int y = 0; y < h; ++y) {
+        const uchar* p = src.ptr<uchar>(y);
+        const int* above = sum.ptr<int>(y);
+        int* row = sum.ptr<int>(y + 1);
+        int s = 0;
+        prefix[0] = 0;
+        row[0] = 0;
+        if (sqsum) {
+            const std::uint32_t* qa = sqsum->ptr<std::uint32_t>(y);
+            std::uint32_t* qr = sqsum->ptr<std::uint32_t>(y + 1);
+            std::uint32_t q = 0;
+            qr[0] = 0;
+            for (int x = 0; x < w; ++x) {
+                s += p[x];
+                q += std::uint32_t(p[x]) * p[x];
+                prefix[x + 1] = s;
+                row[x + 1] = above[x + 1] + s;
+                qr[x + 1] = qa[x + 1] + q;
+            }
+        } else {
+            for (int x = 0; x < w; ++x) {
+                s += p[x];
+                prefix[x + 1] = s;
+                row[x + 1] = above[x + 1] + s;
+            }
+        }
+        if (tilted) {
+            // d1 holds D1(., y) for X in [0, W+1]; X = W+1 stands for every X > W: sum(W, y).
+            int* t = tilted->ptr<int>(y + 1);
+            for (int x = 0; x <= w; ++x) {
+                d1Next[x] = prefix[x] + d1[x + 1];
+            }
+            d1Next[w + 1] = row[w];
+            d2Next[0] = 0;
+            for (int x = 1; x <= w; ++x) {
+                d2Next[x] = prefix[x - 1] + d2[x - 1];
+            }
+            for (int x = 0; x <= w; ++x) {
+                t[x] = d1Next[x] - d2Next[x];
+            }
+            std::swap(d1, d1Next);
+            std::swap(d2, d2Next);
+        }
+    }
+}
+
+__attribute__((target("avx2"))) void integralAvx2(
+    const cv::Mat& src, cv::Mat& sum, cv::Mat* sqsum, cv::Mat* tilted, std::vector<int>& scratch)
+{
+    integralBody(src, sum, sqsum, tilted, scratch);
+}
+
+void integralPortable(
+    const cv::Mat& src, cv::Mat& sum, cv::Mat* sqsum, cv::Mat* tilted, std::vector<int>& scratch)
+{
+    integralBody(src, sum, sqsum, tilted, scratch);
+}
+
+} // namespace
+
+void integralImages(const cv::Mat& src, cv::Mat& sum, cv::Mat* sqsum, cv::Mat* tilted)
+{
+    thread_local std::vector<int> scratch;
+    if (useAvx2()) {
+        integralAvx2(src, sum, sqsum, tilted, scratch);
+    } else {
+        integralPortable(src, sum, sqsum, tilted, scratch);
+    }
+}
+
+void StumpCascade::buildPyramid(const cv::Mat& grey, double scaleFactor, cv::Size minSize,
+    cv::Size maxSize, const EdgePad& pad, bool tilted, StumpPyramid& into) const
+{
+    CV_Assert(m_model && !grey.empty() && grey.type() == CV_8UC1 && scaleFactor > 1.0);
     const Model& m = *m_model;
+    StumpPyramid::Data& d = *into.m_data;
     const cv::Size imgsz = grey.size();
+    d.window = m.window;
+    d.image = imgsz;
+    d.pad = pad;
+    d.squares = !m.lbp;
+    d.tilted = tilted && !m.lbp;
     if (maxSize.width == 0 || maxSize.height == 0) {
         maxSize = imgsz;
     }
@@ -737,42 +888,59 @@ std::vector<StumpCascade::RawWindow> StumpCascade::detectRawWindows(const cv::Ma
 
     // The pyramid of FeatureEvaluator::setImage: resize, then sum, squared sum (32-bit) and
     // tilted integrals.
-    std::vector<Layer>& layers = m.layers;
+    std::vector<Layer>& layers = d.layers;
     layers.resize(scales.size());
-    for (size_t i = 0; i < scales.size(); ++i) {
-        Layer& layer = layers[i];
-        layer.scale = scales[i];
-        layer.ystep = scales[i] >= 2 ? 1 : 2;
-        const cv::Size sz(
-            cvRound(float(imgsz.width) / scales[i]), cvRound(float(imgsz.height) / scales[i]));
-        cv::resize(grey, layer.resized, sz, 1. / scales[i], 1. / scales[i], cv::INTER_LINEAR_EXACT);
-        // Edge windows: the layer padded with its edge pixels, the same share of the window
-        // at every scale.
-        const cv::Mat* source = &layer.resized;
-        layer.padOrigin = {};
-        if (pad.any()) {
-            const int px = int(std::ceil(pad.reach * m.window.width));
-            const int py = int(std::ceil(pad.reach * m.window.height));
-            layer.padOrigin = cv::Point(pad.left ? px : 0, pad.top ? py : 0);
-            cv::copyMakeBorder(layer.resized, layer.padded, layer.padOrigin.y, pad.bottom ? py : 0,
-                layer.padOrigin.x, pad.right ? px : 0, cv::BORDER_REPLICATE);
-            source = &layer.padded;
+    // Each layer on its own, over both cores (one thread building it left the other idle).
+    cv::parallel_for_(cv::Range(0, int(scales.size())), [&](const cv::Range& range) {
+        for (int li = range.start; li < range.end; ++li) {
+            const size_t i = size_t(li);
+            Layer& layer = layers[i];
+            layer.scale = scales[i];
+            layer.ystep = scales[i] >= 2 ? 1 : 2;
+            const cv::Size sz(
+                cvRound(float(imgsz.width) / scales[i]), cvRound(float(imgsz.height) / scales[i]));
+            cv::resize(
+                grey, layer.resized, sz, 1. / scales[i], 1. / scales[i], cv::INTER_LINEAR_EXACT);
+            // Edge windows: the layer padded with its edge pixels, the same share of the window
+            // at every scale.
+            const cv::Mat* source = &layer.resized;
+            layer.padOrigin = {};
+            if (pad.any()) {
+                const int px = int(std::ceil(pad.reach * m.window.width));
+                const int py = int(std::ceil(pad.reach * m.window.height));
+                layer.padOrigin = cv::Point(pad.left ? px : 0, pad.top ? py : 0);
+                cv::copyMakeBorder(layer.resized, layer.padded, layer.padOrigin.y,
+                    pad.bottom ? py : 0, layer.padOrigin.x, pad.right ? px : 0,
+                    cv::BORDER_REPLICATE);
+                source = &layer.padded;
+            }
+            layer.integralSize = cv::Size(source->cols + 1, source->rows + 1);
+            // All planes of a layer share one row step: the feature offsets are computed with it.
+            // cv::integral's values, computed 2.5 times as fast (test_stumpcascade compares them).
+            layer.sum = paddedPlane(layer.sumBuf, layer.integralSize);
+            layer.sqsum = paddedPlane(layer.sqsumBuf, layer.integralSize);
+            const uchar* const sumData = layer.sum.data;
+            if (d.tilted) {
+                layer.tilted = paddedPlane(layer.tiltedBuf, layer.integralSize);
+            }
+            integralImages(*source, layer.sum, d.squares ? &layer.sqsum : nullptr,
+                d.tilted ? &layer.tilted : nullptr);
+            CV_Assert(layer.sum.data == sumData); // written in place, padding kept
         }
-        layer.integralSize = cv::Size(source->cols + 1, source->rows + 1);
-        // All planes of a layer share one row step: the feature offsets are computed with it.
-        layer.sum = paddedPlane(layer.sumBuf, layer.integralSize);
-        layer.sqsum = paddedPlane(layer.sqsumBuf, layer.integralSize);
-        const uchar* const sumData = layer.sum.data;
-        if (m.lbp) {
-            cv::integral(*source, layer.sum, CV_32S);
-        } else if (m.hasTilted) {
-            layer.tilted = paddedPlane(layer.tiltedBuf, layer.integralSize);
-            cv::integral(*source, layer.sum, layer.sqsum, layer.tilted, CV_32S, CV_32S);
-        } else {
-            cv::integral(*source, layer.sum, layer.sqsum, CV_32S, CV_32S);
-        }
-        CV_Assert(layer.sum.data == sumData); // written in place, padding kept
+    });
+}
+
+std::vector<StumpCascade::RawWindow> StumpCascade::scanPyramid(const StumpPyramid& pyramid) const
+{
+    std::vector<RawWindow> hits;
+    if (!m_model) {
+        return hits;
     }
+    CV_Assert(canScan(pyramid));
+    const Model& m = *m_model;
+    const std::vector<Layer>& layers = pyramid.m_data->layers;
+    const cv::Size imgsz = pyramid.m_data->image;
+    const EdgePad& pad = pyramid.m_data->pad;
 
     // Rows of every scale, in stripes over both cores.
     struct Row

@@ -43,6 +43,39 @@ struct EdgePad
  * (deeper trees, the old haartraining format) is refused by load(); the caller then uses
  * OpenCV. LBP cascades take the portable path only.
  */
+/**
+ * @brief The integral-image pyramid a StumpCascade scans: per scale the resized image and its
+ *        sum, squared-sum and tilted integrals, as FeatureEvaluator::setImage builds them.
+ *
+ * Built by one cascade (StumpCascade::buildPyramid()) and scanned by every cascade of the same
+ * window size (StumpCascade::scanPyramid()): the bank's cascades share one window, and the
+ * gated search runs four of them over the same regions. It keeps its buffers from one build to
+ * the next.
+ */
+class StumpPyramid
+{
+public:
+    StumpPyramid();
+    ~StumpPyramid();
+    StumpPyramid(StumpPyramid&&) noexcept;
+    StumpPyramid& operator=(StumpPyramid&&) noexcept;
+
+    /** @brief Scales built. */
+    int layers() const;
+
+private:
+    friend class StumpCascade;
+    struct Data;
+    std::unique_ptr<Data> m_data;
+};
+
+/**
+ * @brief cv::integral's sum, squared sum (CV_32S, wrapping) and tilted integrals of an 8-bit
+ *        image, written into planes of its size plus one (any row step); @p sqsum and
+ *        @p tilted may be null. Vectorised where the CPU has AVX2 (StumpCascade::setVectorised).
+ */
+void integralImages(const cv::Mat& src, cv::Mat& sum, cv::Mat* sqsum, cv::Mat* tilted);
+
 class StumpCascade
 {
 public:
@@ -82,6 +115,23 @@ public:
     /** @brief detectRaw() with the layer of every hit, for cutting out the exact window. */
     std::vector<RawWindow> detectRawWindows(const cv::Mat& grey, double scaleFactor,
         cv::Size minSize, cv::Size maxSize, const EdgePad& pad = {}) const;
+
+    /**
+     * @brief Builds the pyramid detectRawWindows() would scan for these arguments into @p into,
+     *        with tilted integrals when @p tilted (needsTilted() of every cascade that will scan
+     *        it), over both cores.
+     */
+    void buildPyramid(const cv::Mat& grey, double scaleFactor, cv::Size minSize, cv::Size maxSize,
+        const EdgePad& pad, bool tilted, StumpPyramid& into) const;
+    /** @brief True when this cascade reads tilted integrals. */
+    bool needsTilted() const;
+    /** @brief True when @p pyramid was built for this cascade's window with the planes it reads. */
+    bool canScan(const StumpPyramid& pyramid) const;
+    /**
+     * @brief detectRawWindows() over a pyramid built by buildPyramid() (canScan() must hold):
+     *        the same hits as detectRawWindows() with the pyramid's arguments.
+     */
+    std::vector<RawWindow> scanPyramid(const StumpPyramid& pyramid) const;
 
     /** @brief The resized image of pyramid layer @p layer of the last detection. */
     cv::Mat layerImage(int layer) const;

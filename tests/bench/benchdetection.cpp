@@ -1,7 +1,8 @@
 // Five cascades on a 640x480 frame, in one run: the naive baseline (five full detectMultiScale
 // calls in turn, minNeighbors 0, scale 0.95), Tandem's full search with its defaults (the gated
 // bank search, windows past the edges), the full search of every cascade over the frame as it
-// was before (gatedBank off, edgeReach 0), the gated search without edge windows, and Tandem's
+// was before (gatedBank off, edgeReach 0), the gated search without edge windows, the gated
+// search with one pyramid per cascade instead of one shared (sharedPyramid off), and Tandem's
 // tracking. Prints the naive, full and tracking times and their ratios at the end.
 //
 // The five cascades are the shipped cascades/wifi_*.xml when they are there, on a frame with the
@@ -125,6 +126,13 @@ void tandemFullGatedInside(benchmark::State& state)
     fullSearch(state, search);
 }
 
+void tandemFullOwnPyramids(benchmark::State& state)
+{
+    SearchOptions search;
+    search.sharedPyramid = false;
+    fullSearch(state, search);
+}
+
 void tandemTracking(benchmark::State& state)
 {
     Detector detector(loadBank());
@@ -143,6 +151,7 @@ BENCHMARK(naive)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(tandemFullSearch)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(tandemFullEvery)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(tandemFullGatedInside)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(tandemFullOwnPyramids)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(tandemTracking)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 } // namespace
@@ -164,6 +173,7 @@ int main(int argc, char** argv)
         std::printf("full/naive = %.3f (target <= 0.15)\n", ms("tandemFullSearch") / naiveMs);
         std::printf("full_every/naive = %.3f\n", ms("tandemFullEvery") / naiveMs);
         std::printf("full_gated_inside/naive = %.3f\n", ms("tandemFullGatedInside") / naiveMs);
+        std::printf("full_own_pyramids/naive = %.3f\n", ms("tandemFullOwnPyramids") / naiveMs);
         if (ms("tandemTracking") > 0) {
             std::printf("tracking/naive = %.4f (naive/tracking = %.1fx)\n",
                 ms("tandemTracking") / naiveMs, naiveMs / ms("tandemTracking"));

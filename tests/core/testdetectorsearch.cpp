@@ -7,8 +7,10 @@
 #include <QTest>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "detection/detector.h"
+#include "detection/stumpcascade.h"
 #include "sim/datasetrenderer.h"
 #include "sim/simworld.h"
 #include "testsupport.h"
@@ -167,6 +169,61 @@ private Q_SLOTS:
         // The option has an effect: searching every cascade everywhere finds hits the gated
         // search never looks for.
         QVERIFY2(othersOutsideEvery > 0, "no oriented hit outside the gate regions");
+    }
+
+    void sharedPyramidGivesTheSameHits()
+    {
+        // The gated search's one pyramid per region for the four others against one each, with
+        // windows past the edges: the same raw hits, cascade by cascade.
+        SearchOptions one;
+        one.tracking = false;
+        one.sharedPyramid = false;
+        SearchOptions shared = one;
+        shared.sharedPyramid = true;
+        Detector a(shippedBank(), one);
+        Detector b(shippedBank(), shared);
+        SimWorld world(43);
+        int othersHits = 0;
+        for (int k = 0; k < 6; ++k) {
+            const cv::Mat image = world.renderRandom(0.2).image;
+            const FrameDetection x = a.detect(image);
+            const FrameDetection y = b.detect(image);
+            for (size_t i = 0; i < 5; ++i) {
+                QCOMPARE(y.cascades[i].rawHits, x.cascades[i].rawHits);
+                othersHits += i > 0 ? int(x.cascades[i].rawHits.size()) : 0;
+            }
+            QCOMPARE(y.decision.location, x.decision.location);
+        }
+        QVERIFY2(othersHits > 50, qPrintable(QString::number(othersHits)));
+
+        // And a pyramid scanned by a cascade reads as that cascade's own detection.
+        const CascadeBank bank = shippedBank();
+        const StumpCascade* builder = bank.ownEvaluator(1);
+        QVERIFY(builder);
+        cv::Mat grey;
+        cv::cvtColor(world.renderRandom(0.2).image, grey, cv::COLOR_BGR2GRAY);
+        EdgePad pad;
+        pad.reach = 0.5;
+        pad.left = pad.bottom = true;
+        StumpPyramid pyramid;
+        builder->buildPyramid(
+            grey, 1 / 0.95, cv::Size(60, 26), cv::Size(300, 132), pad, true, pyramid);
+        QVERIFY(pyramid.layers() > 10);
+        for (int i = 1; i < 5; ++i) {
+            const StumpCascade* c = bank.ownEvaluator(i);
+            QVERIFY(c && c->canScan(pyramid));
+            std::vector<cv::Rect> fromPyramid;
+            for (const auto& w : c->scanPyramid(pyramid)) {
+                fromPyramid.push_back(w.rect);
+            }
+            QCOMPARE(fromPyramid,
+                c->detectRaw(grey, 1 / 0.95, cv::Size(60, 26), cv::Size(300, 132), pad));
+        }
+        // Without tilted integrals a cascade that reads them refuses it.
+        builder->buildPyramid(
+            grey, 1 / 0.95, cv::Size(60, 26), cv::Size(300, 132), pad, false, pyramid);
+        QVERIFY(bank.ownEvaluator(0)->needsTilted());
+        QVERIFY(!bank.ownEvaluator(0)->canScan(pyramid));
     }
 
     void gateRegionsMergeAndClip()

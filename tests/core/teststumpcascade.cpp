@@ -162,6 +162,45 @@ private Q_SLOTS:
             test::sorted(expected));
     }
 
+    void integralsEqualOpenCv()
+    {
+        // Every plane, both paths, into planes wider than the image as the pyramid's are.
+        const bool vectorised = StumpCascade::isVectorised();
+        const auto restore = qScopeGuard([&] { StumpCascade::setVectorised(vectorised); });
+        cv::RNG rng(7);
+        for (const bool avx2 : {false, true}) {
+            StumpCascade::setVectorised(avx2);
+            for (int k = 0; k < 120; ++k) {
+                const int w = 1 + rng.uniform(0, 100);
+                const int h = 1 + rng.uniform(0, 80);
+                cv::Mat image(h, w, CV_8UC1);
+                // Saturated pixels too: the squared sums wrap around 32 bits in large images.
+                rng.fill(image, cv::RNG::UNIFORM, k % 3 == 0 ? 250 : 0, 256);
+                cv::Mat sum0, sq0, tilted0;
+                cv::integral(image, sum0, sq0, tilted0, CV_32S, CV_32S);
+                cv::Mat buffers(3 * (h + 1), w + 9, CV_32S, cv::Scalar(-1));
+                cv::Mat sum = buffers(cv::Rect(0, 0, w + 1, h + 1));
+                cv::Mat sq = buffers(cv::Rect(0, h + 1, w + 1, h + 1));
+                cv::Mat tilted = buffers(cv::Rect(0, 2 * (h + 1), w + 1, h + 1));
+                integralImages(image, sum, &sq, &tilted);
+                QCOMPARE(cv::norm(sum, sum0, cv::NORM_INF), 0.0);
+                QCOMPARE(cv::norm(sq, sq0, cv::NORM_INF), 0.0);
+                QCOMPARE(cv::norm(tilted, tilted0, cv::NORM_INF), 0.0);
+                cv::Mat sumOnly(h + 1, w + 1, CV_32S, cv::Scalar(-1));
+                integralImages(image, sumOnly, nullptr, nullptr);
+                QCOMPARE(cv::norm(sumOnly, sum0, cv::NORM_INF), 0.0);
+            }
+        }
+        // A frame large enough for the squared sum to wrap.
+        const cv::Mat white(480, 640, CV_8UC1, cv::Scalar(255));
+        cv::Mat sum0, sq0, tilted0;
+        cv::integral(white, sum0, sq0, tilted0, CV_32S, CV_32S);
+        cv::Mat sum(481, 641, CV_32S), sq(481, 641, CV_32S), tilted(481, 641, CV_32S);
+        integralImages(white, sum, &sq, &tilted);
+        QCOMPARE(cv::norm(sq, sq0, cv::NORM_INF), 0.0);
+        QCOMPARE(cv::norm(tilted, tilted0, cv::NORM_INF), 0.0);
+    }
+
     void refusesWhatItDoesNotCover()
     {
         StumpCascade c;
