@@ -79,6 +79,8 @@ add_library(tandem_core STATIC
     robot/wifibotprotocol.cpp
     robot/wifibotprotocol.h
     robot/wifibotmodel.h
+    sim/crossingrobots.cpp
+    sim/crossingrobots.h
     sim/datasetrenderer.cpp
     sim/datasetrenderer.h
     sim/followrecording.cpp

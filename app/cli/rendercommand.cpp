@@ -10,6 +10,7 @@
 #include "cliutil.h"
 #include "progressbar.h"
 #include "detection/viewclass.h"
+#include "sim/crossingrobots.h"
 #include "sim/datasetrenderer.h"
 
 namespace tandem::cli {
@@ -18,7 +19,8 @@ namespace {
 
 const char* const usage
     = "Usage: tandem-cli render --out DIR --count N --seed S [--leader-free FRACTION]\n"
-      "                         [--sequence --trajectory T] [--backgrounds DIR] [--fps F]\n"
+      "                         [--sequence --trajectory T [--robots N]] [--backgrounds DIR]\n"
+      "                         [--fps F]\n"
       "                         [--view-classes fb_extreme,front_back,diagonal,side,...]\n"
       "                         [--light normal|dim|bright|backlit|mixed] [--light-level L]\n"
       "       tandem-cli render --contact-sheet FILE [--seed S]\n";
@@ -43,6 +45,10 @@ int runRender(const QStringList& arguments)
         {QStringLiteral("trajectory"),
             QStringLiteral("circle (default), line, figure8, stopgo or random."),
             QStringLiteral("T")},
+        {QStringLiteral("robots"),
+            QStringLiteral("A sequence's robots, the leader included (1-4; default 1): the others "
+                           "cross the camera's line of sight; truth.csv has a row per robot."),
+            QStringLiteral("N")},
         {QStringLiteral("fps"), QStringLiteral("Frame rate of a sequence (default 15)."),
             QStringLiteral("F")},
         {QStringLiteral("backgrounds"),
@@ -99,6 +105,7 @@ int runRender(const QStringList& arguments)
     o.leaderFree = read.number(QStringLiteral("leader-free"), 0.0, 0.0, 1.0);
     o.fps = read.number(QStringLiteral("fps"), 15.0, 1.0, 120.0);
     o.sequence = parser.isSet(QStringLiteral("sequence"));
+    o.robots = read.integer(QStringLiteral("robots"), 1, 1, CrossingRobots::kMaxRobots);
     const QString trajectory
         = read.choice(QStringLiteral("trajectory"), QStringLiteral("circle"), trajectoryNames());
     o.backgroundsDir = parser.value(QStringLiteral("backgrounds"));
@@ -127,6 +134,10 @@ int runRender(const QStringList& arguments)
             err() << "tandem-cli render: --view-classes goes with random frames, not --sequence\n";
             return ExitUsage;
         }
+    }
+    if (o.robots > 1 && !o.sequence) {
+        err() << "tandem-cli render: --robots goes with --sequence\n";
+        return ExitUsage;
     }
     if (parser.isSet(QStringLiteral("trajectory")) && !o.sequence) {
         err() << "tandem-cli render: --trajectory goes with --sequence\n";

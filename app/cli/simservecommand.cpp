@@ -11,6 +11,7 @@
 #include <QTimer>
 
 #include "cliutil.h"
+#include "sim/crossingrobots.h"
 #include "sim/mjpegserver.h"
 #include "sim/simcamerastreamer.h"
 #include "sim/simrobots.h"
@@ -25,7 +26,7 @@ const char* const usage
     = "Usage: tandem-cli sim-serve [--port 15020] [--camera-port 8080] [--bind 127.0.0.1]\n"
       "                            [--trajectory circle|line|figure8|stopgo|random] [--seed S]\n"
       "                            [--fps F] [--delay-ms MS] [--quit-after SECONDS]\n"
-      "                            [--truth FILE]\n";
+      "                            [--truth FILE] [--robots N]\n";
 
 std::atomic<bool> g_stop{false};
 
@@ -50,6 +51,10 @@ int runSimServe(const QStringList& arguments)
             QStringLiteral("T")},
         {QStringLiteral("seed"), QStringLiteral("Seed of the world (default 1)."),
             QStringLiteral("S")},
+        {QStringLiteral("robots"),
+            QStringLiteral("Robots in the world besides the follower, the leader included (1-4; "
+                           "default 1): the others cross the camera's line of sight."),
+            QStringLiteral("N")},
         {QStringLiteral("fps"), QStringLiteral("Camera frame rate (default 15)."),
             QStringLiteral("F")},
         {QStringLiteral("delay-ms"), QStringLiteral("Camera pipeline delay (default 250)."),
@@ -72,6 +77,7 @@ int runSimServe(const QStringList& arguments)
     const QString trajectory
         = read.choice(QStringLiteral("trajectory"), QStringLiteral("circle"), trajectoryNames());
     const auto seed = std::uint32_t(read.number(QStringLiteral("seed"), 1, 0, 4294967295.0));
+    const int robotCount = read.integer(QStringLiteral("robots"), 1, 1, CrossingRobots::kMaxRobots);
     const double fps = read.number(QStringLiteral("fps"), 15.0, 1.0, 60.0);
     const int delayMs = read.integer(QStringLiteral("delay-ms"), 250, 0, 10000);
     const double quitAfter = read.number(QStringLiteral("quit-after"), 0.0, 0.0, 1e6);
@@ -91,6 +97,7 @@ int runSimServe(const QStringList& arguments)
     SimRobots::Options options;
     trajectoryFromName(trajectory, &options.trajectory);
     options.seed = seed;
+    options.robots = robotCount;
     SimRobots robots(options);
     WifibotSimServer protocol(robots);
     if (!protocol.listen(bind, quint16(port))) {

@@ -133,6 +133,7 @@ bool readTruthTable(const QString& dirPath, std::vector<TruthRow>* rows, QString
     const int cWindow = column("window_left");
     const int cFraction = column("visible_fraction");
     const int cLight = column("light"); // since the light levels; -1 before
+    const int cRobot = column("robot"); // since several robots; -1 before
     if (cFile < 0 || cVisible < 0 || cDistance < 0 || cYaw < 0 || cOffset < 0 || cClass < 0
         || cInScene < 0) {
         *error = QStringLiteral("%1:1: not a Tandem truth.csv header").arg(csv.fileName());
@@ -170,6 +171,17 @@ bool readTruthTable(const QString& dirPath, std::vector<TruthRow>* rows, QString
             row.window = cv::Rect(f[cWindow].toInt(), f[cWindow + 1].toInt(),
                 f[cWindow + 2].toInt(), f[cWindow + 3].toInt());
             row.visibleFraction = f[cFraction].toDouble();
+        }
+        if (cRobot >= 0) {
+            bool ok = false;
+            row.robot = f[cRobot].toInt(&ok);
+            if (!ok || row.robot < 0) {
+                *error = QStringLiteral("%1:%2: robot '%3' is not a robot number")
+                             .arg(csv.fileName())
+                             .arg(line)
+                             .arg(f[cRobot]);
+                return false;
+            }
         }
         if (cLight >= 0) {
             row.light = f[cLight];

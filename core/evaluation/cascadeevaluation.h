@@ -105,6 +105,9 @@ struct TruthRow
     cv::Rect window; ///< the leader's window box when visible
     double visibleFraction = 0;
     QString light; ///< the frame's light (normal, dim, ...); empty in older data sets
+    /** Which robot the row describes (truth.csv's `robot`; 0, the leader, in older data sets):
+     *  a render of several robots has a row per robot per frame. */
+    int robot = 0;
 };
 
 /**

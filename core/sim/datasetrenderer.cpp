@@ -14,6 +14,7 @@
 #include "annotation/datasetimport.h"
 #include "annotation/imglabdataset.h"
 #include "detection/viewclass.h"
+#include "sim/crossingrobots.h"
 #include "sim/simworld.h"
 #include "video/framesource.h"
 
@@ -25,7 +26,7 @@ QString truthCsvHeader()
         "file,leader_visible,distance_cm,offset_cm,yaw_deg,view_class,left,top,"
         "width,height,visible_pixels,red_visible,green_visible,leader_in_scene,"
         "window_left,window_top,window_width,window_height,visible_fraction,light,"
-        "light_level");
+        "light_level,robot");
 }
 
 QString datasetLabel(int viewClass)
@@ -157,13 +158,21 @@ bool renderDataset(
     const cv::Vec3d eye = camera.centre(follower);
     DiffDrive leader(WifibotModel{}, Pose2D{eye[0] + 1.6, eye[1], 0.0});
     const LeaderTrajectory trajectory(o.trajectory, o.seed);
+    CrossingRobots others(o.sequence ? o.robots : 1, o.seed);
     const double dt = 1.0 / o.fps;
 
     for (int i = 0; i < o.count; ++i) {
         SimFrame frame;
         if (o.sequence) {
             const Pose2D pose = leader.pose();
-            frame = world.renderPoses(follower, &pose, i);
+            if (others.count() == 0) {
+                frame = world.renderPoses(follower, &pose, i);
+            } else {
+                others.update(i * dt, follower, pose);
+                std::vector<Pose2D> robots{pose};
+                robots.insert(robots.end(), others.poses().begin(), others.poses().end());
+                frame = world.renderRobots(follower, robots, i);
+            }
             const auto [l, r]
                 = LeaderTrajectory::wheelSpeeds(trajectory.at(i * dt), leader.model().trackM);
             leader.step(l, r, dt);
@@ -174,44 +183,52 @@ bool renderDataset(
         if (!writeImageFile(out.filePath(file), frame.image, error)) {
             return false;
         }
-        const bool visible = frame.leaderInScene && frame.truth.visible;
-        const cv::Rect& b = frame.truth.box;
-        truth << file << ',' << (visible ? 1 : 0) << ',';
-        if (frame.leaderInScene) {
-            const LeaderGeometry& g = frame.geometry;
-            truth << number(g.distanceCm) << ',' << number(g.offsetCm) << ',' << number(g.yawDeg)
-                  << ',' << datasetLabel(int(g.viewClass)) << ',';
-        } else {
-            truth << ",,,,";
+        // A leader-free frame still has its row, of robot 0, not in the scene.
+        std::vector<RobotInFrame> robots = frame.robots;
+        if (robots.empty()) {
+            robots.push_back({0, frame.truth, frame.geometry});
         }
-        if (visible) {
-            truth << b.x << ',' << b.y << ',' << b.width << ',' << b.height << ',';
-        } else {
-            truth << ",,,,";
-        }
-        truth << frame.truth.visiblePixels << ',' << (frame.truth.redVisible ? 1 : 0) << ','
-              << (frame.truth.greenVisible ? 1 : 0) << ',' << (frame.leaderInScene ? 1 : 0);
-        const cv::Rect& w = frame.truth.windowBox;
-        if (visible) {
-            truth << ',' << w.x << ',' << w.y << ',' << w.width << ',' << w.height << ','
-                  << number(frame.truth.visibleFraction);
-        } else {
-            truth << ",,,,,";
-        }
-        truth << ',' << lightConditionName(frame.light.condition) << ','
-              << number(frame.light.level) << "\n";
-
         ImglabImage image{file, {}};
-        if (visible) {
-            ImglabBox box;
-            box.rect = frame.truth.windowBox;
-            box.label = datasetLabel(int(frame.geometry.viewClass));
-            // A leader cut by the frame's edge or hidden in part is marked ignore: neither a
-            // positive to train on nor a miss to count against a detector.
-            const cv::Rect whole(0, 0, frame.image.cols, frame.image.rows);
-            box.ignore = (box.rect & whole) != box.rect
-                || frame.truth.visibleFraction < kMinVisibleFraction;
-            image.boxes.push_back(box);
+        for (const RobotInFrame& robot : robots) {
+            const LeaderTruth& t = robot.truth;
+            const bool visible = frame.leaderInScene && t.visible;
+            const cv::Rect& b = t.box;
+            truth << file << ',' << (visible ? 1 : 0) << ',';
+            if (frame.leaderInScene) {
+                const LeaderGeometry& g = robot.geometry;
+                truth << number(g.distanceCm) << ',' << number(g.offsetCm) << ','
+                      << number(g.yawDeg) << ',' << datasetLabel(int(g.viewClass)) << ',';
+            } else {
+                truth << ",,,,";
+            }
+            if (visible) {
+                truth << b.x << ',' << b.y << ',' << b.width << ',' << b.height << ',';
+            } else {
+                truth << ",,,,";
+            }
+            truth << t.visiblePixels << ',' << (t.redVisible ? 1 : 0) << ','
+                  << (t.greenVisible ? 1 : 0) << ',' << (frame.leaderInScene ? 1 : 0);
+            const cv::Rect& w = t.windowBox;
+            if (visible) {
+                truth << ',' << w.x << ',' << w.y << ',' << w.width << ',' << w.height << ','
+                      << number(t.visibleFraction);
+            } else {
+                truth << ",,,,,";
+            }
+            truth << ',' << lightConditionName(frame.light.condition) << ','
+                  << number(frame.light.level) << ',' << robot.robot << "\n";
+
+            if (visible) {
+                ImglabBox box;
+                box.rect = t.windowBox;
+                box.label = datasetLabel(int(robot.geometry.viewClass));
+                // A robot cut by the frame's edge or hidden in part is marked ignore: neither a
+                // positive to train on nor a miss to count against a detector.
+                const cv::Rect whole(0, 0, frame.image.cols, frame.image.rows);
+                box.ignore
+                    = (box.rect & whole) != box.rect || t.visibleFraction < kMinVisibleFraction;
+                image.boxes.push_back(box);
+            }
         }
         dataset.images.push_back(image);
         if (progress) {

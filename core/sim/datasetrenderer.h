@@ -31,6 +31,9 @@ struct RenderDatasetOptions
     /** Random frames: only leaders of these view classes; empty for any. */
     std::vector<ViewClass> viewClasses;
     LightOptions light; ///< the light of the frames (`--light`, `--light-level`)
+    /** A sequence's robots, the leader (robot 0) included; the others cross the line of sight
+     *  (CrossingRobots). truth.csv has one row per robot per frame. */
+    int robots = 1;
 };
 
 /**
@@ -42,7 +45,8 @@ cv::Mat renderContactSheet(std::uint32_t seed);
 /** @brief Below this share of its body in view a leader's box is marked ignore. */
 inline constexpr double kMinVisibleFraction = 0.9;
 
-/** @brief The header of truth.csv; its first ten columns are a stable interface. */
+/** @brief The header of truth.csv; its first ten columns are a stable interface, and new
+ *         columns only ever come at its end (the last: `robot`, 0 for the leader). */
 QString truthCsvHeader();
 
 /** @brief The label a dataset box carries for a view class (`diagonal` for 40-50 degrees). */
@@ -53,7 +57,7 @@ QStringList datasetLabelsForRole(CascadeRole role);
 
 /**
  * @brief Renders a data set: PNG frames in `images/`, `dataset.xml` (imglab, one box per visible
- *        leader labelled with its view class) and `truth.csv`.
+ *        robot labelled with its view class) and `truth.csv` (one row per robot per frame).
  *
  * Every file is written to a temporary name first and renamed into place.
  *

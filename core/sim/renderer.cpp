@@ -245,11 +245,12 @@ void SoftwareRenderer::renderShadows(
 
 void SoftwareRenderer::rasterise(const Pose2D& follower, const Triangle& t, const cv::Vec3f& shaded)
 {
-    rasteriseInto(follower, t, shaded, m_depth, m_ids, &m_colour);
+    rasteriseInto(follower, t, shaded, m_depth, m_ids, &m_colour, &m_robots);
 }
 
 void SoftwareRenderer::rasteriseInto(const Pose2D& follower, const Triangle& t,
-    const cv::Vec3f& shaded, cv::Mat& depthBuffer, cv::Mat& idBuffer, cv::Mat* colourBuffer) const
+    const cv::Vec3f& shaded, cv::Mat& depthBuffer, cv::Mat& idBuffer, cv::Mat* colourBuffer,
+    cv::Mat* robotBuffer) const
 {
     std::array<cv::Vec3d, 3> cam;
     for (int i = 0; i < 3; ++i) {
@@ -285,6 +286,7 @@ void SoftwareRenderer::rasteriseInto(const Pose2D& follower, const Triangle& t,
             auto* colour = colourBuffer ? colourBuffer->ptr<cv::Vec3f>(v) : nullptr;
             auto* depth = depthBuffer.ptr<float>(v);
             uchar* ids = idBuffer.ptr<uchar>(v);
+            uchar* robots = robotBuffer ? robotBuffer->ptr<uchar>(v) : nullptr;
             const double pv = v + 0.5;
             for (int u = u0; u <= u1; ++u) {
                 const double pu = u + 0.5;
@@ -302,6 +304,9 @@ void SoftwareRenderer::rasteriseInto(const Pose2D& follower, const Triangle& t,
                         colour[u] = shaded;
                     }
                     ids[u] = id;
+                    if (robots) {
+                        robots[u] = t.robot;
+                    }
                 }
             }
         }
@@ -314,6 +319,8 @@ cv::Mat SoftwareRenderer::render(
     m_colour.create(m_camera.size, CV_32FC3);
     m_depth.create(m_camera.size, CV_32F);
     m_ids.create(m_camera.size, CV_8U);
+    m_robots.create(m_camera.size, CV_8U);
+    m_robots.setTo(cv::Scalar(0));
     renderRoom(follower, style);
     renderShadows(follower, objects, style);
 
@@ -340,7 +347,7 @@ cv::Mat SoftwareRenderer::render(
     return out;
 }
 
-LeaderTruth SoftwareRenderer::leaderTruth(int minPixels, int minBatteryPixels) const
+LeaderTruth SoftwareRenderer::leaderTruth(int minPixels, int minBatteryPixels, int robot) const
 {
     LeaderTruth truth;
     int x0 = m_ids.cols;
@@ -351,9 +358,10 @@ LeaderTruth SoftwareRenderer::leaderTruth(int minPixels, int minBatteryPixels) c
     long greenX = 0;
     for (int v = 0; v < m_ids.rows; ++v) {
         const uchar* ids = m_ids.ptr<uchar>(v);
+        const uchar* robots = m_robots.ptr<uchar>(v);
         for (int u = 0; u < m_ids.cols; ++u) {
             const auto id = SurfaceId(ids[u]);
-            if (!isLeader(id)) {
+            if (!isLeader(id) || (robot >= 0 && robots[u] != robot)) {
                 continue;
             }
             ++truth.visiblePixels;
@@ -392,6 +400,7 @@ void SoftwareRenderer::measureBody(
     double v0 = u0;
     double u1 = -u0;
     double v1 = -u0;
+    const int robot = leader.empty() ? 0 : leader.front().robot;
     for (const Triangle& t : leader) {
         if (!isLeader(t.id) || t.id == SurfaceId::LeaderMast) {
             continue;
@@ -425,11 +434,13 @@ void SoftwareRenderer::measureBody(
     for (int v = 0; v < ids.rows; ++v) {
         const uchar* alone = ids.ptr<uchar>(v);
         const uchar* rendered = m_ids.ptr<uchar>(v);
+        const uchar* robots = m_robots.ptr<uchar>(v);
         for (int u = 0; u < ids.cols; ++u) {
             if (alone[u] != 0) {
                 ++unhidden;
-                // Its own mast may cover the body in a front view: that is not hiding it.
-                seen += isLeader(SurfaceId(rendered[u]));
+                // Its own mast may cover the body in a front view: that is not hiding it;
+                // another robot is.
+                seen += isLeader(SurfaceId(rendered[u])) && robots[u] == robot;
             }
         }
     }

@@ -115,11 +115,18 @@ public:
 
     /** @brief The surface id of every pixel of the last render (CV_8U, SurfaceId values). */
     const cv::Mat& idBuffer() const { return m_ids; }
-    /** @brief The leader's truth read off the last render's id buffer. */
-    LeaderTruth leaderTruth(int minPixels = 30, int minBatteryPixels = 12) const;
+    /** @brief The robot (Triangle::robot) of every pixel of the last render (CV_8U); only
+     *         meaningful where idBuffer() shows a leader part. */
+    const cv::Mat& robotBuffer() const { return m_robots; }
+    /**
+     * @brief The leader's truth read off the last render's id buffer.
+     * @param robot only the parts of this robot (Triangle::robot); -1: of any robot
+     */
+    LeaderTruth leaderTruth(int minPixels = 30, int minBatteryPixels = 12, int robot = -1) const;
     /**
      * @brief Fills @p truth's bodyBox, windowBox and visibleFraction: @p leader's triangles
-     *        (the leader's mesh) rasterised alone and compared with the last render.
+     *        (the leader's mesh) rasterised alone and compared with the last render; a pixel
+     *        counts as seen when the render shows a part of the same robot there.
      */
     void measureBody(
         const Pose2D& follower, const std::vector<Triangle>& leader, LeaderTruth* truth) const;
@@ -135,12 +142,14 @@ private:
         const Pose2D& follower, const std::vector<Triangle>& objects, const SceneStyle& style);
     void rasterise(const Pose2D& follower, const Triangle& t, const cv::Vec3f& shaded);
     void rasteriseInto(const Pose2D& follower, const Triangle& t, const cv::Vec3f& shaded,
-        cv::Mat& depthBuffer, cv::Mat& idBuffer, cv::Mat* colourBuffer) const;
+        cv::Mat& depthBuffer, cv::Mat& idBuffer, cv::Mat* colourBuffer,
+        cv::Mat* robotBuffer = nullptr) const;
 
     PinholeCamera m_camera;
     cv::Mat m_colour; // CV_32FC3
     cv::Mat m_depth;  // CV_32F, metres along z
     cv::Mat m_ids;    // CV_8U
+    cv::Mat m_robots; // CV_8U, Triangle::robot
 };
 
 } // namespace tandem

@@ -29,6 +29,13 @@ void Mesh::append(const Mesh& other)
     m_triangles.insert(m_triangles.end(), other.m_triangles.begin(), other.m_triangles.end());
 }
 
+void Mesh::setRobot(std::uint8_t robot)
+{
+    for (Triangle& t : m_triangles) {
+        t.robot = robot;
+    }
+}
+
 void Mesh::addBox(const Pose2D& pose, const cv::Vec3d& centre, const cv::Vec3d& size,
     const cv::Vec3f& colour, SurfaceId id)
 {

@@ -36,6 +36,8 @@ struct Triangle
     cv::Vec3d v[3];
     cv::Vec3f colourBgr; ///< 0-255, before lighting
     SurfaceId id = SurfaceId::Clutter;
+    /** Which robot of the world a leader part belongs to (0: the leader, 1...: the others). */
+    std::uint8_t robot = 0;
 };
 
 /**
@@ -63,6 +65,8 @@ public:
     const std::vector<Triangle>& triangles() const { return m_triangles; }
     void clear() { m_triangles.clear(); }
     void append(const Mesh& other);
+    /** @brief Marks every triangle as a part of robot @p robot (Triangle::robot). */
+    void setRobot(std::uint8_t robot);
 
 private:
     void addQuad(const cv::Vec3d& a, const cv::Vec3d& b, const cv::Vec3d& c, const cv::Vec3d& d,

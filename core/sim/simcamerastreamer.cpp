@@ -59,14 +59,14 @@ void SimCameraStreamer::capture()
     }
     m_busy = true;
     const Pose2D follower = m_robots.followerPose();
-    const Pose2D leader = m_robots.leaderPose();
+    const std::vector<Pose2D> robots = m_robots.robotPoses();
     const qint64 captureMs = m_robots.nowMs();
     const int index = m_frameIndex++;
     QPointer<SimCameraStreamer> self(this);
     // The render runs on its own thread; the frame comes back through the event loop and
     // leaves after the pipeline delay, counted from its capture.
-    m_render = std::async(std::launch::async, [this, self, follower, leader, captureMs, index] {
-        const SimFrame frame = m_world.renderPoses(follower, &leader, index);
+    m_render = std::async(std::launch::async, [this, self, follower, robots, captureMs, index] {
+        const SimFrame frame = m_world.renderRobots(follower, robots, index);
         std::vector<uchar> bytes;
         cv::imencode(".jpg", frame.image, bytes, {cv::IMWRITE_JPEG_QUALITY, m_quality});
         const QByteArray jpeg(reinterpret_cast<const char*>(bytes.data()), qsizetype(bytes.size()));

@@ -13,8 +13,16 @@ SimRobots::SimRobots(Options options)
     : m_options(options)
     , m_leader(WifibotModel{}, Pose2D{options.startDistanceM, 0.0, 0.0})
     , m_trajectory(options.trajectory, options.seed)
+    , m_others(options.robots, options.seed)
 {
     m_follower.setEncoderNoise(options.encoderNoiseTicks, options.seed * 2654435761u);
+}
+
+std::vector<Pose2D> SimRobots::robotPoses() const
+{
+    std::vector<Pose2D> poses{m_leader.pose()};
+    poses.insert(poses.end(), m_others.poses().begin(), m_others.poses().end());
+    return poses;
 }
 
 void SimRobots::command(const wifibot::Command& command, std::int64_t nowMs)
@@ -30,6 +38,9 @@ void SimRobots::advance(std::int64_t nowMs)
     if (m_startMs < 0) {
         m_startMs = nowMs;
         m_nowMs = nowMs;
+        if (m_others.count() > 0) {
+            m_others.update(0.0, m_follower.pose(), m_leader.pose());
+        }
     }
     const WifibotModel& model = m_follower.model();
     while (m_nowMs < nowMs) {
@@ -48,6 +59,10 @@ void SimRobots::advance(std::int64_t nowMs)
             m_leader.step(l, r, dt);
         }
         m_nowMs = next;
+        if (m_others.count() > 0) {
+            m_others.update(
+                double(m_nowMs - m_startMs) / 1000.0, m_follower.pose(), m_leader.pose());
+        }
     }
 }
 

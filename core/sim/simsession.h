@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <vector>
 
 #include "sim/simrobots.h"
 #include "sim/simworld.h"
@@ -45,6 +46,8 @@ public:
 
     /** @brief The robots' poses at @p ms (at most the delay plus a second back). */
     std::pair<Pose2D, Pose2D> posesAt(std::int64_t ms) const;
+    /** @brief Every robot but the follower at @p ms, the leader first (SimRobots::robotPoses). */
+    std::vector<Pose2D> robotsAt(std::int64_t ms) const;
 
 private:
     struct Sample
@@ -52,7 +55,9 @@ private:
         std::int64_t ms;
         Pose2D follower;
         Pose2D leader;
+        std::vector<Pose2D> others; ///< the crossing robots
     };
+    const Sample& sampleAt(std::int64_t ms) const;
 
     Options m_options;
     SimRobots m_robots;

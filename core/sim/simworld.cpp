@@ -171,17 +171,28 @@ Mesh SimWorld::randomClutter(const Pose2D& follower, const Pose2D* leader, int c
     return mesh;
 }
 
-SimFrame SimWorld::finish(const cv::Mat& image, const Pose2D& follower, const Pose2D* leader,
-    const SensorEffects& effects)
+SimFrame SimWorld::finish(const cv::Mat& image, const Pose2D& follower,
+    const std::vector<Pose2D>& robots, const SensorEffects& effects)
 {
     SimFrame frame;
     frame.image = image;
     SoftwareRenderer::applyEffects(frame.image, effects);
-    frame.leaderInScene = leader != nullptr;
-    frame.truth = m_renderer.leaderTruth();
-    if (leader) {
-        frame.geometry = leaderGeometry(m_renderer.camera(), follower, *leader);
-        m_renderer.measureBody(follower, wifibotMesh(*leader).triangles(), &frame.truth);
+    frame.leaderInScene = !robots.empty();
+    // One robot: any leader pixel is its (as before there were several).
+    frame.truth = m_renderer.leaderTruth(30, 12, robots.size() > 1 ? 0 : -1);
+    for (size_t k = 0; k < robots.size(); ++k) {
+        RobotInFrame r;
+        r.robot = int(k);
+        r.truth = k == 0 ? frame.truth : m_renderer.leaderTruth(30, 12, int(k));
+        r.geometry = leaderGeometry(m_renderer.camera(), follower, robots[k]);
+        Mesh body = wifibotMesh(robots[k]);
+        body.setRobot(std::uint8_t(k));
+        m_renderer.measureBody(follower, body.triangles(), &r.truth);
+        frame.robots.push_back(r);
+    }
+    if (!robots.empty()) {
+        frame.truth = frame.robots.front().truth;
+        frame.geometry = frame.robots.front().geometry;
     }
     return frame;
 }
@@ -223,12 +234,20 @@ SimFrame SimWorld::renderRandom(double leaderFree)
         scene.append(wifibotMesh(leader));
     }
     const cv::Mat image = m_renderer.render(follower, scene.triangles(), style);
-    SimFrame frame = finish(image, follower, withLeader ? &leader : nullptr, randomEffects(0));
+    SimFrame frame = finish(image, follower,
+        withLeader ? std::vector<Pose2D>{leader} : std::vector<Pose2D>{}, randomEffects(0));
     frame.light = light;
     return frame;
 }
 
 SimFrame SimWorld::renderPoses(const Pose2D& follower, const Pose2D* leader, int frameIndex)
+{
+    return renderRobots(
+        follower, leader ? std::vector<Pose2D>{*leader} : std::vector<Pose2D>{}, frameIndex);
+}
+
+SimFrame SimWorld::renderRobots(
+    const Pose2D& follower, const std::vector<Pose2D>& robots, int frameIndex)
 {
     if (!m_fixedReady) {
         m_style = randomStyle();
@@ -238,8 +257,10 @@ SimFrame SimWorld::renderPoses(const Pose2D& follower, const Pose2D* leader, int
         m_fixedReady = true;
     }
     Mesh scene = m_clutter;
-    if (leader) {
-        scene.append(wifibotMesh(*leader));
+    for (size_t k = 0; k < robots.size(); ++k) {
+        Mesh robot = wifibotMesh(robots[k]);
+        robot.setRobot(std::uint8_t(k));
+        scene.append(robot);
     }
     // Mixed light changes every three seconds of a 15 fps drive.
     const FrameLight light = nextLight(frameIndex, 45);
@@ -251,7 +272,7 @@ SimFrame SimWorld::renderPoses(const Pose2D& follower, const Pose2D* leader, int
     effects.noiseSigma = 2.5;
     effects.defocusSigma = 0.5;
     effects.jpegQuality = 80;
-    SimFrame frame = finish(image, follower, leader, effects);
+    SimFrame frame = finish(image, follower, robots, effects);
     frame.light = light;
     return frame;
 }

@@ -29,6 +29,14 @@ struct LeaderGeometry
 LeaderGeometry leaderGeometry(
     const PinholeCamera& camera, const Pose2D& follower, const Pose2D& leader);
 
+/** @brief One robot of a rendered frame: what of it shows, and where it is. */
+struct RobotInFrame
+{
+    int robot = 0;           ///< 0 the leader, 1... the crossing robots (CrossingRobots)
+    LeaderTruth truth;       ///< its own visible pixels only (others may hide it)
+    LeaderGeometry geometry; ///< relative to the camera
+};
+
 /**
  * @brief One rendered camera frame with everything known about it.
  */
@@ -39,6 +47,9 @@ struct SimFrame
     LeaderTruth truth;          ///< what of the leader is visible (box, batteries)
     LeaderGeometry geometry;    ///< valid when leaderInScene
     FrameLight light;           ///< the light it was rendered in
+    /** Every robot in the scene, the leader (robot 0, the same truth and geometry as above)
+     *  first; empty for leader-free frames. */
+    std::vector<RobotInFrame> robots;
 };
 
 /**
@@ -75,6 +86,13 @@ public:
      * @param frameIndex varies the sensor noise from frame to frame
      */
     SimFrame renderPoses(const Pose2D& follower, const Pose2D* leader, int frameIndex);
+    /**
+     * @brief renderPoses() with several robots: @p robots[0] the leader, the others after it,
+     *        each drawn where it is (the z-buffer hides the farther ones behind the nearer) and
+     *        with its own truth in SimFrame::robots. One robot renders as renderPoses().
+     */
+    SimFrame renderRobots(
+        const Pose2D& follower, const std::vector<Pose2D>& robots, int frameIndex);
 
     const PinholeCamera& camera() const { return m_renderer.camera(); }
 
@@ -86,7 +104,7 @@ private:
      *  @p keepCorridor, in the 3 m wide lane straight ahead of the follower. */
     Mesh randomClutter(const Pose2D& follower, const Pose2D* leader, int count, double minRangeM,
         double maxRangeM, double halfSpreadRad, bool keepCorridor);
-    SimFrame finish(const cv::Mat& image, const Pose2D& follower, const Pose2D* leader,
+    SimFrame finish(const cv::Mat& image, const Pose2D& follower, const std::vector<Pose2D>& robots,
         const SensorEffects& effects);
     /** The light of the next frame: mixed draws a condition per frame, or per @p period
      *  frames of a sequence (@p frameIndex), so that a drive's light does not flicker. */
