@@ -23,6 +23,8 @@ add_library(tandem_core STATIC
     bow/bowtrainer.h
     bow/densesift.cpp
     bow/densesift.h
+    estimation/hungarian.cpp
+    estimation/hungarian.h
     estimation/distancemodel.cpp
     estimation/distancemodel.h
     estimation/ekf.cpp
@@ -45,6 +47,8 @@ add_library(tandem_core STATIC
     evaluation/posturetable.h
     install/datapaths.cpp
     install/datapaths.h
+    control/agenttracker.cpp
+    control/agenttracker.h
     control/followcontroller.cpp
     control/followcontroller.h
     control/followloop.cpp

@@ -174,6 +174,13 @@ QList<QCommandLineOption> searchSpeedOptions()
             QStringLiteral("Share of a window that may lie past the frame's edge (default 0.5; "
                            "0: windows inside the frame)."),
             QStringLiteral("R")},
+        {QStringLiteral("agents"),
+            QStringLiteral("Find every robot of a frame, not one leader: the clusters of all "
+                           "cascades merged into agents, tracking around each of them.")},
+        {QStringLiteral("full-search-every"),
+            QStringLiteral("With --agents: a full search every K frames while tracking, to "
+                           "acquire new robots (default 10)."),
+            QStringLiteral("K")},
     };
 }
 
@@ -185,6 +192,9 @@ bool readSearchSpeed(const QCommandLineParser& parser, SearchOptions* search, QS
                             {QStringLiteral("gated"), QStringLiteral("every")})
         == QLatin1String("gated");
     search->edgeReach = read.number(QStringLiteral("edge-reach"), search->edgeReach, 0.0, 0.9);
+    search->agents = search->agents || parser.isSet(QStringLiteral("agents"));
+    search->agentFullSearchEvery = read.integer(
+        QStringLiteral("full-search-every"), search->agentFullSearchEvery, 1, 100000);
     if (!read.ok()) {
         *error = read.error();
         return false;

@@ -24,6 +24,7 @@ const char* const usage
       "         [--min-size WxH] [--max-size WxH] [--min-neighbours N] [--min-percentage P]\n"
       "         [--no-tracking] [--max-frames N] [--stats] [--format csv|json] [--equalize]\n"
       "         [--evaluator tandem|opencv] [--bank-search gated|every] [--edge-reach R]\n"
+      "         [--agents [--full-search-every K]]\n"
       "         [--detector cascades|bow --model MODEL.yml] INPUT\n";
 
 } // namespace
@@ -160,6 +161,7 @@ int runDetect(const QStringList& arguments)
         out() << detectionCsvHeader() << "\n";
     }
     std::vector<double> times;
+    long agentsSum = 0;
     // Per search mode: a full search acquires, tracking keeps (issue: acquisition's cost).
     double fullMsSum = 0.0;
     double trackingMsSum = 0.0;
@@ -168,6 +170,7 @@ int runDetect(const QStringList& arguments)
     while ((maxFrames < 0 || int(times.size()) < maxFrames) && source->read(frame)) {
         const FrameDetection result = detector.detect(frame.image);
         times.push_back(result.detectMs);
+        agentsSum += long(result.agents.size());
         if (result.mode == SearchMode::Full) {
             fullMsSum += result.detectMs;
             ++fullFrames;
@@ -201,8 +204,13 @@ int runDetect(const QStringList& arguments)
                      .arg(quantile(times, 0.95), 0, 'f', 3)
                      .arg(fullFrames ? fullMsSum / fullFrames : 0.0, 0, 'f', 3)
                      .arg(trackingFrames ? trackingMsSum / trackingFrames : 0.0, 0, 'f', 3)
-                     .arg(fullFrames)
-              << "\n";
+                     .arg(fullFrames);
+        if (search.agents) {
+            err() << QStringLiteral(" agents_mean=%1")
+                         .arg(times.empty() ? 0.0 : double(agentsSum) / double(times.size()), 0,
+                             'f', 2);
+        }
+        err() << "\n";
     }
     err().flush();
     return failed ? ExitFailure : ExitOk;

@@ -16,6 +16,7 @@
 #include "estimation/profilefile.h"
 #include "evaluation/cascadeevaluation.h"
 #include "install/datapaths.h"
+#include "sim/crossingrobots.h"
 #include "sim/datasetrenderer.h"
 #include "sim/followsimulation.h"
 #include "sim/followrecording.h"
@@ -27,6 +28,7 @@ namespace {
 
 const char* const followUsage
     = "Usage: tandem-cli follow --sim [--trajectory T] [--duration S] [--set-point CM] [--seed N]\n"
+      "                         [--robots N [--leader ID]] [--agents [--full-search-every K]]\n"
       "       tandem-cli follow --host H [--port 15020] --camera URL [--duration S]\n"
       "                         [--set-point CM] [--stall-ms 500] [--offset-rotation-gain C]\n"
       "       with either:\n"
@@ -83,6 +85,15 @@ int runFollow(const QStringList& arguments)
         {QStringLiteral("set-point"), QStringLiteral("Distance to keep, cm (160)."),
             QStringLiteral("CM")},
         {QStringLiteral("seed"), QStringLiteral("Seed of the world (1)."), QStringLiteral("N")},
+        {QStringLiteral("robots"),
+            QStringLiteral("With --sim: robots in the world, the leader included (1-4; 1): the "
+                           "others cross the camera's line of sight; more than one finds every "
+                           "robot (--agents)."),
+            QStringLiteral("N")},
+        {QStringLiteral("leader"),
+            QStringLiteral("With several agents: follow the agent of this identity (0, 1, ... in "
+                           "the order they were confirmed; default: the nearest)."),
+            QStringLiteral("ID")},
         {QStringLiteral("filter"), QStringLiteral("What the controller uses: raw, median, ekf."),
             QStringLiteral("F")},
         {QStringLiteral("csv"), QStringLiteral("One row per control period to FILE."),
@@ -180,6 +191,8 @@ int runFollow(const QStringList& arguments)
         QStringLiteral("duration"), robot ? 0.0 : o.durationS, robot ? 0.0 : 0.05, 86400);
     o.follow.setPointCm = read.number(QStringLiteral("set-point"), 160, 60, 450);
     o.seed = std::uint32_t(read.integer(QStringLiteral("seed"), 1, 0, 1 << 30));
+    o.robots = read.integer(QStringLiteral("robots"), 1, 1, CrossingRobots::kMaxRobots);
+    o.leaderId = read.integer(QStringLiteral("leader"), -1, 0, 1 << 20);
     o.follow.distanceGain
         = read.number(QStringLiteral("distance-gain"), o.follow.distanceGain, 0, 100);
     o.follow.bearingGain
@@ -210,6 +223,19 @@ int runFollow(const QStringList& arguments)
         = read.choice(QStringLiteral("filter"), QStringLiteral("ekf"), measurementPathNames());
     if (!read.ok()) {
         err() << "tandem-cli follow: " << read.error() << "\n";
+        return ExitUsage;
+    }
+    if (robot
+        && (parser.isSet(QStringLiteral("robots")) || parser.isSet(QStringLiteral("leader")))) {
+        err() << "tandem-cli follow: --robots and --leader: only with --sim\n";
+        return ExitUsage;
+    }
+    if (parser.isSet(QStringLiteral("leader")) && o.robots < 2 && !o.search.agents) {
+        err() << "tandem-cli follow: --leader: with --robots N (N > 1) or --agents\n";
+        return ExitUsage;
+    }
+    if (o.idealDetections && (o.robots > 1 || o.search.agents)) {
+        err() << "tandem-cli follow: --ideal-detections: not with several agents\n";
         return ExitUsage;
     }
     if (robot && o.idealDetections) {
@@ -356,6 +382,33 @@ int runFollow(const QStringList& arguments)
                  .arg(s.yawEstimates)
                  .arg(s.medianYawErrorDeg, 0, 'f', 1)
           << QStringLiteral("wall_seconds=%1\n").arg(s.seconds, 0, 'f', 1);
+    if (o.robots > 1 || o.search.agents) {
+        // Several agents: the identities' figures, beyond the lines above (which are the
+        // chosen leader's, against the truth of the robot it was when chosen).
+        const double minutes = s.framesS / 60.0;
+        out() << QStringLiteral("robots=%1 leader_id=%2 leader_robot=%3 leader_choices=%4 "
+                                "identities=%5 identity_switches=%6 "
+                                "identity_switches_per_min=%7 identity_swaps=%8 "
+                                "detect_ms_mean=%9\n")
+                     .arg(o.robots)
+                     .arg(s.leaderId)
+                     .arg(s.leaderRobot)
+                     .arg(s.leaderChoices)
+                     .arg(s.identities)
+                     .arg(s.identitySwitches)
+                     .arg(minutes > 0 ? s.identitySwitches / minutes : 0.0, 0, 'f', 2)
+                     .arg(s.identitySwaps)
+                     .arg(s.meanDetectMs, 0, 'f', 2);
+        for (size_t r = 0; r < s.visibleFrames.size(); ++r) {
+            out() << QStringLiteral("robot=%1 visible_frames=%2 agent_frames=%3 recall=%4\n")
+                         .arg(r)
+                         .arg(s.visibleFrames[r])
+                         .arg(s.agentFrames[r])
+                         .arg(s.visibleFrames[r] ? double(s.agentFrames[r]) / s.visibleFrames[r]
+                                                 : 0.0,
+                             0, 'f', 3);
+        }
+    }
     return ExitOk;
 }
 

@@ -58,6 +58,16 @@ std::optional<FollowMeasurement> measureDecision(const cv::Mat& image, const Dec
     return m;
 }
 
+FollowMeasurement measureAgent(const cv::Mat& image, const AgentDetection& agent)
+{
+    Decision d;
+    d.hit = true;
+    d.location = agent.location;
+    d.viewClass = agent.viewClass;
+    d.partial = agent.partial;
+    return *measureDecision(image, d);
+}
+
 EkfTuning FollowOptions::defaultTuning()
 {
     EkfTuning t;

@@ -130,6 +130,11 @@ struct Decision;
  */
 std::optional<FollowMeasurement> measureDecision(const cv::Mat& image, const Decision& decision);
 
+struct AgentDetection;
+
+/** @brief measureDecision() of one agent of a frame (FrameDetection::agents), as a hit. */
+FollowMeasurement measureAgent(const cv::Mat& image, const AgentDetection& agent);
+
 /** @brief What one control period computed. */
 struct FollowStep
 {

@@ -38,22 +38,97 @@ void DecisionMaker::reset()
     m_history.clear();
 }
 
-Decision DecisionMaker::evaluateWith(const std::vector<CascadeVote>& votes, int* candidate) const
+VoteLead leadingVotes(const std::vector<CascadeVote>& votes, int minNeighbours)
 {
-    Decision d;
-    int best = 0;
-    int bestOriented = m_options.minNeighbours;
+    VoteLead lead;
+    int bestOriented = minNeighbours;
     for (int i = 0; i < int(votes.size()); ++i) {
         const CascadeVote& v = votes[size_t(i)];
-        if (v.neighbours > best) {
-            best = v.neighbours;
-            d.selected = i;
+        if (v.neighbours > lead.neighbours) {
+            lead.neighbours = v.neighbours;
+            lead.selected = i;
         }
         if (isOriented(v.role) && v.neighbours > bestOriented) {
             bestOriented = v.neighbours;
-            d.classCascade = i;
+            lead.classCascade = i;
         }
     }
+    return lead;
+}
+
+std::vector<AgentDetection> decideAgents(const std::vector<std::vector<NeighbourCluster>>& clusters,
+    const std::vector<CascadeRole>& roles, int minNeighbours, double mergeIou, double mergeInside)
+{
+    struct Candidate
+    {
+        int cascade;
+        NeighbourCluster cluster;
+    };
+    std::vector<Candidate> candidates;
+    for (int i = 0; i < int(clusters.size()); ++i) {
+        for (const NeighbourCluster& c : clusters[size_t(i)]) {
+            if (c.neighbours > minNeighbours) {
+                candidates.push_back({i, c});
+            }
+        }
+    }
+    std::stable_sort(
+        candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+            return a.cluster.neighbours > b.cluster.neighbours;
+        });
+    // Each agent's votes, one per cascade (no cluster: no neighbours).
+    std::vector<std::vector<CascadeVote>> agents;
+    std::vector<cv::Rect> windows; // the first (largest) cluster's
+    for (const Candidate& c : candidates) {
+        const cv::Rect& r = c.cluster.representative;
+        int joined = -1;
+        for (size_t a = 0; a < agents.size() && joined < 0; ++a) {
+            if (agents[a][size_t(c.cascade)].neighbours > 0) {
+                continue;
+            }
+            const double inter = double((r & windows[a]).area());
+            const double uni = double(r.area()) + double(windows[a].area()) - inter;
+            if ((uni > 0 && inter / uni >= mergeIou)
+                || (r.area() > 0 && inter / double(r.area()) >= mergeInside)) {
+                joined = int(a);
+            }
+        }
+        if (joined < 0) {
+            std::vector<CascadeVote> votes(clusters.size());
+            for (size_t i = 0; i < votes.size(); ++i) {
+                votes[i].role = i < roles.size() ? roles[i] : CascadeRole::Other;
+            }
+            agents.push_back(std::move(votes));
+            windows.push_back(r);
+            joined = int(agents.size()) - 1;
+        }
+        CascadeVote& v = agents[size_t(joined)][size_t(c.cascade)];
+        v.neighbours = c.cluster.neighbours;
+        v.representative = r;
+    }
+    std::vector<AgentDetection> out;
+    for (const std::vector<CascadeVote>& votes : agents) {
+        const VoteLead lead = leadingVotes(votes, minNeighbours);
+        AgentDetection a;
+        a.selected = lead.selected;
+        a.neighbours = lead.neighbours;
+        a.location = *votes[size_t(lead.selected)].representative;
+        a.classCascade = lead.classCascade;
+        if (lead.classCascade >= 0) {
+            a.viewClass = viewClassOf(votes[size_t(lead.classCascade)].role);
+        }
+        out.push_back(a);
+    }
+    return out;
+}
+
+Decision DecisionMaker::evaluateWith(const std::vector<CascadeVote>& votes, int* candidate) const
+{
+    Decision d;
+    const VoteLead lead = leadingVotes(votes, m_options.minNeighbours);
+    d.selected = lead.selected;
+    d.classCascade = lead.classCascade;
+    const int best = lead.neighbours;
     *candidate = (d.selected >= 0 && best > m_options.minNeighbours) ? d.selected : -1;
     if (d.selected < 0) {
         return d;

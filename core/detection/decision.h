@@ -6,6 +6,7 @@
 
 #include <opencv2/core/types.hpp>
 
+#include "detection/neighbours.h"
 #include "detection/searchoptions.h"
 #include "detection/viewclass.h"
 
@@ -45,6 +46,52 @@ struct CascadeVote
     std::optional<cv::Rect> representative;
     CascadeRole role = CascadeRole::Other;
 };
+
+/** @brief Which of a frame's votes lead (the first step of the decision). */
+struct VoteLead
+{
+    int selected = -1;  ///< the vote with the most neighbours (ties to the first), -1: none has any
+    int neighbours = 0; ///< its neighbours
+    int classCascade = -1; ///< the oriented vote with the most neighbours above minNeighbours
+};
+
+/** @brief The leading votes of @p votes: the selection and the class of the paper's rule. */
+VoteLead leadingVotes(const std::vector<CascadeVote>& votes, int minNeighbours);
+
+/**
+ * @brief One agent (robot) of a frame: the clusters of every cascade on it, merged.
+ */
+struct AgentDetection
+{
+    /** The representative of the agent's cluster with the most neighbours. */
+    cv::Rect location;
+    int selected = -1;  ///< the cascade of that cluster
+    int neighbours = 0; ///< its neighbours
+    /** From the agent's oriented cascade with the most neighbours, as Decision::viewClass. */
+    ViewClass viewClass = ViewClass::Unknown;
+    int classCascade = -1;
+    /** The window reaches past the frame's edge (as Decision::partial). */
+    bool partial = false;
+};
+
+/**
+ * @brief The frame's agents (several robots in view, beyond the paper): every cluster of every
+ *        cascade with more than @p minNeighbours neighbours, merged across cascades.
+ *
+ * Clusters are taken by neighbours, most first (ties in cascade order); a cluster joins the
+ * first agent it overlaps (intersection over union at least @p mergeIou, or at least
+ * @p mergeInside of its own area inside the agent's window) that has no cluster of its
+ * cascade yet, else it starts an agent. Each agent is then decided by the paper's rule over
+ * its own clusters (leadingVotes()): its location from its cluster with the most neighbours,
+ * its view class from its best oriented one. Agents are ordered by neighbours, most first.
+ * With one robot in view the first agent's location and class are the decision's.
+ *
+ * @param clusters per cascade (in bank order) every cluster of its raw hits
+ * @param roles the cascades' roles, in bank order
+ */
+std::vector<AgentDetection> decideAgents(const std::vector<std::vector<NeighbourCluster>>& clusters,
+    const std::vector<CascadeRole>& roles, int minNeighbours, double mergeIou = 0.3,
+    double mergeInside = 0.7);
 
 /**
  * @brief The paper's decision rule with its ten-frame history (paper §3.3).

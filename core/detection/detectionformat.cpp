@@ -104,6 +104,23 @@ QJsonObject detectionToJson(
     QJsonObject out{{QStringLiteral("frame"), frame}, {QStringLiteral("cascades"), cascades},
         {QStringLiteral("decision"), decision}, {QStringLiteral("search"), search},
         {QStringLiteral("detect_ms"), detection.detectMs}};
+    if (!detection.agents.empty() || !detection.searchRegions.empty()) {
+        // Several agents (SearchOptions::agents): only then, so one leader's objects stay.
+        QJsonArray agents;
+        for (const AgentDetection& a : detection.agents) {
+            agents.append(QJsonObject{{QStringLiteral("location"), rectToJson(a.location)},
+                {QStringLiteral("selected"), names.value(a.selected)},
+                {QStringLiteral("neighbours"), a.neighbours},
+                {QStringLiteral("view_class"), viewClassName(a.viewClass)},
+                {QStringLiteral("partial"), a.partial}});
+        }
+        out.insert(QStringLiteral("agents"), agents);
+        QJsonArray regions;
+        for (const cv::Rect& r : detection.searchRegions) {
+            regions.append(rectToJson(r));
+        }
+        out.insert(QStringLiteral("search_regions"), regions);
+    }
     if (!file.isEmpty()) {
         out.insert(QStringLiteral("file"), file);
     }

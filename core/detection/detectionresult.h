@@ -55,6 +55,11 @@ struct FrameDetection
     cv::Size frameSize;
     /** Wall time of the detection itself (all cascades, grouping, decision), in ms. */
     double detectMs = 0.0;
+    /** With SearchOptions::agents: every robot of the frame, most neighbours first. */
+    std::vector<AgentDetection> agents;
+    /** With SearchOptions::agents while tracking: the regions searched, one per agent (merged
+     *  where they overlap); searchRegion is then their bounding box. */
+    std::vector<cv::Rect> searchRegions;
 };
 
 } // namespace tandem

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <tuple>
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
+
+#include "detection/neighbours.h"
 
 namespace tandem {
 
@@ -56,51 +59,217 @@ std::vector<CascadeDetection> Detector::runCascades(
     return m_kind->scan(grey, region, minSize, maxSize, m_search);
 }
 
+Detector::TrackingWindow Detector::trackingWindow(const cv::Rect& last, const cv::Rect& whole) const
+{
+    TrackingWindow w;
+    const double tol = m_search.trackingSizeTolerance;
+    const cv::Size size = last.size();
+    w.minSize = cv::Size(
+        int(std::floor(size.width * (1.0 - tol))), int(std::floor(size.height * (1.0 - tol))));
+    w.maxSize = cv::Size(
+        int(std::ceil(size.width * (1.0 + tol))), int(std::ceil(size.height * (1.0 + tol))));
+    // The user's own limits still hold while tracking.
+    w.minSize.width = std::max(w.minSize.width, m_search.minSize.width);
+    w.minSize.height = std::max(w.minSize.height, m_search.minSize.height);
+    if (m_search.maxSize.area() > 0) {
+        w.maxSize.width = std::min(w.maxSize.width, m_search.maxSize.width);
+        w.maxSize.height = std::min(w.maxSize.height, m_search.maxSize.height);
+    }
+    // Grow the region by the margin, and at least enough to hold the largest window.
+    const int mx = std::max(int(std::ceil(m_search.trackingMargin * size.width)),
+        (w.maxSize.width - size.width + 1) / 2 + 1);
+    const int my = std::max(int(std::ceil(m_search.trackingMargin * size.height)),
+        (w.maxSize.height - size.height + 1) / 2 + 1);
+    w.region
+        = cv::Rect(last.x - mx, last.y - my, size.width + 2 * mx, size.height + 2 * my) & whole;
+    return w;
+}
+
 FrameDetection Detector::detect(const cv::Mat& frame)
 {
     const auto start = std::chrono::steady_clock::now();
     FrameDetection result;
     const cv::Mat grey = toGrey(frame, m_search.equalizeHistogram);
     const cv::Rect whole(0, 0, grey.cols, grey.rows);
-
-    result.mode = m_search.tracking ? m_mode : SearchMode::Full;
     result.frameSize = grey.size();
-    if (result.mode == SearchMode::Tracking) {
-        const double tol = m_search.trackingSizeTolerance;
-        const cv::Size last = m_lastLocation.size();
-        result.minSize = cv::Size(
-            int(std::floor(last.width * (1.0 - tol))), int(std::floor(last.height * (1.0 - tol))));
-        result.maxSize = cv::Size(
-            int(std::ceil(last.width * (1.0 + tol))), int(std::ceil(last.height * (1.0 + tol))));
-        // The user's own limits still hold while tracking.
-        result.minSize.width = std::max(result.minSize.width, m_search.minSize.width);
-        result.minSize.height = std::max(result.minSize.height, m_search.minSize.height);
-        if (m_search.maxSize.area() > 0) {
-            result.maxSize.width = std::min(result.maxSize.width, m_search.maxSize.width);
-            result.maxSize.height = std::min(result.maxSize.height, m_search.maxSize.height);
-        }
-        // Grow the region by the margin, and at least enough to hold the largest window.
-        const int mx = std::max(int(std::ceil(m_search.trackingMargin * last.width)),
-            (result.maxSize.width - last.width + 1) / 2 + 1);
-        const int my = std::max(int(std::ceil(m_search.trackingMargin * last.height)),
-            (result.maxSize.height - last.height + 1) / 2 + 1);
-        result.searchRegion = cv::Rect(m_lastLocation.x - mx, m_lastLocation.y - my,
-                                  last.width + 2 * mx, last.height + 2 * my)
-            & whole;
+
+    std::vector<TrackingWindow> windows;
+    if (m_search.agents) {
+        windows = agentWindows(whole);
+        result.mode = windows.empty() ? SearchMode::Full : SearchMode::Tracking;
     } else {
+        result.mode = m_search.tracking ? m_mode : SearchMode::Full;
+        if (result.mode == SearchMode::Tracking) {
+            windows.push_back(trackingWindow(m_lastLocation, whole));
+        }
+    }
+    if (windows.empty()) {
         result.minSize = m_search.minSize;
         result.maxSize = m_search.maxSize;
         result.searchRegion = whole;
+        result.cascades = runCascades(grey, result.searchRegion, result.minSize, result.maxSize);
+    } else if (windows.size() == 1) {
+        result.searchRegion = windows[0].region;
+        result.minSize = windows[0].minSize;
+        result.maxSize = windows[0].maxSize;
+        result.cascades = runCascades(grey, result.searchRegion, result.minSize, result.maxSize);
+    } else {
+        result.searchRegion = windows[0].region;
+        result.minSize = windows[0].minSize;
+        result.maxSize = windows[0].maxSize;
+        for (const TrackingWindow& w : windows) {
+            result.searchRegion |= w.region;
+            result.minSize = cv::Size(std::min(result.minSize.width, w.minSize.width),
+                std::min(result.minSize.height, w.minSize.height));
+            result.maxSize = cv::Size(std::max(result.maxSize.width, w.maxSize.width),
+                std::max(result.maxSize.height, w.maxSize.height));
+        }
+        result.cascades = scanRegions(grey, windows);
+    }
+    if (m_search.agents && result.mode == SearchMode::Tracking) {
+        for (const TrackingWindow& w : windows) {
+            result.searchRegions.push_back(w.region);
+        }
     }
 
-    result.cascades = runCascades(grey, result.searchRegion, result.minSize, result.maxSize);
     result.decision = m_decider.decide(votesOf(result.cascades));
     markPartial(result.decision, result.frameSize);
     updateTracking(result.decision, grey.size());
+    if (m_search.agents) {
+        decideAgents(result);
+        updateAgentTracking(result);
+    }
     result.detectMs
         = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
               .count();
     return result;
+}
+
+std::vector<Detector::TrackingWindow> Detector::agentWindows(const cv::Rect& whole)
+{
+    std::vector<TrackingWindow> windows;
+    if (!m_search.tracking || m_agents.empty()
+        || m_framesSinceFull + 1 >= std::max(1, m_search.agentFullSearchEvery)) {
+        m_framesSinceFull = 0;
+        return windows;
+    }
+    for (const TrackedAgent& a : m_agents) {
+        const TrackingWindow w = trackingWindow(a.location, whole);
+        if (!w.region.empty()) {
+            windows.push_back(w);
+        }
+    }
+    // Overlapping regions are searched once, as their union with both size ranges.
+    for (bool merged = true; merged;) {
+        merged = false;
+        for (size_t i = 0; i < windows.size() && !merged; ++i) {
+            for (size_t j = i + 1; j < windows.size() && !merged; ++j) {
+                if ((windows[i].region & windows[j].region).empty()) {
+                    continue;
+                }
+                TrackingWindow& a = windows[i];
+                const TrackingWindow& b = windows[j];
+                a.region |= b.region;
+                a.minSize = cv::Size(std::min(a.minSize.width, b.minSize.width),
+                    std::min(a.minSize.height, b.minSize.height));
+                a.maxSize = cv::Size(std::max(a.maxSize.width, b.maxSize.width),
+                    std::max(a.maxSize.height, b.maxSize.height));
+                windows.erase(windows.begin() + std::ptrdiff_t(j));
+                merged = true;
+            }
+        }
+    }
+    if (windows.empty()) {
+        m_framesSinceFull = 0;
+    } else {
+        ++m_framesSinceFull;
+    }
+    return windows;
+}
+
+std::vector<CascadeDetection> Detector::scanRegions(
+    const cv::Mat& grey, const std::vector<TrackingWindow>& windows)
+{
+    std::vector<CascadeDetection> merged;
+    std::vector<std::vector<std::pair<cv::Rect, double>>> hits;
+    for (const TrackingWindow& w : windows) {
+        const std::vector<CascadeDetection> part
+            = runCascades(grey, w.region, w.minSize, w.maxSize);
+        merged.resize(part.size());
+        hits.resize(part.size());
+        for (size_t i = 0; i < part.size(); ++i) {
+            for (size_t k = 0; k < part[i].rawHits.size(); ++k) {
+                hits[i].emplace_back(
+                    part[i].rawHits[k], k < part[i].scores.size() ? part[i].scores[k] : 0.0);
+            }
+            if (!part[i].scores.empty()) {
+                merged[i].scores.push_back(0.0); // marks a scoring kind until filled below
+            }
+        }
+    }
+    // As one scan would give them: sorted, grouped.
+    const auto rectLess = [](const cv::Rect& a, const cv::Rect& b) {
+        return std::tie(a.y, a.x, a.width, a.height) < std::tie(b.y, b.x, b.width, b.height);
+    };
+    for (size_t i = 0; i < merged.size(); ++i) {
+        std::sort(hits[i].begin(), hits[i].end(),
+            [&](const auto& a, const auto& b) { return rectLess(a.first, b.first); });
+        const bool scored = !merged[i].scores.empty();
+        merged[i].scores.clear();
+        for (const auto& [rect, score] : hits[i]) {
+            merged[i].rawHits.push_back(rect);
+            if (scored) {
+                merged[i].scores.push_back(score);
+            }
+        }
+        const NeighbourGroup group = groupNeighbours(merged[i].rawHits, m_search.groupEps);
+        merged[i].neighbours = group.neighbours;
+        merged[i].representative = group.representative;
+        if (scored && group.largestLabel >= 0) {
+            for (size_t k = 0; k < merged[i].rawHits.size(); ++k) {
+                if (group.labels[k] == group.largestLabel
+                    && (!merged[i].score || merged[i].scores[k] > *merged[i].score)) {
+                    merged[i].score = merged[i].scores[k];
+                }
+            }
+        }
+    }
+    return merged;
+}
+
+void Detector::decideAgents(FrameDetection& result) const
+{
+    std::vector<std::vector<NeighbourCluster>> clusters;
+    std::vector<CascadeRole> roles;
+    for (size_t i = 0; i < result.cascades.size(); ++i) {
+        clusters.push_back(groupNeighbours(result.cascades[i].rawHits, m_search.groupEps).clusters);
+        roles.push_back(m_kind->info(int(i)).role);
+    }
+    result.agents = tandem::decideAgents(clusters, roles, m_decider.options().minNeighbours);
+    const cv::Rect whole(0, 0, result.frameSize.width, result.frameSize.height);
+    for (AgentDetection& a : result.agents) {
+        a.partial = (a.location & whole) != a.location;
+    }
+}
+
+void Detector::updateAgentTracking(const FrameDetection& result)
+{
+    const cv::Rect whole(0, 0, result.frameSize.width, result.frameSize.height);
+    std::vector<TrackedAgent> next;
+    for (const AgentDetection& a : result.agents) {
+        if (!(a.location & whole).empty()) {
+            next.push_back({a.location, 0});
+        }
+    }
+    // An agent missed this frame is still searched for a few frames (framesToReacquire).
+    for (const TrackedAgent& was : m_agents) {
+        const bool found = std::any_of(next.begin(), next.end(),
+            [&](const TrackedAgent& n) { return !(n.location & was.location).empty(); });
+        if (!found && was.missed + 1 < m_search.framesToReacquire) {
+            next.push_back({was.location, was.missed + 1});
+        }
+    }
+    m_agents = std::move(next);
 }
 
 void Detector::markPartial(Decision& decision, const cv::Size& frameSize)
@@ -155,6 +324,8 @@ void Detector::reset()
     m_mode = SearchMode::Full;
     m_framesWithoutHit = 0;
     m_lastLocation = {};
+    m_agents.clear();
+    m_framesSinceFull = 0;
 }
 
 void Detector::setSearchOptions(const SearchOptions& options)

@@ -71,8 +71,23 @@ public:
     SearchMode mode() const { return m_mode; }
 
 private:
+    /** Where tracking searches around @p last: the region and the window sizes. */
+    struct TrackingWindow
+    {
+        cv::Rect region;
+        cv::Size minSize;
+        cv::Size maxSize;
+    };
+    TrackingWindow trackingWindow(const cv::Rect& last, const cv::Rect& whole) const;
     std::vector<CascadeVote> votesOf(const std::vector<CascadeDetection>& cascades) const;
     void updateTracking(const Decision& decision, const cv::Size& frameSize);
+    /** With agents: the regions to search this frame (empty: the whole frame). */
+    std::vector<TrackingWindow> agentWindows(const cv::Rect& whole);
+    /** With agents: the scan of several regions as one (raw hits merged and regrouped). */
+    std::vector<CascadeDetection> scanRegions(
+        const cv::Mat& grey, const std::vector<TrackingWindow>& windows);
+    void decideAgents(FrameDetection& result) const;
+    void updateAgentTracking(const FrameDetection& result);
 
     std::unique_ptr<DetectorKind> m_kind;
     SearchOptions m_search;
@@ -81,6 +96,15 @@ private:
     SearchMode m_mode = SearchMode::Full;
     cv::Rect m_lastLocation;
     int m_framesWithoutHit = 0;
+
+    /** An agent tracking searches around, and the frames it has been missed in. */
+    struct TrackedAgent
+    {
+        cv::Rect location;
+        int missed = 0;
+    };
+    std::vector<TrackedAgent> m_agents;
+    int m_framesSinceFull = 0;
 };
 
 } // namespace tandem

@@ -39,10 +39,15 @@ NeighbourGroup groupNeighbours(const std::vector<cv::Rect>& rawHits, double eps)
     group.neighbours = counts[group.largestLabel];
 
     // Integer sums times a float reciprocal, rounded: the arithmetic of cv::groupRectangles.
-    const cv::Vec4i& sum = sums[group.largestLabel];
-    const float s = 1.f / float(group.neighbours);
-    group.representative = cv::Rect(cvRound(float(sum[0]) * s), cvRound(float(sum[1]) * s),
-        cvRound(float(sum[2]) * s), cvRound(float(sum[3]) * s));
+    group.clusters.resize(size_t(classes));
+    for (int label = 0; label < classes; ++label) {
+        const cv::Vec4i& sum = sums[size_t(label)];
+        const float s = 1.f / float(counts[size_t(label)]);
+        group.clusters[size_t(label)] = {counts[size_t(label)],
+            cv::Rect(cvRound(float(sum[0]) * s), cvRound(float(sum[1]) * s),
+                cvRound(float(sum[2]) * s), cvRound(float(sum[3]) * s))};
+    }
+    group.representative = group.clusters[size_t(group.largestLabel)].representative;
     return group;
 }
 

@@ -7,6 +7,13 @@
 
 namespace tandem {
 
+/** @brief One cluster of raw hits: its size and its mean rectangle. */
+struct NeighbourCluster
+{
+    int neighbours = 0;
+    cv::Rect representative;
+};
+
 /**
  * @brief The neighbour group of one cascade in one frame (paper §3.3, Fig. 8).
  */
@@ -20,6 +27,9 @@ struct NeighbourGroup
     std::vector<int> labels;
     /** Label of the largest cluster, -1 without hits. */
     int largestLabel = -1;
+    /** Every cluster, indexed by label (in the order of their first hits): the several robots
+     *  of a frame are several clusters. */
+    std::vector<NeighbourCluster> clusters;
 };
 
 /**

@@ -65,6 +65,16 @@ struct SearchOptions
      */
     double edgeReach = 0.5;
 
+    /**
+     * Several agents (robots) per frame, beyond the paper: FrameDetection::agents holds every
+     * robot found (decideAgents()), and tracking searches around each of them, with a full
+     * search every agentFullSearchEvery frames to acquire new ones. The single decision is
+     * still made, from the same cascades' output. false: one leader, as the paper.
+     */
+    bool agents = false;
+    /** With agents, while tracking: a full search every this many frames (1: every frame). */
+    int agentFullSearchEvery = 10;
+
     bool operator==(const SearchOptions&) const = default;
 };
 

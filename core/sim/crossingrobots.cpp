@@ -15,7 +15,10 @@ CrossingRobots::CrossingRobots(int robots, std::uint32_t seed)
     for (int k = 1; k <= others; ++k) {
         Route r;
         if (k == 1) {
-            r.fraction = 0.5; // half way between follower and leader
+            // Between follower and leader, nearer the leader: at 0.9 m of a 1.6 m follow the
+            // camera still sees it whole when it crosses the middle of the image.
+            r.fraction = 0.4;
+            r.minAlong = 0.55;
         } else {
             r.along = -1.0 * (k - 1); // beyond the leader
         }
@@ -36,7 +39,7 @@ Pose2D CrossingRobots::place(
     // Unit vector from the leader towards the follower, and its left normal.
     const double ux = dx / length;
     const double uy = dy / length;
-    const double along = r.along + r.fraction * length;
+    const double along = std::max(r.minAlong, r.along + r.fraction * length);
     const double lateral
         = r.side * r.amplitudeM * std::cos(2.0 * std::numbers::pi * tS / r.periodS);
     return {leader.x + along * ux - lateral * uy, leader.y + along * uy + lateral * ux, 0.0};

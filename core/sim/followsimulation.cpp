@@ -1,5 +1,6 @@
 #include "sim/followsimulation.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <thread>
@@ -9,8 +10,11 @@
 #include "detection/detector.h"
 #include "detection/detectorfactory.h"
 #include "detection/orientation.h"
+#include "estimation/hungarian.h"
+#include "evaluation/cascadeevaluation.h"
 #include "estimation/orderstatistics.h"
 #include "robot/wifibotprotocol.h"
+#include "sim/datasetrenderer.h"
 #include "sim/simsession.h"
 #include "sim/simworld.h"
 
@@ -43,21 +47,78 @@ struct PathErrors
     PathRmse value() const { return {raw.value(), median.value(), ekf.value()}; }
 };
 
+/** The robot each seen, confirmed agent is on (true window IoU >= 0.3), -1 for none. */
+std::vector<int> robotsOfAgents(
+    const std::vector<TrackedAgent>& agents, const std::vector<RobotInFrame>& robots)
+{
+    std::vector<int> robotOf(agents.size(), -1);
+    Eigen::MatrixXd cost(Eigen::Index(agents.size()), Eigen::Index(robots.size()));
+    for (size_t i = 0; i < agents.size(); ++i) {
+        for (size_t r = 0; r < robots.size(); ++r) {
+            const bool candidate = agents[i].seen && agents[i].id >= 0 && robots[r].truth.visible;
+            cost(Eigen::Index(i), Eigen::Index(r)) = candidate
+                ? 1.0 - intersectionOverUnion(agents[i].box, robots[r].truth.windowBox)
+                : 1.0;
+        }
+    }
+    const std::vector<int> assigned = hungarianAssignment(cost);
+    for (size_t i = 0; i < agents.size(); ++i) {
+        if (assigned[i] >= 0 && cost(Eigen::Index(i), assigned[i]) <= 0.7) {
+            robotOf[i] = assigned[i];
+        }
+    }
+    return robotOf;
+}
+
+/** The agent to follow among the seen, confirmed ones: @p wanted when given, else the one
+ *  nearest to @p lost's last estimate when the leader was lost, else the nearest. */
+const TrackedAgent* chooseLeader(
+    const std::vector<TrackedAgent>& agents, int wanted, const std::optional<TrackedAgent>& lost)
+{
+    const TrackedAgent* best = nullptr;
+    double bestScore = 0;
+    for (const TrackedAgent& a : agents) {
+        if (a.id < 0 || !a.seen) {
+            continue;
+        }
+        if (wanted >= 0) {
+            if (a.id == wanted) {
+                return &a;
+            }
+            continue;
+        }
+        // Unranged (cut by the frame's edge) agents come last, by their width.
+        double score = a.ranged ? a.distanceCm : 1e6 - a.box.width;
+        if (lost && a.ranged && lost->ranged) {
+            score = std::hypot(a.distanceCm - lost->distanceCm, a.offsetCm - lost->offsetCm);
+        }
+        if (!best || score < bestScore) {
+            best = &a;
+            bestScore = score;
+        }
+    }
+    return best;
+}
+
 } // namespace
 
 bool runFollowSimulation(const FollowSimulationOptions& o,
     const std::function<void(const FollowSimulationRow&)>& onRow, FollowSimulationSummary* summary,
     QString* error)
 {
+    const bool multi = o.robots > 1 || o.search.agents;
+    SearchOptions search = o.search;
+    search.agents = multi;
     const std::unique_ptr<Detector> detector
         = makeDetector(o.detector.isEmpty() ? DetectorSpec::wifiCascades(o.cascadeDir) : o.detector,
-            o.search, o.decision, error);
+            search, o.decision, error);
     if (!detector) {
         return false;
     }
     SimSession::Options sessionOptions;
     sessionOptions.robots.trajectory = o.trajectory;
     sessionOptions.robots.seed = o.seed;
+    sessionOptions.robots.robots = o.robots;
     sessionOptions.seed = o.seed;
     sessionOptions.cameraFps = o.cameraFps;
     sessionOptions.cameraDelayMs = o.cameraDelayMs;
@@ -77,6 +138,24 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
     std::optional<double> heldDistance, heldOffset;
     int judged = 0, within10 = 0, within5 = 0;
     StreamingQuantile yawErrors(0.0, 180.0, 0.01);
+    // Several robots: the agents' identities, the one followed, and how they fared.
+    AgentTrackerOptions trackerOptions = o.tracker;
+    trackerOptions.calibration = o.follow.calibration;
+    trackerOptions.framePeriodS = 1.0 / o.cameraFps;
+    trackerOptions.useRow = o.follow.useRow;
+    trackerOptions.rowVariancePx2 = o.follow.rowVariancePx2;
+    AgentTracker tracker(trackerOptions);
+    int leaderId = -1;
+    int leaderRobot = 0;
+    std::optional<TrackedAgent> lostLeader;
+    WheelMotion wheels;
+    std::vector<int> lastIdOfRobot(size_t(std::max(1, o.robots)), -1);
+    std::vector<int> lastFoundFrame(size_t(std::max(1, o.robots)), 0);
+    summary->visibleFrames.assign(size_t(std::max(1, o.robots)), 0);
+    summary->agentFrames.assign(size_t(std::max(1, o.robots)), 0);
+    double detectMsSum = 0;
+    double firstFrameS = -1;
+    double lastFrameS = 0;
     const int periods = int(std::lround(o.durationS / periodS));
     for (int k = 0; k < periods; ++k) {
         if (o.stop && o.stop->load()) {
@@ -102,8 +181,75 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
             if (frame.leaderInScene && frame.truth.visible) {
                 trueBox = frame.truth.windowBox;
             }
-            row.frames.push_back({frame.image, captureMs, detection, trueBox});
+            detectMsSum += detection.detectMs;
+            ++summary->frames;
+            firstFrameS = firstFrameS < 0 ? captureMs / 1000.0 : firstFrameS;
+            lastFrameS = captureMs / 1000.0;
+            FollowSimulationFrame simFrame{frame.image, captureMs, detection, trueBox, {}, -1, {}};
             const Decision& d = detection.decision;
+            if (multi && !o.idealDetections) {
+                tracker.update(frame.image, detection.agents, wheels.leftCmS, wheels.rightCmS);
+                const std::vector<TrackedAgent>& agents = tracker.agents();
+                const std::vector<int> robotOf = robotsOfAgents(agents, frame.robots);
+                for (const RobotInFrame& r : frame.robots) {
+                    // In view as a data set's unignored box: whole in the frame, hardly hidden.
+                    const cv::Rect whole(0, 0, frame.image.cols, frame.image.rows);
+                    if (r.robot >= int(lastIdOfRobot.size()) || !r.truth.visible
+                        || (r.truth.windowBox & whole) != r.truth.windowBox
+                        || r.truth.visibleFraction < kMinVisibleFraction) {
+                        continue;
+                    }
+                    ++summary->visibleFrames[size_t(r.robot)];
+                    const auto on = std::find(robotOf.begin(), robotOf.end(), r.robot);
+                    if (on == robotOf.end()) {
+                        continue;
+                    }
+                    ++summary->agentFrames[size_t(r.robot)];
+                    const int id = agents[size_t(on - robotOf.begin())].id;
+                    int& last = lastIdOfRobot[size_t(r.robot)];
+                    if (last >= 0 && last != id) {
+                        ++summary->identitySwitches;
+                        // Within the drop time the tracker should have kept its identity.
+                        summary->identitySwaps += summary->frames - lastFoundFrame[size_t(r.robot)]
+                            <= trackerOptions.dropAfterFrames;
+                    }
+                    last = id;
+                    lastFoundFrame[size_t(r.robot)] = summary->frames;
+                }
+                if (!tracker.find(leaderId)) {
+                    const TrackedAgent* chosen = chooseLeader(
+                        agents, summary->leaderChoices == 0 ? o.leaderId : -1, lostLeader);
+                    if (chosen) {
+                        if (summary->leaderChoices == 0) {
+                            const int robot = robotOf[size_t(chosen - agents.data())];
+                            leaderRobot = robot >= 0 ? robot : 0;
+                        }
+                        leaderId = chosen->id;
+                        ++summary->leaderChoices;
+                        lostLeader.reset();
+                    }
+                }
+                if (const TrackedAgent* leader = tracker.find(leaderId)) {
+                    lostLeader = *leader;
+                    if (leader->seen) {
+                        loop.addMeasurement(leader->measurement);
+                        row.viewClass = viewClassName(leader->viewClass);
+                        const LeaderGeometry& g = frame.robots[size_t(leaderRobot)].geometry;
+                        row.capturedDistanceCm = g.distanceCm;
+                        row.capturedOffsetCm = g.offsetCm;
+                        if (leader->measurement.yawDeg) {
+                            row.estimatedYawDeg = leader->measurement.yawDeg;
+                            row.capturedYawDeg = g.yawDeg;
+                        }
+                    }
+                }
+                simFrame.agents = agents;
+                simFrame.leaderId = leaderId;
+                simFrame.agentRobots = robotOf;
+                row.frames.push_back(std::move(simFrame));
+                continue;
+            }
+            row.frames.push_back(std::move(simFrame));
             if (o.idealDetections) {
                 // The window the leader's true distance and offset give, at capture time:
                 // what the loop does with perfect detections (still delayed, at the frame rate).
@@ -138,10 +284,14 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
             o.beforeStep(loop.controller());
         }
         row.tick = loop.step();
+        if (row.tick.wheels) {
+            wheels = *row.tick.wheels;
+        }
         session.robots().command(row.tick.command, session.nowMs());
 
-        const LeaderGeometry g = leaderGeometry(
-            camera, session.robots().followerPose(), session.robots().leaderPose());
+        const LeaderGeometry g = leaderGeometry(camera, session.robots().followerPose(),
+            leaderRobot == 0 ? session.robots().leaderPose()
+                             : session.robots().robotPoses()[size_t(leaderRobot)]);
         row.trueDistanceCm = g.distanceCm;
         row.trueOffsetCm = g.offsetCm;
         row.trueYawDeg = g.yawDeg;
@@ -187,6 +337,11 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
     summary->everyPeriodOffset = everyOffset.value();
     summary->yawEstimates = int(yawErrors.count());
     summary->medianYawErrorDeg = yawErrors.quantile(0.5);
+    summary->leaderRobot = leaderRobot;
+    summary->leaderId = leaderId;
+    summary->identities = tracker.identities();
+    summary->framesS = firstFrameS < 0 ? 0.0 : lastFrameS - firstFrameS;
+    summary->meanDetectMs = summary->frames ? detectMsSum / summary->frames : 0.0;
     summary->seconds
         = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return true;

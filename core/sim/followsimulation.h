@@ -9,6 +9,7 @@
 
 #include <QString>
 
+#include "control/agenttracker.h"
 #include "control/followcontroller.h"
 #include "detection/detectorfactory.h"
 #include "control/followloop.h"
@@ -47,6 +48,13 @@ struct FollowSimulationOptions
     std::function<void(FollowController&)> beforeStep;
     SearchOptions search;     ///< how the cascades search (the defaults: the paper's)
     DecisionOptions decision; ///< when the selected cascade is a hit
+    /** Robots in the world, the leader (robot 0) included; the others cross the follower's
+     *  line of sight (CrossingRobots). More than one turns on SearchOptions::agents. */
+    int robots = 1;
+    /** With agents: the identity of the agent to follow (AgentTracker's); -1: the nearest
+     *  confirmed agent when the first is confirmed. */
+    int leaderId = -1;
+    AgentTrackerOptions tracker; ///< with agents (its calibration is follow's)
 };
 
 /** @brief A camera frame that arrived in a control period, with what the cascades made of it. */
@@ -58,6 +66,13 @@ struct FollowSimulationFrame
     /** The box a cascade should find (the renderer's LeaderTruth::windowBox, the box the data
      *  sets label) when the leader is visible in the frame. */
     std::optional<cv::Rect> trueBox;
+    /** With agents: every agent tracked after this frame (AgentTracker). */
+    std::vector<TrackedAgent> agents;
+    /** With agents: the identity followed, -1 before one is chosen. */
+    int leaderId = -1;
+    /** With agents: the robot (0 the leader, ...) each agent of this frame was matched to by
+     *  its true window (-1: none), parallel to agents. */
+    std::vector<int> agentRobots;
 };
 
 /** @brief One control period of the run, truth beside what the follower knew. */
@@ -107,6 +122,27 @@ struct FollowSimulationSummary
     int yawEstimates = 0;         ///< detections with a yaw estimate
     double medianYawErrorDeg = 0; ///< against the yaw when each frame was taken
     double seconds = 0;           ///< wall time of the run
+
+    /** With agents (several robots). The robot the chosen agent was when it was chosen, whose
+     *  truth the figures above are then against. */
+    int leaderRobot = 0;
+    int leaderId = -1;     ///< the identity followed (its last, if it had to be re-chosen)
+    int leaderChoices = 0; ///< how often a leader was chosen (1: never lost)
+    int identities = 0;    ///< identities handed out
+    /** Per robot: frames it was in view in (as a data set's box that is not ignored: its
+     *  window wholly in the frame, kMinVisibleFraction of it unhidden) and frames in which a
+     *  seen agent was on it (true window IoU >= 0.3): recall per agent. */
+    std::vector<int> visibleFrames;
+    std::vector<int> agentFrames;
+    /** A robot's agent changing identity from one frame where it is found to the next (the
+     *  CLEAR-MOT count: a robot back in view after its agent was dropped counts too). */
+    int identitySwitches = 0;
+    /** Of those, the ones within AgentTrackerOptions::dropAfterFrames frames of the robot's
+     *  last finding: identities the tracker should have kept. */
+    int identitySwaps = 0;
+    double framesS = 0;      ///< simulated seconds the frames spanned
+    int frames = 0;          ///< camera frames detected
+    double meanDetectMs = 0; ///< detection's wall time per frame
 };
 
 /**
