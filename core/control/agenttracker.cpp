@@ -96,8 +96,12 @@ const std::vector<TrackedAgent>& AgentTracker::update(const cv::Mat& image,
     Eigen::MatrixXd cost(Eigen::Index(m_agents.size()), Eigen::Index(detections.size()));
     for (size_t i = 0; i < m_agents.size(); ++i) {
         for (size_t j = 0; j < detections.size(); ++j) {
+            const cv::Rect& p = m_agents[i].predictedBox;
+            const cv::Rect& d = detections[j].location;
+            const double ratio
+                = double(std::max(p.width, d.width)) / std::max(1, std::min(p.width, d.width));
             cost(Eigen::Index(i), Eigen::Index(j))
-                = 1.0 - intersectionOverUnion(m_agents[i].predictedBox, detections[j].location);
+                = ratio > m_options.maxSizeRatio ? 1.0 : 1.0 - intersectionOverUnion(p, d);
         }
     }
     std::vector<int> assigned = hungarianAssignment(cost);

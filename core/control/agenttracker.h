@@ -24,12 +24,16 @@ struct AgentTrackerOptions
     /** A detection is assigned to an agent only when its window and the agent's predicted
      *  window overlap by at least this intersection over union. */
     double minIou = 0.1;
+    /** ... and only when their widths are within this factor of each other: a nearer robot
+     *  passing in front of an agent's prediction overlaps it but is much larger. */
+    double maxSizeRatio = 1.5;
     /** A new agent gets its identity once seen in this many frames in a row; before that a
      *  single miss drops it (a cascade's stray cluster is no robot). */
     int confirmFrames = 2;
     /** An agent not seen for this many frames is dropped: seen again, it is a new identity.
-     *  Before that its filters' prediction may claim it back. */
-    int dropAfterFrames = 15;
+     *  Before that its filters' prediction may claim it back. 2 s: a robot crossing between
+     *  follower and leader hides the leader for up to 1.5 s in the simulated world. */
+    int dropAfterFrames = 30;
     bool useRow = true; ///< the distance EKFs also observe the window's row (FollowOptions)
     double rowVariancePx2 = 2.0;
 };
@@ -62,10 +66,10 @@ struct TrackedAgent
  * Each frame: every agent's filters predict one frame ahead with the follower's wheel motion
  * (the EKFs' own system models) and the predicted distance and offset place its window (its
  * last window's row, the predicted width and centre); the cost of a pair is 1 - IoU, pairs
- * below AgentTrackerOptions::minIou are not assigned; assigned agents update their filters with
- * the detection's width (unless it is partial), row and offset, the others predict only. An
- * unassigned detection starts a tentative agent, which gets the next identity after
- * confirmFrames frames in a row; an agent missed dropAfterFrames frames is dropped.
+ * below AgentTrackerOptions::minIou or with widths beyond maxSizeRatio are not assigned; assigned
+ * agents update their filters with the detection's width (unless it is partial), row and offset,
+ * the others predict only. An unassigned detection starts a tentative agent, which gets the next
+ * identity after confirmFrames frames in a row; an agent missed dropAfterFrames frames is dropped.
  */
 class AgentTracker
 {

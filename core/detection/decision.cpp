@@ -82,16 +82,20 @@ std::vector<AgentDetection> decideAgents(const std::vector<std::vector<Neighbour
     for (const Candidate& c : candidates) {
         const cv::Rect& r = c.cluster.representative;
         int joined = -1;
-        for (size_t a = 0; a < agents.size() && joined < 0; ++a) {
-            if (agents[a][size_t(c.cascade)].neighbours > 0) {
-                continue;
-            }
+        bool fragment = false;
+        for (size_t a = 0; a < agents.size() && joined < 0 && !fragment; ++a) {
             const double inter = double((r & windows[a]).area());
             const double uni = double(r.area()) + double(windows[a].area()) - inter;
             if ((uni > 0 && inter / uni >= mergeIou)
                 || (r.area() > 0 && inter / double(r.area()) >= mergeInside)) {
-                joined = int(a);
+                // A second, smaller cluster of a cascade already on this agent is a part of
+                // the same robot, not another one.
+                fragment = agents[a][size_t(c.cascade)].neighbours > 0;
+                joined = fragment ? -1 : int(a);
             }
+        }
+        if (fragment) {
+            continue;
         }
         if (joined < 0) {
             std::vector<CascadeVote> votes(clusters.size());

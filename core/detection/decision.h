@@ -80,8 +80,9 @@ struct AgentDetection
  *
  * Clusters are taken by neighbours, most first (ties in cascade order); a cluster joins the
  * first agent it overlaps (intersection over union at least @p mergeIou, or at least
- * @p mergeInside of its own area inside the agent's window) that has no cluster of its
- * cascade yet, else it starts an agent. Each agent is then decided by the paper's rule over
+ * @p mergeInside of its own area inside the agent's window), or is left out when that agent
+ * already has a cluster of its cascade (a fragment of the same robot); one that overlaps no
+ * agent starts one. Each agent is then decided by the paper's rule over
  * its own clusters (leadingVotes()): its location from its cluster with the most neighbours,
  * its view class from its best oriented one. Agents are ordered by neighbours, most first.
  * With one robot in view the first agent's location and class are the decision's.

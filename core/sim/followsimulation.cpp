@@ -70,8 +70,10 @@ std::vector<int> robotsOfAgents(
     return robotOf;
 }
 
-/** The agent to follow among the seen, confirmed ones: @p wanted when given, else the one
- *  nearest to @p lost's last estimate when the leader was lost, else the nearest. */
+/** The agent to follow among the seen, confirmed ones: @p wanted when given; when the
+ *  leader was lost, the one nearest to @p lost's last estimate if within kRechooseCm of it in
+ *  distance and offset (else none: the follower waits rather than take another robot); else
+ *  the nearest. */
 const TrackedAgent* chooseLeader(
     const std::vector<TrackedAgent>& agents, int wanted, const std::optional<TrackedAgent>& lost)
 {
@@ -89,7 +91,13 @@ const TrackedAgent* chooseLeader(
         }
         // Unranged (cut by the frame's edge) agents come last, by their width.
         double score = a.ranged ? a.distanceCm : 1e6 - a.box.width;
-        if (lost && a.ranged && lost->ranged) {
+        if (lost) {
+            constexpr double kRechooseCm = 50.0;
+            if (!a.ranged || !lost->ranged
+                || std::fabs(a.distanceCm - lost->distanceCm) > kRechooseCm
+                || std::fabs(a.offsetCm - lost->offsetCm) > kRechooseCm) {
+                continue;
+            }
             score = std::hypot(a.distanceCm - lost->distanceCm, a.offsetCm - lost->offsetCm);
         }
         if (!best || score < bestScore) {
@@ -246,6 +254,7 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
                 simFrame.agents = agents;
                 simFrame.leaderId = leaderId;
                 simFrame.agentRobots = robotOf;
+                simFrame.robots = frame.robots;
                 row.frames.push_back(std::move(simFrame));
                 continue;
             }

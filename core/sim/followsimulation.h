@@ -16,6 +16,7 @@
 #include "detection/detectionresult.h"
 #include "detection/searchoptions.h"
 #include "sim/kinematics.h"
+#include "sim/simworld.h"
 
 namespace tandem {
 
@@ -73,6 +74,8 @@ struct FollowSimulationFrame
     /** With agents: the robot (0 the leader, ...) each agent of this frame was matched to by
      *  its true window (-1: none), parallel to agents. */
     std::vector<int> agentRobots;
+    /** With agents: every robot's truth in this frame (SimFrame::robots). */
+    std::vector<RobotInFrame> robots;
 };
 
 /** @brief One control period of the run, truth beside what the follower knew. */
