@@ -175,6 +175,15 @@ bool readTruthTable(const QString& dirPath, std::vector<TruthRow>* rows, QString
         if (cRobot >= 0) {
             bool ok = false;
             row.robot = f[cRobot].toInt(&ok);
+            if (ok && row.robot > 0) {
+                *error = QStringLiteral("%1:%2: a render of several robots (robot %3): the "
+                                        "evaluations take one robot per frame, render with "
+                                        "--robots 1")
+                             .arg(csv.fileName())
+                             .arg(line)
+                             .arg(row.robot);
+                return false;
+            }
             if (!ok || row.robot < 0) {
                 *error = QStringLiteral("%1:%2: robot '%3' is not a robot number")
                              .arg(csv.fileName())
