@@ -586,6 +586,14 @@ Sélection : %1x%2 en (%3, %4)</translation>
         <source>%1, yaw unknown</source>
         <translation>%1, lacet inconnu</translation>
     </message>
+    <message>
+        <source>#%1 %2 cm, yaw %3°</source>
+        <translation>#%1 %2 cm, lacet %3°</translation>
+    </message>
+    <message>
+        <source>#%1 %2 cm, yaw unknown</source>
+        <translation>#%1 %2 cm, lacet inconnu</translation>
+    </message>
 </context>
 <context>
     <name>tandem::EstimatePlot</name>

@@ -586,6 +586,14 @@ Odabran: %1x%2 na (%3, %4)</translation>
         <source>%1, yaw unknown</source>
         <translation>%1, zakret nepoznat</translation>
     </message>
+    <message>
+        <source>#%1 %2 cm, yaw %3°</source>
+        <translation>#%1 %2 cm, zakret %3°</translation>
+    </message>
+    <message>
+        <source>#%1 %2 cm, yaw unknown</source>
+        <translation>#%1 %2 cm, zakret nepoznat</translation>
+    </message>
 </context>
 <context>
     <name>tandem::EstimatePlot</name>

@@ -114,6 +114,7 @@ void DetectionView::setImage(const QImage& image)
     m_trueBox.reset();
     m_givenYaw.reset();
     m_yawGiven = false;
+    m_agents.clear();
     update();
 }
 
@@ -262,11 +263,26 @@ void DetectionView::wheelEvent(QWheelEvent* event)
     event->accept();
 }
 
+void DetectionView::setAgents(const std::vector<TrackedAgent>& agents, int leaderId)
+{
+    m_agents = agents;
+    m_leaderId = leaderId;
+    update();
+}
+
+QString DetectionView::agentLabel(const TrackedAgent& a)
+{
+    const QString distance = a.ranged ? QString::number(a.distanceCm, 'f', 0) : QStringLiteral("?");
+    return a.yawDeg ? tr("#%1 %2 cm, yaw %3°").arg(a.id).arg(distance).arg(*a.yawDeg, 0, 'f', 0)
+                    : tr("#%1 %2 cm, yaw unknown").arg(a.id).arg(distance);
+}
+
 void DetectionView::mousePressEvent(QMouseEvent* event)
 {
     if (event->button() == Qt::LeftButton && !m_image.isNull()) {
         m_dragging = true;
         m_dragFrom = event->position();
+        m_pressAt = event->position();
         setCursor(Qt::ClosedHandCursor);
         event->accept();
         return;
@@ -292,6 +308,22 @@ void DetectionView::mouseReleaseEvent(QMouseEvent* event)
         m_dragging = false;
         unsetCursor();
         event->accept();
+        // A click, not a drag: the smallest agent's window under it picks that agent.
+        if ((event->position() - m_pressAt).manhattanLength() < 4) {
+            const QPointF at = widgetToImage(event->position());
+            const TrackedAgent* picked = nullptr;
+            for (const TrackedAgent& a : m_agents) {
+                const cv::Rect& r = a.seen ? a.box : a.predictedBox;
+                if (a.id >= 0 && r.contains(cv::Point(int(at.x()), int(at.y())))
+                    && (!picked
+                        || r.area() < (picked->seen ? picked->box : picked->predictedBox).area())) {
+                    picked = &a;
+                }
+            }
+            if (picked) {
+                Q_EMIT agentClicked(picked->id);
+            }
+        }
         return;
     }
     QWidget::mouseReleaseEvent(event);
@@ -558,7 +590,7 @@ void DetectionView::paintEvent(QPaintEvent*)
     }
     const double scale = this->scale();
     m_zoom.drawImage(painter, composed());
-    if (!m_detection && !m_trueBox) {
+    if (!m_detection && !m_trueBox && m_agents.empty()) {
         return;
     }
     // The overlays in whole screen pixels: thin pens on integer rectangles take the raster
@@ -620,6 +652,28 @@ void DetectionView::paintEvent(QPaintEvent*)
             painter.drawText(box, Qt::AlignCenter, l.text);
         }
         painter.setFont(saved);
+    }
+    // Several robots: each agent with its identity, the followed one thick.
+    for (const TrackedAgent& a : m_agents) {
+        if (a.id < 0) {
+            continue;
+        }
+        const bool leader = a.id == m_leaderId;
+        const QColor colour = leader ? QColor(255, 140, 0) : QColor(0, 200, 255);
+        painter.setPen(QPen(colour, leader ? 4 : 2, a.seen ? Qt::SolidLine : Qt::DotLine));
+        const QRect window = onScreen(a.seen ? a.box : a.predictedBox);
+        painter.drawRect(window);
+        QFont font = painter.font();
+        font.setBold(leader);
+        painter.setFont(font);
+        const QString text = agentLabel(a);
+        QRect box = QFontMetrics(font).boundingRect(text).adjusted(-4, -2, 4, 2);
+        box.moveTopLeft(QPoint(window.left(), window.bottom() + 3));
+        box.moveLeft(std::clamp(box.left(), 0, std::max(0, width() - box.width())));
+        box.moveTop(std::clamp(box.top(), 0, std::max(0, height() - box.height())));
+        painter.fillRect(box, QColor(colour.red() / 3, colour.green() / 3, colour.blue() / 3, 200));
+        painter.setPen(Qt::white);
+        painter.drawText(box, Qt::AlignCenter, text);
     }
     const std::optional<cv::Rect> decided = decidedWindow();
     if (!decided) {

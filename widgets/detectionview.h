@@ -13,6 +13,7 @@
 #include <QString>
 #include <QWidget>
 
+#include "control/agenttracker.h"
 #include "detection/detectionresult.h"
 #include "zoompan.h"
 
@@ -62,6 +63,15 @@ public:
     void clearDetection();
     /** @brief The leader's true box in this image (the simulation's), drawn green dashed. */
     void setTrueBox(const std::optional<cv::Rect>& box);
+    /**
+     * @brief Several robots: every tracked agent, drawn with its identity, distance and yaw
+     *        (the followed one, @p leaderId, thicker); a click on one emits agentClicked().
+     *        Empty: none drawn.
+     */
+    void setAgents(const std::vector<TrackedAgent>& agents, int leaderId);
+    const std::vector<TrackedAgent>& agents() const { return m_agents; }
+    /** @brief The label drawn at @p agent: `#ID D cm, yaw Y°`. */
+    static QString agentLabel(const TrackedAgent& agent);
     /** @brief The yaw estimated for this image's decision; without one the view estimates it
      *         from the image (estimateYaw()). */
     void setEstimatedYaw(const std::optional<double>& yawDeg);
@@ -128,6 +138,8 @@ public:
 Q_SIGNALS:
     /** Emitted as the mouse moves over the view (and when the frame under it changes). */
     void pixelHovered(const tandem::PixelReadout& readout);
+    /** The user clicked (without dragging) on the agent of identity @p id. */
+    void agentClicked(int id);
 
 protected:
     void paintEvent(QPaintEvent* event) override;
@@ -182,6 +194,9 @@ private:
     ZoomPan m_zoom{this};
     bool m_dragging = false;
     QPointF m_dragFrom;
+    QPointF m_pressAt;
+    std::vector<TrackedAgent> m_agents;
+    int m_leaderId = -1;
     std::optional<QPointF> m_hover;
 
     QList<QAction*> m_overlayActions;

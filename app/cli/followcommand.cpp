@@ -389,7 +389,7 @@ int runFollow(const QStringList& arguments)
         out() << QStringLiteral("robots=%1 leader_id=%2 leader_robot=%3 leader_choices=%4 "
                                 "identities=%5 identity_switches=%6 "
                                 "identity_switches_per_min=%7 identity_swaps=%8 "
-                                "detect_ms_mean=%9\n")
+                                "detect_ms_mean=%9 leader_frames=%10 leader_on_other_robot=%11\n")
                      .arg(o.robots)
                      .arg(s.leaderId)
                      .arg(s.leaderRobot)
@@ -398,7 +398,9 @@ int runFollow(const QStringList& arguments)
                      .arg(s.identitySwitches)
                      .arg(minutes > 0 ? s.identitySwitches / minutes : 0.0, 0, 'f', 2)
                      .arg(s.identitySwaps)
-                     .arg(s.meanDetectMs, 0, 'f', 2);
+                     .arg(s.meanDetectMs, 0, 'f', 2)
+                     .arg(s.leaderFrames)
+                     .arg(s.leaderOnOtherRobot);
         for (size_t r = 0; r < s.visibleFrames.size(); ++r) {
             out() << QStringLiteral("robot=%1 visible_frames=%2 agent_frames=%3 recall=%4\n")
                          .arg(r)

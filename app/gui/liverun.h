@@ -13,6 +13,7 @@
 #include <QObject>
 #include <QString>
 
+#include "control/agenttracker.h"
 #include "control/followcontroller.h"
 #include "detection/detectionresult.h"
 #include "detection/searchoptions.h"
@@ -38,6 +39,9 @@ struct LiveFrame
     std::optional<cv::Rect> trueBox; ///< the leader's true box in the image, when visible
     /** What the follow loop measured of the detection (measureDecision()), with a hit. */
     std::optional<FollowMeasurement> measurement;
+    /** Several robots: every agent tracked, and the identity followed (-1: none yet). */
+    std::vector<TrackedAgent> agents;
+    int leaderId = -1;
 };
 
 /**

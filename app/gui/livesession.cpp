@@ -88,6 +88,13 @@ void LiveSession::abandonEnding()
     }
 }
 
+void LiveSession::requestLeader(int id)
+{
+    if (auto* simulation = qobject_cast<LiveSimulation*>(m_run)) {
+        simulation->requestLeader(id);
+    }
+}
+
 void LiveSession::setSimulationOptions(const FollowSimulationOptions& options)
 {
     m_simulationOptions = options;

@@ -72,6 +72,9 @@ public:
     void setDecisionOptions(const DecisionOptions& options);
     void setSearchOptions(const SearchOptions& options);
 
+    /** @brief The simulated world follows the agent of identity @p id (a click on it). */
+    void requestLeader(int id);
+
     /** @brief A frame was shown; the GUI thread spent @p guiMs on it. */
     void countFrame(double guiMs);
     LiveStats stats() const;

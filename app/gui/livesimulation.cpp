@@ -21,6 +21,8 @@ bool LiveSimulation::start(FollowSimulationOptions options)
     }
     options.realTimeFactor = 1.0;
     options.stop = stopFlag();
+    m_requestedLeader = -1;
+    options.requestedLeader = &m_requestedLeader;
     options.beforeDetection = [this](Detector& detector) { applyPendingOptions(detector); };
     options.beforeStep = [this](FollowController& controller) {
         if (const std::optional<FollowOptions> pending = takePendingFollowOptions()) {
@@ -45,9 +47,9 @@ bool LiveSimulation::start(FollowSimulationOptions options)
                     return;
                 }
                 const FollowSimulationFrame& f = row.frames.back();
-                post(
-                    LiveFrame{f.image, f.detection, row.tick.step, row.tS, true, row.trueDistanceCm,
-                        row.trueOffsetCm, row.trueYawDeg, row.estimatedYawDeg, f.trueBox, {}});
+                post(LiveFrame{f.image, f.detection, row.tick.step, row.tS, true,
+                    row.trueDistanceCm, row.trueOffsetCm, row.trueYawDeg, row.estimatedYawDeg,
+                    f.trueBox, {}, f.agents, f.leaderId});
             },
             &summary, &error);
         return ok ? QString() : error;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <mutex>
 #include <optional>
 
@@ -28,12 +29,17 @@ public:
 
     QString description() const override;
 
+    /** @brief Follow the agent of identity @p id from the run's next frame on (several
+     *         robots); returns at once. */
+    void requestLeader(int id) { m_requestedLeader = id; }
+
 protected:
     SessionSettings recordingSettings() const override;
 
 private:
     mutable std::mutex m_mutex;
     FollowSimulationOptions m_options; ///< as started
+    std::atomic<int> m_requestedLeader{-1};
 };
 
 } // namespace tandem

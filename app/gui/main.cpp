@@ -20,6 +20,7 @@
 #include "detection/viewclass.h"
 #include "estimation/profilefile.h"
 #include "install/datapaths.h"
+#include "sim/crossingrobots.h"
 #include "mainwindow.h"
 
 namespace {
@@ -126,6 +127,11 @@ int main(int argc, char* argv[])
             QStringLiteral("Record the live run (the simulated world or --source) from the start "
                            "into the session folder DIR."),
             QStringLiteral("DIR")},
+        {QStringLiteral("robots"),
+            QStringLiteral("Robots in the simulated world, the leader included (1-4; default 1): "
+                           "every robot is found and shown with its identity; click one to "
+                           "follow it."),
+            QStringLiteral("N")},
         {QStringLiteral("quit-after"),
             QStringLiteral("Quit after SECONDS, printing frames=N dropped=M detect_ms_p50=X "
                            "gui_ms_p95=Y."),
@@ -150,6 +156,18 @@ int main(int argc, char* argv[])
         if (!ok || !(*quitAfterS >= 0) || *quitAfterS > 2'000'000) {
             std::fprintf(stderr, "tandem: --quit-after: '%s' is not a number of seconds\n",
                 qPrintable(parser.value(QStringLiteral("quit-after"))));
+            return 2;
+        }
+    }
+
+    int robots = 1;
+    if (parser.isSet(QStringLiteral("robots"))) {
+        bool ok = false;
+        robots = parser.value(QStringLiteral("robots")).toInt(&ok);
+        if (!ok || robots < 1 || robots > tandem::CrossingRobots::kMaxRobots) {
+            std::fprintf(stderr, "tandem: --robots: '%s' is not 1-%d\n",
+                qPrintable(parser.value(QStringLiteral("robots"))),
+                tandem::CrossingRobots::kMaxRobots);
             return 2;
         }
     }
@@ -204,11 +222,12 @@ int main(int argc, char* argv[])
     }
     const QStringList images = parser.positionalArguments();
     QString worldError;
-    const auto world = shippedWorld(&worldError);
+    auto world = shippedWorld(&worldError);
     if (!world) {
         std::fprintf(stderr, "tandem: no simulated world: %s\n", qPrintable(worldError));
     }
     if (world) {
+        world->robots = robots;
         window.setSimulationOptions(*world);
     }
     if (sourceProfile) {

@@ -217,6 +217,7 @@ void MainWindow::showLiveFrame(const LiveFrame& frame)
     m_view->setTrueBox(frame.trueBox);
     m_view->setEstimatedYaw(frame.estimatedYawDeg);
     showDetection(frame.detection);
+    m_view->setAgents(frame.agents, frame.leaderId);
     statusBar()->showMessage(m_session->statusLine(frame));
     if (!m_following->isFollowing()) {
         m_followPanel->showStep(frame.step); // else each period of the robot's goes there
@@ -342,6 +343,8 @@ void MainWindow::buildUi()
     // the live charts' redraws, recording (robot following comes with the Robot menu below).
     m_session = new LiveSession(m_followPanel, this);
     connect(m_session, &LiveSession::frameReady, this, &MainWindow::showLiveFrame);
+    // Several robots: a click on an agent makes it the leader.
+    connect(m_view, &DetectionView::agentClicked, m_session, &LiveSession::requestLeader);
     connect(m_session, &LiveSession::ended, this, &MainWindow::liveRunEnded);
     connect(m_session, &LiveSession::statusMessage, this, &MainWindow::showStatus);
     m_still = new StillDetection(m_thresholds, m_session, this);

@@ -224,6 +224,17 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
                     last = id;
                     lastFoundFrame[size_t(r.robot)] = summary->frames;
                 }
+                if (o.requestedLeader) {
+                    const int wanted = o.requestedLeader->load();
+                    const TrackedAgent* a = tracker.find(wanted);
+                    if (a && wanted != leaderId) {
+                        const int robot = robotOf[size_t(a - agents.data())];
+                        leaderRobot = robot >= 0 ? robot : leaderRobot;
+                        leaderId = wanted;
+                        ++summary->leaderChoices;
+                        lostLeader.reset();
+                    }
+                }
                 if (!tracker.find(leaderId)) {
                     const TrackedAgent* chosen = chooseLeader(
                         agents, summary->leaderChoices == 0 ? o.leaderId : -1, lostLeader);
@@ -240,6 +251,9 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
                 if (const TrackedAgent* leader = tracker.find(leaderId)) {
                     lostLeader = *leader;
                     if (leader->seen) {
+                        ++summary->leaderFrames;
+                        const int on = robotOf[size_t(leader - agents.data())];
+                        summary->leaderOnOtherRobot += on >= 0 && on != leaderRobot;
                         loop.addMeasurement(leader->measurement);
                         row.viewClass = viewClassName(leader->viewClass);
                         const LeaderGeometry& g = frame.robots[size_t(leaderRobot)].geometry;

@@ -56,6 +56,9 @@ struct FollowSimulationOptions
      *  confirmed agent when the first is confirmed. */
     int leaderId = -1;
     AgentTrackerOptions tracker; ///< with agents (its calibration is follow's)
+    /** With agents: set from another thread to the identity to follow from the next frame on
+     *  (a click on an agent in the window); -1 or an identity not tracked: no change. */
+    const std::atomic<int>* requestedLeader = nullptr;
 };
 
 /** @brief A camera frame that arrived in a control period, with what the cascades made of it. */
@@ -132,6 +135,10 @@ struct FollowSimulationSummary
     int leaderId = -1;     ///< the identity followed (its last, if it had to be re-chosen)
     int leaderChoices = 0; ///< how often a leader was chosen (1: never lost)
     int identities = 0;    ///< identities handed out
+    /** Frames the followed agent was seen in, and of those the ones in which it was on another
+     *  robot than leaderRobot (its true window's): the follower following the wrong robot. */
+    int leaderFrames = 0;
+    int leaderOnOtherRobot = 0;
     /** Per robot: frames it was in view in (as a data set's box that is not ignored: its
      *  window wholly in the frame, kMinVisibleFraction of it unhidden) and frames in which a
      *  seen agent was on it (true window IoU >= 0.3): recall per agent. */

@@ -203,6 +203,55 @@ private Q_SLOTS:
         QCOMPARE(whitePixels(view.grab().toImage()), 0);
     }
 
+    void agentsAreDrawnAndAClickPicksOne()
+    {
+        DetectionView view;
+        view.resize(640, 480);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        view.setImage(testImage()); // 320x240 at scale 2
+        view.setDetection(testDetection());
+        TrackedAgent leader;
+        leader.id = 0;
+        leader.seen = true;
+        leader.box = cv::Rect(20, 20, 60, 30);
+        leader.ranged = true;
+        leader.distanceCm = 161.6;
+        leader.yawDeg = 64.6;
+        TrackedAgent other = leader;
+        other.id = 3;
+        other.box = cv::Rect(200, 150, 80, 36);
+        other.distanceCm = 253;
+        other.yawDeg.reset();
+        TrackedAgent tentative = leader;
+        tentative.id = -1;
+        tentative.box = cv::Rect(100, 100, 40, 20);
+        const QImage before = view.grab().toImage();
+        view.setAgents({leader, other, tentative}, 0);
+        QCOMPARE(DetectionView::agentLabel(leader), QStringLiteral("#0 162 cm, yaw 65°"));
+        QCOMPARE(DetectionView::agentLabel(other), QStringLiteral("#3 253 cm, yaw unknown"));
+        const QImage after = view.grab().toImage();
+        // The followed agent's window in orange at its place (image (20, 20) is (40, 40)).
+        QCOMPARE(after.pixelColor(QPoint(41, 60)), QColor(255, 140, 0));
+        QVERIFY(before != after);
+
+        QSignalSpy clicked(&view, &DetectionView::agentClicked);
+        // A click inside agent 3, one inside the tentative agent (no identity: nothing), one
+        // on no agent, and a drag across agent 0 (a pan, not a click).
+        for (const QPointF at : {QPointF(480, 340), QPointF(240, 220), QPointF(620, 20)}) {
+            sendMouse(&view, QEvent::MouseButtonPress, at, Qt::LeftButton);
+            sendMouse(&view, QEvent::MouseButtonRelease, at, Qt::NoButton);
+        }
+        sendMouse(&view, QEvent::MouseButtonPress, QPointF(60, 60), Qt::LeftButton);
+        sendMouse(&view, QEvent::MouseMove, QPointF(90, 70), Qt::LeftButton);
+        sendMouse(&view, QEvent::MouseButtonRelease, QPointF(90, 70), Qt::NoButton);
+        QCOMPARE(clicked.count(), 1);
+        QCOMPARE(clicked.at(0).at(0).toInt(), 3);
+        // A new frame forgets the agents.
+        view.setImage(testImage());
+        QVERIFY(view.agents().empty());
+    }
+
     void zoomAboutAPointPanAndFit()
     {
         DetectionView view;
