@@ -113,6 +113,10 @@ int runEvaluateDataset(const QCommandLineParser& parser)
         err() << "tandem-cli evaluate: " << why << "\n";
         return ExitUsage;
     }
+    if (o.search.agents) {
+        err() << "tandem-cli evaluate: --agents: the evaluations take one robot per frame\n";
+        return ExitUsage;
+    }
     if (!read.ok()) {
         err() << "tandem-cli evaluate: " << read.error() << "\n";
         return ExitUsage;

@@ -226,8 +226,9 @@ int runFollow(const QStringList& arguments)
         return ExitUsage;
     }
     if (robot
-        && (parser.isSet(QStringLiteral("robots")) || parser.isSet(QStringLiteral("leader")))) {
-        err() << "tandem-cli follow: --robots and --leader: only with --sim\n";
+        && (parser.isSet(QStringLiteral("robots")) || parser.isSet(QStringLiteral("leader"))
+            || o.search.agents)) {
+        err() << "tandem-cli follow: --robots, --leader and --agents: only with --sim\n";
         return ExitUsage;
     }
     if (parser.isSet(QStringLiteral("leader")) && o.robots < 2 && !o.search.agents) {
