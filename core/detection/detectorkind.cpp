@@ -202,13 +202,17 @@ std::vector<CascadeDetection> CascadeKind::scan(const cv::Mat& grey, const cv::R
     finish(gate);
     const std::vector<GateRegion> regions = gateRegions(out[size_t(gate)].rawHits, roi, search);
     // One pyramid per region for all the others when Tandem's evaluator runs them all with one
-    // window size: the same resized images and integrals, built once instead of once each.
+    // window size and feature type: the same resized images and integrals, built once instead
+    // of once each.
     const StumpCascade* builder = nullptr;
     bool tilted = false;
     bool shared = search.ownEvaluator && search.sharedPyramid;
     for (const int i : others) {
         const StumpCascade* own = shared ? m_bank.ownEvaluator(i) : nullptr;
-        if (!own || (builder && own->windowSize() != builder->windowSize())) {
+        if (!own
+            || (builder
+                && (own->windowSize() != builder->windowSize()
+                    || own->readsSquares() != builder->readsSquares()))) {
             shared = false;
             break;
         }

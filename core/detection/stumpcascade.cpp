@@ -747,6 +747,11 @@ bool StumpCascade::needsTilted() const
     return m_model && m_model->hasTilted;
 }
 
+bool StumpCascade::readsSquares() const
+{
+    return m_model && !m_model->lbp;
+}
+
 bool StumpCascade::canScan(const StumpPyramid& pyramid) const
 {
     const StumpPyramid::Data& d = *pyramid.m_data;

@@ -125,6 +125,8 @@ public:
         const EdgePad& pad, bool tilted, StumpPyramid& into) const;
     /** @brief True when this cascade reads tilted integrals. */
     bool needsTilted() const;
+    /** @brief True for a HAAR cascade (it normalises by the squared sums); false for LBP. */
+    bool readsSquares() const;
     /** @brief True when @p pyramid was built for this cascade's window with the planes it reads. */
     bool canScan(const StumpPyramid& pyramid) const;
     /**

@@ -74,8 +74,17 @@ std::vector<int> robotsOfAgents(
  *  leader was lost, the one nearest to @p lost's last estimate if within kRechooseCm of it in
  *  distance and offset (else none: the follower waits rather than take another robot); else
  *  the nearest. */
+/** A lost leader's last estimate, what chooseLeader() compares candidates with. */
+struct LostLeader
+{
+    bool lost = false;
+    bool ranged = false;
+    double distanceCm = 0;
+    double offsetCm = 0;
+};
+
 const TrackedAgent* chooseLeader(
-    const std::vector<TrackedAgent>& agents, int wanted, const std::optional<TrackedAgent>& lost)
+    const std::vector<TrackedAgent>& agents, int wanted, const LostLeader& lost)
 {
     const TrackedAgent* best = nullptr;
     double bestScore = 0;
@@ -91,14 +100,13 @@ const TrackedAgent* chooseLeader(
         }
         // Unranged (cut by the frame's edge) agents come last, by their width.
         double score = a.ranged ? a.distanceCm : 1e6 - a.box.width;
-        if (lost) {
+        if (lost.lost) {
             constexpr double kRechooseCm = 50.0;
-            if (!a.ranged || !lost->ranged
-                || std::fabs(a.distanceCm - lost->distanceCm) > kRechooseCm
-                || std::fabs(a.offsetCm - lost->offsetCm) > kRechooseCm) {
+            if (!a.ranged || !lost.ranged || std::fabs(a.distanceCm - lost.distanceCm) > kRechooseCm
+                || std::fabs(a.offsetCm - lost.offsetCm) > kRechooseCm) {
                 continue;
             }
-            score = std::hypot(a.distanceCm - lost->distanceCm, a.offsetCm - lost->offsetCm);
+            score = std::hypot(a.distanceCm - lost.distanceCm, a.offsetCm - lost.offsetCm);
         }
         if (!best || score < bestScore) {
             best = &a;
@@ -155,7 +163,7 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
     AgentTracker tracker(trackerOptions);
     int leaderId = -1;
     int leaderRobot = 0;
-    std::optional<TrackedAgent> lostLeader;
+    LostLeader lostLeader;
     WheelMotion wheels;
     std::vector<int> lastIdOfRobot(size_t(std::max(1, o.robots)), -1);
     std::vector<int> lastFoundFrame(size_t(std::max(1, o.robots)), 0);
@@ -193,7 +201,8 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
             ++summary->frames;
             firstFrameS = firstFrameS < 0 ? captureMs / 1000.0 : firstFrameS;
             lastFrameS = captureMs / 1000.0;
-            FollowSimulationFrame simFrame{frame.image, captureMs, detection, trueBox, {}, -1, {}};
+            FollowSimulationFrame simFrame{
+                frame.image, captureMs, detection, trueBox, {}, -1, {}, {}};
             const Decision& d = detection.decision;
             if (multi && !o.idealDetections) {
                 tracker.update(frame.image, detection.agents, wheels.leftCmS, wheels.rightCmS);
@@ -232,7 +241,7 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
                         leaderRobot = robot >= 0 ? robot : leaderRobot;
                         leaderId = wanted;
                         ++summary->leaderChoices;
-                        lostLeader.reset();
+                        lostLeader = {};
                     }
                 }
                 if (!tracker.find(leaderId)) {
@@ -245,11 +254,11 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
                         }
                         leaderId = chosen->id;
                         ++summary->leaderChoices;
-                        lostLeader.reset();
+                        lostLeader = {};
                     }
                 }
                 if (const TrackedAgent* leader = tracker.find(leaderId)) {
-                    lostLeader = *leader;
+                    lostLeader = {true, leader->ranged, leader->distanceCm, leader->offsetCm};
                     if (leader->seen) {
                         ++summary->leaderFrames;
                         const int on = robotOf[size_t(leader - agents.data())];

@@ -88,8 +88,8 @@ private Q_SLOTS:
             QVERIFY2(truth.visibleFraction > 0.99, qPrintable(where));
             QVERIFY2(std::abs(truth.windowBox.width * 22.0 / 50.0 - truth.windowBox.height) <= 1.0,
                 qPrintable(where));
-            cv::Mat body = renderer.idBuffer() >= uchar(SurfaceId::LeaderBody)
-                & renderer.idBuffer() != uchar(SurfaceId::LeaderMast);
+            cv::Mat body = (renderer.idBuffer() >= uchar(SurfaceId::LeaderBody))
+                & (renderer.idBuffer() != uchar(SurfaceId::LeaderMast));
             const cv::Rect seen = cv::boundingRect(body);
             QVERIFY2((seen & truth.windowBox) == seen, qPrintable(where));
             // The tight body box and the projected one agree to a pixel or two.
