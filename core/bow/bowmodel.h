@@ -46,7 +46,7 @@ struct BowModel
      * √scaleFactor apart (BowScanner::search()'s refinement); 0: no refinement (models written
      * before the field existed).
      */
-    int refineWindows = 2;
+    int refineWindows = 1;
 
     // What it was trained with (informative; the scanner does not read them).
     double c = 120;    ///< the SVM's C

@@ -23,8 +23,8 @@ using namespace tandem;
 namespace {
 
 // Measured on these sets (train seed 1601, 120 renders; test seed 2602, 80 renders) with the
-// default options but 100 words, seed 5: TP=24 FP=16 FN=10 TN=35, precision 0.600, recall
-// 0.706, F 0.649 (34 leaders: a small sample; 0.486 before box voting, 0.575 before the
+// default options but 100 words, seed 5: TP=23 FP=17 FN=11 TN=35, precision 0.575, recall
+// 0.676, F 0.622 (34 leaders: a small sample; 0.486 before box voting, 0.575 before the
 // refinement around the best windows). The bounds leave a margin below.
 constexpr double kMinRecall = 0.58;
 constexpr double kMinPrecision = 0.5;
@@ -225,7 +225,7 @@ private Q_SLOTS:
         plain.refineWindows = 0;
         const BowScanner unrefined(plain);
         const BowScanner scanner(*m_model);
-        QCOMPARE(m_model->refineWindows, 2);
+        QCOMPARE(m_model->refineWindows, 1);
         // Without it the search is the scan's windows above the threshold.
         QVERIFY(unrefined.search(grey).above == unrefined.scanAbove(grey));
 
@@ -248,8 +248,8 @@ private Q_SLOTS:
                     .size()),
             1);
 
-        // With it, the scan's windows and more, each new one around one of the two best (every
-        // window above the threshold, so that this frame has several).
+        // With it, the scan's windows and more, each new one around the best (every window above
+        // the threshold, so that this frame has several).
         BowModel low = *m_model;
         low.scoreThreshold = -1e9;
         const BowScanner lowScanner(low);
@@ -264,7 +264,7 @@ private Q_SLOTS:
             // Inside the box widened by a quarter each side and heightened by its height each
             // side (a pixel's rounding allowed).
             const bool near
-                = std::any_of(coarse.begin(), coarse.begin() + 2, [&](const ScoredWindow& c) {
+                = std::any_of(coarse.begin(), coarse.begin() + 1, [&](const ScoredWindow& c) {
                       const int dx = (c.box.width + 3) / 4 + 1;
                       const cv::Rect around(c.box.x - dx, c.box.y - c.box.height - 1,
                           c.box.width + 2 * dx, 3 * c.box.height + 2);
