@@ -102,8 +102,7 @@ SessionSettings robotSessionSettings(
 
 int runFollowRobot(const FollowRobotOptions& o)
 {
-    const DetectorSpec spec
-        = o.detector.isEmpty() ? DetectorSpec::wifiCascades(o.cascadeDir) : o.detector;
+    const DetectorSpec spec = o.detector.orWifiCascades(o.cascadeDir);
     QString error;
     std::unique_ptr<Detector> detector = makeDetector(spec, o.search, o.decision, &error);
     if (!detector) {

@@ -263,21 +263,20 @@ std::vector<BowLevel> BowScanner::refineLevels(const cv::Rect& box, cv::Size fra
 BowScanner::Search BowScanner::search(
     const cv::Mat& grey, const cv::Rect& region, cv::Size minSize, cv::Size maxSize) const
 {
+    CV_Assert(grey.type() == CV_8UC1);
     Search s;
-    s.above = scanAbove(grey, region, minSize, maxSize);
+    const std::vector<BowLevel> levels = scanLevels(m_model, grey.size(), region, minSize, maxSize);
+    std::vector<ScoredWindow> scanned;
+    scoreLevels(grey, levels, 0, scanned);
+    appendAbove(scanned, s.above);
     const std::vector<ScoredWindow> coarse = nonMaximumSuppression(s.above, m_model.nmsIou);
     const size_t refined = std::min(coarse.size(), size_t(std::max(m_model.refineWindows, 0)));
     std::vector<ScoredWindow> fine;
-    const int firstLevel = int(scanLevels(m_model, grey.size(), region, minSize, maxSize).size());
     for (size_t i = 0; i < refined; ++i) {
         scoreLevels(grey, refineLevels(coarse[i].box, grey.size(), region, minSize, maxSize),
-            firstLevel, fine);
+            int(levels.size()), fine);
     }
-    for (const ScoredWindow& w : fine) {
-        if (w.score > m_model.scoreThreshold) {
-            s.above.push_back(w);
-        }
-    }
+    appendAbove(fine, s.above);
     s.kept = nonMaximumSuppression(s.above, m_model.nmsIou);
     s.unvoted = s.kept;
     voteBoxes(s.kept, s.above, m_model.nmsIou, m_model.scoreThreshold, m_model);
@@ -296,15 +295,21 @@ std::vector<ScoredWindow> BowScanner::detect(
     return search(grey, region, minSize, maxSize).kept;
 }
 
+void BowScanner::appendAbove(
+    const std::vector<ScoredWindow>& windows, std::vector<ScoredWindow>& out) const
+{
+    for (const ScoredWindow& w : windows) {
+        if (w.score > m_model.scoreThreshold) {
+            out.push_back(w);
+        }
+    }
+}
+
 std::vector<ScoredWindow> BowScanner::scanAbove(
     const cv::Mat& grey, const cv::Rect& region, cv::Size minSize, cv::Size maxSize) const
 {
     std::vector<ScoredWindow> above;
-    for (ScoredWindow& w : scan(grey, region, minSize, maxSize)) {
-        if (w.score > m_model.scoreThreshold) {
-            above.push_back(w);
-        }
-    }
+    appendAbove(scan(grey, region, minSize, maxSize), above);
     return above;
 }
 

@@ -148,6 +148,9 @@ public:
     double score(const cv::Mat& feature) const;
 
 private:
+    /** The windows of @p windows whose score exceeds the threshold, appended to @p out. */
+    void appendAbove(
+        const std::vector<ScoredWindow>& windows, std::vector<ScoredWindow>& out) const;
     /** Every window of @p levels with its score; `level` counts from @p firstLevel. */
     void scoreLevels(const cv::Mat& grey, const std::vector<BowLevel>& levels, int firstLevel,
         std::vector<ScoredWindow>& out) const;

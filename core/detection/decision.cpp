@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "evaluation/cascadeevaluation.h"
+
 namespace tandem {
 
 DecisionMaker::DecisionMaker(DecisionOptions options)
@@ -85,8 +87,7 @@ std::vector<AgentDetection> decideAgents(const std::vector<std::vector<Neighbour
         bool fragment = false;
         for (size_t a = 0; a < agents.size() && joined < 0 && !fragment; ++a) {
             const double inter = double((r & windows[a]).area());
-            const double uni = double(r.area()) + double(windows[a].area()) - inter;
-            if ((uni > 0 && inter / uni >= mergeIou)
+            if (intersectionOverUnion(r, windows[a]) >= mergeIou
                 || (r.area() > 0 && inter / double(r.area()) >= mergeInside)) {
                 // A second, smaller cluster of a cascade already on this agent is a part of
                 // the same robot, not another one.

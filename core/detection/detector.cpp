@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <tuple>
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
@@ -108,23 +107,18 @@ FrameDetection Detector::detect(const cv::Mat& frame)
         result.maxSize = m_search.maxSize;
         result.searchRegion = whole;
         result.cascades = runCascades(grey, result.searchRegion, result.minSize, result.maxSize);
-    } else if (windows.size() == 1) {
-        result.searchRegion = windows[0].region;
-        result.minSize = windows[0].minSize;
-        result.maxSize = windows[0].maxSize;
-        result.cascades = runCascades(grey, result.searchRegion, result.minSize, result.maxSize);
     } else {
-        result.searchRegion = windows[0].region;
-        result.minSize = windows[0].minSize;
-        result.maxSize = windows[0].maxSize;
-        for (const TrackingWindow& w : windows) {
-            result.searchRegion |= w.region;
-            result.minSize = cv::Size(std::min(result.minSize.width, w.minSize.width),
-                std::min(result.minSize.height, w.minSize.height));
-            result.maxSize = cv::Size(std::max(result.maxSize.width, w.maxSize.width),
-                std::max(result.maxSize.height, w.maxSize.height));
+        // One region, or several searched each on its own: the result names their union.
+        SearchRegion all = windows.front();
+        for (size_t k = 1; k < windows.size(); ++k) {
+            unite(all, windows[k]);
         }
-        result.cascades = scanRegions(grey, windows);
+        result.searchRegion = all.region;
+        result.minSize = all.minSize;
+        result.maxSize = all.maxSize;
+        result.cascades = windows.size() == 1
+            ? runCascades(grey, all.region, all.minSize, all.maxSize)
+            : scanRegions(grey, windows);
     }
     if (m_search.agents && result.mode == SearchMode::Tracking) {
         for (const TrackingWindow& w : windows) {
@@ -160,25 +154,7 @@ std::vector<Detector::TrackingWindow> Detector::agentWindows(const cv::Rect& who
         }
     }
     // Overlapping regions are searched once, as their union with both size ranges.
-    for (bool merged = true; merged;) {
-        merged = false;
-        for (size_t i = 0; i < windows.size() && !merged; ++i) {
-            for (size_t j = i + 1; j < windows.size() && !merged; ++j) {
-                if ((windows[i].region & windows[j].region).empty()) {
-                    continue;
-                }
-                TrackingWindow& a = windows[i];
-                const TrackingWindow& b = windows[j];
-                a.region |= b.region;
-                a.minSize = cv::Size(std::min(a.minSize.width, b.minSize.width),
-                    std::min(a.minSize.height, b.minSize.height));
-                a.maxSize = cv::Size(std::max(a.maxSize.width, b.maxSize.width),
-                    std::max(a.maxSize.height, b.maxSize.height));
-                windows.erase(windows.begin() + std::ptrdiff_t(j));
-                merged = true;
-            }
-        }
-    }
+    mergeOverlapping(windows);
     if (windows.empty()) {
         m_framesSinceFull = 0;
     } else {
@@ -192,30 +168,26 @@ std::vector<CascadeDetection> Detector::scanRegions(
 {
     std::vector<CascadeDetection> merged;
     std::vector<std::vector<std::pair<cv::Rect, double>>> hits;
+    std::vector<char> scoring; // per model: the kind scores its windows
     for (const TrackingWindow& w : windows) {
         const std::vector<CascadeDetection> part
             = runCascades(grey, w.region, w.minSize, w.maxSize);
         merged.resize(part.size());
         hits.resize(part.size());
+        scoring.resize(part.size(), 0);
         for (size_t i = 0; i < part.size(); ++i) {
             for (size_t k = 0; k < part[i].rawHits.size(); ++k) {
                 hits[i].emplace_back(
                     part[i].rawHits[k], k < part[i].scores.size() ? part[i].scores[k] : 0.0);
             }
-            if (!part[i].scores.empty()) {
-                merged[i].scores.push_back(0.0); // marks a scoring kind until filled below
-            }
+            scoring[i] = scoring[i] || !part[i].scores.empty();
         }
     }
     // As one scan would give them: sorted, grouped.
-    const auto rectLess = [](const cv::Rect& a, const cv::Rect& b) {
-        return std::tie(a.y, a.x, a.width, a.height) < std::tie(b.y, b.x, b.width, b.height);
-    };
     for (size_t i = 0; i < merged.size(); ++i) {
         std::sort(hits[i].begin(), hits[i].end(),
             [&](const auto& a, const auto& b) { return rectLess(a.first, b.first); });
-        const bool scored = !merged[i].scores.empty();
-        merged[i].scores.clear();
+        const bool scored = scoring[i] != 0;
         for (const auto& [rect, score] : hits[i]) {
             merged[i].rawHits.push_back(rect);
             if (scored) {

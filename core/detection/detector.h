@@ -72,12 +72,7 @@ public:
 
 private:
     /** Where tracking searches around @p last: the region and the window sizes. */
-    struct TrackingWindow
-    {
-        cv::Rect region;
-        cv::Size minSize;
-        cv::Size maxSize;
-    };
+    using TrackingWindow = SearchRegion;
     TrackingWindow trackingWindow(const cv::Rect& last, const cv::Rect& whole) const;
     std::vector<CascadeVote> votesOf(const std::vector<CascadeDetection>& cascades) const;
     void updateTracking(const Decision& decision, const cv::Size& frameSize);

@@ -36,6 +36,11 @@ struct DetectorSpec
     }
     /** @brief The five Wifibot cascades of @p dir in the paper's order (wifiCascadeNames()). */
     static DetectorSpec wifiCascades(const QString& dir);
+    /** @brief This spec, or wifiCascades(@p dir) when it names nothing. */
+    DetectorSpec orWifiCascades(const QString& dir) const
+    {
+        return isEmpty() ? wifiCascades(dir) : *this;
+    }
     bool isEmpty() const
     {
         return cascadeFiles.isEmpty() && cascadesDir.isEmpty() && bowModel.isEmpty();

@@ -12,14 +12,19 @@
 
 namespace tandem {
 
-namespace {
-
 bool rectLess(const cv::Rect& a, const cv::Rect& b)
 {
     return std::tie(a.y, a.x, a.width, a.height) < std::tie(b.y, b.x, b.width, b.height);
 }
 
-} // namespace
+void unite(SearchRegion& into, const SearchRegion& other)
+{
+    into.region |= other.region;
+    into.minSize = cv::Size(std::min(into.minSize.width, other.minSize.width),
+        std::min(into.minSize.height, other.minSize.height));
+    into.maxSize = cv::Size(std::max(into.maxSize.width, other.maxSize.width),
+        std::max(into.maxSize.height, other.maxSize.height));
+}
 
 QStringList DetectorKind::names() const
 {
@@ -93,7 +98,16 @@ std::vector<CascadeKind::GateRegion> CascadeKind::gateRegions(
         g.maxSize = cv::Size(int(std::ceil(g.maxSize.width * (1.0 + tol))),
             int(std::ceil(g.maxSize.height * (1.0 + tol))));
     }
-    // Overlapping regions become one, so that no window is searched twice.
+    mergeOverlapping(regions);
+    for (GateRegion& g : regions) {
+        g.region &= within;
+    }
+    std::erase_if(regions, [](const GateRegion& g) { return g.region.empty(); });
+    return regions;
+}
+
+void mergeOverlapping(std::vector<SearchRegion>& regions)
+{
     for (bool merged = true; merged;) {
         merged = false;
         for (size_t a = 0; a < regions.size() && !merged; ++a) {
@@ -101,23 +115,12 @@ std::vector<CascadeKind::GateRegion> CascadeKind::gateRegions(
                 if ((regions[a].region & regions[b].region).empty()) {
                     continue;
                 }
-                GateRegion& g = regions[a];
-                const GateRegion& h = regions[b];
-                g.region |= h.region;
-                g.minSize = cv::Size(std::min(g.minSize.width, h.minSize.width),
-                    std::min(g.minSize.height, h.minSize.height));
-                g.maxSize = cv::Size(std::max(g.maxSize.width, h.maxSize.width),
-                    std::max(g.maxSize.height, h.maxSize.height));
+                unite(regions[a], regions[b]);
                 regions.erase(regions.begin() + long(b));
                 merged = true;
             }
         }
     }
-    for (GateRegion& g : regions) {
-        g.region &= within;
-    }
-    std::erase_if(regions, [](const GateRegion& g) { return g.region.empty(); });
-    return regions;
 }
 
 std::vector<CascadeDetection> CascadeKind::scan(const cv::Mat& grey, const cv::Rect& region,

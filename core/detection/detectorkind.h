@@ -16,6 +16,26 @@
 
 namespace tandem {
 
+/** @brief A part of the frame to search and the window sizes to search it with. */
+struct SearchRegion
+{
+    cv::Rect region;
+    cv::Size minSize;
+    cv::Size maxSize;
+};
+
+/** @brief The raw hits' fixed order: by top, left, width, height. */
+bool rectLess(const cv::Rect& a, const cv::Rect& b);
+
+/** @brief Grows @p into to hold @p other: the regions' union, both size ranges. */
+void unite(SearchRegion& into, const SearchRegion& other);
+
+/**
+ * @brief Merges overlapping regions into one, their union with both size ranges, until none
+ *        overlap, so that no window is searched twice.
+ */
+void mergeOverlapping(std::vector<SearchRegion>& regions);
+
 /** @brief One model of a detector kind: a cascade of the bank, or a BoW model. */
 struct DetectorModelInfo
 {
@@ -72,12 +92,7 @@ public:
     const CascadeBank& bank() const { return m_bank; }
 
     /** @brief Where the gated search (SearchOptions::gatedBank) runs the other cascades. */
-    struct GateRegion
-    {
-        cv::Rect region;
-        cv::Size minSize;
-        cv::Size maxSize;
-    };
+    using GateRegion = SearchRegion;
     /**
      * @brief The gated search's regions around the gate's @p rawHits: one per cluster, the
      *        windows' bounding box grown by SearchOptions::gateMargin of the largest and sizes

@@ -224,9 +224,7 @@ bool renderDataset(
                 box.label = datasetLabel(int(robot.geometry.viewClass));
                 // A robot cut by the frame's edge or hidden in part is marked ignore: neither a
                 // positive to train on nor a miss to count against a detector.
-                const cv::Rect whole(0, 0, frame.image.cols, frame.image.rows);
-                box.ignore
-                    = (box.rect & whole) != box.rect || t.visibleFraction < kMinVisibleFraction;
+                box.ignore = boxIgnored(t, frame.image.size());
                 image.boxes.push_back(box);
             }
         }

@@ -12,6 +12,7 @@
 #include "detection/viewclass.h"
 #include "sim/kinematics.h"
 #include "sim/lighting.h"
+#include "sim/renderer.h"
 
 namespace tandem {
 
@@ -44,6 +45,17 @@ cv::Mat renderContactSheet(std::uint32_t seed);
 
 /** @brief Below this share of its body in view a leader's box is marked ignore. */
 inline constexpr double kMinVisibleFraction = 0.9;
+
+/**
+ * @brief Whether a robot's box is marked ignore in a data set: cut by the edge of a frame of
+ *        @p frameSize, or hidden in part (below kMinVisibleFraction in view).
+ */
+inline bool boxIgnored(const LeaderTruth& truth, cv::Size frameSize)
+{
+    const cv::Rect whole(0, 0, frameSize.width, frameSize.height);
+    return (truth.windowBox & whole) != truth.windowBox
+        || truth.visibleFraction < kMinVisibleFraction;
+}
 
 /** @brief The header of truth.csv; its first ten columns are a stable interface, and new
  *         columns only ever come at its end (the last: `robot`, 0 for the leader). */

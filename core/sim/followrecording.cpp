@@ -15,8 +15,7 @@ SessionSettings followSessionSettings(
     s.source = source;
     s.search = o.search;
     s.decision = o.decision;
-    setSessionDetector(
-        &s, o.detector.isEmpty() ? DetectorSpec::wifiCascades(o.cascadeDir) : o.detector);
+    setSessionDetector(&s, o.detector.orWifiCascades(o.cascadeDir));
     s.fps = o.cameraFps;
     s.run = QJsonObject{{QStringLiteral("trajectory"), trajectoryName(o.trajectory)},
         {QStringLiteral("duration_s"), o.durationS}, {QStringLiteral("seed"), double(o.seed)},

@@ -126,8 +126,7 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
     SearchOptions search = o.search;
     search.agents = multi;
     const std::unique_ptr<Detector> detector
-        = makeDetector(o.detector.isEmpty() ? DetectorSpec::wifiCascades(o.cascadeDir) : o.detector,
-            search, o.decision, error);
+        = makeDetector(o.detector.orWifiCascades(o.cascadeDir), search, o.decision, error);
     if (!detector) {
         return false;
     }
@@ -210,10 +209,8 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
                 const std::vector<int> robotOf = robotsOfAgents(agents, frame.robots);
                 for (const RobotInFrame& r : frame.robots) {
                     // In view as a data set's unignored box: whole in the frame, hardly hidden.
-                    const cv::Rect whole(0, 0, frame.image.cols, frame.image.rows);
                     if (r.robot >= int(lastIdOfRobot.size()) || !r.truth.visible
-                        || (r.truth.windowBox & whole) != r.truth.windowBox
-                        || r.truth.visibleFraction < kMinVisibleFraction) {
+                        || boxIgnored(r.truth, frame.image.size())) {
                         continue;
                     }
                     ++summary->visibleFrames[size_t(r.robot)];

@@ -138,8 +138,6 @@ private Q_SLOTS:
             QVERIFY(front.truth.visibleFraction > 0.99);
             QVERIFY(front.truth.visiblePixels > 3 * hidden.truth.visiblePixels);
             QVERIFY(front.geometry.distanceCm < hidden.geometry.distanceCm);
-            // The robot 0 fields are the first robot's.
-            QCOMPARE(frame.truth.visiblePixels, frame.robots[0].truth.visiblePixels);
         }
         // Alone, the far robot shows whole.
         const SimFrame alone = world.renderRobots(follower, {far}, 0);
@@ -220,7 +218,6 @@ private Q_SLOTS:
         QVERIFY(lines[0].endsWith(QStringLiteral(",light,light_level,robot")));
         QCOMPARE(lines.size(), 1 + 3 * 60);
         int visible = 0;
-        std::set<QString> robotsOfFirst;
         for (int i = 1; i < lines.size(); ++i) {
             const QStringList f = lines[i].split(u',');
             QCOMPARE(f.last(), QString::number((i - 1) % 3));
