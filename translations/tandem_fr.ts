@@ -1743,6 +1743,22 @@ SHA-256 %2
         <source>A BoW model searches at its own scales</source>
         <translation>Un modèle BoW cherche à ses propres échelles</translation>
     </message>
+    <message>
+        <source>frames it detected in</source>
+        <translation>images où elle a détecté</translation>
+    </message>
+    <message>
+        <source>frames it was selected in</source>
+        <translation>images où elle a été choisie</translation>
+    </message>
+    <message>
+        <source>Which of the recent frames count for the selected cascade&apos;s percentage: those in which it detected (more than min neighbours), or those in which it was selected</source>
+        <translation>Quelles images récentes comptent pour le pourcentage de la cascade choisie : celles où elle a détecté (plus de voisins que le minimum), ou celles où elle a été choisie</translation>
+    </message>
+    <message>
+        <source>History counts</source>
+        <translation>L&apos;historique compte</translation>
+    </message>
 </context>
 <context>
     <name>tandem::TimePlot</name>

@@ -1745,6 +1745,22 @@ SHA-256 %2
         <source>A BoW model searches at its own scales</source>
         <translation>BoW model pretražuje u vlastitim mjerilima</translation>
     </message>
+    <message>
+        <source>frames it detected in</source>
+        <translation>slike u kojima je detektirala</translation>
+    </message>
+    <message>
+        <source>frames it was selected in</source>
+        <translation>slike u kojima je odabrana</translation>
+    </message>
+    <message>
+        <source>Which of the recent frames count for the selected cascade&apos;s percentage: those in which it detected (more than min neighbours), or those in which it was selected</source>
+        <translation>Koje se nedavne slike broje za postotak odabrane kaskade: one u kojima je detektirala (više susjeda od minimuma) ili one u kojima je bila odabrana</translation>
+    </message>
+    <message>
+        <source>History counts</source>
+        <translation>Povijest broji</translation>
+    </message>
 </context>
 <context>
     <name>tandem::TimePlot</name>

@@ -163,6 +163,22 @@ bool readDetectorKind(const QCommandLineParser& parser, DetectorSpec* spec, QStr
     return true;
 }
 
+QCommandLineOption historyCountOption()
+{
+    return {QStringLiteral("history"),
+        QStringLiteral("Which of the recent frames count for the selected cascade: those it "
+                       "detected in (default) or those it was selected in."),
+        QStringLiteral("detected|selected")};
+}
+
+HistoryCount readHistoryCount(OptionReader& read, HistoryCount fallback)
+{
+    const auto name = [](HistoryCount c) { return QString::fromLatin1(historyCountName(c)); };
+    const QString value = read.choice(QStringLiteral("history"), name(fallback),
+        {name(HistoryCount::Detected), name(HistoryCount::Selected)});
+    return historyCountNamed(value.toStdString()).value_or(fallback);
+}
+
 QList<QCommandLineOption> searchSpeedOptions()
 {
     return {

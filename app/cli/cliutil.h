@@ -91,4 +91,11 @@ QList<QCommandLineOption> searchSpeedOptions();
  */
 bool readSearchSpeed(const QCommandLineParser& parser, SearchOptions* search, QString* error);
 
+/** @brief `--history detected|selected` (DecisionOptions::historyCount), for detect and evaluate.
+ */
+QCommandLineOption historyCountOption();
+
+/** @brief Reads historyCountOption() (unset: @p fallback; a bad value fails @p read). */
+HistoryCount readHistoryCount(OptionReader& read, HistoryCount fallback);
+
 } // namespace tandem::cli

@@ -22,7 +22,8 @@ namespace {
 const char* const usage
     = "Usage: tandem-cli detect [--cascade FILE]... [--cascades-dir DIR] [--scale-factor F]\n"
       "         [--min-size WxH] [--max-size WxH] [--min-neighbours N] [--min-percentage P]\n"
-      "         [--no-tracking] [--max-frames N] [--stats] [--format csv|json] [--equalize]\n"
+      "         [--history detected|selected] [--no-tracking] [--max-frames N] [--stats] [--format "
+      "csv|json] [--equalize]\n"
       "         [--evaluator tandem|opencv] [--bank-search gated|every] [--edge-reach R] "
       "[--agents]\n"
       "         [--full-search-every K] [--detector cascades|bow --model MODEL.yml] INPUT\n";
@@ -74,6 +75,7 @@ int runDetect(const QStringList& arguments)
     });
     parser.addOptions(detectorKindOptions());
     parser.addOptions(searchSpeedOptions());
+    parser.addOption(historyCountOption());
     parser.addPositionalArgument(QStringLiteral("INPUT"),
         QStringLiteral("Image, folder of images, video file or stream URL."));
 
@@ -116,6 +118,7 @@ int runDetect(const QStringList& arguments)
         = read.integer(QStringLiteral("min-neighbours"), decision.minNeighbours, 0, 100000);
     decision.minPercentage
         = read.number(QStringLiteral("min-percentage"), decision.minPercentage, 0.0, 100.0);
+    decision.historyCount = readHistoryCount(read, decision.historyCount);
     const int maxFrames = read.integer(QStringLiteral("max-frames"), -1, 1, 1 << 30);
     const QString format = read.choice(QStringLiteral("format"), QStringLiteral("csv"),
         {QStringLiteral("csv"), QStringLiteral("json")});

@@ -28,7 +28,8 @@ const char* const usage
       "                           | --detector bow --model MODEL.yml [--score-threshold S])\n"
       "                           [--iou 0.5] [--min-neighbours N] [--min-percentage P]\n"
       "                           [--tracking] [--sweep-min-neighbours A:B] [--csv FILE]\n"
-      "                           [--bank-search gated|every] [--edge-reach R]\n";
+      "                           [--bank-search gated|every] [--edge-reach R]\n"
+      "                           [--history detected|selected]\n";
 
 QString evaluationLine(const CascadeEvaluation& r)
 {
@@ -108,6 +109,7 @@ int runEvaluateDataset(const QCommandLineParser& parser)
         = read.integer(QStringLiteral("min-neighbours"), o.decision.minNeighbours, 0, 100000);
     o.decision.minPercentage
         = read.number(QStringLiteral("min-percentage"), o.decision.minPercentage, 0.0, 100.0);
+    o.decision.historyCount = readHistoryCount(read, o.decision.historyCount);
     o.search.tracking = parser.isSet(QStringLiteral("tracking"));
     if (QString why; !readSearchSpeed(parser, &o.search, &why)) {
         err() << "tandem-cli evaluate: " << why << "\n";
@@ -272,14 +274,16 @@ int runEvaluate(const QStringList& arguments)
     });
     parser.addOptions(detectorKindOptions());
     parser.addOptions(searchSpeedOptions());
+    parser.addOption(historyCountOption());
     if (const auto done = parseCommandLine(parser, arguments, "evaluate", usage)) {
         return *done;
     }
     if (parser.isSet(QStringLiteral("dataset"))) {
         return runEvaluateDataset(parser);
     }
-    for (const char* other : {"cascades-dir", "min-percentage", "tracking", "sweep-min-neighbours",
-             "csv", "detector", "model", "score-threshold", "bank-search", "edge-reach"}) {
+    for (const char* other :
+        {"cascades-dir", "min-percentage", "history", "tracking", "sweep-min-neighbours", "csv",
+            "detector", "model", "score-threshold", "bank-search", "edge-reach"}) {
         if (parser.isSet(QString::fromLatin1(other))) {
             err() << "tandem-cli evaluate: --" << other << " goes with --dataset\n" << usage;
             return ExitUsage;

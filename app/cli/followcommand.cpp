@@ -39,7 +39,7 @@ const char* const followUsage
       "                         [--ideal-detections] [--no-row] [--r-row PX2] [--record DIR]\n"
       "                         [--offset-r PX2] [--offset-q-position Q] [--offset-q-velocity Q]\n"
       "                         [--max-range-ratio R] [--bank-search gated|every]\n"
-      "                         [--edge-reach R]\n"
+      "                         [--edge-reach R] [--history detected|selected]\n"
       "                         [--detector cascades|bow --model MODEL.yml [--score-threshold "
       "S]]\n";
 
@@ -158,6 +158,7 @@ int runFollow(const QStringList& arguments)
     });
     parser.addOptions(detectorKindOptions());
     parser.addOptions(searchSpeedOptions());
+    parser.addOption(historyCountOption());
     if (const auto done = parseCommandLine(parser, arguments, "follow", followUsage)) {
         return *done;
     }
@@ -186,6 +187,7 @@ int runFollow(const QStringList& arguments)
         return ExitUsage;
     }
     OptionReader read(parser);
+    o.decision.historyCount = readHistoryCount(read, o.decision.historyCount);
     // A robot follows until the time is up or it is interrupted (0: until interrupted).
     o.durationS = read.number(
         QStringLiteral("duration"), robot ? 0.0 : o.durationS, robot ? 0.0 : 0.05, 86400);

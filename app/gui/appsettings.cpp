@@ -57,6 +57,8 @@ DecisionOptions loadDecision(const QSettings& s, DecisionOptions o)
     o.minNeighbours = int(number(s, kMinNeighbours, 0, 200, o.minNeighbours));
     o.minPercentage = number(s, kMinPercentage, 0, 100, o.minPercentage);
     o.historyLength = int(number(s, kHistoryLength, 1, 100, o.historyLength));
+    o.historyCount = historyCountNamed(s.value(key(kHistoryCount)).toString().toStdString())
+                         .value_or(o.historyCount);
     return o;
 }
 
@@ -65,6 +67,7 @@ void saveDecision(QSettings& s, const DecisionOptions& o)
     s.setValue(key(kMinNeighbours), o.minNeighbours);
     s.setValue(key(kMinPercentage), o.minPercentage);
     s.setValue(key(kHistoryLength), o.historyLength);
+    s.setValue(key(kHistoryCount), QLatin1String(historyCountName(o.historyCount)));
 }
 
 SearchOptions loadSearch(const QSettings& s, SearchOptions o)

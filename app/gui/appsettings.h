@@ -17,6 +17,7 @@ inline constexpr const char* kState = "window/state"; ///< docks and tool bars
 inline constexpr const char* kMinNeighbours = "thresholds/min_neighbours";
 inline constexpr const char* kMinPercentage = "thresholds/min_percentage";
 inline constexpr const char* kHistoryLength = "thresholds/history_length";
+inline constexpr const char* kHistoryCount = "thresholds/history_count";
 inline constexpr const char* kScaleFactor = "search/scale_factor";
 inline constexpr const char* kMinWidth = "search/min_width_px";
 inline constexpr const char* kTrackingMargin = "search/tracking_margin";

@@ -297,7 +297,8 @@ void EvaluationPanel::showScore()
 
     // The curve over min_neighbours: made again only when the other thresholds change, on a
     // pool thread (a large dataset takes seconds), the newest request winning.
-    const std::pair<double, int> key{m_decision.minPercentage, m_decision.historyLength};
+    const std::tuple<double, int, HistoryCount> key{
+        m_decision.minPercentage, m_decision.historyLength, m_decision.historyCount};
     if (m_sweepKey != key) {
         m_sweepKey = key;
         const int sweep = ++m_sweepRun;

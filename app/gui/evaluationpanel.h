@@ -4,6 +4,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -104,7 +105,7 @@ private:
     std::shared_ptr<DatasetEvaluation> m_evaluation;
     DatasetScore m_score;
     /** The sweep's other thresholds: it is made again only when these change. */
-    std::optional<std::pair<double, int>> m_sweepKey;
+    std::optional<std::tuple<double, int, HistoryCount>> m_sweepKey;
     std::shared_ptr<std::atomic<bool>> m_cancel;
     int m_run = 0;      ///< the current run's number; results of older runs are dropped
     int m_sweepRun = 0; ///< the same for the PR curve's sweeps

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -52,6 +53,16 @@ ThresholdsPanel::ThresholdsPanel(QWidget* parent)
     m_historySpin->setToolTip(tr("How many recent frames the percentage looks at"));
     connect(m_historySpin, &QSpinBox::valueChanged, this, &ThresholdsPanel::decisionChanged);
     form->addRow(tr("History (frames)"), m_historySpin);
+    m_historyCountCombo = new QComboBox(this);
+    m_historyCountCombo->addItem(tr("frames it detected in"));
+    m_historyCountCombo->addItem(tr("frames it was selected in"));
+    m_historyCountCombo->setCurrentIndex(defaults.historyCount == HistoryCount::Selected ? 1 : 0);
+    m_historyCountCombo->setToolTip(
+        tr("Which of the recent frames count for the selected cascade's percentage: those in "
+           "which it detected (more than min neighbours), or those in which it was selected"));
+    connect(m_historyCountCombo, &QComboBox::currentIndexChanged, this,
+        &ThresholdsPanel::decisionChanged);
+    form->addRow(tr("History counts"), m_historyCountCombo);
 
     // How the cascades search: a new detection (live from the next frame, a still image at once).
     const SearchOptions search;
@@ -144,6 +155,8 @@ DecisionOptions ThresholdsPanel::decisionOptions() const
     o.minNeighbours = m_minNeighboursSpin->value();
     o.minPercentage = m_minPercentageSpin->value();
     o.historyLength = m_historySpin->value();
+    o.historyCount = m_historyCountCombo->currentIndex() == 1 ? HistoryCount::Selected
+                                                              : HistoryCount::Detected;
     return o;
 }
 
@@ -164,6 +177,7 @@ void ThresholdsPanel::setDecisionOptions(const DecisionOptions& options)
     m_minNeighboursSpin->setValue(options.minNeighbours);
     m_minPercentageSpin->setValue(int(options.minPercentage));
     m_historySpin->setValue(options.historyLength);
+    m_historyCountCombo->setCurrentIndex(options.historyCount == HistoryCount::Selected ? 1 : 0);
 }
 
 void ThresholdsPanel::setSearchOptions(const SearchOptions& options)

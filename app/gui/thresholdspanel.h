@@ -4,6 +4,7 @@
 
 #include "detection/searchoptions.h"
 
+class QComboBox;
 class QDoubleSpinBox;
 class QFormLayout;
 class QSlider;
@@ -13,8 +14,9 @@ namespace tandem {
 
 /**
  * @brief The Thresholds dock: the decision's thresholds (min neighbours, min percentage,
- *        history) and the search settings (scale step, min width, tracking margin); with a BoW
- *        detector the SVM threshold too, and the cascade-only scale step disabled.
+ *        history and which of its frames count) and the search settings (scale step, min width,
+ * tracking margin); with a BoW detector the SVM threshold too, and the cascade-only scale step
+ * disabled.
  *
  * It only holds the values and says when they move; the window applies them (to the live run
  * from its next frame, to the still image at once).
@@ -46,6 +48,8 @@ public:
     QSlider* minNeighboursSlider() const { return m_minNeighboursSlider; }
     QSlider* minPercentageSlider() const { return m_minPercentageSlider; }
     QSpinBox* minWidthSpin() const { return m_minWidthSpin; }
+    /** @brief Which recent frames count: index 0 detected, 1 selected (HistoryCount). */
+    QComboBox* historyCountCombo() const { return m_historyCountCombo; }
     /** @brief The scale step: the image's shrink per step, 1 / SearchOptions::scaleFactor. */
     QDoubleSpinBox* scaleStepSpin() const { return m_scaleStepSpin; }
     /** @brief The SVM threshold (BoW): a slider in hundredths and a spin box. */
@@ -64,6 +68,7 @@ private:
     QSlider* m_minPercentageSlider = nullptr;
     QSpinBox* m_minPercentageSpin = nullptr;
     QSpinBox* m_historySpin = nullptr;
+    QComboBox* m_historyCountCombo = nullptr;
     QDoubleSpinBox* m_scaleStepSpin = nullptr;
     QSpinBox* m_minWidthSpin = nullptr;
     QDoubleSpinBox* m_trackingMarginSpin = nullptr;

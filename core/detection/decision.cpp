@@ -15,6 +15,7 @@ void DecisionMaker::setOptions(const DecisionOptions& options)
     m_options = options;
     while (int(m_history.size()) > std::max(1, m_options.historyLength)) {
         m_history.pop_front();
+        m_detected.pop_front();
     }
 }
 
@@ -23,8 +24,14 @@ Decision DecisionMaker::decide(const std::vector<CascadeVote>& votes)
     int candidate = -1;
     const Decision decision = evaluateWith(votes, &candidate);
     m_history.push_back(candidate);
+    std::vector<bool> detected(votes.size());
+    for (size_t i = 0; i < votes.size(); ++i) {
+        detected[i] = votes[i].neighbours > m_options.minNeighbours;
+    }
+    m_detected.push_back(std::move(detected));
     while (int(m_history.size()) > std::max(1, m_options.historyLength)) {
         m_history.pop_front();
+        m_detected.pop_front();
     }
     return decision;
 }
@@ -38,6 +45,7 @@ Decision DecisionMaker::evaluate(const std::vector<CascadeVote>& votes) const
 void DecisionMaker::reset()
 {
     m_history.clear();
+    m_detected.clear();
 }
 
 VoteLead leadingVotes(const std::vector<CascadeVote>& votes, int minNeighbours)
@@ -142,9 +150,17 @@ Decision DecisionMaker::evaluateWith(const std::vector<CascadeVote>& votes, int*
     // The history window holds this frame plus at most historyLength - 1 earlier ones.
     const int window = std::max(1, m_options.historyLength);
     const int earlier = std::min(int(m_history.size()), window - 1);
+    // This frame counts when the selection is a candidate, under either rule.
     int count = (*candidate == d.selected) ? 1 : 0;
+    const size_t sel = size_t(d.selected);
     for (int k = 0; k < earlier; ++k) {
-        count += (m_history[m_history.size() - 1 - size_t(k)] == d.selected) ? 1 : 0;
+        const size_t at = m_history.size() - 1 - size_t(k);
+        if (m_options.historyCount == HistoryCount::Selected) {
+            count += (m_history[at] == d.selected) ? 1 : 0;
+        } else {
+            const std::vector<bool>& detected = m_detected[at];
+            count += (sel < detected.size() && detected[sel]) ? 1 : 0;
+        }
     }
     d.sharePercent = 100.0 * count / double(earlier + 1);
 

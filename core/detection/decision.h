@@ -99,8 +99,9 @@ std::vector<AgentDetection> decideAgents(const std::vector<std::vector<Neighbour
  *
  * In each frame the cascade with the most neighbours is *selected* (ties to the first in bank
  * order). It is a *candidate* when its neighbours exceed `minNeighbours`. The history holds the
- * candidate of each of the last `historyLength` frames, this one included; the candidate is a
- * hit when the share of those frames in which it was the candidate exceeds `minPercentage`.
+ * last `historyLength` frames, this one included; the candidate is a hit when the share of
+ * those frames that count for it exceeds `minPercentage`: those in which it was the candidate
+ * (HistoryCount::Selected) or those in which it detected (HistoryCount::Detected).
  * Until the history is full the share is taken over the frames seen so far, so a single still
  * image decides on its own.
  *
@@ -133,6 +134,8 @@ private:
 
     DecisionOptions m_options;
     std::deque<int> m_history;
+    /** Per frame of m_history, which cascades detected (neighbours above minNeighbours). */
+    std::deque<std::vector<bool>> m_detected;
 };
 
 } // namespace tandem

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <string_view>
 
 #include <opencv2/core/types.hpp>
 
@@ -84,16 +85,50 @@ struct SearchOptions
 };
 
 /**
+ * @brief Which of the recent frames count for the selected cascade's share (paper §3.3: "the
+ *        percentage of its hits in the last ten frames").
+ */
+enum class HistoryCount
+{
+    /** Frames in which it was the candidate: selected, with more than minNeighbours. Two
+     *  cascades taking turns as the platform turns (Wifi_All and Side, say) then share the
+     *  history, and neither may reach the percentage although both detect in every frame. */
+    Selected,
+    /** Frames in which it detected (more than minNeighbours), selected or not: the cascade
+     *  taking over as the platform turns has been detecting all along. */
+    Detected,
+};
+
+/** @brief HistoryCount's name in files and on the command line: "selected" or "detected". */
+inline const char* historyCountName(HistoryCount count)
+{
+    return count == HistoryCount::Selected ? "selected" : "detected";
+}
+
+/** @brief The HistoryCount named @p name (historyCountName()), nullopt for any other word. */
+inline std::optional<HistoryCount> historyCountNamed(std::string_view name)
+{
+    for (const HistoryCount c : {HistoryCount::Selected, HistoryCount::Detected}) {
+        if (name == historyCountName(c)) {
+            return c;
+        }
+    }
+    return std::nullopt;
+}
+
+/**
  * @brief When a frame's selected cascade counts as a hit (paper §3.3).
  */
 struct DecisionOptions
 {
     /** A cascade detects when its neighbour count is strictly greater than this. */
     int minNeighbours = 3;
-    /** Percentage (0-100) of the recent frames in which the cascade must have been selected. */
+    /** Percentage (0-100) of the recent frames that must count for the selected cascade. */
     double minPercentage = 50.0;
     /** How many recent frames the percentage looks at (the paper: ten). */
     int historyLength = 10;
+    /** Which of them count (sessions recorded before this option: Selected). */
+    HistoryCount historyCount = HistoryCount::Detected;
 
     bool operator==(const DecisionOptions&) const = default;
 };

@@ -266,7 +266,8 @@ QJsonObject decisionJson(const DecisionOptions& d)
 {
     return {{QStringLiteral("min_neighbours"), d.minNeighbours},
         {QStringLiteral("min_percentage"), d.minPercentage},
-        {QStringLiteral("history_length"), d.historyLength}};
+        {QStringLiteral("history_length"), d.historyLength},
+        {QStringLiteral("history_count"), QLatin1String(historyCountName(d.historyCount))}};
 }
 
 SearchOptions readSearch(JsonReader& r, const QJsonObject& search)
@@ -309,6 +310,15 @@ DecisionOptions readDecision(JsonReader& r, const QJsonObject& decision)
     d.minNeighbours = r.whole(decision, dp, "min_neighbours", 0, 1000000);
     d.minPercentage = r.real(decision, dp, "min_percentage", 0.0, 100.0);
     d.historyLength = r.whole(decision, dp, "history_length", 1, 1000);
+    // Sessions recorded before the field counted the frames in which the cascade was selected.
+    d.historyCount = HistoryCount::Selected;
+    if (decision.contains(QLatin1String("history_count"))) {
+        const auto count = historyCountNamed(r.string(decision, dp, "history_count").toStdString());
+        if (!count) {
+            r.fail(dp, "history_count", QStringLiteral("'detected' or 'selected'"));
+        }
+        d.historyCount = count.value_or(HistoryCount::Selected);
+    }
     return d;
 }
 
@@ -325,6 +335,8 @@ QString formatSettingsChange(const DetectionOptions& options)
             } else if (it->isArray()) {
                 const QJsonArray a = it->toArray();
                 value = QStringLiteral("%1x%2").arg(a[0].toInt()).arg(a[1].toInt());
+            } else if (it->isString()) {
+                value = it->toString();
             } else {
                 value = QString::number(it->toDouble(), 'g', 17);
             }

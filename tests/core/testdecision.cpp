@@ -127,6 +127,52 @@ private Q_SLOTS:
         QCOMPARE(firstFrontHit, 5);
     }
 
+    void cascadesTakingTurnsShareTheHistory()
+    {
+        // Wifi_All and Side both detect in every frame and take turns at having the most
+        // neighbours (a side view of the retrained Wifi_All): by the frames of selection
+        // neither holds more than half of them; by the frames of detection both hold all.
+        DecisionOptions selected{3, 50.0, 10};
+        selected.historyCount = HistoryCount::Selected;
+        DecisionOptions detected = selected;
+        detected.historyCount = HistoryCount::Detected;
+        QVERIFY(DecisionOptions{}.historyCount == HistoryCount::Detected);
+        DecisionMaker bySelection(selected);
+        DecisionMaker byDetection(detected);
+        int selectionHits = 0;
+        for (int i = 0; i < 20; ++i) {
+            const auto votes = i % 2 == 0 ? wifiVotes(12, 0, 11, 0, 4) : wifiVotes(11, 0, 12, 0, 4);
+            const Decision s = bySelection.decide(votes);
+            const Decision d = byDetection.decide(votes);
+            QCOMPARE(s.selected, i % 2 == 0 ? 0 : 2);
+            QCOMPARE(d.selected, s.selected);
+            selectionHits += s.hit ? 1 : 0;
+            QVERIFY(!s.hit || i < 9);
+            QVERIFY(d.hit);
+            QCOMPARE(d.sharePercent, 100.0);
+            QCOMPARE(d.viewClass, ViewClass::Side);
+        }
+        // Wifi_All's frames 0, 2, 4, 6, 8 while the history fills, none after.
+        QCOMPARE(selectionHits, 5);
+        // A cascade that detected but was not selected counts; below minNeighbours it does not.
+        DecisionMaker d(detected);
+        for (int i = 0; i < 5; ++i) {
+            d.decide(wifiVotes(12, 0, 4, 0, 0)); // Side detects, Wifi_All selected
+        }
+        for (int i = 0; i < 5; ++i) {
+            d.decide(wifiVotes(12, 0, 3, 0, 0)); // Side at minNeighbours: not detecting
+        }
+        const Decision side = d.decide(wifiVotes(2, 0, 9, 0, 0));
+        QCOMPARE(side.selected, 2);
+        QCOMPARE(side.sharePercent, 50.0); // frames 2-5 and this one, of ten
+        QVERIFY(!side.hit);
+        // Each new frame of Side replaces one of its old ones until the non-detecting five leave.
+        for (int i = 0; i < 4; ++i) {
+            QCOMPARE(d.decide(wifiVotes(2, 0, 9, 0, 0)).sharePercent, 50.0);
+        }
+        QCOMPARE(d.decide(wifiVotes(2, 0, 9, 0, 0)).sharePercent, 60.0);
+    }
+
     void locationFromAllClassFromOriented()
     {
         // Wifi_All has the most neighbours: it gives the location; the class comes from

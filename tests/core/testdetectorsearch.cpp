@@ -79,9 +79,10 @@ struct DriveScore
     int fullFrames = 0;
 };
 
-DriveScore runDrive(const std::vector<DriveFrame>& frames, const SearchOptions& search)
+DriveScore runDrive(const std::vector<DriveFrame>& frames, const SearchOptions& search,
+    const DecisionOptions& decision = {})
 {
-    Detector detector(shippedBank(), search);
+    Detector detector(shippedBank(), search, decision);
     DriveScore s;
     const cv::Rect whole(0, 0, 640, 480);
     for (const DriveFrame& f : frames) {
@@ -247,9 +248,9 @@ private Q_SLOTS:
     {
         // The circle drive of issue 17: the leader leaves the picture on the left from frame
         // 87 and comes back from frame 171 (seed 17). Measured with the shipped cascades: hits
-        // in 105 of the 135 frames whose window box is at least half inside (77.8 %; 21
-        // partial) with the default edge reach, 91 (67.4 %) with windows inside the frame.
-        // (With the Wifi_All of before the photographs: 125, 92.6 %, and 112.)
+        // in 127 of the 135 frames whose window box is at least half inside (94.1 %) with the
+        // default edge reach and history; 105 (77.8 %) when the history counts the frames of
+        // selection (Wifi_All and Side take turns in a side view).
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
         RenderDatasetOptions render;
@@ -267,12 +268,17 @@ private Q_SLOTS:
         SearchOptions inside;
         inside.edgeReach = 0;
         const DriveScore clipped = runDrive(frames, inside);
-        qInfo("edge reach 0.5: %d of %d frames (%d partial, %d full searches); 0: %d of %d",
-            edge.hits, edge.eligible, edge.partial, edge.fullFrames, clipped.hits,
-            clipped.eligible);
+        DecisionOptions bySelection;
+        bySelection.historyCount = HistoryCount::Selected;
+        const DriveScore selected = runDrive(frames, SearchOptions{}, bySelection);
+        qInfo("edge reach 0.5: %d of %d frames (%d partial, %d full searches); 0: %d of %d; "
+              "history of selection: %d",
+            edge.hits, edge.eligible, edge.partial, edge.fullFrames, clipped.hits, clipped.eligible,
+            selected.hits);
         QVERIFY(edge.eligible >= 120);
         QCOMPARE(clipped.eligible, edge.eligible);
-        QVERIFY2(edge.hits >= 0.72 * edge.eligible, qPrintable(QString::number(edge.hits)));
+        QVERIFY2(edge.hits >= 0.9 * edge.eligible, qPrintable(QString::number(edge.hits)));
+        QVERIFY2(edge.hits >= selected.hits + 10, qPrintable(QString::number(selected.hits)));
         QVERIFY2(edge.hits >= clipped.hits + 7, qPrintable(QString::number(clipped.hits)));
         QVERIFY(edge.partial >= 10);
         QCOMPARE(clipped.partial, 0);

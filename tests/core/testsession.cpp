@@ -216,6 +216,8 @@ private Q_SLOTS:
         changed.search.tracking = false;
         changed.search.maxSize = {400, 176};
         changed.decision.minNeighbours = 7;
+        QVERIFY(someSettings().decision.historyCount == HistoryCount::Detected);
+        changed.decision.historyCount = HistoryCount::Selected; // a word, not a number
         QVERIFY(recorder->addFrame(frames[0], someRow(0)));
         recorder->noteSettingsChange(changed);
         QVERIFY(recorder->addRow(someRow(1))); // a frameless row does not take it
@@ -249,6 +251,34 @@ private Q_SLOTS:
         QVERIFY2(replay, qPrintable(error));
         QCOMPARE(replay->frameCount(), 3);
         QVERIFY(!replay->rowOfFrame(1).settingsChange);
+    }
+
+    void historyCountOfOlderSessions()
+    {
+        // Sessions recorded before decision.history_count counted the frames of selection.
+        QTemporaryDir dir;
+        const auto frames = simFrames(2);
+        QString error;
+        auto recorder = SessionRecorder::create(dir.path(), someSettings(), &error);
+        QVERIFY2(recorder, qPrintable(error));
+        QVERIFY(recorder->addFrame(frames[0], someRow(0)));
+        QVERIFY(recorder->close());
+        auto replay = ReplaySource::open(dir.path(), &error);
+        QVERIFY2(replay, qPrintable(error));
+        QVERIFY(replay->settings().decision.historyCount == HistoryCount::Detected);
+        QFile f(dir.filePath(QStringLiteral("settings.json")));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QString text = QString::fromUtf8(f.readAll());
+        f.close();
+        const QRegularExpression field(QStringLiteral("\"history_count\": *\"detected\",?"));
+        QVERIFY(text.contains(field));
+        text.remove(field);
+        QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        f.write(text.toUtf8());
+        f.close();
+        replay = ReplaySource::open(dir.path(), &error);
+        QVERIFY2(replay, qPrintable(error));
+        QVERIFY(replay->settings().decision.historyCount == HistoryCount::Selected);
     }
 
     void seekStepAndPause()
@@ -453,6 +483,10 @@ private Q_SLOTS:
         QTest::newRow("history not whole")
             << "settings.json" << 0 << "VALUE:history_length:2.5"
             << "settings.json: field 'decision.history_length': missing or not a whole number";
+        QTest::newRow("history count unknown")
+            << "settings.json" << 0 << "VALUE:history_count:\"sometimes\""
+            << "settings.json: field 'decision.history_count': missing or not 'detected' or "
+               "'selected'";
         QTest::newRow("percentage above 100")
             << "settings.json" << 0 << "VALUE:min_percentage:150"
             << "settings.json: field 'decision.min_percentage': 150 is not at least 0 and at "

@@ -31,6 +31,7 @@
 #include "followpanel.h"
 #include "liverun.h"
 #include "mainwindow.h"
+#include "thresholdspanel.h"
 #include "robot/tcprobotlink.h"
 #include "robotconnection.h"
 #include "robotfollower.h"
@@ -126,6 +127,9 @@ private Q_SLOTS:
             neighbours->hide();
             window.addDockWidget(Qt::LeftDockWidgetArea, follow);
             window.minNeighboursSlider()->setValue(9);
+            QVERIFY(window.decisionOptions().historyCount == HistoryCount::Detected);
+            window.thresholdsPanel()->historyCountCombo()->setCurrentIndex(1);
+            QVERIFY(window.decisionOptions().historyCount == HistoryCount::Selected);
             window.followPanel()->setPointSpin()->setValue(135);
             window.followPanel()->pathCombo()->setCurrentIndex(1);    // median
             QVERIFY(window.followPanel()->headingBox()->isChecked()); // the default
@@ -143,6 +147,8 @@ private Q_SLOTS:
         QCOMPARE(again.size(), QSize(1300, 950));
         QCOMPARE(again.minNeighboursSlider()->value(), 9);
         QCOMPARE(again.decisionOptions().minNeighbours, 9);
+        QVERIFY(again.decisionOptions().historyCount == HistoryCount::Selected);
+        QCOMPARE(again.thresholdsPanel()->historyCountCombo()->currentIndex(), 1);
         QCOMPARE(again.followPanel()->options().setPointCm, 135.0);
         QCOMPARE(again.followPanel()->options().path, MeasurementPath::Median);
         QVERIFY(!again.followPanel()->options().useHeading);
