@@ -186,6 +186,14 @@ QList<QCommandLineOption> searchSpeedOptions()
             QStringLiteral("gated (default: wifi_all searches, the other cascades only around "
                            "its raw hits) or every (each cascade searches the whole region)."),
             QStringLiteral("gated|every")},
+        {QStringLiteral("gate-margin"),
+            QStringLiteral("With the gated search: a cluster's region grows on each side by M "
+                           "of its largest window (default 1.0)."),
+            QStringLiteral("M")},
+        {QStringLiteral("gate-size-tolerance"),
+            QStringLiteral("With the gated search: window sizes from the cluster's smallest x "
+                           "(1 - T) to its largest x (1 + T) (default 0.5)."),
+            QStringLiteral("T")},
         {QStringLiteral("edge-reach"),
             QStringLiteral("Share of a window that may lie past the frame's edge (default 0.5; "
                            "0: windows inside the frame)."),
@@ -207,6 +215,9 @@ bool readSearchSpeed(const QCommandLineParser& parser, SearchOptions* search, QS
                             search->gatedBank ? QStringLiteral("gated") : QStringLiteral("every"),
                             {QStringLiteral("gated"), QStringLiteral("every")})
         == QLatin1String("gated");
+    search->gateMargin = read.number(QStringLiteral("gate-margin"), search->gateMargin, 0.0, 100.0);
+    search->gateSizeTolerance
+        = read.number(QStringLiteral("gate-size-tolerance"), search->gateSizeTolerance, 0.0, 0.95);
     search->edgeReach = read.number(QStringLiteral("edge-reach"), search->edgeReach, 0.0, 0.9);
     search->agents = search->agents || parser.isSet(QStringLiteral("agents"));
     search->agentFullSearchEvery = read.integer(

@@ -64,7 +64,8 @@ int runSimServe(const QStringList& arguments)
         {QStringLiteral("truth"),
             QStringLiteral("Write the world's truth every 50 ms to FILE: t_s, the leader's true "
                            "distance and offset from the follower's camera, both robots' "
-                           "positions (cm)."),
+                           "positions (cm); with --robots N > 1 a row per robot, its own, and "
+                           "a last column robot (0 the leader)."),
             QStringLiteral("FILE")},
         {QStringLiteral("help"), QStringLiteral("Show this help.")},
     });
@@ -129,25 +130,37 @@ int runSimServe(const QStringList& arguments)
                   << ": cannot be written: " << truthFile.errorString() << "\n";
             return ExitFailure;
         }
+        const bool several = robots.robotCount() > 1;
         truth << "t_s,true_distance_cm,true_offset_cm,leader_x_cm,leader_y_cm,follower_x_cm,"
-                 "follower_y_cm\n";
+                 "follower_y_cm"
+              << (several ? ",robot\n" : "\n");
         truth.flush();
         const std::int64_t startMs = protocol.nowMs();
         const PinholeCamera pinhole;
         truthTimer.setInterval(50);
         truthTimer.setTimerType(Qt::PreciseTimer);
-        QObject::connect(&truthTimer, &QTimer::timeout, &truthTimer, [&, startMs, pinhole] {
-            const std::int64_t nowMs = protocol.nowMs();
-            robots.advance(nowMs);
-            const Pose2D& follower = robots.followerPose();
-            const Pose2D& leader = robots.leaderPose();
-            const LeaderGeometry g = leaderGeometry(pinhole, follower, leader);
-            const auto cm = [](double v) { return QString::number(v, 'f', 2); };
-            truth << QString::number((nowMs - startMs) / 1000.0, 'f', 3) << ',' << cm(g.distanceCm)
-                  << ',' << cm(g.offsetCm) << ',' << cm(leader.x * 100) << ',' << cm(leader.y * 100)
-                  << ',' << cm(follower.x * 100) << ',' << cm(follower.y * 100) << '\n';
-            truth.flush();
-        });
+        QObject::connect(
+            &truthTimer, &QTimer::timeout, &truthTimer, [&, startMs, pinhole, several] {
+                const std::int64_t nowMs = protocol.nowMs();
+                robots.advance(nowMs);
+                const Pose2D& follower = robots.followerPose();
+                const std::vector<Pose2D> poses = robots.robotPoses();
+                const auto cm = [](double v) { return QString::number(v, 'f', 2); };
+                const QString t = QString::number((nowMs - startMs) / 1000.0, 'f', 3);
+                // The leader's columns keep their names; with several robots each has its row.
+                for (size_t r = 0; r < poses.size(); ++r) {
+                    const Pose2D& robot = poses[r];
+                    const LeaderGeometry g = leaderGeometry(pinhole, follower, robot);
+                    truth << t << ',' << cm(g.distanceCm) << ',' << cm(g.offsetCm) << ','
+                          << cm(robot.x * 100) << ',' << cm(robot.y * 100) << ','
+                          << cm(follower.x * 100) << ',' << cm(follower.y * 100);
+                    if (several) {
+                        truth << ',' << r;
+                    }
+                    truth << '\n';
+                }
+                truth.flush();
+            });
         truthTimer.start();
     }
 

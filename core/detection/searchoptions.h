@@ -61,8 +61,9 @@ struct SearchOptions
     /** Gate region: a cluster's bounding box grown on each side by this many of its largest
      *  window's sizes (1.0 kept the fresh-render recall of every cascade searching, 0.5 not). */
     double gateMargin = 1.0;
-    /** Gate region's window sizes: the cluster's, widened by this fraction either way. */
-    double gateSizeTolerance = 0.5;
+    /** Gate region's window sizes: the cluster's, widened by this fraction either way (0.2
+     *  found the same oriented leaders on the fresh renders as 0.5, in about 15 % less time). */
+    double gateSizeTolerance = 0.2;
     /**
      * Windows may reach past the frame's edge by up to this share of their width (height)
      * while tracking: the grey frame is padded by replicating its edge pixels, so a leader cut

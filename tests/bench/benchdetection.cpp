@@ -2,8 +2,9 @@
 // calls in turn, minNeighbors 0, scale 0.95), Tandem's full search with its defaults (the gated
 // bank search, windows past the edges), the full search of every cascade over the frame as it
 // was before (gatedBank off, edgeReach 0), the gated search without edge windows, the gated
-// search with one pyramid per cascade instead of one shared (sharedPyramid off), and Tandem's
-// tracking. Prints the naive, full and tracking times and their ratios at the end.
+// search with one pyramid per cascade instead of one shared (sharedPyramid off), the gated
+// search with the wider window sizes of before (gateSizeTolerance 0.5), and Tandem's tracking.
+// Prints the naive, full and tracking times and their ratios at the end.
 //
 // The five cascades are the shipped cascades/wifi_*.xml when they are there, on a frame with the
 // leader; until then five stock OpenCV cascades on a frame with a face.
@@ -133,6 +134,13 @@ void tandemFullOwnPyramids(benchmark::State& state)
     fullSearch(state, search);
 }
 
+void tandemFullWideGate(benchmark::State& state)
+{
+    SearchOptions search;
+    search.gateSizeTolerance = 0.5; // the default before issue 17's second round
+    fullSearch(state, search);
+}
+
 void tandemTracking(benchmark::State& state)
 {
     Detector detector(loadBank());
@@ -152,6 +160,7 @@ BENCHMARK(tandemFullSearch)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(tandemFullEvery)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(tandemFullGatedInside)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(tandemFullOwnPyramids)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(tandemFullWideGate)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(tandemTracking)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 } // namespace
@@ -174,6 +183,7 @@ int main(int argc, char** argv)
         std::printf("full_every/naive = %.3f\n", ms("tandemFullEvery") / naiveMs);
         std::printf("full_gated_inside/naive = %.3f\n", ms("tandemFullGatedInside") / naiveMs);
         std::printf("full_own_pyramids/naive = %.3f\n", ms("tandemFullOwnPyramids") / naiveMs);
+        std::printf("full_wide_gate/naive = %.3f\n", ms("tandemFullWideGate") / naiveMs);
         if (ms("tandemTracking") > 0) {
             std::printf("tracking/naive = %.4f (naive/tracking = %.1fx)\n",
                 ms("tandemTracking") / naiveMs, naiveMs / ms("tandemTracking"));
