@@ -14,9 +14,9 @@ namespace tandem {
 
 /**
  * @brief The Thresholds dock: the decision's thresholds (min neighbours, min percentage,
- *        history and which of its frames count) and the search settings (scale step, min width,
- * tracking margin); with a BoW detector the SVM threshold too, and the cascade-only scale step
- * disabled.
+ *        history and which of its frames count) and the search settings (scale step, min
+ *        width, tracking margin); with a BoW detector the SVM threshold too, and the
+ *        cascade-only scale step disabled.
  *
  * It only holds the values and says when they move; the window applies them (to the live run
  * from its next frame, to the still image at once).

@@ -62,7 +62,8 @@ struct SearchOptions
      *  window's sizes (1.0 kept the fresh-render recall of every cascade searching, 0.5 not). */
     double gateMargin = 1.0;
     /** Gate region's window sizes: the cluster's, widened by this fraction either way (0.2
-     *  found the same oriented leaders on the fresh renders as 0.5, in about 15 % less time). */
+     *  found the same oriented leaders on the fresh renders as 0.5 in about a quarter less
+     *  time: README, "Tests and benchmarks"). */
     double gateSizeTolerance = 0.2;
     /**
      * Windows may reach past the frame's edge by up to this share of their width (height)
