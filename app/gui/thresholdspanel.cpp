@@ -54,9 +54,9 @@ ThresholdsPanel::ThresholdsPanel(QWidget* parent)
     connect(m_historySpin, &QSpinBox::valueChanged, this, &ThresholdsPanel::decisionChanged);
     form->addRow(tr("History (frames)"), m_historySpin);
     m_historyCountCombo = new QComboBox(this);
-    m_historyCountCombo->addItem(tr("frames it detected in"));
-    m_historyCountCombo->addItem(tr("frames it was selected in"));
-    m_historyCountCombo->setCurrentIndex(defaults.historyCount == HistoryCount::Selected ? 1 : 0);
+    m_historyCountCombo->addItem(tr("frames it detected in"), int(HistoryCount::Detected));
+    m_historyCountCombo->addItem(tr("frames it was selected in"), int(HistoryCount::Selected));
+    m_historyCountCombo->setCurrentIndex(m_historyCountCombo->findData(int(defaults.historyCount)));
     m_historyCountCombo->setToolTip(
         tr("Which of the recent frames count for the selected cascade's percentage: those in "
            "which it detected (more than min neighbours), or those in which it was selected"));
@@ -155,8 +155,7 @@ DecisionOptions ThresholdsPanel::decisionOptions() const
     o.minNeighbours = m_minNeighboursSpin->value();
     o.minPercentage = m_minPercentageSpin->value();
     o.historyLength = m_historySpin->value();
-    o.historyCount = m_historyCountCombo->currentIndex() == 1 ? HistoryCount::Selected
-                                                              : HistoryCount::Detected;
+    o.historyCount = HistoryCount(m_historyCountCombo->currentData().toInt());
     return o;
 }
 
@@ -177,7 +176,7 @@ void ThresholdsPanel::setDecisionOptions(const DecisionOptions& options)
     m_minNeighboursSpin->setValue(options.minNeighbours);
     m_minPercentageSpin->setValue(int(options.minPercentage));
     m_historySpin->setValue(options.historyLength);
-    m_historyCountCombo->setCurrentIndex(options.historyCount == HistoryCount::Selected ? 1 : 0);
+    m_historyCountCombo->setCurrentIndex(m_historyCountCombo->findData(int(options.historyCount)));
 }
 
 void ThresholdsPanel::setSearchOptions(const SearchOptions& options)

@@ -15,25 +15,31 @@ void DecisionMaker::setOptions(const DecisionOptions& options)
     m_options = options;
     while (int(m_history.size()) > std::max(1, m_options.historyLength)) {
         m_history.pop_front();
-        m_detected.pop_front();
     }
 }
 
 Decision DecisionMaker::decide(const std::vector<CascadeVote>& votes)
 {
-    int candidate = -1;
-    const Decision decision = evaluateWith(votes, &candidate);
-    m_history.push_back(candidate);
-    std::vector<bool> detected(votes.size());
+    Recorded frame;
+    const Decision decision = evaluateWith(votes, &frame.candidate);
+    frame.detected.resize(votes.size());
     for (size_t i = 0; i < votes.size(); ++i) {
-        detected[i] = votes[i].neighbours > m_options.minNeighbours;
+        frame.detected[i] = votes[i].neighbours > m_options.minNeighbours;
     }
-    m_detected.push_back(std::move(detected));
+    m_history.push_back(std::move(frame));
     while (int(m_history.size()) > std::max(1, m_options.historyLength)) {
         m_history.pop_front();
-        m_detected.pop_front();
     }
     return decision;
+}
+
+std::deque<int> DecisionMaker::history() const
+{
+    std::deque<int> candidates;
+    for (const Recorded& r : m_history) {
+        candidates.push_back(r.candidate);
+    }
+    return candidates;
 }
 
 Decision DecisionMaker::evaluate(const std::vector<CascadeVote>& votes) const
@@ -45,7 +51,6 @@ Decision DecisionMaker::evaluate(const std::vector<CascadeVote>& votes) const
 void DecisionMaker::reset()
 {
     m_history.clear();
-    m_detected.clear();
 }
 
 VoteLead leadingVotes(const std::vector<CascadeVote>& votes, int minNeighbours)
@@ -154,12 +159,11 @@ Decision DecisionMaker::evaluateWith(const std::vector<CascadeVote>& votes, int*
     int count = (*candidate == d.selected) ? 1 : 0;
     const size_t sel = size_t(d.selected);
     for (int k = 0; k < earlier; ++k) {
-        const size_t at = m_history.size() - 1 - size_t(k);
+        const Recorded& r = m_history[m_history.size() - 1 - size_t(k)];
         if (m_options.historyCount == HistoryCount::Selected) {
-            count += (m_history[at] == d.selected) ? 1 : 0;
+            count += (r.candidate == d.selected) ? 1 : 0;
         } else {
-            const std::vector<bool>& detected = m_detected[at];
-            count += (sel < detected.size() && detected[sel]) ? 1 : 0;
+            count += (sel < r.detected.size() && r.detected[sel]) ? 1 : 0;
         }
     }
     d.sharePercent = 100.0 * count / double(earlier + 1);

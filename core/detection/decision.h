@@ -127,15 +127,20 @@ public:
     void reset();
 
     /** @brief The recorded candidates, oldest first (-1: no candidate in that frame). */
-    const std::deque<int>& history() const { return m_history; }
+    std::deque<int> history() const;
 
 private:
     Decision evaluateWith(const std::vector<CascadeVote>& votes, int* candidate) const;
 
+    /** One recorded frame. */
+    struct Recorded
+    {
+        int candidate = -1;         ///< its candidate, -1: none
+        std::vector<bool> detected; ///< per cascade: neighbours above minNeighbours
+    };
+
     DecisionOptions m_options;
-    std::deque<int> m_history;
-    /** Per frame of m_history, which cascades detected (neighbours above minNeighbours). */
-    std::deque<std::vector<bool>> m_detected;
+    std::deque<Recorded> m_history; ///< the last historyLength frames, oldest first
 };
 
 } // namespace tandem

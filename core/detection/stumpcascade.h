@@ -26,24 +26,6 @@ struct EdgePad
 };
 
 /**
- * @brief A stump-based cascade (HAAR or LBP) evaluated by Tandem itself, with the raw hits of
- *        OpenCV's.
- *
- * `cv::CascadeClassifier::detectMultiScale(minNeighbors = 0)` evaluates every window on its
- * own. This evaluator builds the same image pyramid and integral images, then, for HAAR,
- * computes the window variance and the first stage for a whole row of windows at once, in
- * loops the compiler vectorises; only the windows that pass the first stage go on, one by one,
- * through the rest. The arithmetic is OpenCV's step for step (float features, double stage
- * sums, its stage threshold epsilon, the skip of the next window after a first-stage
- * rejection), so the raw hits are the same rectangles. The tests compare them on real images.
- *
- * Covers the traincascade XML format with HAAR features (tilted included) or LBP features
- * (multi-block LBP codes with categorical stumps over 256 codes), and stumps (trees of depth
- * one): the formats Tandem's trainer writes and most of OpenCV's stock cascades. Anything else
- * (deeper trees, the old haartraining format) is refused by load(); the caller then uses
- * OpenCV. LBP cascades take the portable path only.
- */
-/**
  * @brief The integral-image pyramid a StumpCascade scans: per scale the resized image and its
  *        sum, squared-sum and tilted integrals, as FeatureEvaluator::setImage builds them.
  *
@@ -76,6 +58,24 @@ private:
  */
 void integralImages(const cv::Mat& src, cv::Mat& sum, cv::Mat* sqsum, cv::Mat* tilted);
 
+/**
+ * @brief A stump-based cascade (HAAR or LBP) evaluated by Tandem itself, with the raw hits of
+ *        OpenCV's.
+ *
+ * `cv::CascadeClassifier::detectMultiScale(minNeighbors = 0)` evaluates every window on its
+ * own. This evaluator builds the same image pyramid and integral images, then, for HAAR,
+ * computes the window variance and the first stage for a whole row of windows at once, in
+ * loops the compiler vectorises; only the windows that pass the first stage go on, one by one,
+ * through the rest. The arithmetic is OpenCV's step for step (float features, double stage
+ * sums, its stage threshold epsilon, the skip of the next window after a first-stage
+ * rejection), so the raw hits are the same rectangles. The tests compare them on real images.
+ *
+ * Covers the traincascade XML format with HAAR features (tilted included) or LBP features
+ * (multi-block LBP codes with categorical stumps over 256 codes), and stumps (trees of depth
+ * one): the formats Tandem's trainer writes and most of OpenCV's stock cascades. Anything else
+ * (deeper trees, the old haartraining format) is refused by load(); the caller then uses
+ * OpenCV. LBP cascades take the portable path only.
+ */
 class StumpCascade
 {
 public:

@@ -70,10 +70,6 @@ std::vector<int> robotsOfAgents(
     return robotOf;
 }
 
-/** The agent to follow among the seen, confirmed ones: @p wanted when given; when the
- *  leader was lost, the one nearest to @p lost's last estimate if within kRechooseCm of it in
- *  distance and offset (else none: the follower waits rather than take another robot); else
- *  the nearest. */
 /** A lost leader's last estimate, what chooseLeader() compares candidates with. */
 struct LostLeader
 {
@@ -82,6 +78,11 @@ struct LostLeader
     double distanceCm = 0;
     double offsetCm = 0;
 };
+
+/** The agent to follow among the seen, confirmed ones: @p wanted when given; when the
+ *  leader was lost, the one nearest to @p lost's last estimate if within kRechooseCm of it in
+ *  distance and offset (else none: the follower waits rather than take another robot); else
+ *  the nearest. */
 
 const TrackedAgent* chooseLeader(
     const std::vector<TrackedAgent>& agents, int wanted, const LostLeader& lost)
