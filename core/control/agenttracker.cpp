@@ -50,22 +50,39 @@ AgentTracker::Filters AgentTracker::makeFilters() const
     return f;
 }
 
+namespace {
+
+/** @brief An agent's estimates and their spread from its filters. */
+void setEstimates(TrackedAgent& agent, const DistanceEkf& distance, const OffsetEkf& offset)
+{
+    if (distance.initialised()) {
+        agent.distanceCm = distance.distanceCm();
+        agent.distanceSdCm = std::sqrt(std::max(0.0, distance.filter().estimateCovariance()(0, 0)));
+    }
+    if (offset.initialised()) {
+        agent.offsetCm = offset.offsetCm();
+        agent.offsetSdCm = std::sqrt(std::max(0.0, offset.filter().estimateCovariance()(0, 0)));
+    }
+}
+
+} // namespace
+
 cv::Rect AgentTracker::predictBox(const TrackedAgent& agent, const Filters& predicted) const
 {
     if (!agent.ranged || !predicted.distance.initialised()) {
         return agent.box;
     }
-    const DistanceProfile& profile = m_options.calibration.profile;
-    // The window's size follows the predicted distance, its centre the predicted offset.
-    const double wasPx = profile.widthPx(std::max(1.0, agent.distanceCm));
-    const double nowPx = profile.widthPx(std::max(1.0, predicted.distance.distanceCm()));
-    const double scale = wasPx > 0 ? nowPx / wasPx : 1.0;
+    const DistanceCalibration& c = m_options.calibration;
+    // The window's size follows the filter's predicted distance, not the last window's: a
+    // window on part of the robot (which ranged no filter) is not the robot's size.
+    const double nowPx = c.profile.widthPx(std::max(1.0, predicted.distance.distanceCm()));
+    const double lastPx = c.standardWidth(agent.box.width, agent.viewClass);
+    const double scale = lastPx > 0 ? nowPx / lastPx : 1.0;
     const double width = agent.box.width * scale;
     const double height = agent.box.height * scale;
     double centreX = agent.box.x + agent.box.width / 2.0;
     if (predicted.offset.initialised()) {
-        centreX = m_frameCentreX
-            + predicted.offset.offsetCm() * nowPx / m_options.calibration.robotWidthCm;
+        centreX = m_frameCentreX + predicted.offset.offsetCm() * nowPx / c.robotWidthCm;
     }
     const double centreY = agent.box.y + agent.box.height / 2.0;
     return {int(std::lround(centreX - width / 2)), int(std::lround(centreY - height / 2)),
@@ -118,14 +135,13 @@ const std::vector<TrackedAgent>& AgentTracker::update(const cv::Mat& image,
     // A detection's update of an agent and its filters.
     const auto observe = [&](TrackedAgent& agent, Filters& f, const AgentDetection& d) {
         const FollowMeasurement m = measureAgent(image, d);
-        const double width = c.standardWidth(m.widthPx, m.viewClass);
-        std::optional<double> row;
-        if (m.centreRowPx) {
-            row = c.standardRow(*m.centreRowPx, m.viewClass);
-        }
-        const bool ranges = !m.partial;
-        f.distance.step(mean, ranges ? std::optional<double>(width) : std::nullopt,
-            ranges ? row : std::nullopt);
+        // A window on part of the robot (its width and row ranges disagree) or cut by the
+        // frame's edge ranges for no filter, as in the follow loop.
+        const RangedMeasurement r
+            = rangeMeasurement(c, m, m_options.useRow && c.row.valid(), m_options.maxRangeRatio);
+        const bool ranges = r.ranges();
+        f.distance.step(mean, ranges ? std::optional<double>(r.standard.widthPx) : std::nullopt,
+            ranges ? r.standard.centreRowPx : std::nullopt);
         if (f.distance.initialised()) {
             f.offset.step(difference, f.distance.distanceCm(),
                 f.distance.measurementTimeDistanceCm(), m.offsetPx);
@@ -137,12 +153,11 @@ const std::vector<TrackedAgent>& AgentTracker::update(const cv::Mat& image,
         agent.viewClass = d.viewClass;
         agent.yawDeg = m.yawDeg;
         agent.measurement = m;
-        if (ranges) {
-            agent.rawDistanceCm = c.profile.distanceCm(width);
+        if (!m.partial) {
+            agent.rawDistanceCm = r.widthDistanceCm;
         }
         agent.ranged = f.distance.initialised();
-        agent.distanceCm = agent.ranged ? f.distance.distanceCm() : 0.0;
-        agent.offsetCm = f.offset.initialised() ? f.offset.offsetCm() : 0.0;
+        setEstimates(agent, f.distance, f.offset);
     };
 
     std::vector<TrackedAgent> agents;
@@ -160,11 +175,7 @@ const std::vector<TrackedAgent>& AgentTracker::update(const cv::Mat& image,
             if (agent.id < 0 || agent.missed >= m_options.dropAfterFrames) {
                 continue;
             }
-            agent.distanceCm = predicted[i].distance.initialised()
-                ? predicted[i].distance.distanceCm()
-                : agent.distanceCm;
-            agent.offsetCm = predicted[i].offset.initialised() ? predicted[i].offset.offsetCm()
-                                                               : agent.offsetCm;
+            setEstimates(agent, predicted[i].distance, predicted[i].offset);
             filters.push_back(predicted[i]);
         }
         agents.push_back(agent);

@@ -35,6 +35,9 @@ struct AgentTrackerOptions
      *  follower and leader hides the leader for up to 1.5 s in the simulated world. */
     int dropAfterFrames = 30;
     bool useRow = true; ///< the distance EKFs also observe the window's row (FollowOptions)
+    /** A detection whose width and row ranges differ by more than this factor ranges for no
+     *  filter (FollowOptions::maxRangeRatio). */
+    double maxRangeRatio = 1.25;
     double rowVariancePx2 = 2.0;
 };
 
@@ -55,6 +58,10 @@ struct TrackedAgent
     double distanceCm = 0; ///< its distance EKF's estimate (0 before a ranged detection)
     double offsetCm = 0;   ///< its offset EKF's estimate
     bool ranged = false;   ///< its distance EKF has started
+    /** The standard deviations of those two estimates, cm (their EKFs' covariance): they grow
+     *  while the agent is unseen. */
+    double distanceSdCm = 0;
+    double offsetSdCm = 0;
 };
 
 /**
@@ -65,10 +72,11 @@ struct TrackedAgent
  *
  * Each frame: every agent's filters predict one frame ahead with the follower's wheel motion
  * (the EKFs' own system models) and the predicted distance and offset place its window (its
- * last window's row, the predicted width and centre); the cost of a pair is 1 - IoU, pairs
- * below AgentTrackerOptions::minIou or with widths beyond maxSizeRatio are not assigned; assigned
- * agents update their filters with the detection's width (unless it is partial), row and offset,
- * the others predict only. An unassigned detection starts a tentative agent, which gets the next
+ * last window's row, the width the profile gives the predicted distance, the predicted centre);
+ * the cost of a pair is 1 - IoU, pairs below AgentTrackerOptions::minIou or with widths beyond
+ * maxSizeRatio are not assigned; assigned agents update their filters with the detection's
+ * width and row (unless it is partial or they disagree, rangeMeasurement()) and offset, the
+ * others predict only. An unassigned detection starts a tentative agent, which gets the next
  * identity after confirmFrames frames in a row; an agent missed dropAfterFrames frames is dropped.
  */
 class AgentTracker

@@ -68,6 +68,31 @@ FollowMeasurement measureAgent(const cv::Mat& image, const AgentDetection& agent
     return *measureDecision(image, d);
 }
 
+RangedMeasurement rangeMeasurement(const DistanceCalibration& calibration,
+    FollowMeasurement measurement, bool useRow, double maxRangeRatio)
+{
+    RangedMeasurement r;
+    // One width scale for every view: the width under the every-view profile.
+    measurement.widthPx = calibration.standardWidth(measurement.widthPx, measurement.viewClass);
+    if (measurement.centreRowPx) {
+        measurement.centreRowPx
+            = calibration.standardRow(*measurement.centreRowPx, measurement.viewClass);
+    }
+    r.widthDistanceCm = calibration.profile.distanceCm(measurement.widthPx);
+    if (calibration.row.valid() && measurement.centreRowPx) {
+        const double d = calibration.row.distanceCm(*measurement.centreRowPx);
+        if (std::isfinite(d)) {
+            r.rowDistanceCm = d;
+        }
+    }
+    if (useRow && r.rowDistanceCm && maxRangeRatio > 0) {
+        const double ratio = r.widthDistanceCm / *r.rowDistanceCm;
+        r.inconsistent = !(ratio <= maxRangeRatio && ratio * maxRangeRatio >= 1.0);
+    }
+    r.standard = measurement;
+    return r;
+}
+
 EkfTuning FollowOptions::defaultTuning()
 {
     EkfTuning t;
@@ -151,29 +176,15 @@ FollowStep FollowController::step(
         measurement.reset();
     }
     if (measurement) {
-        // One width scale for every view: the width under the every-view profile.
-        measurement->widthPx
-            = o.calibration.standardWidth(measurement->widthPx, measurement->viewClass);
-        if (measurement->centreRowPx) {
-            measurement->centreRowPx
-                = o.calibration.standardRow(*measurement->centreRowPx, measurement->viewClass);
-        }
-    }
-    if (measurement) {
-        s.rawDistanceCm = o.calibration.profile.distanceCm(measurement->widthPx);
-        if (o.calibration.row.valid() && measurement->centreRowPx) {
-            const double d = o.calibration.row.distanceCm(*measurement->centreRowPx);
-            if (std::isfinite(d)) {
-                s.rowDistanceCm = d;
-            }
-        }
+        const RangedMeasurement r
+            = rangeMeasurement(o.calibration, *measurement, o.useRow, o.maxRangeRatio);
+        measurement = r.standard;
+        s.rawDistanceCm = r.widthDistanceCm;
+        s.rowDistanceCm = r.rowDistanceCm;
         s.rawOffsetCm
             = offsetCm(measurement->offsetPx, measurement->widthPx, o.calibration.robotWidthCm);
+        s.inconsistent = r.inconsistent;
         const bool withRow = o.useRow && s.rowDistanceCm.has_value();
-        if (withRow && o.maxRangeRatio > 0) {
-            const double ratio = *s.rawDistanceCm / *s.rowDistanceCm;
-            s.inconsistent = !(ratio <= o.maxRangeRatio && ratio * o.maxRangeRatio >= 1.0);
-        }
         // A window cut by the frame's edge neither: its width and row are not the leader's.
         s.partial = measurement->partial;
         // A window that disagrees with itself ranges for no path. The raw and median paths,

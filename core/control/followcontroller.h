@@ -135,6 +135,28 @@ struct AgentDetection;
 /** @brief measureDecision() of one agent of a frame (FrameDetection::agents), as a hit. */
 FollowMeasurement measureAgent(const cv::Mat& image, const AgentDetection& agent);
 
+/** @brief A measurement on the calibration's every-view scale and the ranges it gives. */
+struct RangedMeasurement
+{
+    /** Its width and row as the every-view profiles read them (standardWidth(),
+     *  standardRow()). */
+    FollowMeasurement standard;
+    double widthDistanceCm = 0;          ///< the width's range
+    std::optional<double> rowDistanceCm; ///< the row's, with a valid row profile and useRow
+    /** Width and row ranges differ by more than FollowOptions::maxRangeRatio. */
+    bool inconsistent = false;
+    /** @brief Whether it may range a filter: neither inconsistent nor partial. */
+    bool ranges() const { return !inconsistent && !standard.partial; }
+};
+
+/**
+ * @brief One mechanism for the follow loop and every agent's filters: @p measurement put on
+ *        the every-view scale and ranged by its width and (with @p useRow) its row, which must
+ *        agree within @p maxRangeRatio (0: always) for it to range.
+ */
+RangedMeasurement rangeMeasurement(const DistanceCalibration& calibration,
+    FollowMeasurement measurement, bool useRow, double maxRangeRatio);
+
 /** @brief What one control period computed. */
 struct FollowStep
 {

@@ -77,13 +77,14 @@ struct LostLeader
     bool ranged = false;
     double distanceCm = 0;
     double offsetCm = 0;
+    double distanceSdCm = 0; ///< the spread of those estimates (TrackedAgent)
+    double offsetSdCm = 0;
 };
 
 /** The agent to follow among the seen, confirmed ones: @p wanted when given; when the
- *  leader was lost, the one nearest to @p lost's last estimate if within kRechooseCm of it in
- *  distance and offset (else none: the follower waits rather than take another robot); else
- *  the nearest. */
-
+ *  leader was lost, the one nearest to @p lost's last estimate if within kRechooseCm, or
+ *  three of the estimate's standard deviations, of it in distance and offset (else none: the
+ *  follower waits rather than take another robot); else the nearest. */
 const TrackedAgent* chooseLeader(
     const std::vector<TrackedAgent>& agents, int wanted, const LostLeader& lost)
 {
@@ -103,8 +104,11 @@ const TrackedAgent* chooseLeader(
         double score = a.ranged ? a.distanceCm : 1e6 - a.box.width;
         if (lost.lost) {
             constexpr double kRechooseCm = 50.0;
-            if (!a.ranged || !lost.ranged || std::fabs(a.distanceCm - lost.distanceCm) > kRechooseCm
-                || std::fabs(a.offsetCm - lost.offsetCm) > kRechooseCm) {
+            const double distanceGate = std::max(kRechooseCm, 3.0 * lost.distanceSdCm);
+            const double offsetGate = std::max(kRechooseCm, 3.0 * lost.offsetSdCm);
+            if (!a.ranged || !lost.ranged
+                || std::fabs(a.distanceCm - lost.distanceCm) > distanceGate
+                || std::fabs(a.offsetCm - lost.offsetCm) > offsetGate) {
                 continue;
             }
             score = std::hypot(a.distanceCm - lost.distanceCm, a.offsetCm - lost.offsetCm);
@@ -160,6 +164,7 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
     trackerOptions.framePeriodS = 1.0 / o.cameraFps;
     trackerOptions.useRow = o.follow.useRow;
     trackerOptions.rowVariancePx2 = o.follow.rowVariancePx2;
+    trackerOptions.maxRangeRatio = o.follow.maxRangeRatio;
     AgentTracker tracker(trackerOptions);
     int leaderId = -1;
     int leaderRobot = 0;
@@ -256,7 +261,8 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
                     }
                 }
                 if (const TrackedAgent* leader = tracker.find(leaderId)) {
-                    lostLeader = {true, leader->ranged, leader->distanceCm, leader->offsetCm};
+                    lostLeader = {true, leader->ranged, leader->distanceCm, leader->offsetCm,
+                        leader->distanceSdCm, leader->offsetSdCm};
                     if (leader->seen) {
                         ++summary->leaderFrames;
                         const int on = robotOf[size_t(leader - agents.data())];

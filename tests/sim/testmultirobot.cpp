@@ -19,14 +19,16 @@ using namespace tandem::test;
 namespace {
 
 /** A run in a seeded world of @p robots, the leader driving straight away (robot 1 crosses
- *  between follower and leader about 11 s in), with every period's frames kept. */
+ *  between follower and leader about 11 s in) or on @p trajectory, with every period's frames
+ *  kept. */
 struct MultiRun
 {
     FollowSimulationSummary summary;
     std::vector<FollowSimulationFrame> frames;
 };
 
-MultiRun runWorld(int robots, double durationS, int leaderId = -1)
+MultiRun runWorld(int robots, double durationS, int leaderId = -1,
+    TrajectoryKind trajectory = TrajectoryKind::Line)
 {
     MultiRun run;
     QString error;
@@ -34,7 +36,7 @@ MultiRun runWorld(int robots, double durationS, int leaderId = -1)
     if (!o) {
         qFatal("%s", qPrintable(error));
     }
-    o->trajectory = TrajectoryKind::Line;
+    o->trajectory = trajectory;
     o->seed = 1;
     o->robots = robots;
     o->leaderId = leaderId;
@@ -200,6 +202,22 @@ private Q_SLOTS:
         const MultiRun chosen = runWorld(3, 4.0, other);
         QCOMPARE(chosen.summary.leaderRobot, 2);
         QCOMPARE(chosen.summary.leaderId, other);
+    }
+
+    void leaderFollowedOnTheCircleWhileRobotsPass()
+    {
+        // `follow --sim --robots 3 --duration 60` (seed 1, the circle). At 40 s the leader's
+        // cascades give a window on part of it, then robot 1 hides it for 1.5 s while robot 2
+        // passes behind: its agent must keep the robot's size (not the part's) and not take
+        // robot 2, and once dropped the leader is taken up again within its filters' spread.
+        const MultiRun run = runWorld(3, 60.0, -1, TrajectoryKind::Circle);
+        const FollowSimulationSummary& s = run.summary;
+        qInfo("within 10 cm %.1f %%, recall of the leader %.3f", s.within10Percent, recall(s, 0));
+        QCOMPARE(s.leaderRobot, 0);
+        QCOMPARE(s.leaderOnOtherRobot, 0);
+        // Measured 83.2 % (the README); 58.6 % when the agent took the part's size.
+        QVERIFY2(s.within10Percent >= 75, qPrintable(QString::number(s.within10Percent)));
+        QVERIFY2(recall(s, 0) >= 0.8, qPrintable(QString::number(recall(s, 0))));
     }
 
     void cliRendersARowPerRobot()
