@@ -254,7 +254,8 @@ void LiveRun::deliver()
         frame.swap(m_mailbox);
         m_deliveryPending = false;
     }
-    if (frame) {
+    // A frame queued before the run was stopped or let go reaches no one any more.
+    if (frame && !m_stop.load()) {
         Q_EMIT frameReady(*frame);
     }
 }

@@ -84,15 +84,17 @@ protected:
     SessionSettings recordingSettings() const override { return {}; }
 };
 
-/** The frames @p window shows from now on. */
+/** The frames @p window shows from now on, while the log lives: the connection goes with it
+ *  (the window, closed while its run goes on, lets the run go on without it). */
 struct FrameLog
 {
     explicit FrameLog(MainWindow& window)
     {
-        QObject::connect(window.liveRun(), &LiveRun::frameReady, window.liveRun(),
+        QObject::connect(window.liveRun(), &LiveRun::frameReady, &context,
             [this](const LiveFrame& f) { frames.push_back(f); });
     }
     std::vector<LiveFrame> frames;
+    QObject context;
 };
 
 } // namespace
