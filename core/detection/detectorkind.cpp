@@ -112,7 +112,17 @@ void mergeOverlapping(std::vector<SearchRegion>& regions)
         merged = false;
         for (size_t a = 0; a < regions.size() && !merged; ++a) {
             for (size_t b = a + 1; b < regions.size() && !merged; ++b) {
-                if ((regions[a].region & regions[b].region).empty()) {
+                // Windows of disjoint size ranges are never the same window: regions that
+                // share no size are searched apart, not as their union at every size of both
+                // (a near robot's region over the whole frame at its sizes would otherwise give
+                // every other region all its sizes).
+                const SearchRegion& ra = regions[a];
+                const SearchRegion& rb = regions[b];
+                const bool sizesMeet = ra.minSize.width <= rb.maxSize.width
+                    && rb.minSize.width <= ra.maxSize.width
+                    && ra.minSize.height <= rb.maxSize.height
+                    && rb.minSize.height <= ra.maxSize.height;
+                if ((ra.region & rb.region).empty() || !sizesMeet) {
                     continue;
                 }
                 unite(regions[a], regions[b]);

@@ -31,8 +31,9 @@ bool rectLess(const cv::Rect& a, const cv::Rect& b);
 void unite(SearchRegion& into, const SearchRegion& other);
 
 /**
- * @brief Merges overlapping regions into one, their union with both size ranges, until none
- *        overlap, so that no window is searched twice.
+ * @brief Merges regions that overlap and whose size ranges meet into one, their union with both
+ *        size ranges, until none do, so that no window is searched twice (a window has one
+ *        size: regions of disjoint size ranges share none).
  */
 void mergeOverlapping(std::vector<SearchRegion>& regions);
 

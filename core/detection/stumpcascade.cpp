@@ -85,30 +85,52 @@ struct Layer
 {
     float scale = 1.f;
     int ystep = 2;
-    cv::Size integralSize; // resized image + 1
-    cv::Mat sum;           // CV_32S, a view into a padded buffer (see kPad)
-    cv::Mat sqsum;         // CV_32S, wraps as OpenCV's does
-    cv::Mat tilted;        // CV_32S, only for cascades with tilted features
-    cv::Mat resized;
-    cv::Mat sumBuf, sqsumBuf, tiltedBuf;
+    cv::Size integralSize;               // resized image + 1
+    cv::Mat sum;                         // CV_32S, a view into a padded buffer (see kPad)
+    cv::Mat sqsum;                       // CV_32S, wraps as OpenCV's does
+    cv::Mat tilted;                      // CV_32S, only for cascades with tilted features
+    cv::Mat resized;                     // a view into resizedBuf
+    cv::Mat sumBuf, sqsumBuf, tiltedBuf; // one size, kept and grown only (paddedPlane())
+    cv::Mat resizedBuf;
     /** Edge padding (EdgePad) left of and above the resized image, in layer pixels. */
     cv::Point padOrigin;
-    cv::Mat padded;
+    cv::Mat padded; // a view into paddedBuf
+    cv::Mat paddedBuf;
 };
 
 /** Spare columns and a spare row after every integral image: eight lanes of windows read up to
  *  sixteen values past the last window of a row. */
 constexpr int kPad = 32;
 
-/** An integral plane of @p size written by cv::integral into a padded buffer it keeps. */
-cv::Mat paddedPlane(cv::Mat& buffer, cv::Size size)
+/**
+ * An integral plane of @p size at the top left of @p buffer, which is (re)made @p capacity when
+ * it is not (every plane of a layer the same capacity: they share one row step). Capacity at
+ * least @p size plus kPad columns and a row.
+ */
+cv::Mat paddedPlane(cv::Mat& buffer, cv::Size capacity, cv::Size size)
 {
-    const cv::Size full(size.width + kPad, size.height + 1);
-    if (buffer.size() != full) {
-        buffer.create(full, CV_32S);
+    CV_Assert(capacity.width >= size.width + kPad && capacity.height >= size.height + 1);
+    if (buffer.size() != capacity || buffer.type() != CV_32S) {
+        buffer.create(capacity, CV_32S);
         buffer.setTo(0);
     }
     return buffer(cv::Rect(0, 0, size.width, size.height));
+}
+
+/** The capacity of a layer's integral planes for @p size: the planes' own, grown to hold it. */
+cv::Size planeCapacity(const cv::Mat& sumBuffer, cv::Size size)
+{
+    return {std::max(sumBuffer.cols, size.width + kPad), std::max(sumBuffer.rows, size.height + 1)};
+}
+
+/** A @p type view of @p size at the top left of @p buffer, grown (never shrunk) to hold it. */
+cv::Mat grownView(cv::Mat& buffer, cv::Size size, int type)
+{
+    if (buffer.type() != type || buffer.cols < size.width || buffer.rows < size.height) {
+        buffer.create(
+            cv::Size(std::max(buffer.cols, size.width), std::max(buffer.rows, size.height)), type);
+    }
+    return buffer(cv::Rect(cv::Point(), size));
 }
 
 /** p0 - p1 - p2 + p3, wrapping: the squared-sum integrals wrap around 32 bits by design. */
@@ -147,10 +169,11 @@ inline float featureValue(const OffsetFeature& f, const int* p)
 struct StumpPyramid::Data
 {
     std::vector<Layer> layers;
-    cv::Size window;      ///< the cascades' window it was built for
-    cv::Size image;       ///< the image's size
-    bool tilted = false;  ///< tilted integrals built
-    bool squares = false; ///< squared sums built (HAAR; LBP reads the sums only)
+    std::vector<Layer> spare; ///< layers of an earlier, larger build, their buffers kept
+    cv::Size window;          ///< the cascades' window it was built for
+    cv::Size image;           ///< the image's size
+    bool tilted = false;      ///< tilted integrals built
+    bool squares = false;     ///< squared sums built (HAAR; LBP reads the sums only)
     EdgePad pad;
 };
 
@@ -893,8 +916,22 @@ void StumpCascade::buildPyramid(const cv::Mat& grey, double scaleFactor, cv::Siz
 
     // The pyramid of FeatureEvaluator::setImage: resize, then sum, squared sum (32-bit) and
     // tilted integrals.
+    // The pyramid's buffers are kept from one build to the next and only grow: a tracking run
+    // builds one for every region of every frame, and allocating (and faulting in) each layer's
+    // planes anew cost a full search after tracking frames six times its own time.
     std::vector<Layer>& layers = d.layers;
-    layers.resize(scales.size());
+    while (layers.size() > scales.size()) {
+        d.spare.push_back(std::move(layers.back()));
+        layers.pop_back();
+    }
+    while (layers.size() < scales.size()) {
+        if (d.spare.empty()) {
+            layers.emplace_back();
+        } else {
+            layers.push_back(std::move(d.spare.back()));
+            d.spare.pop_back();
+        }
+    }
     // Each layer on its own, over both cores (one thread building it left the other idle).
     cv::parallel_for_(cv::Range(0, int(scales.size())), [&](const cv::Range& range) {
         for (int li = range.start; li < range.end; ++li) {
@@ -904,6 +941,7 @@ void StumpCascade::buildPyramid(const cv::Mat& grey, double scaleFactor, cv::Siz
             layer.ystep = scales[i] >= 2 ? 1 : 2;
             const cv::Size sz(
                 cvRound(float(imgsz.width) / scales[i]), cvRound(float(imgsz.height) / scales[i]));
+            layer.resized = grownView(layer.resizedBuf, sz, CV_8UC1);
             cv::resize(
                 grey, layer.resized, sz, 1. / scales[i], 1. / scales[i], cv::INTER_LINEAR_EXACT);
             // Edge windows: the layer padded with its edge pixels, the same share of the window
@@ -914,19 +952,24 @@ void StumpCascade::buildPyramid(const cv::Mat& grey, double scaleFactor, cv::Siz
                 const int px = int(std::ceil(pad.reach * m.window.width));
                 const int py = int(std::ceil(pad.reach * m.window.height));
                 layer.padOrigin = cv::Point(pad.left ? px : 0, pad.top ? py : 0);
+                layer.padded = grownView(layer.paddedBuf,
+                    cv::Size(sz.width + layer.padOrigin.x + (pad.right ? px : 0),
+                        sz.height + layer.padOrigin.y + (pad.bottom ? py : 0)),
+                    CV_8UC1);
                 cv::copyMakeBorder(layer.resized, layer.padded, layer.padOrigin.y,
                     pad.bottom ? py : 0, layer.padOrigin.x, pad.right ? px : 0,
-                    cv::BORDER_REPLICATE);
+                    cv::BORDER_REPLICATE | cv::BORDER_ISOLATED); // resized is a view: its own edge
                 source = &layer.padded;
             }
             layer.integralSize = cv::Size(source->cols + 1, source->rows + 1);
             // All planes of a layer share one row step: the feature offsets are computed with it.
             // cv::integral's values, computed 2.5 times as fast (test_stumpcascade compares them).
-            layer.sum = paddedPlane(layer.sumBuf, layer.integralSize);
-            layer.sqsum = paddedPlane(layer.sqsumBuf, layer.integralSize);
+            const cv::Size capacity = planeCapacity(layer.sumBuf, layer.integralSize);
+            layer.sum = paddedPlane(layer.sumBuf, capacity, layer.integralSize);
+            layer.sqsum = paddedPlane(layer.sqsumBuf, capacity, layer.integralSize);
             const uchar* const sumData = layer.sum.data;
             if (d.tilted) {
-                layer.tilted = paddedPlane(layer.tiltedBuf, layer.integralSize);
+                layer.tilted = paddedPlane(layer.tiltedBuf, capacity, layer.integralSize);
             }
             integralImages(*source, layer.sum, d.squares ? &layer.sqsum : nullptr,
                 d.tilted ? &layer.tilted : nullptr);

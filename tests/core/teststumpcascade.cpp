@@ -125,6 +125,52 @@ private Q_SLOTS:
         QVERIFY(total > 20);
     }
 
+    void keptBuffersGiveAFreshCascadesHitsAtTheEdges()
+    {
+        // The pyramid's buffers only grow: smaller regions are views into larger buffers, edge
+        // padding included. Every region, searched after larger and smaller ones, gives the
+        // hits a cascade that never searched before gives.
+        const QString path = test::stockCascade(QStringLiteral("haarcascade_frontalface_alt.xml"));
+        StumpCascade kept;
+        QVERIFY(kept.load(path));
+        const cv::Mat g = grey(test::readImage(QStringLiteral("messi5.jpg")));
+        const cv::Rect whole(0, 0, g.cols, g.rows);
+        struct Search
+        {
+            cv::Rect region;
+            EdgePad pad;
+        };
+        // Messi's face is at (227, 93) 38x38: the second and third regions end across it, so
+        // their padded edges hold windows on it (and the buffers, left from the whole frame,
+        // hold the rest of it past those edges, which the padding must not read).
+        const std::vector<Search> searches{
+            {whole, {0.5, true, true, true, true}},
+            {cv::Rect(0, 0, 246, 200), {0.5, false, false, true, true}},
+            {cv::Rect(150, 0, 200, 112), {0.5, true, false, false, true}},
+            {cv::Rect(150, 20, 200, 170), {}},
+            {cv::Rect(g.cols - 300, g.rows - 220, 300, 220), {0.3, false, false, true, true}},
+            {whole, {0.5, true, true, true, true}},
+            {cv::Rect(0, 0, 246, 200), {0.5, false, false, true, true}},
+        };
+        int total = 0;
+        int pastEdges = 0;
+        for (const Search& s : searches) {
+            StumpCascade fresh;
+            QVERIFY(fresh.load(path));
+            const cv::Mat view = g(s.region);
+            const std::vector<cv::Rect> expected = fresh.detectRaw(view, 1.1, {}, {}, s.pad);
+            QCOMPARE(
+                test::sorted(kept.detectRaw(view, 1.1, {}, {}, s.pad)), test::sorted(expected));
+            total += int(expected.size());
+            for (const cv::Rect& r : expected) {
+                pastEdges += s.region != whole
+                    && (r.br().x > s.region.width || r.br().y > s.region.height);
+            }
+        }
+        QVERIFY(total > 20);
+        QVERIFY2(pastEdges > 0, "no window reached into a padded edge: the test tests nothing");
+    }
+
     void refusesFeaturesOutsideTheWindow()
     {
         QTemporaryDir dir;
