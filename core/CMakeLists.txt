@@ -55,6 +55,7 @@ add_library(tandem_core STATIC
     control/followloop.h
     detection/cascadebank.cpp
     detection/cascadebank.h
+    detection/autogain.cpp
     detection/decision.cpp
     detection/decision.h
     detection/detectionformat.cpp

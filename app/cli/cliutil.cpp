@@ -192,8 +192,11 @@ QList<QCommandLineOption> searchSpeedOptions()
             QStringLiteral("M")},
         {QStringLiteral("gate-size-tolerance"),
             QStringLiteral("With the gated search: window sizes from the cluster's smallest x "
-                           "(1 - T) to its largest x (1 + T) (default 0.5)."),
+                           "(1 - T) to its largest x (1 + T) (default 0.2)."),
             QStringLiteral("T")},
+        {QStringLiteral("auto-gain"),
+            QStringLiteral("Brighten a dark frame by one gain first, its 99th-percentile grey "
+                           "level taken to 255 (at most 4x): the cascades' fix for dim light.")},
         {QStringLiteral("edge-reach"),
             QStringLiteral("Share of a window that may lie past the frame's edge (default 0.5; "
                            "0: windows inside the frame)."),
@@ -219,6 +222,7 @@ bool readSearchSpeed(const QCommandLineParser& parser, SearchOptions* search, QS
     search->gateSizeTolerance
         = read.number(QStringLiteral("gate-size-tolerance"), search->gateSizeTolerance, 0.0, 0.95);
     search->edgeReach = read.number(QStringLiteral("edge-reach"), search->edgeReach, 0.0, 0.9);
+    search->autoGain = search->autoGain || parser.isSet(QStringLiteral("auto-gain"));
     search->agents = search->agents || parser.isSet(QStringLiteral("agents"));
     search->agentFullSearchEvery = read.integer(
         QStringLiteral("full-search-every"), search->agentFullSearchEvery, 1, 100000);

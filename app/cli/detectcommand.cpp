@@ -23,7 +23,7 @@ const char* const usage
     = "Usage: tandem-cli detect [--cascade FILE]... [--cascades-dir DIR] [--scale-factor F]\n"
       "         [--min-size WxH] [--max-size WxH] [--min-neighbours N] [--min-percentage P]\n"
       "         [--history detected|selected] [--no-tracking] [--max-frames N] [--stats] [--format "
-      "csv|json] [--equalize]\n"
+      "csv|json] [--equalize] [--auto-gain]\n"
       "         [--evaluator tandem|opencv] [--bank-search gated|every] [--edge-reach R] "
       "[--agents]\n"
       "         [--full-search-every K] [--detector cascades|bow --model MODEL.yml] INPUT\n";

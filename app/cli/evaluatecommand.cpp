@@ -23,13 +23,13 @@ const char* const usage
       "                           [--scale-factor 1.1]\n"
       "                           [--min-neighbours 3] [--iou 0.5] [--min-distance 100]\n"
       "                           [--max-distance 350] [--max-frames N] [--min-visible 0.9]\n"
-      "                           [--classes fb_extreme,front_back,...]\n"
+      "                           [--classes fb_extreme,front_back,...] [--auto-gain]\n"
       "       tandem-cli evaluate --dataset FILE (--cascades-dir DIR | --cascade FILE...\n"
       "                           | --detector bow --model MODEL.yml [--score-threshold S])\n"
       "                           [--iou 0.5] [--min-neighbours N] [--min-percentage P]\n"
       "                           [--tracking] [--sweep-min-neighbours A:B] [--csv FILE]\n"
       "                           [--bank-search gated|every] [--edge-reach R]\n"
-      "                           [--history detected|selected]\n";
+      "                           [--history detected|selected] [--auto-gain]\n";
 
 QString evaluationLine(const CascadeEvaluation& r)
 {
@@ -299,6 +299,7 @@ int runEvaluate(const QStringList& arguments)
     o.maxFrames = read.integer(QStringLiteral("max-frames"), -1, 1, 1 << 30);
     o.minVisibleFraction
         = read.number(QStringLiteral("min-visible"), o.minVisibleFraction, 0.0, 1.0);
+    o.autoGain = parser.isSet(QStringLiteral("auto-gain"));
     if (parser.isSet(QStringLiteral("classes"))) {
         o.viewClasses
             = parser.value(QStringLiteral("classes")).split(QLatin1Char(','), Qt::SkipEmptyParts);

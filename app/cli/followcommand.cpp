@@ -39,7 +39,7 @@ const char* const followUsage
       "                         [--ideal-detections] [--no-row] [--r-row PX2] [--record DIR]\n"
       "                         [--offset-r PX2] [--offset-q-position Q] [--offset-q-velocity Q]\n"
       "                         [--max-range-ratio R] [--bank-search gated|every]\n"
-      "                         [--edge-reach R] [--history detected|selected]\n"
+      "                         [--edge-reach R] [--history detected|selected] [--auto-gain]\n"
       "                         [--detector cascades|bow --model MODEL.yml [--score-threshold "
       "S]]\n";
 

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 
+#include "detection/autogain.h"
 #include "detection/neighbours.h"
 
 namespace tandem {
@@ -18,7 +19,7 @@ const char* searchModeName(SearchMode mode)
 
 namespace {
 
-cv::Mat toGrey(const cv::Mat& frame, bool equalize)
+cv::Mat toGrey(const cv::Mat& frame, bool equalize, bool gain)
 {
     cv::Mat grey;
     if (frame.channels() == 3) {
@@ -30,6 +31,9 @@ cv::Mat toGrey(const cv::Mat& frame, bool equalize)
     }
     if (grey.depth() != CV_8U) {
         grey.convertTo(grey, CV_8U);
+    }
+    if (gain) {
+        grey = autoGained(grey);
     }
     if (equalize) {
         cv::Mat eq;
@@ -88,7 +92,7 @@ FrameDetection Detector::detect(const cv::Mat& frame)
 {
     const auto start = std::chrono::steady_clock::now();
     FrameDetection result;
-    const cv::Mat grey = toGrey(frame, m_search.equalizeHistogram);
+    const cv::Mat grey = toGrey(frame, m_search.equalizeHistogram, m_search.autoGain);
     const cv::Rect whole(0, 0, grey.cols, grey.rows);
     result.frameSize = grey.size();
 

@@ -20,6 +20,8 @@ struct SearchOptions
     cv::Size maxSize{};
     /** Equalise the grey frame's histogram before detection (off in the paper). */
     bool equalizeHistogram = false;
+    /** Brighten a dark grey frame by one gain first (autoGained(); off in the paper). */
+    bool autoGain = false;
     /** Relative tolerance of the neighbour rule (`cv::groupRectangles`' eps). */
     double groupEps = 0.2;
 

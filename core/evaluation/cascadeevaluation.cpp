@@ -9,6 +9,7 @@
 #include <QFile>
 #include <QTextStream>
 
+#include "detection/autogain.h"
 #include "detection/orientation.h"
 #include "detection/viewclass.h"
 #include "estimation/orderstatistics.h"
@@ -77,8 +78,8 @@ bool loadCascadeFile(const QString& path, cv::CascadeClassifier* cascade, QStrin
 
 namespace {
 
-/** The grey image of a truth row; the error names truth.csv's line. */
-cv::Mat readRowImage(const QString& dirPath, const TruthRow& row, QString* error,
+/** The grey image of a truth row (brightened with @p gain); the error names truth.csv's line. */
+cv::Mat readRowImage(const QString& dirPath, const TruthRow& row, QString* error, bool gain,
     cv::ImreadModes mode = cv::IMREAD_GRAYSCALE)
 {
     cv::Mat grey = cv::imread(QFile::encodeName(row.imagePath).toStdString(), mode);
@@ -87,8 +88,9 @@ cv::Mat readRowImage(const QString& dirPath, const TruthRow& row, QString* error
                      .arg(dirPath)
                      .arg(row.line)
                      .arg(row.imagePath);
+        return grey;
     }
-    return grey;
+    return gain && grey.type() == CV_8UC1 ? autoGained(grey) : grey;
 }
 
 /** Whether a row's leader is one to count: wholly in the image, in view, in range. */
@@ -241,7 +243,7 @@ bool evaluateCascade(const QString& cascadePath, const QString& dirPath,
         if (o.maxFrames >= 0 && r->frames >= o.maxFrames) {
             break;
         }
-        const cv::Mat grey = readRowImage(dirPath, row, error);
+        const cv::Mat grey = readRowImage(dirPath, row, error, o.autoGain);
         if (grey.empty()) {
             return false;
         }
@@ -299,7 +301,7 @@ bool collectCalibrationPairs(const QString& cascadePath, const QString& dirPath,
             continue;
         }
         if (frame.empty()) {
-            const cv::Mat first = readRowImage(dirPath, row, error);
+            const cv::Mat first = readRowImage(dirPath, row, error, o.autoGain);
             if (first.empty()) {
                 return false;
             }
@@ -316,7 +318,7 @@ bool collectCalibrationPairs(const QString& cascadePath, const QString& dirPath,
             pairs->push_back(pair(row.window));
             continue;
         }
-        const cv::Mat grey = readRowImage(dirPath, row, error);
+        const cv::Mat grey = readRowImage(dirPath, row, error, o.autoGain);
         if (grey.empty()) {
             return false;
         }
@@ -383,7 +385,7 @@ bool evaluateOrientation(const QString& cascadeDir, const QString& dirPath,
         const bool side = roleCovers(CascadeRole::Side, truth);
         // The same grey image as the other evaluations read (imread's own conversion); the
         // colour one only for a leader to estimate the yaw of.
-        const cv::Mat grey = readRowImage(dirPath, row, error);
+        const cv::Mat grey = readRowImage(dirPath, row, error, o.autoGain);
         if (grey.empty()) {
             return false;
         }
@@ -419,7 +421,7 @@ bool evaluateOrientation(const QString& cascadeDir, const QString& dirPath,
         }
         if (strongest > 0) {
             ++r->yawLeaders;
-            const cv::Mat frame = readRowImage(dirPath, row, error, cv::IMREAD_COLOR);
+            const cv::Mat frame = readRowImage(dirPath, row, error, false, cv::IMREAD_COLOR);
             if (frame.empty()) {
                 return false;
             }

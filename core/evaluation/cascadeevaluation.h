@@ -56,6 +56,8 @@ struct CascadeEvaluationOptions
     double minVisibleFraction = 0.9;
     /** Count only leaders of these view classes (truth.csv names); empty for all. */
     QStringList viewClasses;
+    /** Each grey frame brightened first (autoGained(), SearchOptions::autoGain). */
+    bool autoGain = false;
     /** Called as each frame of the data set is taken up: (frame, frames to read). */
     std::function<void(int, int)> progress;
 };

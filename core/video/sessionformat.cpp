@@ -246,7 +246,8 @@ QJsonObject searchJson(const SearchOptions& so)
         {QStringLiteral("min_size"), sizeJson(so.minSize)},
         {QStringLiteral("max_size"), sizeJson(so.maxSize)},
         {QStringLiteral("equalize_histogram"), so.equalizeHistogram},
-        {QStringLiteral("group_eps"), so.groupEps}, {QStringLiteral("tracking"), so.tracking},
+        {QStringLiteral("auto_gain"), so.autoGain}, {QStringLiteral("group_eps"), so.groupEps},
+        {QStringLiteral("tracking"), so.tracking},
         {QStringLiteral("tracking_size_tolerance"), so.trackingSizeTolerance},
         {QStringLiteral("tracking_margin"), so.trackingMargin},
         {QStringLiteral("frames_to_reacquire"), so.framesToReacquire},
@@ -278,6 +279,8 @@ SearchOptions readSearch(JsonReader& r, const QJsonObject& search)
     so.minSize = r.size(search, sp, "min_size");
     so.maxSize = r.size(search, sp, "max_size");
     so.equalizeHistogram = r.boolean(search, sp, "equalize_histogram");
+    // Recordings before the gain existed detected without it.
+    so.autoGain = search.contains(QLatin1String("auto_gain")) && r.boolean(search, sp, "auto_gain");
     so.groupEps = r.real(search, sp, "group_eps", 0.0, 10.0);
     so.tracking = r.boolean(search, sp, "tracking");
     so.trackingSizeTolerance = r.real(search, sp, "tracking_size_tolerance", 0.0, 10.0);

@@ -3,6 +3,7 @@
 
 #include <QTest>
 
+#include "detection/autogain.h"
 #include "detection/detector.h"
 #include "detection/neighbours.h"
 #include "testsupport.h"
@@ -40,6 +41,30 @@ class TestDetector : public QObject
     Q_OBJECT
 
 private Q_SLOTS:
+    void autoGainBrightensOnlyDarkFrames()
+    {
+        // Grey levels 0..79, one pixel each of 8000: the 99th percentile is 79, the gain
+        // 255 / 79.
+        cv::Mat dark(80, 100, CV_8UC1);
+        for (int y = 0; y < dark.rows; ++y) {
+            for (int x = 0; x < dark.cols; ++x) {
+                dark.at<uchar>(y, x) = uchar((y * dark.cols + x) % 80);
+            }
+        }
+        const cv::Mat gained = autoGained(dark);
+        QCOMPARE(gained.at<uchar>(0, 40), uchar(cvRound(40 * 255.0 / 79)));
+        QCOMPARE(gained.at<uchar>(0, 79), uchar(255));
+        // At most 4x: a nearly black frame is not blown up into noise.
+        const cv::Mat black(10, 10, CV_8UC1, cv::Scalar(20));
+        QCOMPARE(autoGained(black).at<uchar>(0, 0), uchar(80));
+        // A frame bright enough already is the same frame.
+        cv::Mat bright = dark.clone();
+        bright.at<uchar>(0, 0) = 250;
+        bright.rowRange(0, 2).setTo(255);
+        const cv::Mat same = autoGained(bright);
+        QVERIFY(same.data == bright.data);
+    }
+
     void fullSearchRawHitsEqualDetectMultiScale()
     {
         // The first frames of vtest.avi: Tandem's raw hits of haarcascade_fullbody are exactly

@@ -195,7 +195,9 @@ private Q_SLOTS:
             }
             QCOMPARE(y.decision.location, x.decision.location);
         }
-        QVERIFY2(othersHits > 50, qPrintable(QString::number(othersHits)));
+        // 41 measured (the regions of disjoint window sizes searched apart; 50 and more when
+        // they were merged): enough that the comparison compares something.
+        QVERIFY2(othersHits > 30, qPrintable(QString::number(othersHits)));
 
         // And a pyramid scanned by a cascade reads as that cascade's own detection.
         const CascadeBank bank = shippedBank();

@@ -1,3 +1,5 @@
+#include <array>
+#include <optional>
 #include <cmath>
 #include <tuple>
 
@@ -326,6 +328,42 @@ private Q_SLOTS:
         QVERIFY2(bad.err.contains(QStringLiteral("truth.csv:3: light 'dusk' is not normal, dim, "
                                                  "bright or backlit")),
             qPrintable(bad.err));
+    }
+
+    void autoGainFindsTheDimLeaders()
+    {
+        // The README's dim set (Light and shadows): Wifi_All finds 54 of its 77 leaders, 69
+        // with the frames brightened by the automatic gain.
+        QTemporaryDir dir;
+        const QString dim = dir.filePath(QStringLiteral("dim"));
+        const test::ProcessRun r = cli({QStringLiteral("render"), QStringLiteral("--out"), dim,
+            QStringLiteral("--count"), QStringLiteral("300"), QStringLiteral("--seed"),
+            QStringLiteral("9100"), QStringLiteral("--leader-free"), QStringLiteral("0.2"),
+            QStringLiteral("--light"), QStringLiteral("dim")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const auto found = [&](const QStringList& extra) {
+            const test::ProcessRun e
+                = cli(QStringList{QStringLiteral("evaluate"), QStringLiteral("--cascade"),
+                          QStringLiteral(TANDEM_CASCADES_DIR "/wifi_all.xml"),
+                          QStringLiteral("--data"), dim}
+                    + extra);
+            static const QRegularExpression line(
+                QStringLiteral("^frames=300 leaders=(\\d+) found=(\\d+) .*"
+                               "false_positives_per_frame=([0-9.]+)"));
+            const auto m = line.match(e.out.trimmed().split(u'\n').value(0));
+            return m.hasMatch() ? std::optional<std::array<double, 3>>({m.captured(1).toDouble(),
+                       m.captured(2).toDouble(), m.captured(3).toDouble()})
+                                : std::nullopt;
+        };
+        const auto plain = found({});
+        const auto gained = found({QStringLiteral("--auto-gain")});
+        QVERIFY(plain && gained);
+        QCOMPARE((*plain)[0], 77.0);
+        qInfo("dim leaders found: %.0f, with the gain %.0f (FP/frame %.3f)", (*plain)[1],
+            (*gained)[1], (*gained)[2]);
+        QVERIFY2((*gained)[1] >= (*plain)[1] + 10, "the gain finds 10 dim leaders more");
+        QVERIFY2((*gained)[1] >= 66, "measured 69 of 77");
+        QVERIFY((*gained)[2] < 0.05);
     }
 
     void badOptions_data()
