@@ -138,7 +138,7 @@ const std::vector<TrackedAgent>& AgentTracker::update(const cv::Mat& image,
         // A window on part of the robot (its width and row ranges disagree) or cut by the
         // frame's edge ranges for no filter, as in the follow loop.
         const RangedMeasurement r
-            = rangeMeasurement(c, m, m_options.useRow && c.row.valid(), m_options.maxRangeRatio);
+            = rangeMeasurement(c, m, m_options.useRow, m_options.maxRangeRatio);
         const bool ranges = r.ranges();
         f.distance.step(mean, ranges ? std::optional<double>(r.standard.widthPx) : std::nullopt,
             ranges ? r.standard.centreRowPx : std::nullopt);

@@ -54,7 +54,7 @@ struct TrackedAgent
     std::optional<double> yawDeg; ///< of its last detection, when the image told it
     /** Its last detection as the follow loop takes it (FollowLoop::addMeasurement()). */
     FollowMeasurement measurement;
-    std::optional<double> rawDistanceCm; ///< its last ranged detection's distance
+    std::optional<double> rawDistanceCm; ///< its last whole (unpartial) window's width range
     double distanceCm = 0; ///< its distance EKF's estimate (0 before a ranged detection)
     double offsetCm = 0;   ///< its offset EKF's estimate
     bool ranged = false;   ///< its distance EKF has started
