@@ -73,10 +73,12 @@ cv::Rect AgentTracker::predictBox(const TrackedAgent& agent, const Filters& pred
         return agent.box;
     }
     const DistanceCalibration& c = m_options.calibration;
-    // The window's size follows the filter's predicted distance, not the last window's: a
-    // window on part of the robot (which ranged no filter) is not the robot's size.
+    // The last window scaled by the filter's predicted change of distance; but a last window
+    // that ranged nothing (on part of the robot, or cut by the frame's edge) is not the robot's
+    // size: then the size the filter's distance gives.
     const double nowPx = c.profile.widthPx(std::max(1.0, predicted.distance.distanceCm()));
-    const double lastPx = c.standardWidth(agent.box.width, agent.viewClass);
+    const double lastPx = agent.lastRanged ? c.profile.widthPx(std::max(1.0, agent.distanceCm))
+                                           : c.standardWidth(agent.box.width, agent.viewClass);
     const double scale = lastPx > 0 ? nowPx / lastPx : 1.0;
     const double width = agent.box.width * scale;
     const double height = agent.box.height * scale;
@@ -140,6 +142,7 @@ const std::vector<TrackedAgent>& AgentTracker::update(const cv::Mat& image,
         const RangedMeasurement r
             = rangeMeasurement(c, m, m_options.useRow, m_options.maxRangeRatio);
         const bool ranges = r.ranges();
+        agent.lastRanged = ranges;
         f.distance.step(mean, ranges ? std::optional<double>(r.standard.widthPx) : std::nullopt,
             ranges ? r.standard.centreRowPx : std::nullopt);
         if (f.distance.initialised()) {

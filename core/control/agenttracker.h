@@ -58,6 +58,8 @@ struct TrackedAgent
     double distanceCm = 0; ///< its distance EKF's estimate (0 before a ranged detection)
     double offsetCm = 0;   ///< its offset EKF's estimate
     bool ranged = false;   ///< its distance EKF has started
+    /** Its last detection ranged its distance filter (rangeMeasurement(): whole, consistent). */
+    bool lastRanged = false;
     /** The standard deviations of those two estimates, cm (their EKFs' covariance): they grow
      *  while the agent is unseen. */
     double distanceSdCm = 0;
@@ -72,7 +74,8 @@ struct TrackedAgent
  *
  * Each frame: every agent's filters predict one frame ahead with the follower's wheel motion
  * (the EKFs' own system models) and the predicted distance and offset place its window (its
- * last window's row, the width the profile gives the predicted distance, the predicted centre);
+ * last window's row; its width scaled by the predicted change of distance, or after a window
+ * that ranged nothing the width the profile gives the predicted distance; the predicted centre);
  * the cost of a pair is 1 - IoU, pairs below AgentTrackerOptions::minIou or with widths beyond
  * maxSizeRatio are not assigned; assigned agents update their filters with the detection's
  * width and row (unless it is partial or they disagree, rangeMeasurement()) and offset, the
