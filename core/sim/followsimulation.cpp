@@ -70,23 +70,13 @@ std::vector<int> robotsOfAgents(
     return robotOf;
 }
 
-/** A lost leader's last estimate, what chooseLeader() compares candidates with. */
-struct LostLeader
-{
-    bool lost = false;
-    bool ranged = false;
-    double distanceCm = 0;
-    double offsetCm = 0;
-    double distanceSdCm = 0; ///< the spread of those estimates (TrackedAgent)
-    double offsetSdCm = 0;
-};
-
 /** The agent to follow among the seen, confirmed ones: @p wanted when given; when the
- *  leader was lost, the one nearest to @p lost's last estimate if within kRechooseCm, or
+ *  leader was lost (@p lost: its agent as last tracked), the one nearest to its last estimate
+ *  if within kRechooseCm, or
  *  three of the estimate's standard deviations, of it in distance and offset (else none: the
  *  follower waits rather than take another robot); else the nearest. */
 const TrackedAgent* chooseLeader(
-    const std::vector<TrackedAgent>& agents, int wanted, const LostLeader& lost)
+    const std::vector<TrackedAgent>& agents, int wanted, const std::optional<TrackedAgent>& lost)
 {
     const TrackedAgent* best = nullptr;
     double bestScore = 0;
@@ -102,16 +92,16 @@ const TrackedAgent* chooseLeader(
         }
         // Unranged (cut by the frame's edge) agents come last, by their width.
         double score = a.ranged ? a.distanceCm : 1e6 - a.box.width;
-        if (lost.lost) {
+        if (lost) {
             constexpr double kRechooseCm = 50.0;
-            const double distanceGate = std::max(kRechooseCm, 3.0 * lost.distanceSdCm);
-            const double offsetGate = std::max(kRechooseCm, 3.0 * lost.offsetSdCm);
-            if (!a.ranged || !lost.ranged
-                || std::fabs(a.distanceCm - lost.distanceCm) > distanceGate
-                || std::fabs(a.offsetCm - lost.offsetCm) > offsetGate) {
+            const double distanceGate = std::max(kRechooseCm, 3.0 * lost->distanceSdCm);
+            const double offsetGate = std::max(kRechooseCm, 3.0 * lost->offsetSdCm);
+            if (!a.ranged || !lost->ranged
+                || std::fabs(a.distanceCm - lost->distanceCm) > distanceGate
+                || std::fabs(a.offsetCm - lost->offsetCm) > offsetGate) {
                 continue;
             }
-            score = std::hypot(a.distanceCm - lost.distanceCm, a.offsetCm - lost.offsetCm);
+            score = std::hypot(a.distanceCm - lost->distanceCm, a.offsetCm - lost->offsetCm);
         }
         if (!best || score < bestScore) {
             best = &a;
@@ -168,7 +158,7 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
     AgentTracker tracker(trackerOptions);
     int leaderId = -1;
     int leaderRobot = 0;
-    LostLeader lostLeader;
+    std::optional<TrackedAgent> lostLeader; ///< the followed agent as last tracked
     WheelMotion wheels;
     std::vector<int> lastIdOfRobot(size_t(std::max(1, o.robots)), -1);
     std::vector<int> lastFoundFrame(size_t(std::max(1, o.robots)), 0);
@@ -244,7 +234,7 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
                         leaderRobot = robot >= 0 ? robot : leaderRobot;
                         leaderId = wanted;
                         ++summary->leaderChoices;
-                        lostLeader = {};
+                        lostLeader.reset();
                     }
                 }
                 if (!tracker.find(leaderId)) {
@@ -257,12 +247,11 @@ bool runFollowSimulation(const FollowSimulationOptions& o,
                         }
                         leaderId = chosen->id;
                         ++summary->leaderChoices;
-                        lostLeader = {};
+                        lostLeader.reset();
                     }
                 }
                 if (const TrackedAgent* leader = tracker.find(leaderId)) {
-                    lostLeader = {true, leader->ranged, leader->distanceCm, leader->offsetCm,
-                        leader->distanceSdCm, leader->offsetSdCm};
+                    lostLeader = *leader;
                     if (leader->seen) {
                         ++summary->leaderFrames;
                         const int on = robotOf[size_t(leader - agents.data())];

@@ -5,7 +5,7 @@
 #include <QTest>
 
 #include "control/agenttracker.h"
-#include "estimation/profilefile.h"
+#include "testsupport.h"
 
 using namespace tandem;
 
@@ -13,16 +13,16 @@ namespace {
 
 constexpr double kDistanceCm = 160.0;
 
+/** The tracker with the simulated world's calibration (the shipped profile). */
 AgentTrackerOptions shippedOptions()
 {
     QString error;
-    const auto calibration = loadDistanceCalibration(
-        QStringLiteral(TANDEM_CASCADES_DIR "/sim-distance-profile.json"), &error);
-    if (!calibration) {
+    const auto world = test::simulatedWorld(0, &error);
+    if (!world) {
         qFatal("%s", qPrintable(error));
     }
     AgentTrackerOptions o;
-    o.calibration = *calibration;
+    o.calibration = world->follow.calibration;
     return o;
 }
 

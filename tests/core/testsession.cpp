@@ -75,10 +75,11 @@ std::vector<cv::Mat> simFrames(int count)
     return frames;
 }
 
-QString record(const QString& dir, const std::vector<cv::Mat>& frames)
+QString record(const QString& dir, const std::vector<cv::Mat>& frames,
+    const SessionSettings& settings = someSettings())
 {
     QString error;
-    auto recorder = SessionRecorder::create(dir, someSettings(), &error);
+    auto recorder = SessionRecorder::create(dir, settings, &error);
     if (!recorder) {
         return error;
     }
@@ -98,15 +99,36 @@ bool same(const cv::Mat& a, const cv::Mat& b)
     return a.size() == b.size() && a.type() == b.type() && cv::norm(a, b, cv::NORM_INF) == 0;
 }
 
-void rewriteLine(const QString& path, int lineNumber, const std::function<QString(QString)>& edit)
+/** Rewrites the text file @p path as @p edit gives it. */
+void rewriteFile(const QString& path, const std::function<QString(QString)>& edit)
 {
     QFile file(path);
     QVERIFY(file.open(QIODevice::ReadOnly));
-    QStringList lines = QString::fromUtf8(file.readAll()).split(QLatin1Char('\n'));
+    const QString text = QString::fromUtf8(file.readAll());
     file.close();
-    lines[lineNumber - 1] = edit(lines[lineNumber - 1]);
     QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
-    file.write(lines.join(QLatin1Char('\n')).toUtf8());
+    file.write(edit(text).toUtf8());
+}
+
+void rewriteLine(const QString& path, int lineNumber, const std::function<QString(QString)>& edit)
+{
+    rewriteFile(path, [&](const QString& text) {
+        QStringList lines = text.split(QLatin1Char('\n'));
+        lines[lineNumber - 1] = edit(lines[lineNumber - 1]);
+        return lines.join(QLatin1Char('\n'));
+    });
+}
+
+/** Takes @p field out of @p dir's settings.json, as a session recorded before it existed. */
+void removeFromSettings(const QString& dir, const QString& field)
+{
+    const QRegularExpression pattern(field);
+    bool found = false;
+    rewriteFile(QDir(dir).filePath(QStringLiteral("settings.json")), [&](QString text) {
+        found = text.contains(pattern);
+        return text.remove(pattern);
+    });
+    QVERIFY2(found, qPrintable(field));
 }
 
 } // namespace
@@ -257,28 +279,34 @@ private Q_SLOTS:
     {
         // Sessions recorded before decision.history_count counted the frames of selection.
         QTemporaryDir dir;
-        const auto frames = simFrames(2);
+        const QString problem = record(dir.path(), simFrames(2));
+        QVERIFY2(problem.isEmpty(), qPrintable(problem));
         QString error;
-        auto recorder = SessionRecorder::create(dir.path(), someSettings(), &error);
-        QVERIFY2(recorder, qPrintable(error));
-        QVERIFY(recorder->addFrame(frames[0], someRow(0)));
-        QVERIFY(recorder->close());
         auto replay = ReplaySource::open(dir.path(), &error);
         QVERIFY2(replay, qPrintable(error));
         QVERIFY(replay->settings().decision.historyCount == HistoryCount::Detected);
-        QFile f(dir.filePath(QStringLiteral("settings.json")));
-        QVERIFY(f.open(QIODevice::ReadOnly));
-        QString text = QString::fromUtf8(f.readAll());
-        f.close();
-        const QRegularExpression field(QStringLiteral("\"history_count\": *\"detected\",?"));
-        QVERIFY(text.contains(field));
-        text.remove(field);
-        QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
-        f.write(text.toUtf8());
-        f.close();
+        removeFromSettings(dir.path(), QStringLiteral("\"history_count\": *\"detected\",?"));
         replay = ReplaySource::open(dir.path(), &error);
         QVERIFY2(replay, qPrintable(error));
         QVERIFY(replay->settings().decision.historyCount == HistoryCount::Selected);
+    }
+
+    void autoGainOfOlderSessions()
+    {
+        // search.auto_gain round-trips; sessions recorded before it detected without the gain.
+        QTemporaryDir dir;
+        SessionSettings settings = someSettings();
+        settings.search.autoGain = true;
+        const QString problem = record(dir.path(), simFrames(2), settings);
+        QVERIFY2(problem.isEmpty(), qPrintable(problem));
+        QString error;
+        auto replay = ReplaySource::open(dir.path(), &error);
+        QVERIFY2(replay, qPrintable(error));
+        QVERIFY(replay->settings().search.autoGain);
+        removeFromSettings(dir.path(), QStringLiteral("\"auto_gain\": *true,?"));
+        replay = ReplaySource::open(dir.path(), &error);
+        QVERIFY2(replay, qPrintable(error));
+        QVERIFY(!replay->settings().search.autoGain);
     }
 
     void seekStepAndPause()
