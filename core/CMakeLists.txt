@@ -170,8 +170,3 @@ set_source_files_properties(install/datapaths.cpp
 # path is chosen at run time, per function, so the file itself stays baseline x86-64).
 set_source_files_properties(detection/stumpcascade.cpp training/haarfeature.cpp
     PROPERTIES COMPILE_OPTIONS "-O3;-ffp-contract=off")
-# CV_Assert keeps __FILE__ in the binary: relative to the checkout, never the checkout's own path
-# (tests/install checks the installed binaries for it).
-set_property(SOURCE detection/stumpcascade.cpp training/haarfeature.cpp bow/bowscanner.cpp
-    bow/densesift.cpp
-    APPEND PROPERTY COMPILE_OPTIONS -fmacro-prefix-map=${PROJECT_SOURCE_DIR}/=)
