@@ -1759,6 +1759,26 @@ SHA-256 %2
         <source>History counts</source>
         <translation>L&apos;historique compte</translation>
     </message>
+    <message>
+        <source>Auto gain</source>
+        <translation>Gain auto</translation>
+    </message>
+    <message>
+        <source>Brighten a dark frame: one gain takes its 99th-percentile grey level to white, at most 4x (finds more leaders in dim light)</source>
+        <translation>Éclaircit une image sombre : un seul gain amène son 99e centile de gris au blanc, 4x au plus (trouve plus de meneurs en lumière faible)</translation>
+    </message>
+    <message>
+        <source>Equalise</source>
+        <translation>Égaliser</translation>
+    </message>
+    <message>
+        <source>Equalise the grey frame&apos;s histogram before the search</source>
+        <translation>Égalise l&apos;histogramme de l&apos;image en gris avant la recherche</translation>
+    </message>
+    <message>
+        <source>Grey frame</source>
+        <translation>Image en gris</translation>
+    </message>
 </context>
 <context>
     <name>tandem::TimePlot</name>

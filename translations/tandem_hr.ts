@@ -1761,6 +1761,26 @@ SHA-256 %2
         <source>History counts</source>
         <translation>Povijest broji</translation>
     </message>
+    <message>
+        <source>Auto gain</source>
+        <translation>Automatsko pojačanje</translation>
+    </message>
+    <message>
+        <source>Brighten a dark frame: one gain takes its 99th-percentile grey level to white, at most 4x (finds more leaders in dim light)</source>
+        <translation>Posvijetli tamnu sliku: jedno pojačanje dovodi njezin 99. percentil sive do bijele, najviše 4x (nalazi više vođa pri slabom svjetlu)</translation>
+    </message>
+    <message>
+        <source>Equalise</source>
+        <translation>Izjednači</translation>
+    </message>
+    <message>
+        <source>Equalise the grey frame&apos;s histogram before the search</source>
+        <translation>Izjednači histogram sive slike prije pretrage</translation>
+    </message>
+    <message>
+        <source>Grey frame</source>
+        <translation>Siva slika</translation>
+    </message>
 </context>
 <context>
     <name>tandem::TimePlot</name>

@@ -75,6 +75,8 @@ SearchOptions loadSearch(const QSettings& s, SearchOptions o)
     o.scaleFactor = number(s, kScaleFactor, 1.01, 1.5, o.scaleFactor);
     o.minSize.width = int(number(s, kMinWidth, 0, 640, o.minSize.width));
     o.trackingMargin = number(s, kTrackingMargin, 0, 3, o.trackingMargin);
+    o.autoGain = s.value(key(kAutoGain), o.autoGain).toBool();
+    o.equalizeHistogram = s.value(key(kEqualize), o.equalizeHistogram).toBool();
     return o;
 }
 
@@ -83,6 +85,8 @@ void saveSearch(QSettings& s, const SearchOptions& o)
     s.setValue(key(kScaleFactor), o.scaleFactor);
     s.setValue(key(kMinWidth), o.minSize.width);
     s.setValue(key(kTrackingMargin), o.trackingMargin);
+    s.setValue(key(kAutoGain), o.autoGain);
+    s.setValue(key(kEqualize), o.equalizeHistogram);
 }
 
 FollowOptions loadFollow(const QSettings& s, FollowOptions o)

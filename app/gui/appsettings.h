@@ -21,6 +21,8 @@ inline constexpr const char* kHistoryCount = "thresholds/history_count";
 inline constexpr const char* kScaleFactor = "search/scale_factor";
 inline constexpr const char* kMinWidth = "search/min_width_px";
 inline constexpr const char* kTrackingMargin = "search/tracking_margin";
+inline constexpr const char* kAutoGain = "search/auto_gain";
+inline constexpr const char* kEqualize = "search/equalize_histogram";
 inline constexpr const char* kSetPoint = "follow/set_point_cm";
 inline constexpr const char* kDistanceGain = "follow/distance_gain";
 inline constexpr const char* kBearingGain = "follow/bearing_gain";
@@ -44,7 +46,8 @@ QString chooseLanguage(const QSettings& settings, const QString& commandLine);
 DecisionOptions loadDecision(const QSettings& settings, DecisionOptions defaults = {});
 void saveDecision(QSettings& settings, const DecisionOptions& options);
 
-/** @brief Saved scale factor, minimum width and tracking margin over @p defaults. */
+/** @brief Saved scale factor, minimum width, tracking margin, auto gain and equalisation over
+ *         @p defaults. */
 SearchOptions loadSearch(const QSettings& settings, SearchOptions defaults = {});
 void saveSearch(QSettings& settings, const SearchOptions& options);
 

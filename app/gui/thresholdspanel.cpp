@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -117,6 +118,25 @@ ThresholdsPanel::ThresholdsPanel(QWidget* parent)
         doublePair(0.0, 3.0, 2, search.trackingMargin,
             tr("Tracking searches the last window grown on each side by this many of its sizes"),
             &m_trackingMarginSpin));
+    // The grey frame before the search: for dim light (README, Light and shadows). Both off as
+    // in the paper.
+    auto* greyRow = new QWidget(this);
+    auto* greyLayout = new QHBoxLayout(greyRow);
+    greyLayout->setContentsMargins(0, 0, 0, 0);
+    m_autoGainCheck = new QCheckBox(tr("Auto gain"), greyRow);
+    m_autoGainCheck->setChecked(search.autoGain);
+    m_autoGainCheck->setToolTip(
+        tr("Brighten a dark frame: one gain takes its 99th-percentile grey level to white, at "
+           "most 4x (finds more leaders in dim light)"));
+    m_equalizeCheck = new QCheckBox(tr("Equalise"), greyRow);
+    m_equalizeCheck->setChecked(search.equalizeHistogram);
+    m_equalizeCheck->setToolTip(tr("Equalise the grey frame's histogram before the search"));
+    for (QCheckBox* check : {m_autoGainCheck, m_equalizeCheck}) {
+        connect(check, &QCheckBox::toggled, this, &ThresholdsPanel::searchChanged);
+        greyLayout->addWidget(check);
+    }
+    greyLayout->addStretch(1);
+    form->addRow(tr("Grey frame"), greyRow);
     // A BoW detector's SVM threshold: a window is a candidate when its score exceeds it (a new
     // detection, as for the search settings). Shown only with a BoW model.
     m_scoreRow = doublePair(-5.0, 5.0, 2, 0.0,
@@ -165,6 +185,8 @@ SearchOptions ThresholdsPanel::searchOptions() const
     o.scaleFactor = 1.0 / m_scaleStepSpin->value();
     o.minSize = cv::Size(m_minWidthSpin->value(), 0);
     o.trackingMargin = m_trackingMarginSpin->value();
+    o.autoGain = m_autoGainCheck->isChecked();
+    o.equalizeHistogram = m_equalizeCheck->isChecked();
     if (m_scoreOn) {
         o.scoreThreshold = m_scoreSpin->value();
     }
@@ -184,6 +206,8 @@ void ThresholdsPanel::setSearchOptions(const SearchOptions& options)
     m_scaleStepSpin->setValue(1.0 / options.scaleFactor);
     m_minWidthSpin->setValue(options.minSize.width);
     m_trackingMarginSpin->setValue(options.trackingMargin);
+    m_autoGainCheck->setChecked(options.autoGain);
+    m_equalizeCheck->setChecked(options.equalizeHistogram);
     if (m_scoreOn && options.scoreThreshold) {
         m_scoreSpin->setValue(*options.scoreThreshold);
     }

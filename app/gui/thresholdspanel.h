@@ -4,6 +4,7 @@
 
 #include "detection/searchoptions.h"
 
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QFormLayout;
@@ -15,8 +16,8 @@ namespace tandem {
 /**
  * @brief The Thresholds dock: the decision's thresholds (min neighbours, min percentage,
  *        history and which of its frames count) and the search settings (scale step, min
- *        width, tracking margin); with a BoW detector the SVM threshold too, and the
- *        cascade-only scale step disabled.
+ *        width, tracking margin, the grey frame's automatic gain and histogram equalisation);
+ *        with a BoW detector the SVM threshold too, and the cascade-only scale step disabled.
  *
  * It only holds the values and says when they move; the window applies them (to the live run
  * from its next frame, to the still image at once).
@@ -30,8 +31,8 @@ public:
 
     /** @brief The thresholds the sliders set. */
     DecisionOptions decisionOptions() const;
-    /** @brief The search settings set here (scale factor, min width, tracking margin, the SVM
-     *         threshold with a BoW detector; the rest the defaults). */
+    /** @brief The search settings set here (scale factor, min width, tracking margin, auto gain,
+     *         equalisation, the SVM threshold with a BoW detector; the rest the defaults). */
     SearchOptions searchOptions() const;
     /** @brief Sets the thresholds' controls one by one (each that moves emits decisionChanged). */
     void setDecisionOptions(const DecisionOptions& options);
@@ -52,6 +53,10 @@ public:
     QComboBox* historyCountCombo() const { return m_historyCountCombo; }
     /** @brief The scale step: the image's shrink per step, 1 / SearchOptions::scaleFactor. */
     QDoubleSpinBox* scaleStepSpin() const { return m_scaleStepSpin; }
+    /** @brief Brighten a dark frame first (SearchOptions::autoGain). */
+    QCheckBox* autoGainCheck() const { return m_autoGainCheck; }
+    /** @brief Equalise the grey frame's histogram (SearchOptions::equalizeHistogram). */
+    QCheckBox* equalizeCheck() const { return m_equalizeCheck; }
     /** @brief The SVM threshold (BoW): a slider in hundredths and a spin box. */
     QSlider* scoreThresholdSlider() const { return m_scoreSlider; }
     QDoubleSpinBox* scoreThresholdSpin() const { return m_scoreSpin; }
@@ -72,6 +77,8 @@ private:
     QDoubleSpinBox* m_scaleStepSpin = nullptr;
     QSpinBox* m_minWidthSpin = nullptr;
     QDoubleSpinBox* m_trackingMarginSpin = nullptr;
+    QCheckBox* m_autoGainCheck = nullptr;
+    QCheckBox* m_equalizeCheck = nullptr;
     QFormLayout* m_form = nullptr;
     QWidget* m_scoreRow = nullptr;
     QSlider* m_scoreSlider = nullptr;

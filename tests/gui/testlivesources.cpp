@@ -136,6 +136,8 @@ private Q_SLOTS:
             window.followPanel()->pathCombo()->setCurrentIndex(1);    // median
             QVERIFY(window.followPanel()->headingBox()->isChecked()); // the default
             window.followPanel()->headingBox()->setChecked(false);
+            QVERIFY(!window.searchOptions().autoGain);
+            window.thresholdsPanel()->autoGainCheck()->setChecked(true);
             window.close();
         }
         MainWindow again;
@@ -155,6 +157,8 @@ private Q_SLOTS:
         QCOMPARE(again.followPanel()->options().path, MeasurementPath::Median);
         QVERIFY(!again.followPanel()->options().useHeading);
         QVERIFY(!again.followPanel()->headingBox()->isChecked());
+        QVERIFY(again.searchOptions().autoGain);
+        QVERIFY(!again.searchOptions().equalizeHistogram);
     }
 
     void followDockActsFromTheNextPeriod()

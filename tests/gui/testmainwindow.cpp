@@ -1,4 +1,6 @@
 #include <QAction>
+#include <QCheckBox>
+#include <QDir>
 #include <QMenuBar>
 #include <QSignalSpy>
 #include <QSlider>
@@ -6,12 +8,15 @@
 #include <QTableWidget>
 #include <QTimer>
 #include <QApplication>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include "detectionview.h"
 #include "estimation/profilefile.h"
 #include "mainwindow.h"
 #include "neighbourplot.h"
+#include "sim/datasetrenderer.h"
+#include "thresholdspanel.h"
 #include "testsupport.h"
 
 using namespace tandem;
@@ -155,6 +160,48 @@ private Q_SLOTS:
         QVERIFY(!window.lastDetection()->decision.hit);
         window.minPercentageSlider()->setValue(99);
         QVERIFY(window.lastDetection()->decision.hit);
+    }
+
+    void autoGainCheckFindsTheDimLeader()
+    {
+        // The README's dim set (seed 9100), frame 35: a leader head-on at 240 cm that the
+        // Wifibot cascades miss in dim light and find once the grey frame is brightened. The
+        // check box searches the still image again, at once; unchecked, the miss again.
+        QTemporaryDir dir;
+        RenderDatasetOptions o;
+        o.outDir = dir.path();
+        o.count = 36;
+        o.seed = 9100;
+        o.leaderFree = 0.2;
+        o.light.condition = LightCondition::Dim;
+        QString error;
+        QVERIFY2(renderDataset(o, &error), qPrintable(error));
+        MainWindow window;
+        window.resize(1000, 600);
+        window.show();
+        QSignalSpy shown(&window, &MainWindow::detectionShown);
+        QStringList cascades;
+        for (const QString& name :
+            QDir(QStringLiteral(TANDEM_CASCADES_DIR))
+                .entryList({QStringLiteral("*.xml")}, QDir::Files, QDir::Name)) {
+            cascades << QStringLiteral(TANDEM_CASCADES_DIR "/") + name;
+        }
+        QVERIFY(window.setCascades(cascades));
+        QCheckBox* gain = window.thresholdsPanel()->autoGainCheck();
+        QVERIFY(gain && !gain->isChecked());
+        QVERIFY(window.openImage(dir.filePath(QStringLiteral("images/000035.png"))));
+        QTRY_VERIFY_WITH_TIMEOUT(shown.count() > 0 && !window.isBusy(), 60000);
+        QVERIFY(window.lastDetection());
+        QVERIFY(!window.lastDetection()->decision.hit);
+        const int plain = int(shown.count());
+        gain->setChecked(true);
+        QVERIFY(window.searchOptions().autoGain);
+        QTRY_VERIFY_WITH_TIMEOUT(shown.count() > plain && !window.isBusy(), 60000);
+        QVERIFY(window.lastDetection()->decision.hit);
+        const int gained = int(shown.count());
+        gain->setChecked(false);
+        QTRY_VERIFY_WITH_TIMEOUT(shown.count() > gained && !window.isBusy(), 60000);
+        QVERIFY(!window.lastDetection()->decision.hit);
     }
 
     void neighbourPlotScrollsPausesAndFollowsTheSlider()
