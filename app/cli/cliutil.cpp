@@ -208,6 +208,11 @@ QList<QCommandLineOption> searchSpeedOptions()
             QStringLiteral("With --agents: a full search every K frames while tracking, to "
                            "acquire new robots (default 10)."),
             QStringLiteral("K")},
+        {QStringLiteral("near-search"),
+            QStringLiteral("With --agents: between full searches, search the whole frame every "
+                           "frame for windows at least F of its width, for near robots "
+                           "(default 0: off)."),
+            QStringLiteral("F")},
     };
 }
 
@@ -226,6 +231,8 @@ bool readSearchSpeed(const QCommandLineParser& parser, SearchOptions* search, QS
     search->agents = search->agents || parser.isSet(QStringLiteral("agents"));
     search->agentFullSearchEvery = read.integer(
         QStringLiteral("full-search-every"), search->agentFullSearchEvery, 1, 100000);
+    search->agentNearWidth
+        = read.number(QStringLiteral("near-search"), search->agentNearWidth, 0.0, 1.0);
     if (!read.ok()) {
         *error = read.error();
         return false;

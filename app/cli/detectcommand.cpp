@@ -26,7 +26,8 @@ const char* const usage
       "csv|json] [--equalize] [--auto-gain]\n"
       "         [--evaluator tandem|opencv] [--bank-search gated|every] [--edge-reach R] "
       "[--agents]\n"
-      "         [--full-search-every K] [--detector cascades|bow --model MODEL.yml] INPUT\n";
+      "         [--full-search-every K] [--near-search F]\n"
+      "         [--detector cascades|bow --model MODEL.yml] INPUT\n";
 
 } // namespace
 

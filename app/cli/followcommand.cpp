@@ -28,7 +28,8 @@ namespace {
 
 const char* const followUsage
     = "Usage: tandem-cli follow --sim [--trajectory T] [--duration S] [--set-point CM] [--seed N]\n"
-      "                         [--robots N [--leader ID]] [--agents [--full-search-every K]]\n"
+      "                         [--robots N [--leader ID]] [--agents [--full-search-every K]\n"
+      "                         [--near-search F]]\n"
       "       tandem-cli follow --host H [--port 15020] --camera URL [--duration S]\n"
       "                         [--set-point CM] [--stall-ms 500] [--offset-rotation-gain C]\n"
       "       with either:\n"

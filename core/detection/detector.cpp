@@ -157,6 +157,17 @@ std::vector<Detector::TrackingWindow> Detector::agentWindows(const cv::Rect& who
             windows.push_back(w);
         }
     }
+    if (m_search.agentNearWidth > 0) {
+        TrackingWindow near;
+        near.region = whole;
+        near.minSize = cv::Size(
+            std::max(m_search.minSize.width, int(std::ceil(m_search.agentNearWidth * whole.width))),
+            m_search.minSize.height);
+        near.maxSize = m_search.maxSize.area() > 0 ? m_search.maxSize : whole.size();
+        if (near.minSize.width <= near.maxSize.width) {
+            windows.push_back(near);
+        }
+    }
     // Overlapping regions are searched once, as their union with both size ranges.
     mergeOverlapping(windows);
     if (windows.empty()) {

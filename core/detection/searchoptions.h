@@ -84,6 +84,13 @@ struct SearchOptions
     bool agents = false;
     /** With agents, while tracking: a full search every this many frames (1: every frame). */
     int agentFullSearchEvery = 10;
+    /**
+     * With agents, while tracking: the whole frame is also searched, every frame, for windows
+     * at least this share of the frame's width. A near robot crosses the view in about a
+     * second, between two full searches; its large windows are the cheap end of the pyramid.
+     * 0: only the full searches acquire.
+     */
+    double agentNearWidth = 0.0;
 
     bool operator==(const SearchOptions&) const = default;
 };

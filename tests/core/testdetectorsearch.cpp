@@ -1,6 +1,8 @@
 // The search's speed and edge options on the shipped Wifibot cascades and rendered frames: the
 // gated bank search (SearchOptions::gatedBank) and windows past the frame's edge
 // (SearchOptions::edgeReach) on a seeded circle drive whose leader leaves the picture.
+#include <algorithm>
+
 #include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
@@ -11,6 +13,7 @@
 
 #include "detection/detector.h"
 #include "detection/stumpcascade.h"
+#include "evaluation/cascadeevaluation.h"
 #include "sim/datasetrenderer.h"
 #include "sim/simworld.h"
 #include "testsupport.h"
@@ -284,6 +287,67 @@ private Q_SLOTS:
         QVERIFY2(edge.hits >= clipped.hits + 7, qPrintable(QString::number(clipped.hits)));
         QVERIFY(edge.partial >= 10);
         QCOMPARE(clipped.partial, 0);
+    }
+
+    void nearSearchFindsARobotBetweenFullSearches()
+    {
+        // Agents tracked, no full search due: a robot far in one frame (its agent's region at
+        // its sizes) and near in the next, as a robot crossing close in front comes into
+        // view. Only the near search (SearchOptions::agentNearWidth) looks for its large
+        // windows then.
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        RenderDatasetOptions render;
+        render.outDir = dir.path();
+        render.count = 120;
+        render.seed = 23;
+        QString error;
+        QVERIFY2(renderDataset(render, &error), qPrintable(error));
+        const std::vector<DriveFrame> frames = readTruth(dir.path());
+        SearchOptions tracked;
+        tracked.agents = true;
+        tracked.agentFullSearchEvery = 100;
+        SearchOptions near = tracked;
+        near.agentNearWidth = 0.5;
+        const auto found = [](const FrameDetection& d, const cv::Rect& box) {
+            return std::any_of(d.agents.begin(), d.agents.end(), [&](const AgentDetection& a) {
+                return intersectionOverUnion(a.location, box) >= 0.5;
+            });
+        };
+        // A far robot the full search finds, then a near one (over half the frame wide) it
+        // finds too.
+        const DriveFrame* far = nullptr;
+        const DriveFrame* close = nullptr;
+        for (const DriveFrame& f : frames) {
+            if (insideShare(f.window) < 1.0) {
+                continue;
+            }
+            const bool small = f.window.width <= 160;
+            const bool large = f.window.width >= 360;
+            if ((small && !far) || (large && !close)) {
+                SearchOptions agents;
+                agents.agents = true;
+                Detector once(shippedBank(), agents, {});
+                if (found(once.detect(cv::imread(f.image.toStdString())), f.window)) {
+                    (small ? far : close) = &f;
+                }
+            }
+        }
+        QVERIFY2(far && close, "the render holds a far and a near robot the cascades find");
+        const cv::Mat first = cv::imread(far->image.toStdString());
+        const cv::Mat second = cv::imread(close->image.toStdString());
+        Detector without(shippedBank(), tracked, {});
+        Detector with(shippedBank(), near, {});
+        for (Detector* d : {&without, &with}) {
+            const FrameDetection a = d->detect(first);
+            QVERIFY(a.mode == SearchMode::Full);
+            QVERIFY(found(a, far->window));
+        }
+        const FrameDetection plain = without.detect(second);
+        const FrameDetection searched = with.detect(second);
+        QVERIFY(plain.mode == SearchMode::Tracking && searched.mode == SearchMode::Tracking);
+        QVERIFY2(!found(plain, close->window), "the far robot's region has no window its size");
+        QVERIFY(found(searched, close->window));
     }
 };
 
