@@ -1,6 +1,7 @@
 // The search's speed and edge options on the shipped Wifibot cascades and rendered frames: the
 // gated bank search (SearchOptions::gatedBank) and windows past the frame's edge
-// (SearchOptions::edgeReach) on a seeded circle drive whose leader leaves the picture.
+// (SearchOptions::edgeReach) on a seeded circle drive whose leader leaves the picture, and the
+// agents' near search between full searches (SearchOptions::agentNearWidth).
 #include <algorithm>
 
 #include <QDir>
