@@ -24,10 +24,9 @@ const char* const usage
       "         [--min-size WxH] [--max-size WxH] [--min-neighbours N] [--min-percentage P]\n"
       "         [--history detected|selected] [--no-tracking] [--max-frames N] [--stats] [--format "
       "csv|json] [--equalize] [--auto-gain]\n"
-      "         [--evaluator tandem|opencv] [--bank-search gated|every] [--edge-reach R] "
-      "[--agents]\n"
-      "         [--full-search-every K] [--near-search F]\n"
-      "         [--detector cascades|bow --model MODEL.yml] INPUT\n";
+      "         [--evaluator tandem|opencv] [--bank-search gated|every] [--edge-reach R]\n"
+      "         [--agents [--full-search-every K] [--near-search F]] [--detector cascades|bow "
+      "--model MODEL.yml] INPUT\n";
 
 } // namespace
 
