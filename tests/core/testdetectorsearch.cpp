@@ -69,6 +69,18 @@ std::vector<DriveFrame> readTruth(const QString& dir)
     return frames;
 }
 
+/** tandem-cli render's frames of @p render into @p dir, with their truth (empty on failure,
+ *  said in @p error). */
+std::vector<DriveFrame> renderFrames(
+    const QTemporaryDir& dir, RenderDatasetOptions render, QString* error)
+{
+    render.outDir = dir.path();
+    if (!dir.isValid() || !renderDataset(render, error)) {
+        return {};
+    }
+    return readTruth(dir.path());
+}
+
 /** Share of a box inside a 640x480 picture. */
 double insideShare(const cv::Rect& box)
 {
@@ -258,17 +270,14 @@ private Q_SLOTS:
         // default edge reach and history; 105 (77.8 %) when the history counts the frames of
         // selection (Wifi_All and Side take turns in a side view).
         QTemporaryDir dir;
-        QVERIFY(dir.isValid());
         RenderDatasetOptions render;
-        render.outDir = dir.path();
         render.count = 200;
         render.seed = 17;
         render.sequence = true;
         render.trajectory = TrajectoryKind::Circle;
         QString error;
-        QVERIFY2(renderDataset(render, &error), qPrintable(error));
-        const std::vector<DriveFrame> frames = readTruth(dir.path());
-        QCOMPARE(int(frames.size()), 200);
+        const std::vector<DriveFrame> frames = renderFrames(dir, render, &error);
+        QVERIFY2(frames.size() == 200, qPrintable(error));
 
         const DriveScore edge = runDrive(frames, SearchOptions{});
         SearchOptions inside;
@@ -297,14 +306,12 @@ private Q_SLOTS:
         // view. Only the near search (SearchOptions::agentNearWidth) looks for its large
         // windows then.
         QTemporaryDir dir;
-        QVERIFY(dir.isValid());
         RenderDatasetOptions render;
-        render.outDir = dir.path();
         render.count = 120;
         render.seed = 23;
         QString error;
-        QVERIFY2(renderDataset(render, &error), qPrintable(error));
-        const std::vector<DriveFrame> frames = readTruth(dir.path());
+        const std::vector<DriveFrame> frames = renderFrames(dir, render, &error);
+        QVERIFY2(frames.size() == 120, qPrintable(error));
         SearchOptions tracked;
         tracked.agents = true;
         tracked.agentFullSearchEvery = 100;
@@ -316,7 +323,11 @@ private Q_SLOTS:
             });
         };
         // A far robot the full search finds, then a near one (over half the frame wide) it
-        // finds too.
+        // finds too. Without tracking every frame is a full search of its own.
+        SearchOptions everyFrame;
+        everyFrame.agents = true;
+        everyFrame.tracking = false;
+        Detector full(shippedBank(), everyFrame, {});
         const DriveFrame* far = nullptr;
         const DriveFrame* close = nullptr;
         for (const DriveFrame& f : frames) {
@@ -326,10 +337,7 @@ private Q_SLOTS:
             const bool small = f.window.width <= 160;
             const bool large = f.window.width >= 360;
             if ((small && !far) || (large && !close)) {
-                SearchOptions agents;
-                agents.agents = true;
-                Detector once(shippedBank(), agents, {});
-                if (found(once.detect(cv::imread(f.image.toStdString())), f.window)) {
+                if (found(full.detect(cv::imread(f.image.toStdString())), f.window)) {
                     (small ? far : close) = &f;
                 }
             }

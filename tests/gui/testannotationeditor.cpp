@@ -380,10 +380,7 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         const QString path = renderFrames(dir.path(), 4);
-        QStringList cascades;
-        for (const QString& name : wifiCascadeNames()) {
-            cascades << QStringLiteral(TANDEM_CASCADES_DIR "/%1.xml").arg(name);
-        }
+        const QStringList cascades = test::shippedCascades();
         Session s;
         QVERIFY(s.open(path));
         QVERIFY(s.window.setCascades(cascades));

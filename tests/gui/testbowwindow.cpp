@@ -39,15 +39,6 @@ test::ProcessRun cli(const QStringList& args)
     return test::runProcess(QStringLiteral(TANDEM_CLI), args, 600000);
 }
 
-QStringList shippedCascades()
-{
-    QStringList files;
-    for (const QString& name : wifiCascadeNames()) {
-        files << QStringLiteral(TANDEM_CASCADES_DIR "/%1.xml").arg(name);
-    }
-    return files;
-}
-
 /** The File menu's action named @p text (without its '&'). */
 QAction* fileAction(MainWindow& window, const QString& text)
 {
@@ -136,7 +127,7 @@ private Q_SLOTS:
         MainWindow window;
         window.resize(1400, 900);
         window.show();
-        QVERIFY(window.setCascades(shippedCascades()));
+        QVERIFY(window.setCascades(test::shippedCascades()));
         QAction* open = fileAction(window, QStringLiteral("Open Detector Model..."));
         QVERIFY(open);
         QVERIFY(showModelOnImage(window));
@@ -193,7 +184,7 @@ private Q_SLOTS:
         QCOMPARE(window.decisionOptions().minPercentage, 0.0);
 
         // Cascades again: the model's controls go, the cascades' thresholds come back.
-        QVERIFY(window.setCascades(shippedCascades()));
+        QVERIFY(window.setCascades(test::shippedCascades()));
         QVERIFY(window.detectorSpec().bowModel.isEmpty());
         QCOMPARE(window.cascadeFiles().size(), 5);
         QVERIFY(!t->hasScoreThreshold());
@@ -208,7 +199,7 @@ private Q_SLOTS:
     {
         MainWindow window;
         window.show();
-        QVERIFY(window.setCascades(shippedCascades()));
+        QVERIFY(window.setCascades(test::shippedCascades()));
         QVERIFY(showModelOnImage(window));
         const CascadeDetection first = window.lastDetection()->cascades.front();
         QVERIFY(first.score);
@@ -241,7 +232,7 @@ private Q_SLOTS:
     {
         MainWindow window;
         window.show();
-        QVERIFY(window.setCascades(shippedCascades()));
+        QVERIFY(window.setCascades(test::shippedCascades()));
         const QStringList before = window.cascadeFiles();
         const QString bad = path("bad.yml");
         QFile file(bad);
@@ -286,7 +277,7 @@ private Q_SLOTS:
     {
         MainWindow window;
         window.show();
-        QVERIFY(window.setCascades(shippedCascades()));
+        QVERIFY(window.setCascades(test::shippedCascades()));
         QVERIFY(window.openDetectorModel(m_model));
         const QStringList model{QFileInfo(m_model).completeBaseName()};
         // Folder into Table: one column, the model's.
@@ -321,7 +312,7 @@ private Q_SLOTS:
         QTemporaryDir parent;
         MainWindow window;
         window.show();
-        QVERIFY(window.setCascades(shippedCascades()));
+        QVERIFY(window.setCascades(test::shippedCascades()));
         QVERIFY(window.openDetectorModel(m_model));
         QVERIFY(window.openSource(path("renders/images")));
         QTRY_VERIFY_WITH_TIMEOUT(window.liveRun()->produced() >= 2, 60000);

@@ -1,6 +1,5 @@
 #include <QAction>
 #include <QCheckBox>
-#include <QDir>
 #include <QMenuBar>
 #include <QSignalSpy>
 #include <QSlider>
@@ -180,13 +179,7 @@ private Q_SLOTS:
         window.resize(1000, 600);
         window.show();
         QSignalSpy shown(&window, &MainWindow::detectionShown);
-        QStringList cascades;
-        for (const QString& name :
-            QDir(QStringLiteral(TANDEM_CASCADES_DIR))
-                .entryList({QStringLiteral("*.xml")}, QDir::Files, QDir::Name)) {
-            cascades << QStringLiteral(TANDEM_CASCADES_DIR "/") + name;
-        }
-        QVERIFY(window.setCascades(cascades));
+        QVERIFY(window.setCascades(test::shippedCascades()));
         QCheckBox* gain = window.thresholdsPanel()->autoGainCheck();
         QVERIFY(gain && !gain->isChecked());
         QVERIFY(window.openImage(dir.filePath(QStringLiteral("images/000035.png"))));

@@ -15,6 +15,7 @@
 #include <QRegularExpression>
 
 #include "annotation/imglabdataset.h"
+#include "detection/detectorfactory.h"
 #include "estimation/profilefile.h"
 
 namespace tandem::test {
@@ -27,6 +28,11 @@ QString opencvData(const QString& name)
 QString stockCascade(const QString& name)
 {
     return QDir(QStringLiteral(TANDEM_STOCK_CASCADES_DIR)).filePath(name);
+}
+
+QStringList shippedCascades()
+{
+    return DetectorSpec::wifiCascades(QStringLiteral(TANDEM_CASCADES_DIR)).cascadeFiles;
 }
 
 QString testData(const QString& name)

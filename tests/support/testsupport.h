@@ -19,6 +19,9 @@ namespace tandem::test {
 QString opencvData(const QString& name);
 /** @brief A stock OpenCV Haar cascade (haarcascade_*.xml). */
 QString stockCascade(const QString& name);
+/** @brief The five shipped Wifibot cascades' files, in the paper's order
+ *         (DetectorSpec::wifiCascades()). */
+QStringList shippedCascades();
 /** @brief A file of tests/data. */
 QString testData(const QString& name);
 
